@@ -1,0 +1,5 @@
+import sys
+
+from graybox.cli import main
+
+sys.exit(main())
