@@ -1,0 +1,217 @@
+"""A robot: its nominal Pinocchio model and the symbolic dynamics built from it."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import casadi as cs
+import numpy as np
+import pinocchio as pin
+
+from graybox.errors import FrameNotFound, GrayboxError, URDFError
+from graybox.robot.parameters import ParameterSet, build_parameter_set
+from graybox.robot.sources import resolve
+from graybox.symbolic import extension
+from graybox.symbolic.contact import DEFAULT_DAMPING, CompliantContact
+from graybox.symbolic.dynamics import forward_dynamics_expr, selection_matrix, step_function
+from graybox.symbolic.modes import check_mode
+
+ROOT_JOINTS = {None: None, "fixed": None, "free_flyer": pin.JointModelFreeFlyer}
+
+
+class Robot:
+    """A rigid-body robot loaded through Pinocchio.
+
+    Attributes:
+        name: the URDF's robot name.
+        urdf_path: where it was loaded from (None for a model given directly).
+    """
+
+    def __init__(self, model: pin.Model, urdf_path: Path | None = None):
+        self._model = model.copy()
+        self.urdf_path = urdf_path
+        self.name = model.name
+        self._rigid_body: dict[tuple[int, ...], cs.Function] = {}
+        self._integrate: cs.Function | None = None
+
+    @classmethod
+    def from_urdf(cls, source: str | Path, root_joint: str | None = "auto") -> Robot:
+        """Load a robot from a URDF path or an example-robot-data name.
+
+        Args:
+            source: a URDF file, or one of "double_pendulum", "ur5", "panda", "solo12", "go1".
+            root_joint: None (fixed base; planar robots are URDF chains and need nothing else)
+                or "free_flyer". "auto": the natural root of a named robot (solo12, go1 are
+                free-flyers), fixed for a file.
+
+        Raises:
+            URDFError: the file does not exist or does not parse.
+        """
+        path, natural = resolve(source)
+        if root_joint == "auto":
+            root_joint = natural
+        if root_joint not in ROOT_JOINTS:
+            raise GrayboxError(f"root_joint must be None or 'free_flyer', got {root_joint!r}")
+        try:
+            joint = ROOT_JOINTS[root_joint]
+            model = (pin.buildModelFromUrdf(str(path), joint()) if joint
+                     else pin.buildModelFromUrdf(str(path)))
+        except (RuntimeError, ValueError) as exc:
+            raise URDFError(str(path), str(exc).strip().splitlines()[0]) from None
+        return cls(model, path)
+
+    @property
+    def model(self) -> pin.Model:
+        """Return the nominal pinocchio.Model (a copy)."""
+        return self._model.copy()
+
+    @property
+    def nq(self) -> int:
+        return self._model.nq
+
+    @property
+    def nv(self) -> int:
+        return self._model.nv
+
+    @property
+    def frame_names(self) -> tuple[str, ...]:
+        """Return the names of the model's frames."""
+        return tuple(f.name for f in self._model.frames)
+
+    @property
+    def joint_names(self) -> tuple[str, ...]:
+        """Return the names of the moving joints, in Pinocchio's order."""
+        return tuple(self._model.names[1:])
+
+    def frame_id(self, name: str) -> int:
+        """Return a frame's index; raise FrameNotFound listing the frames otherwise."""
+        if not self._model.existFrame(name):
+            raise FrameNotFound(name, self.frame_names)
+        return self._model.getFrameId(name)
+
+    def parameters(
+        self,
+        masses: bool | Sequence[str] = True,
+        lengths: Sequence[str] = (),
+        inertias: bool | Sequence[str] = False,
+        gravity: Sequence[str] = (),
+        extra: dict[str, float] | None = None,
+    ) -> ParameterSet:
+        """Return a ParameterSet: which physical parameters are trainable.
+
+        Args:
+            masses: True for every link with mass, or the link names.
+            lengths: link names whose length is trainable.
+            inertias: True or link names whose full 10 inertial parameters are trainable
+                (log-Cholesky, always physically valid).
+            gravity: tilt angles of gravity to identify, among "roll", "pitch".
+            extra: further positive scalars by name and nominal value (e.g. wall stiffness).
+        """
+        return build_parameter_set(self._model, masses, lengths, inertias, gravity, extra)
+
+    def rigid_body(self, frame_ids: Sequence[int]) -> cs.Function:
+        """Return the extension's rigid_body Function for these frames (cached)."""
+        key = tuple(frame_ids)
+        if key not in self._rigid_body:
+            self._rigid_body[key] = extension.rigid_body_function(self._model, key)
+        return self._rigid_body[key]
+
+    def integrate_function(self) -> cs.Function:
+        """Return Pinocchio's ``integrate(q, dq) -> q_next`` on SX (cached)."""
+        if self._integrate is None:
+            self._integrate = extension.integrate_function(self._model)
+        return self._integrate
+
+    def contact_rows(self, frames: Sequence[str], seed: int = 0) -> tuple[int, ...]:
+        """Return the linear Jacobian rows (0=x, 1=y, 2=z) a point contact can move along.
+
+        A planar robot's frames never move out of its plane, so its out-of-plane row is zero at
+        every configuration and is dropped; a spatial robot keeps all three.
+        """
+        if not frames:
+            return (0, 1, 2)
+        model, data = self._model, self._model.createData()
+        rng = np.random.default_rng(seed)
+        used = np.zeros(3, dtype=bool)
+        for _ in range(4):
+            q = _random_configuration(model, rng)
+            for name in frames:
+                jac = pin.computeFrameJacobian(model, data, q, self.frame_id(name),
+                                               pin.LOCAL_WORLD_ALIGNED)
+                used |= np.abs(jac[:3]).max(axis=1) > 1e-12
+        return tuple(int(r) for r in np.flatnonzero(used))
+
+    def forward_dynamics(
+        self,
+        contact: Sequence[str] = (),
+        params: ParameterSet | None = None,
+        rows: Sequence[int] | None = None,
+        compliant: Sequence[CompliantContact] = (),
+        damping: float = DEFAULT_DAMPING,
+    ) -> cs.Function:
+        """Return ``ddq(q, v, tau, theta)``: the contact-projected forward dynamics of a mode.
+
+        Args:
+            contact: frames held in point contact; () is plain ABA.
+            params: trainable parameters (theta's meaning); None: none trainable (theta empty).
+            rows: constrained rows of each point contact (default: ``contact_rows``).
+            compliant: spring-damper surfaces acting in this mode.
+            damping: Tikhonov term of the contact solve (see graybox.symbolic.contact).
+        """
+        fn, _ = self._ddq_builder(contact, params, rows, compliant, damping)
+        q, v = cs.SX.sym("q", self.nq), cs.SX.sym("v", self.nv)
+        tau, theta = cs.SX.sym("tau", self.nv), cs.SX.sym("theta", _n_theta(params))
+        ddq = fn(q, v, tau, theta)
+        return cs.Function("ddq", [q, v, tau, theta], [cs.densify(ddq)],
+                           ["q", "v", "tau", "theta"], ["ddq"])
+
+    def step(
+        self,
+        dt: float,
+        actuated: Sequence[str],
+        contact: Sequence[str] = (),
+        params: ParameterSet | None = None,
+        rows: Sequence[int] | None = None,
+        compliant: Sequence[CompliantContact] = (),
+        damping: float = DEFAULT_DAMPING,
+        name: str = "step",
+    ) -> cs.Function:
+        """Return ``step(x, u, theta) -> x_next``, x = [q; v], u the actuated joints' efforts."""
+        if dt <= 0:
+            raise GrayboxError(f"dt must be positive, got {dt}")
+        for joint in actuated:
+            if joint not in self.joint_names:
+                raise GrayboxError(f"unknown actuated joint {joint!r}; joints: "
+                                   f"{', '.join(self.joint_names)}")
+            if self._model.joints[self._model.getJointId(joint)].nv != 1:
+                raise GrayboxError(f"actuated joint {joint!r} must have one degree of freedom")
+        ddq_of, _ = self._ddq_builder(contact, params, rows, compliant, damping)
+        st = selection_matrix(self._model, actuated)
+        return step_function(name, self._model, self.integrate_function(), ddq_of, st,
+                             _n_theta(params), dt)
+
+    def _ddq_builder(self, contact, params, rows, compliant, damping):
+        mode = check_mode(contact, self.frame_names)
+        params = params if params is not None else self.parameters(masses=False)
+        rows = tuple(rows) if rows is not None else self.contact_rows(mode)
+        ids = [self.frame_id(n) for n in mode]
+        surfaces = [(self.frame_id(c.frame), c) for c in compliant]
+
+        def ddq_of(q, v, tau, theta):
+            return forward_dynamics_expr(self._model, self.rigid_body, q, v, tau, theta, params,
+                                         ids, rows, surfaces, damping)
+
+        return ddq_of, params
+
+
+def _n_theta(params: ParameterSet | None) -> int:
+    return 0 if params is None else params.size
+
+
+def _random_configuration(model: pin.Model, rng: np.random.Generator) -> np.ndarray:
+    """Return a random configuration with unbounded joints drawn in [-1, 1]."""
+    lo = np.where(np.isfinite(model.lowerPositionLimit), model.lowerPositionLimit, -1.0)
+    hi = np.where(np.isfinite(model.upperPositionLimit), model.upperPositionLimit, 1.0)
+    lo, hi = np.maximum(lo, -np.pi), np.minimum(hi, np.pi)
+    return pin.normalize(model, lo + (hi - lo) * rng.random(model.nq))

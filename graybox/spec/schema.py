@@ -1,0 +1,234 @@
+"""Typed, frozen views of a system spec (``models/<system>.toml``).
+
+A spec is data: which URDF, which joints are actuated, which contact frames and contact
+modes exist, how the simulator is set up, which hard-to-model effects only the simulator
+has, how states are sampled, what is trainable, and the paper's network, MPPI and reward
+settings. Parsing and validation live in :mod:`graybox.spec.loader`; nothing here reads files.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+Range = tuple[float, float]
+
+
+@dataclass(frozen=True)
+class SimulationSpec:
+    """Ground-truth simulator settings.
+
+    Attributes:
+        dt: sample interval [s]; one dataset transition spans ``dt``.
+        substeps: MuJoCo steps per sample; the MuJoCo timestep is ``dt / substeps`` [s].
+        floor: whether a ground plane (z = 0) is added.
+        contact_force_threshold: normal force [N] above which a contact counts for labels.
+    """
+
+    dt: float
+    substeps: int
+    floor: bool
+    contact_force_threshold: float
+
+    @property
+    def timestep(self) -> float:
+        """MuJoCo timestep [s]."""
+        return self.dt / self.substeps
+
+
+@dataclass(frozen=True)
+class ActuatorSpec:
+    """One actuated joint.
+
+    Attributes:
+        joint: URDF joint name.
+        limit: symmetric torque [N·m] or force [N] limit; inputs lie in [-limit, limit].
+        gear: MuJoCo motor gear; the simulator sets ``ctrl = u / gear``.
+    """
+
+    joint: str
+    limit: float
+    gear: float
+
+
+@dataclass(frozen=True)
+class ModeSpec:
+    """One contact mode: a name and the contact frames held in contact (empty: free)."""
+
+    name: str
+    contacts: tuple[str, ...]
+
+
+@dataclass(frozen=True)
+class EffectsSpec:
+    """Hard-to-model effects, applied in MuJoCo only (the white-box models lack them).
+
+    Per-joint values map actuated joint names to a value; joints not listed get 0.
+
+    Attributes:
+        damping: viscous joint damping [N·m·s/rad or N·s/m].
+        frictionloss: dry joint friction [N·m or N].
+        armature: rotor inertia added to the joint [kg·m² or kg].
+        contact_solref: MuJoCo contact solref (timeconst [s], dampratio), or (-k, -b).
+        contact_solimp: MuJoCo contact solimp (5 numbers).
+        contact_friction: sliding friction coefficient of the contact geoms.
+        actuator_gain: factor on the applied actuator force (1: exact).
+    """
+
+    damping: Mapping[str, float]
+    frictionloss: Mapping[str, float]
+    armature: Mapping[str, float]
+    contact_solref: tuple[float, float]
+    contact_solimp: tuple[float, float, float, float, float]
+    contact_friction: float
+    actuator_gain: float
+
+
+@dataclass(frozen=True)
+class WallSpec:
+    """A compliant wall acting on one contact frame.
+
+    The wall surface is the plane ``normal · p = offset`` (world frame, ``normal`` a unit
+    vector pointing out of the wall). With the frame at ``p`` moving at ``pdot``, the
+    penetration is ``offset - normal · p`` [m]; while it is positive the wall pushes along
+    ``normal`` with ``F = stiffness * penetration - damping * (normal · pdot)`` [N].
+
+    Attributes:
+        frame: contact frame the wall acts on.
+        normal: unit normal, shape (3,).
+        offset: plane offset [m].
+        stiffness: k [N/m].
+        damping: b [N·s/m].
+    """
+
+    frame: str
+    normal: tuple[float, float, float]
+    offset: float
+    stiffness: float
+    damping: float
+
+
+@dataclass(frozen=True)
+class SamplingSpec:
+    """State and input sampling ranges.
+
+    Attributes:
+        q: joint name -> (low, high) position range [rad or m].
+        v: joint name -> (low, high) velocity range [rad/s or m/s].
+        u: actuated joint name -> (low, high) input range; defaults to ±limit.
+        placement: "none" (every coordinate from its range) or "ground" (the height
+            joint is solved so that the contact frames touch or clear the floor).
+        height_joint: prismatic joint giving the base height ("ground" only).
+        pitch_joint: revolute joint giving the base pitch about +y ("ground" only).
+        clearance: (low, high) height [m] of the lowest contact point in free samples.
+        penetration: (low, high) depth [m] of the touching contact points.
+        rollout_length: steps per random-input rollout before a restart.
+        min_base_height: a rollout restarts when the height joint drops below this [m].
+    """
+
+    q: Mapping[str, Range]
+    v: Mapping[str, Range]
+    u: Mapping[str, Range]
+    placement: str
+    height_joint: str | None
+    pitch_joint: str | None
+    clearance: Range
+    penetration: Range
+    rollout_length: int
+    min_base_height: float | None
+
+
+@dataclass(frozen=True)
+class ParametersSpec:
+    """Trainable white-box parameters and their initial relative error.
+
+    Attributes:
+        masses: link names whose masses are trainable, or True for every moving link.
+        lengths: link names whose lengths are trainable.
+        initial_error: relative error of the initial guess (0.5: within ±50 %).
+        wall_stiffness, wall_damping, rail_angle: cart-only trainable flags.
+    """
+
+    masses: tuple[str, ...] | bool
+    lengths: tuple[str, ...]
+    initial_error: float
+    wall_stiffness: bool
+    wall_damping: bool
+    rail_angle: bool
+
+
+@dataclass(frozen=True)
+class NetworkSpec:
+    """Hidden-layer widths (paper, appendix A.1); the output layer is linear."""
+
+    activation: str
+    nmoe_hidden: tuple[int, ...]
+    gate_hidden: tuple[int, ...]
+    bb_hidden: tuple[int, ...]
+    mbb_hidden: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class MPPISpec:
+    """MPPI settings (paper, table 2): horizon T, samples K, temperature λ, noise Σ."""
+
+    horizon: int
+    samples: int
+    temperature: float
+    noise: float
+
+
+@dataclass(frozen=True)
+class RewardTermSpec:
+    """One ``tolerance(signal, bounds, margin)`` factor (paper, appendix C)."""
+
+    signal: str
+    bounds: Range
+    margin: float
+
+
+@dataclass(frozen=True)
+class RewardSpec:
+    """The reward: the product of its terms; ``target`` holds task constants."""
+
+    terms: tuple[RewardTermSpec, ...]
+    target: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class SystemSpec:
+    """A whole system spec; ``name`` is the file stem, ``hash`` a content hash."""
+
+    name: str
+    path: str
+    hash: str
+    urdf: str
+    description: str
+    simulation: SimulationSpec
+    actuators: tuple[ActuatorSpec, ...]
+    contact_frames: tuple[str, ...]
+    modes: tuple[ModeSpec, ...]
+    effects: EffectsSpec
+    wall: WallSpec | None
+    sampling: SamplingSpec
+    parameters: ParametersSpec
+    networks: NetworkSpec
+    mppi: MPPISpec
+    reward: RewardSpec
+
+    @property
+    def mode_names(self) -> tuple[str, ...]:
+        """Mode names in spec order."""
+        return tuple(m.name for m in self.modes)
+
+    @property
+    def actuated_joints(self) -> tuple[str, ...]:
+        """Actuated joint names in input order."""
+        return tuple(a.joint for a in self.actuators)
+
+    def mode_index(self, frames: frozenset[str] | set[str]) -> int:
+        """Return the index of the mode whose contact set equals ``frames``, or -1."""
+        for i, mode in enumerate(self.modes):
+            if set(mode.contacts) == set(frames):
+                return i
+        return -1

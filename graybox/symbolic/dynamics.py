@@ -1,0 +1,96 @@
+"""Per-mode symbolic dynamics: forward dynamics ddq(q, v, tau, theta) and the discrete step.
+
+Everything here is pure: casadi expressions from the extension's ``rigid_body`` Function, a
+:class:`~graybox.robot.parameters.ParameterSet` and the contact choice.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+
+import casadi as cs
+import numpy as np
+import pinocchio as pin
+
+from graybox.robot.parameters import ParameterSet
+from graybox.symbolic.contact import (
+    DEFAULT_DAMPING,
+    CompliantContact,
+    compliant_force,
+    projected_acceleration,
+)
+
+RigidBodyFactory = Callable[[Sequence[int]], cs.Function]
+
+
+def forward_dynamics_expr(
+    model: pin.Model,
+    rigid_body: RigidBodyFactory,
+    q, v, tau, theta,
+    params: ParameterSet,
+    contact_ids: Sequence[int],
+    rows: Sequence[int],
+    compliant: Sequence[tuple[int, CompliantContact]] = (),
+    damping: float = DEFAULT_DAMPING,
+):
+    """Return ddq (nv, 1) as an SX expression.
+
+    Args:
+        contact_ids: frame ids held in (rigid) contact.
+        rows: rows of each contact frame's 6-row LOCAL_WORLD_ALIGNED Jacobian to constrain.
+        compliant: (frame id, surface) pairs whose spring-damper force acts in this mode.
+    """
+    frame_ids = list(dict.fromkeys([*contact_ids, *(f for f, _ in compliant)]))
+    fn = rigid_body(frame_ids)
+    p = params.full_vector(theta, frame_ids)
+    _, nle, ddq_aba, minv, jac, jdot_v, pos = fn(q, v, tau, p)
+    ddq_free = ddq_aba
+    for fid, surface in compliant:
+        a = frame_ids.index(fid)
+        k = _value(params, theta, surface.stiffness)
+        b = _value(params, theta, surface.damping)
+        gen = compliant_force(jac[6 * a : 6 * a + 3, :], pos[3 * a : 3 * a + 3], v,
+                              surface.normal, surface.offset, k, b)
+        ddq_free = ddq_free + minv @ gen
+    sel = [6 * frame_ids.index(f) + r for f in contact_ids for r in rows]
+    if not sel:
+        return ddq_free
+    return projected_acceleration(ddq_free, minv, jac[sel, :], jdot_v[sel], damping)
+
+
+def _value(params: ParameterSet, theta, entry: str | float):
+    return params.value_expr(theta, entry) if isinstance(entry, str) else float(entry)
+
+
+def selection_matrix(model: pin.Model, actuated: Sequence[str]) -> np.ndarray:
+    """Return S^T (nv, nu): column i puts actuated joint i's input on its velocity index."""
+    st = np.zeros((model.nv, len(actuated)))
+    for i, name in enumerate(actuated):
+        joint = model.joints[model.getJointId(name)]
+        st[joint.idx_v, i] = 1.0
+    return st
+
+
+def step_function(
+    name: str,
+    model: pin.Model,
+    integrate: cs.Function,
+    ddq_of: Callable,
+    actuated_st: np.ndarray,
+    n_theta: int,
+    dt: float,
+) -> cs.Function:
+    """Return ``name(x, u, theta) -> x_next``, the paper's explicit Euler step.
+
+    q_next = q (+) dt v (Pinocchio's integrate: on the manifold for free-flyers and continuous
+    joints), v_next = v + dt ddq(q, v, S^T u, theta).
+    """
+    nq, nv = model.nq, model.nv
+    x = cs.SX.sym("x", nq + nv)
+    u = cs.SX.sym("u", actuated_st.shape[1])
+    theta = cs.SX.sym("theta", n_theta)
+    q, v = x[:nq], x[nq:]
+    tau = cs.DM(actuated_st) @ u if actuated_st.shape[1] else cs.SX.zeros(nv)
+    ddq = ddq_of(q, v, tau, theta)
+    x_next = cs.vertcat(integrate(q, dt * v), v + dt * ddq)
+    return cs.Function(name, [x, u, theta], [cs.densify(x_next)], ["x", "u", "theta"], ["x_next"])

@@ -1,0 +1,31 @@
+"""casadi.Function -> batched, differentiable torch callables ("c" and "torch" backends)."""
+
+from __future__ import annotations
+
+import casadi as cs
+
+from graybox.errors import GrayboxError
+from graybox.torchop.c_backend import COp
+from graybox.torchop.signature import Signature
+from graybox.torchop.torch_backend import TorchOp
+
+BACKENDS = {"c": COp, "torch": TorchOp}
+
+
+def to_torch(fn: cs.Function, backend: str = "c") -> COp | TorchOp:
+    """Return a torch-callable of ``fn`` over batched float64/float32 tensors, with autograd.
+
+    Args:
+        fn: a casadi Function with vector inputs and outputs (an SX Function for "torch").
+        backend: "c" (generated C on the CPU, cached by content hash; the fastest) or "torch"
+            (translated torch ops; any device, no compiler needed).
+
+    The callable takes one tensor per input, each (B, n_i) or (n_i,) (shared by the batch),
+    and returns one tensor per output, (B, m_j) (or (m_j,) when no input is batched).
+    """
+    if backend not in BACKENDS:
+        raise GrayboxError(f"unknown backend {backend!r}; choose from {', '.join(BACKENDS)}")
+    return BACKENDS[backend](fn)
+
+
+__all__ = ["to_torch", "COp", "TorchOp", "Signature"]

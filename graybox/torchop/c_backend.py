@@ -1,0 +1,217 @@
+"""Backend "c": CasADi-generated C for the forward pass and a fused vector-Jacobian product.
+
+The forward Function and its VJP ``(inputs, output cotangents) -> input cotangents`` are
+generated into one C file with a small batch-loop wrapper, compiled with the system C compiler
+into graybox's cache (keyed by a hash of the source and flags), and called through ctypes on
+the tensors' raw buffers. Inputs are validated before any C code runs; float32 tensors are
+evaluated in float64 and cast back.
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import shutil
+import subprocess
+from pathlib import Path
+
+import casadi as cs
+import torch
+from filelock import FileLock
+
+from graybox.cache import cache_dir, content_hash
+from graybox.errors import CompilerError
+from graybox.torchop.signature import Signature
+
+CFLAGS = ("-O2", "-fPIC", "-shared", "-fno-math-errno")
+
+_WRAPPER = r"""
+#include <stdlib.h>
+#include <string.h>
+
+static const long long gb_in_dim[] = {IN_DIMS};
+static const long long gb_out_dim[] = {OUT_DIMS};
+
+const char* gb_key(void) { return "KEY"; }
+
+/* y_j[b] = f(x_0[b * s_0], ...) for b < B; stride s_i = 0 broadcasts input i. */
+int gb_forward(long long B, const double** x, const long long* stride, double** y) {
+  casadi_int n_arg, n_res, n_iw, n_w;
+  gb_fwd_work(&n_arg, &n_res, &n_iw, &n_w);
+  const double** arg = malloc(sizeof(double*) * (n_arg + 1));
+  double** res = malloc(sizeof(double*) * (n_res + 1));
+  casadi_int* iw = malloc(sizeof(casadi_int) * (n_iw + 1));
+  double* w = malloc(sizeof(double) * (n_w + 1));
+  int rc = 0;
+  for (long long b = 0; b < B && !rc; ++b) {
+    for (int i = 0; i < N_IN; ++i) arg[i] = x[i] + b * stride[i];
+    for (int j = 0; j < N_OUT; ++j) res[j] = y[j] + b * gb_out_dim[j];
+    rc = gb_fwd(arg, res, iw, w, 0);
+  }
+  free(arg); free(res); free(iw); free(w);
+  return rc;
+}
+
+/* xbar_i[b] = (df/dx_i)^T ybar[b]; a broadcast input (stride 0) gets the sum over b. */
+int gb_backward(long long B, const double** x, const long long* stride, const double** ybar,
+                double** xbar) {
+  casadi_int n_arg, n_res, n_iw, n_w;
+  gb_vjp_work(&n_arg, &n_res, &n_iw, &n_w);
+  const double** arg = malloc(sizeof(double*) * (n_arg + 1));
+  double** res = malloc(sizeof(double*) * (n_res + 1));
+  casadi_int* iw = malloc(sizeof(casadi_int) * (n_iw + 1));
+  double* w = malloc(sizeof(double) * (n_w + 1));
+  double* tmp[N_IN];
+  for (int i = 0; i < N_IN; ++i) tmp[i] = malloc(sizeof(double) * (gb_in_dim[i] + 1));
+  int rc = 0;
+  for (long long b = 0; b < B && !rc; ++b) {
+    for (int i = 0; i < N_IN; ++i) arg[i] = x[i] + b * stride[i];
+    for (int j = 0; j < N_OUT; ++j) arg[N_IN + j] = ybar[j] + b * gb_out_dim[j];
+    for (int i = 0; i < N_IN; ++i) res[i] = stride[i] ? xbar[i] + b * gb_in_dim[i] : tmp[i];
+    rc = gb_vjp(arg, res, iw, w, 0);
+    for (int i = 0; i < N_IN; ++i)
+      if (!stride[i]) for (long long k = 0; k < gb_in_dim[i]; ++k) xbar[i][k] += tmp[i][k];
+  }
+  for (int i = 0; i < N_IN; ++i) free(tmp[i]);
+  free(arg); free(res); free(iw); free(w);
+  return rc;
+}
+"""
+
+
+def vjp_function(fn: cs.Function) -> cs.Function:
+    """Return ``vjp(inputs..., output cotangents...) -> input cotangents...`` on SX."""
+    ins = [cs.SX.sym(f"x{i}", fn.size1_in(i)) for i in range(fn.n_in())]
+    outs = fn.call(ins)
+    bars = [cs.SX.sym(f"ybar{j}", fn.size1_out(j)) for j in range(fn.n_out())]
+    total = sum(cs.dot(o, b) for o, b in zip(outs, bars))
+    grads = [cs.densify(cs.gradient(total, x)) for x in ins]
+    return cs.Function("gb_vjp", ins + bars, grads)
+
+
+def generate_source(fn: cs.Function) -> str:
+    """Return the C source of the forward, the VJP and the batch wrapper (without the key)."""
+    sig = Signature.of(fn)
+    fwd = cs.Function("gb_fwd", fn.sx_in() if fn.is_a("SXFunction") else fn.mx_in(),
+                      [cs.densify(o) for o in fn.call(fn.sx_in() if fn.is_a("SXFunction")
+                                                      else fn.mx_in())])
+    gen = cs.CodeGenerator("gb_op.c", {"with_header": False, "casadi_real": "double"})
+    gen.add(fwd)
+    gen.add(vjp_function(fn))
+    wrapper = (_WRAPPER.replace("IN_DIMS", ", ".join(map(str, sig.in_dims)) or "0")
+               .replace("OUT_DIMS", ", ".join(map(str, sig.out_dims)) or "0")
+               .replace("N_IN", str(len(sig.in_dims))).replace("N_OUT", str(len(sig.out_dims))))
+    return gen.dump() + wrapper
+
+
+def _compiler() -> str:
+    cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
+    if not cc:
+        raise CompilerError('no C compiler found (set CC or install gcc); use backend="torch", '
+                            "which needs none")
+    return cc
+
+
+def compile_library(source: str) -> tuple[Path, str]:
+    """Compile ``source`` into graybox's cache; return (library path, key). Reuses a valid entry."""
+    cc = _compiler()
+    key = content_hash(source, *CFLAGS, cc)
+    folder = cache_dir("ops", key)
+    lib = folder / "op.so"
+    with FileLock(str(folder / "build.lock")):
+        if lib.is_file() and _valid(lib, key):
+            return lib, key
+        src = folder / "op.c"
+        src.write_text(source.replace('"KEY"', f'"{key}"'))
+        tmp = folder / f"op.so.tmp{os.getpid()}"
+        res = subprocess.run([cc, *CFLAGS, str(src), "-o", str(tmp), "-lm"], capture_output=True,
+                             text=True)
+        if res.returncode != 0:
+            raise CompilerError(f"compiling {src} failed:\n{res.stderr[-3000:]}\n"
+                                'backend="torch" needs no compiler')
+        os.replace(tmp, lib)
+    return lib, key
+
+
+def _valid(lib: Path, key: str) -> bool:
+    """Return whether a cached library loads and carries its key (a corrupt one is rebuilt)."""
+    try:
+        handle = ctypes.CDLL(str(lib))
+        handle.gb_key.restype = ctypes.c_char_p
+        return handle.gb_key().decode() == key
+    except (OSError, AttributeError):
+        return False
+
+
+class COp:
+    """A casadi Function compiled to C, callable on batched torch tensors with autograd."""
+
+    backend = "c"
+
+    def __init__(self, fn: cs.Function):
+        self.signature = Signature.of(fn)
+        self.library, self.key = compile_library(generate_source(fn))
+        lib = ctypes.CDLL(str(self.library))
+        pp = ctypes.POINTER(ctypes.c_void_p)
+        lib.gb_forward.argtypes = [ctypes.c_longlong, pp, ctypes.POINTER(ctypes.c_longlong), pp]
+        lib.gb_backward.argtypes = [ctypes.c_longlong, pp, ctypes.POINTER(ctypes.c_longlong), pp,
+                                    pp]
+        self._lib = lib
+
+    def __call__(self, *inputs: torch.Tensor):
+        """Evaluate on (B, n) or (n,) CPU tensors; return one tensor per output."""
+        batch, dtype, device = self.signature.check(inputs)
+        if device.type != "cpu":
+            raise CompilerError(f'backend "c" runs on the CPU; got tensors on {device}. '
+                                'Use backend="torch" for other devices')
+        outs = _CFunction.apply(self, batch, *inputs)
+        return outs[0] if len(outs) == 1 else outs
+
+    def forward_raw(self, batch: int | None, xs: list[torch.Tensor]) -> list[torch.Tensor]:
+        rows = 1 if batch is None else batch
+        ys = [torch.empty(rows, d, dtype=torch.float64) for d in self.signature.out_dims]
+        rc = self._lib.gb_forward(rows, _ptrs(xs), _strides(xs), _ptrs(ys))
+        if rc:
+            raise CompilerError(f"{self.signature.name}: C evaluation failed (code {rc})")
+        return [y if batch is not None else y[0] for y in ys]
+
+    def backward_raw(self, batch, xs, ybars) -> list[torch.Tensor]:
+        rows = 1 if batch is None else batch
+        ybars = [(g.reshape(rows, -1)).to(torch.float64).contiguous() for g in ybars]
+        xbars = [torch.zeros((rows, d) if x.ndim == 2 else (d,), dtype=torch.float64)
+                 for x, d in zip(xs, self.signature.in_dims)]
+        rc = self._lib.gb_backward(rows, _ptrs(xs), _strides(xs), _ptrs(ybars), _ptrs(xbars))
+        if rc:
+            raise CompilerError(f"{self.signature.name}: C VJP failed (code {rc})")
+        return xbars
+
+
+def _ptrs(tensors) -> ctypes.Array:
+    return (ctypes.c_void_p * max(len(tensors), 1))(*[t.data_ptr() for t in tensors])
+
+
+def _strides(tensors) -> ctypes.Array:
+    return (ctypes.c_longlong * max(len(tensors), 1))(
+        *[t.shape[1] if t.ndim == 2 else 0 for t in tensors])
+
+
+class _CFunction(torch.autograd.Function):
+    @staticmethod
+    def forward(ctx, op: COp, batch, *inputs):
+        xs = [x.detach().to(torch.float64).contiguous() for x in inputs]
+        ys = op.forward_raw(batch, xs)
+        ctx.op, ctx.batch, ctx.dtypes = op, batch, [x.dtype for x in inputs]
+        ctx.save_for_backward(*xs)
+        dtype = inputs[0].dtype
+        return tuple(y.to(dtype) for y in ys)
+
+    @staticmethod
+    @torch.autograd.function.once_differentiable
+    def backward(ctx, *grads):
+        xs = ctx.saved_tensors
+        ybars = [g if g is not None else torch.zeros(1) for g in grads]
+        ybars = [torch.zeros(ctx.op.signature.out_dims[j] if ctx.batch is None
+                             else (ctx.batch, ctx.op.signature.out_dims[j]), dtype=torch.float64)
+                 if grads[j] is None else grads[j] for j in range(len(grads))]
+        xbars = ctx.op.backward_raw(ctx.batch, list(xs), ybars)
+        return (None, None, *[xb.to(dt) for xb, dt in zip(xbars, ctx.dtypes)])
