@@ -1,0 +1,110 @@
+"""Build the ground-truth MuJoCo model from a system's URDF and spec.
+
+The URDF gives the kinematics and inertias (the same file Pinocchio reads); the spec adds
+what only the simulator has: the floor, motors, joint damping / friction loss / armature,
+contact softness and friction. With ``effects=False`` those effects are left out, so the
+MuJoCo model's mass matrix and bias forces equal Pinocchio's for the same URDF.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+
+from graybox.errors import FrameNotFound, URDFError
+from graybox.spec import SystemSpec
+
+
+@dataclass(frozen=True)
+class BuiltModel:
+    """A compiled MuJoCo model and the indices the simulator needs.
+
+    Attributes:
+        model: the compiled ``mujoco.MjModel``.
+        frame_bodies: body id of each contact frame, in ``spec.contact_frames`` order.
+        frame_geoms: geom ids (tuple per frame) of each contact frame's collision geoms.
+        floor_geom: geom id of the floor, or -1.
+    """
+
+    model: mujoco.MjModel
+    frame_bodies: tuple[int, ...]
+    frame_geoms: tuple[tuple[int, ...], ...]
+    floor_geom: int
+
+
+def build_model(spec: SystemSpec, *, effects: bool = True) -> BuiltModel:
+    """Compile the MuJoCo model of ``spec``.
+
+    Args:
+        spec: the system spec (its ``urdf`` is read here).
+        effects: apply the spec's hard-to-model effects; False gives the plain rigid body
+            model (no damping, friction loss, armature; MuJoCo's default contact softness).
+
+    Raises:
+        URDFError: the URDF does not load.
+        FrameNotFound: a contact frame or actuated joint the spec names is not in the URDF.
+    """
+    try:
+        mj = mujoco.MjSpec.from_file(spec.urdf)
+    except Exception as exc:  # MuJoCo raises ValueError with its own message
+        raise URDFError(spec.urdf, str(exc)) from exc
+    # Same settings as the URDF's <mujoco><compiler> tag, in case a user URDF lacks it.
+    mj.compiler.boundmass = 1e-9
+    mj.compiler.boundinertia = 1e-12
+    mj.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
+    mj.compiler.fusestatic = False
+    mj.option.timestep = spec.simulation.timestep
+    mj.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
+
+    bodies = [b.name for b in mj.bodies]
+    joints = [j.name for j in mj.joints]
+    for frame in spec.contact_frames:
+        if frame not in bodies:
+            raise FrameNotFound(frame, [b for b in bodies if b != "world"])
+    for act in spec.actuators:
+        if act.joint not in joints:
+            raise FrameNotFound(act.joint, joints)
+
+    fx = spec.effects
+    for geom in mj.geoms:
+        # Robot geoms collide with the floor only, never with each other.
+        geom.contype, geom.conaffinity = 1, 0
+        if effects:
+            geom.solref = list(fx.contact_solref)
+            geom.solimp = list(fx.contact_solimp)
+            geom.friction = [fx.contact_friction, 0.005, 0.0001]
+    if spec.simulation.floor:
+        floor = mj.worldbody.add_geom(
+            name="floor", type=mujoco.mjtGeom.mjGEOM_PLANE, size=[50.0, 50.0, 0.1]
+        )
+        floor.contype, floor.conaffinity = 0, 1
+        if effects:
+            floor.solref = list(fx.contact_solref)
+            floor.solimp = list(fx.contact_solimp)
+            floor.friction = [fx.contact_friction, 0.005, 0.0001]
+
+    gain = fx.actuator_gain if effects else 1.0
+    for act in spec.actuators:
+        a = mj.add_actuator(name=act.joint, target=act.joint, trntype=mujoco.mjtTrn.mjTRN_JOINT)
+        a.set_to_motor()
+        a.gear[0] = act.gear * gain
+        a.ctrllimited = True
+        a.ctrlrange = [-act.limit / act.gear, act.limit / act.gear]
+        joint = mj.joint(act.joint)
+        # MuJoCo 4 joint damping is a polynomial in the velocity: [linear, quadratic, cubic].
+        joint.damping = [fx.damping.get(act.joint, 0.0) if effects else 0.0, 0.0, 0.0]
+        joint.frictionloss = fx.frictionloss.get(act.joint, 0.0) if effects else 0.0
+        joint.armature = fx.armature.get(act.joint, 0.0) if effects else 0.0
+        # The URDF's effort limit would clip the (gain-scaled) actuator force; the
+        # ctrlrange already bounds the input.
+        joint.actfrclimited = mujoco.mjtLimited.mjLIMITED_FALSE
+    model = mj.compile()
+
+    frame_bodies = tuple(model.body(f).id for f in spec.contact_frames)
+    frame_geoms = tuple(
+        tuple(int(g) for g in np.flatnonzero(model.geom_bodyid == b)) for b in frame_bodies
+    )
+    floor_geom = model.geom("floor").id if spec.simulation.floor else -1
+    return BuiltModel(model, frame_bodies, frame_geoms, floor_geom)
