@@ -1,0 +1,95 @@
+"""The paper's four model structures: NMOE and the BB, MBB and MWB baselines.
+
+Every builder copies the given Normalizer once and shares the copy between all experts and
+gates of the model it returns. Experts passed in (white-boxes) are used as they are, not
+copied (torch module composition). Weights are initialised by torch's default initialisers
+from ``seed`` when given (under ``torch.random.fork_rng``, leaving the global RNG untouched),
+else from the global torch RNG.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import copy
+from collections.abc import Iterator, Sequence
+
+import torch
+
+from graybox.errors import GrayboxError
+from graybox.nn.gate import Gate
+from graybox.nn.mixtures import CompetitiveMixture, CooperativeMixture
+from graybox.nn.mlp import MLPExpert
+from graybox.nn.normalizer import Normalizer
+from graybox.nn.white_box import WhiteBoxExpert
+
+
+@contextlib.contextmanager
+def seeded(seed: int | None) -> Iterator[None]:
+    """Run the block with torch's CPU RNG seeded by ``seed`` (no-op for None), then restore it."""
+    if seed is None:
+        yield
+        return
+    with torch.random.fork_rng(devices=[]):
+        torch.manual_seed(seed)
+        yield
+
+
+def _check(white_boxes: Sequence[WhiteBoxExpert], nx: int, nu: int, normalizer: Normalizer):
+    if not white_boxes:
+        raise GrayboxError("need at least one white-box expert (one per contact mode)")
+    for i, wb in enumerate(white_boxes):
+        if (wb.nx, wb.nu) != (nx, nu):
+            raise GrayboxError(f"white-box {i} has (nx, nu) = ({wb.nx}, {wb.nu}), "
+                               f"expected ({nx}, {nu})")
+    if (normalizer.nx, normalizer.nu) != (nx, nu):
+        raise GrayboxError(f"normalizer has (nx, nu) = ({normalizer.nx}, {normalizer.nu}), "
+                           f"expected ({nx}, {nu})")
+
+
+def nmoe(white_boxes: Sequence[WhiteBoxExpert], nx: int, nu: int, normalizer: Normalizer,
+         mlp_hidden: Sequence[int] = (32,), gate_hidden: int = 16,
+         seed: int | None = None) -> CompetitiveMixture:
+    """Return the NMOE: competitive over modes of cooperative(MLP, white-box) (paper sec. 3).
+
+    Args:
+        white_boxes: one white-box expert per contact mode, in mode order.
+        nx, nu: state and input sizes.
+        normalizer: training-data statistics (copied once, then shared).
+        mlp_hidden: hidden widths of each black-box expert.
+        gate_hidden: hidden width of every gate (g per mode and h).
+        seed: initialisation seed.
+    """
+    _check(white_boxes, nx, nu, normalizer)
+    norm = copy.deepcopy(normalizer)
+    with seeded(seed):
+        modes = [CooperativeMixture([MLPExpert(nx, nu, mlp_hidden, normalizer=norm), wb],
+                                    Gate(nx + nu, 2, gate_hidden, norm)) for wb in white_boxes]
+        return CompetitiveMixture(modes, Gate(nx + nu, len(modes), gate_hidden, norm))
+
+
+def bb(nx: int, nu: int, normalizer: Normalizer, hidden: Sequence[int] = (32,),
+       seed: int | None = None) -> MLPExpert:
+    """Return the BB baseline: a single MLP expert."""
+    with seeded(seed):
+        return MLPExpert(nx, nu, hidden, normalizer=copy.deepcopy(normalizer))
+
+
+def mbb(n_modes: int, nx: int, nu: int, normalizer: Normalizer, hidden: Sequence[int] = (32,),
+        gate_hidden: int = 16, seed: int | None = None) -> CompetitiveMixture:
+    """Return the MBB baseline: a competitive mixture of ``n_modes`` MLP experts."""
+    if n_modes < 1:
+        raise GrayboxError(f"n_modes must be >= 1, got {n_modes}")
+    norm = copy.deepcopy(normalizer)
+    with seeded(seed):
+        experts = [MLPExpert(nx, nu, hidden, normalizer=norm) for _ in range(n_modes)]
+        return CompetitiveMixture(experts, Gate(nx + nu, n_modes, gate_hidden, norm))
+
+
+def mwb(white_boxes: Sequence[WhiteBoxExpert], nx: int, nu: int, normalizer: Normalizer,
+        gate_hidden: int = 16, seed: int | None = None) -> CompetitiveMixture:
+    """Return the MWB baseline: a competitive mixture of the white-box experts."""
+    _check(white_boxes, nx, nu, normalizer)
+    norm = copy.deepcopy(normalizer)
+    with seeded(seed):
+        return CompetitiveMixture(list(white_boxes), Gate(nx + nu, len(white_boxes),
+                                                          gate_hidden, norm))

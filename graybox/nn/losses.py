@@ -1,0 +1,93 @@
+"""Training objectives, separate from the networks: competitive loss, MSE, gate supervision.
+
+Errors are measured in normalised units: each state dimension's error is divided by the
+standard deviation of its one-step change dx (the model's Normalizer), so that positions and
+velocities weigh alike. ``||.||^2`` is the squared norm over the nx dimensions (summed, as in
+the paper, not averaged); losses are averaged over the batch.
+"""
+
+from __future__ import annotations
+
+import torch
+import torch.nn.functional as F
+
+from graybox.errors import ShapeError
+from graybox.nn.expert import Expert
+from graybox.nn.mixtures import CompetitiveMixture
+from graybox.nn.normalizer import Normalizer
+
+
+def target_scale(model: Expert) -> torch.Tensor | None:
+    """Return dx_std of the model's (first) Normalizer, shape (nx,), or None if it has none."""
+    for module in model.modules():
+        if isinstance(module, Normalizer):
+            return module.dx_std
+    return None
+
+
+def _unit_error(pred: torch.Tensor, x_next: torch.Tensor, scale: torch.Tensor | None):
+    err = x_next - pred
+    return err if scale is None else err / scale.to(err.dtype)
+
+
+def mse_loss(model: Expert, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tensor,
+             scale: torch.Tensor | None = None) -> torch.Tensor:
+    """Return mean_b ||(y_b - f(x_b, u_b)) / scale||^2 (the BB objective; cooperative too).
+
+    Args:
+        scale: per-dimension divisor, shape (nx,); defaults to :func:`target_scale`.
+    """
+    scale = target_scale(model) if scale is None else scale
+    return _unit_error(model(x, u), x_next, scale).pow(2).sum(-1).mean()
+
+
+def competitive_loss(model: CompetitiveMixture, x: torch.Tensor, u: torch.Tensor,
+                     x_next: torch.Tensor, scale: torch.Tensor | None = None,
+                     h: torch.Tensor | None = None) -> torch.Tensor:
+    """Return mean_b (1/M) sum_i h_i(x_b) ||(y_b - o_i(x_b)) / scale||^2 (paper's loss).
+
+    Each o_i is the i-th expert's whole prediction (the cooperative sum inside it for an NMOE).
+
+    Args:
+        scale: per-dimension divisor, shape (nx,); defaults to :func:`target_scale`.
+        h: precomputed responsibilities (B, M); computed by the model if None.
+    """
+    scale = target_scale(model) if scale is None else scale
+    outputs = model.expert_outputs(x, u)  # (B, M, nx)
+    h = model.responsibilities(x, u) if h is None else h
+    per_expert = _unit_error(outputs, x_next.unsqueeze(1), scale).pow(2).sum(-1)  # (B, M)
+    return (h.to(per_expert.dtype) * per_expert).sum(-1).mean() / outputs.shape[1]
+
+
+def gate_label_loss(h: torch.Tensor, mode: torch.Tensor) -> torch.Tensor:
+    """Return the cross-entropy of responsibilities h (B, M) against labels over mode >= 0.
+
+    Samples labelled -1 (unknown mode) are ignored; 0 if none is labelled.
+    """
+    if mode.shape != h.shape[:1]:
+        raise ShapeError("gate_label_loss: mode", f"({h.shape[0]},)", str(tuple(mode.shape)))
+    known = mode >= 0
+    if not bool(known.any()):
+        return h.new_zeros(())
+    log_h = h[known].clamp_min(torch.finfo(h.dtype).tiny).log()
+    return F.nll_loss(log_h, mode[known].long())
+
+
+def loss(model: Expert, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tensor,
+         mode: torch.Tensor | None = None, label_weight: float = 0.0,
+         scale: torch.Tensor | None = None) -> torch.Tensor:
+    """Return the training objective of ``model``: competitive for a CompetitiveMixture, else MSE.
+
+    Args:
+        x, u, x_next: a batch, shapes (B, nx), (B, nu), (B, nx).
+        mode: contact-mode labels (B,), -1 for unknown; used only if label_weight > 0.
+        label_weight: weight of the supervision of h by the labels (off by default).
+        scale: per-dimension error divisor (nx,); defaults to the model's dx_std.
+    """
+    if not isinstance(model, CompetitiveMixture):
+        return mse_loss(model, x, u, x_next, scale)
+    h = model.responsibilities(x, u)
+    value = competitive_loss(model, x, u, x_next, scale, h=h)
+    if label_weight > 0 and mode is not None:
+        value = value + label_weight * gate_label_loss(h, mode)
+    return value
