@@ -47,3 +47,7 @@ class SpecError(GrayboxError):
 
 class DataError(GrayboxError):
     """A dataset that cannot be used as given."""
+
+
+class UsageError(GrayboxError):
+    """An argument outside what is accepted: a count below 1, an unknown choice."""
