@@ -19,13 +19,15 @@ SUBCOMMANDS = ("verify", "collect")
 def build_parser() -> argparse.ArgumentParser:
     """Return the parser with every subcommand registered."""
     import importlib
+    import importlib.util
 
     parser = argparse.ArgumentParser(prog="graybox", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"graybox {__version__}")
     parser.add_argument("--debug", action="store_true", help="show tracebacks on errors")
     sub = parser.add_subparsers(dest="command", required=True)
     for name in SUBCOMMANDS:
-        importlib.import_module(f"graybox.cli.{name}").register(sub)
+        if importlib.util.find_spec(f"graybox.cli.{name}") is not None:
+            importlib.import_module(f"graybox.cli.{name}").register(sub)
     return parser
 
 

@@ -31,6 +31,7 @@ from graybox.errors import GrayboxError
 from graybox.robot.inertia import body_scaled, log_cholesky_to_pi, pi_to_log_cholesky
 
 LOG_KINDS = ("mass", "length", "scalar")
+DUMMY_MASS_RATIO = 1e-4  # masses=True skips links lighter than this fraction of the heaviest
 
 
 @dataclass(frozen=True, eq=False)
@@ -172,7 +173,10 @@ def build_parameter_set(
 
     def pick(choice, what: str) -> list[int]:
         if choice is True:
-            return [j for j in range(1, model.njoints) if model.inertias[j].mass > 0]
+            # Massless or near-massless dummy links (a planar root chain) are not parameters.
+            heaviest = max(model.inertias[j].mass for j in range(model.njoints))
+            return [j for j in range(1, model.njoints)
+                    if model.inertias[j].mass > DUMMY_MASS_RATIO * heaviest]
         if choice is False or choice is None:
             return []
         unknown = [c for c in choice if c not in joint_of]

@@ -1,0 +1,38 @@
+"""`graybox verify URDF`: check the symbolic model against Pinocchio numerics."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("verify", help="check a robot's symbolic dynamics against Pinocchio",
+                       description="Check a robot's symbolic dynamics (mass matrix, nonlinear "
+                       "effects, ABA, frame Jacobians, Jdot v, contact-projected ddq per mode) "
+                       "against Pinocchio's numeric algorithms at random states. Exits 1 if any "
+                       "error exceeds its tolerance.")
+    p.add_argument("urdf", help="URDF file or example-robot-data name (e.g. solo12)")
+    p.add_argument("--root-joint", choices=["fixed", "free_flyer", "auto"], default="auto",
+                   help="root joint (default: fixed for files, natural for named robots)")
+    p.add_argument("--contacts", default="", help="comma-separated contact frames")
+    p.add_argument("--n", type=int, default=20, help="number of random states (default 20)")
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(handler=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from graybox.errors import GrayboxError
+    from graybox.robot import Robot
+    from graybox.verify import format_checks, verify_robot
+
+    if args.n <= 0:
+        raise GrayboxError(f"--n must be positive, got {args.n}")
+    root = None if args.root_joint == "fixed" else args.root_joint
+    robot = Robot.from_urdf(args.urdf, root_joint=root)
+    contacts = tuple(c for c in args.contacts.split(",") if c)
+    checks = verify_robot(robot, contacts, n=args.n, seed=args.seed)
+    print(f"{robot.name}: nq={robot.nq} nv={robot.nv}, {args.n} random states")
+    print(format_checks(checks))
+    bad = [c for c in checks if not c.ok]
+    print("all within tolerance" if not bad else f"{len(bad)} check(s) exceed tolerance")
+    return 1 if bad else 0

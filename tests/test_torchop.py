@@ -1,0 +1,152 @@
+"""casadi.Function -> torch: values equal CasADi's, gradients pass gradcheck, bad input is caught."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+import pytest
+import torch
+from conftest import load_robot
+
+from graybox.errors import CompilerError, GrayboxError, ShapeError
+from graybox.torchop import to_torch
+from graybox.torchop import c_backend
+
+HOPPER_ACTUATED = ("thigh_joint", "leg_joint", "foot_joint")
+
+
+@lru_cache(maxsize=None)
+def hopper_toe_step():
+    """The hopper's toe-contact step with trainable masses: (x[12], u[3], theta[4]) -> x_next."""
+    robot = load_robot("hopper")
+    ps = robot.parameters(masses=True)
+    return robot.step(0.008, HOPPER_ACTUATED, contact=("toe",), params=ps), ps
+
+
+@lru_cache(maxsize=None)
+def op(backend: str):
+    return to_torch(hopper_toe_step()[0], backend)
+
+
+def _inputs(batch, gen, dtype=torch.float64, requires_grad=False):
+    fn, ps = hopper_toe_step()
+    x = torch.randn(batch, 12, generator=gen, dtype=dtype) * 0.3
+    x[:, 1] += 1.2
+    u = torch.randn(batch, 3, generator=gen, dtype=dtype)
+    theta = torch.tensor(ps.theta_nominal, dtype=dtype) + 0.1 * torch.randn(4, generator=gen,
+                                                                            dtype=dtype)
+    return [t.requires_grad_(requires_grad) for t in (x, u, theta)]
+
+
+def _casadi(fn, x, u, theta):
+    return np.stack([np.array(fn(x[i], u[i], theta)).ravel() for i in range(x.shape[0])])
+
+
+@pytest.mark.parametrize("backend", ["c", "torch"])
+def test_values_equal_casadi(backend):
+    """Both backends equal CasADi's own evaluation to 1e-12 in float64."""
+    gen = torch.Generator().manual_seed(0)
+    x, u, theta = _inputs(64, gen)
+    got = op(backend)(x, u, theta).numpy()
+    ref = _casadi(hopper_toe_step()[0], x.numpy(), u.numpy(), theta.numpy())
+    assert np.abs(got - ref).max() <= 1e-12 * max(1.0, np.abs(ref).max())
+
+
+@pytest.mark.parametrize("backend", ["c", "torch"])
+def test_gradcheck_x_u_theta(backend):
+    """torch.autograd.gradcheck passes in float64 for x, u and theta."""
+    gen = torch.Generator().manual_seed(1)
+    inputs = _inputs(3, gen, requires_grad=True)
+    assert torch.autograd.gradcheck(op(backend), inputs, eps=1e-6, atol=1e-6, rtol=1e-5)
+
+
+@pytest.mark.parametrize("backend", ["c", "torch"])
+def test_per_sample_theta_and_float32(backend):
+    """theta may be per sample (B, n); float32 inputs give float32 outputs close to float64."""
+    gen = torch.Generator().manual_seed(2)
+    x, u, theta = _inputs(8, gen)
+    shared = op(backend)(x, u, theta)
+    per_sample = op(backend)(x, u, theta.expand(8, -1).clone())
+    torch.testing.assert_close(per_sample, shared, rtol=1e-12, atol=1e-12)
+    single = op(backend)(x.float(), u.float(), theta.float())
+    assert single.dtype == torch.float32
+    torch.testing.assert_close(single.double(), shared, rtol=1e-3, atol=1e-3)
+
+
+def test_unbatched_call_returns_a_vector():
+    """All-vector inputs give a vector output."""
+    gen = torch.Generator().manual_seed(3)
+    x, u, theta = _inputs(1, gen)
+    assert op("c")(x[0], u[0], theta).shape == (12,)
+
+
+@pytest.mark.parametrize("backend", ["c", "torch"])
+def test_bad_shapes_and_dtypes_are_refused(backend):
+    """Wrong widths, batch sizes, dtypes and counts raise ShapeError naming the input."""
+    gen = torch.Generator().manual_seed(4)
+    x, u, theta = _inputs(4, gen)
+    with pytest.raises(ShapeError, match=r"'x' shape: expected \(B, 12\)"):
+        op(backend)(x[:, :11], u, theta)
+    with pytest.raises(ShapeError, match="'u' shape"):
+        op(backend)(x, u[:3], theta)
+    with pytest.raises(ShapeError, match="dtype"):
+        op(backend)(x, u.to(torch.int64), theta)
+    with pytest.raises(ShapeError, match="float64"):
+        op(backend)(x, u.float(), theta)
+    with pytest.raises(ShapeError, match="3 tensors"):
+        op(backend)(x, u)
+
+
+def test_c_backend_rejects_non_cpu_devices():
+    """The C backend refuses tensors off the CPU before touching their buffers."""
+    gen = torch.Generator().manual_seed(5)
+    x, u, theta = _inputs(2, gen)
+    with pytest.raises(CompilerError, match='backend="torch"'):
+        op("c")(x.to("meta"), u.to("meta"), theta.to("meta"))
+
+
+def test_corrupt_cache_entry_is_rebuilt():
+    """A truncated cached library is detected and rebuilt, not crashed on."""
+    fn = hopper_toe_step()[0]
+    first = to_torch(fn, "c")
+    # Replace the file (as a crash mid-write would leave it); the loaded copy stays mapped.
+    broken = first.library.with_suffix(".broken")
+    broken.write_bytes(b"not a shared object")
+    broken.replace(first.library)
+    again = to_torch(fn, "c")
+    gen = torch.Generator().manual_seed(6)
+    x, u, theta = _inputs(2, gen)
+    torch.testing.assert_close(again(x, u, theta), op("torch")(x, u, theta), rtol=1e-12, atol=1e-12)
+
+
+def test_missing_compiler_suggests_torch_backend(monkeypatch):
+    """Without a C compiler the error says to use backend="torch"."""
+    monkeypatch.setenv("CC", "")
+    monkeypatch.setattr(c_backend.shutil, "which", lambda name: None)
+    with pytest.raises(CompilerError, match='backend="torch"'):
+        to_torch(hopper_toe_step()[0], "c")
+
+
+def test_unknown_backend():
+    """An unknown backend name lists the backends."""
+    with pytest.raises(GrayboxError, match="c, torch"):
+        to_torch(hopper_toe_step()[0], "cuda")
+
+
+def test_solo12_two_feet_step_matches_casadi():
+    """The free-flyer step (integration on the manifold) through C equals CasADi."""
+    robot = load_robot("solo12")
+    ps = robot.parameters(masses=True)
+    fn = robot.step(0.005, robot.joint_names[1:], contact=("FL_FOOT", "HR_FOOT"), params=ps)
+    gen = torch.Generator().manual_seed(7)
+    q = torch.randn(4, 19, generator=gen, dtype=torch.float64)
+    q[:, 3:7] /= q[:, 3:7].norm(dim=1, keepdim=True)
+    x = torch.cat([q, torch.randn(4, 18, generator=gen, dtype=torch.float64)], dim=1)
+    u = torch.randn(4, 12, generator=gen, dtype=torch.float64)
+    theta = torch.tensor(ps.theta_nominal)
+    got = to_torch(fn, "c")(x, u, theta).numpy()
+    ref = _casadi(fn, x.numpy(), u.numpy(), theta.numpy())
+    assert np.abs(got - ref).max() <= 1e-12 * max(1.0, np.abs(ref).max())
+    quat = got[:, 3:7]
+    np.testing.assert_allclose(np.linalg.norm(quat, axis=1), 1.0, atol=1e-12)
