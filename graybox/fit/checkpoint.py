@@ -1,0 +1,42 @@
+"""Atomic checkpoint files: torch.save to a temporary file in the same folder, then os.replace."""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import torch
+
+from graybox.errors import GrayboxError
+
+LAST = "last.pt"  # the resume point: the state after the last completed epoch
+BEST = "best.pt"  # the model state_dict of the best epoch
+
+
+def save_atomic(payload: dict, path: str | Path) -> Path:
+    """Write ``payload`` with torch.save so that ``path`` is either the old or the new file."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            torch.save(payload, f)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def load(path: str | Path) -> dict:
+    """Return a checkpoint payload (tensors on the CPU); weights_only, so no code is run."""
+    path = Path(path)
+    if not path.is_file():
+        raise GrayboxError(f"no checkpoint at {path}")
+    try:
+        return torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # a truncated or foreign file
+        raise GrayboxError(f"cannot read checkpoint {path}: {exc}") from exc
