@@ -21,9 +21,7 @@ def register(subparsers) -> None:
     p.add_argument("--n", type=int, required=True, help="number of transitions (>= 1)")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--out", required=True, help="output .npz file")
-    p.add_argument(
-        "--sampler", default="uniform", help="uniform (paper; default) or rollout"
-    )
+    p.add_argument("--sampler", default="uniform", help="uniform (paper; default) or rollout")
     p.set_defaults(handler=run)
 
 
@@ -41,11 +39,11 @@ def run(args: argparse.Namespace) -> int:
     if not os.path.isdir(folder) or not os.access(folder, os.W_OK) or os.path.isdir(out):
         raise DataError(f"cannot write --out {args.out!r}: {folder!r} is not a writable folder")
     spec = load_spec(args.spec)
-    dataset = collect(
-        spec, args.n, seed=args.seed, sampler=args.sampler, progress=args.n >= 5000
-    )
+    dataset = collect(spec, args.n, seed=args.seed, sampler=args.sampler, progress=args.n >= 5000)
     save_npz(out, dataset)
     fractions = ", ".join(f"{k} {v:.1%}" for k, v in dataset.mode_fractions().items())
-    print(f"wrote {len(dataset)} transitions of {spec.name} to {args.out} ({fractions})",
-          file=sys.stderr)
+    print(
+        f"wrote {len(dataset)} transitions of {spec.name} to {args.out} ({fractions})",
+        file=sys.stderr,
+    )
     return 0

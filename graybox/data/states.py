@@ -91,7 +91,9 @@ class StateSampler:
     def sample_state(self, rng: np.random.Generator) -> np.ndarray:
         """Return a start state ``[q; v]``, shape (nq + nv,)."""
         if not self.ground:
-            return np.concatenate([rng.uniform(self.q_lo, self.q_hi), rng.uniform(self.v_lo, self.v_hi)])
+            return np.concatenate(
+                [rng.uniform(self.q_lo, self.q_hi), rng.uniform(self.v_lo, self.v_hi)]
+            )
         k = rng.integers(len(self._targets))
         target, others = self._targets[k], self._others[k]
         for _ in range(_MAX_TRIES):

@@ -10,10 +10,11 @@ from __future__ import annotations
 import hashlib
 import math
 import os
-import tomllib
 from collections.abc import Callable
 from types import MappingProxyType
 from typing import Any
+
+import tomllib
 
 from graybox.errors import SpecError
 from graybox.spec.schema import (

@@ -1,0 +1,126 @@
+"""System specs in models/: every one loads, and malformed specs fail with file and key."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from graybox.errors import SpecError
+from graybox.spec import SystemSpec, load_spec
+
+REPO = Path(__file__).resolve().parents[1]
+SPECS = sorted((REPO / "models").glob("*.toml"))
+PAPER_MODES = {
+    "reacher": ("free",),
+    "cart_elastic_wall": ("wall", "free"),
+    "hopper": ("toe", "heel", "heel_toe", "free"),
+    "half_cheetah": ("front", "rear", "both", "free"),
+}
+
+
+def spec_text(name: str, tmp_path: Path, old: str = "", new: str = "") -> Path:
+    """Copy models/<name>.toml into tmp_path (URDF path made absolute), replacing old by new."""
+    text = (REPO / "models" / f"{name}.toml").read_text()
+    text = text.replace(f'"../urdf/{name}.urdf"', f'"{REPO / "urdf" / f"{name}.urdf"}"')
+    assert old in text
+    path = tmp_path / f"{name}.toml"
+    path.write_text(text.replace(old, new, 1))
+    return path
+
+
+def test_all_four_systems_have_specs():
+    """models/ holds exactly the paper's four systems."""
+    assert {p.stem for p in SPECS} == set(PAPER_MODES)
+
+
+@pytest.mark.parametrize("path", SPECS, ids=lambda p: p.stem)
+def test_spec_loads(path):
+    """Each spec parses; name is the stem, the URDF is absolute, modes are the paper's."""
+    spec = load_spec(path)
+    assert isinstance(spec, SystemSpec)
+    assert spec.name == path.stem
+    assert Path(spec.urdf).is_absolute() and Path(spec.urdf).is_file()
+    assert spec.mode_names == PAPER_MODES[spec.name]
+    assert len(spec.hash) == 16
+    assert spec.mppi.temperature == 0.01
+    assert spec.networks.nmoe_hidden == (32,) and spec.networks.gate_hidden == (16,)
+
+
+def test_network_sizes_follow_the_appendix():
+    """bb/mbb widths: [32]/[32] for Reacher and cart, [256, 256]/[128] for the legged robots."""
+    for name, bb, mbb in [
+        ("reacher", (32,), (32,)),
+        ("cart_elastic_wall", (32,), (32,)),
+        ("hopper", (256, 256), (128,)),
+        ("half_cheetah", (256, 256), (128,)),
+    ]:
+        net = load_spec(REPO / "models" / f"{name}.toml").networks
+        assert (net.bb_hidden, net.mbb_hidden) == (bb, mbb)
+
+
+def test_mode_index_maps_contact_sets():
+    """mode_index finds the mode with exactly the given contact set, else -1."""
+    spec = load_spec(REPO / "models" / "hopper.toml")
+    assert spec.mode_index({"heel", "toe"}) == 2
+    assert spec.mode_index(set()) == 3
+    assert spec.mode_index({"knee"}) == -1
+
+
+def test_unknown_key_names_file_and_key(tmp_path):
+    """An unknown key raises SpecError naming the file and the dotted key."""
+    path = spec_text("hopper", tmp_path, "substeps = 5", "substeps = 5\nsubstep = 5")
+    with pytest.raises(SpecError) as err:
+        load_spec(path)
+    assert err.value.key == "simulation.substep"
+    assert str(path) in str(err.value) and "unknown key" in str(err.value)
+
+
+def test_wrong_type_names_expected_type(tmp_path):
+    """A value of the wrong type raises SpecError naming the key and the expected type."""
+    path = spec_text("hopper", tmp_path, "dt = 0.01", 'dt = "fast"')
+    with pytest.raises(SpecError) as err:
+        load_spec(path)
+    assert err.value.key == "simulation.dt"
+    assert "expected a number" in str(err.value)
+
+
+def test_bool_is_not_an_integer(tmp_path):
+    """substeps = true is rejected (TOML booleans are not integers)."""
+    path = spec_text("hopper", tmp_path, "substeps = 5", "substeps = true")
+    with pytest.raises(SpecError, match="simulation.substeps"):
+        load_spec(path)
+
+
+def test_mode_frame_must_be_a_contact_frame(tmp_path):
+    """A mode naming a frame outside contacts.frames is an error listing the frames."""
+    path = spec_text("hopper", tmp_path, 'contacts = ["toe"]', 'contacts = ["knee"]')
+    with pytest.raises(SpecError, match="knee.*toe"):
+        load_spec(path)
+
+
+def test_missing_required_table(tmp_path):
+    """A spec without [mppi] names the missing key."""
+    path = spec_text("reacher", tmp_path, "[mppi]", "[mppi_settings]")
+    with pytest.raises(SpecError) as err:
+        load_spec(path)
+    assert err.value.key in ("mppi", "mppi_settings")
+
+
+def test_hash_tracks_content(tmp_path):
+    """The content hash changes when the spec changes and not otherwise."""
+    a = load_spec(spec_text("cart_elastic_wall", tmp_path))
+    b = load_spec(spec_text("cart_elastic_wall", tmp_path))
+    c = load_spec(
+        spec_text("cart_elastic_wall", tmp_path, "stiffness = 500.0", "stiffness = 400.0")
+    )
+    assert a.hash == b.hash != c.hash
+    assert c.wall.stiffness == 400.0
+
+
+def test_effects_scalar_or_per_joint():
+    """A scalar effect applies to every actuated joint; a table sets joints one by one."""
+    hop = load_spec(REPO / "models" / "hopper.toml").effects
+    assert dict(hop.damping) == dict.fromkeys(("thigh_joint", "leg_joint", "foot_joint"), 1.0)
+    ch = load_spec(REPO / "models" / "half_cheetah.toml").effects
+    assert ch.damping["bthigh"] == 6.0 and ch.damping["ffoot"] == 1.5
