@@ -172,7 +172,7 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
                         finite = False
                         break
                 optimizer.step()
-                total += float(value) * len(idx)
+                total += float(value.detach()) * len(idx)
             val_loss, val_rmse = _monitor(model, *mon, config) if finite else (np.nan, np.nan)
             if not np.isfinite(val_loss):
                 reason = "nan"
