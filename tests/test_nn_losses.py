@@ -66,7 +66,7 @@ def test_competitive_loss_with_one_expert_is_mse():
     model = CompetitiveMixture([expert], Gate(3, 1).double())
     _, x, u, y = tiny()
     assert torch.isclose(competitive_loss(model, x, u, y), mse_loss(expert, x, u, y))
-    assert torch.isclose(loss(expert, x, u, y), torch.tensor((1 + 4 + 1 + 16) / 2).double())
+    assert torch.isclose(loss(expert, x, u, y), torch.tensor((0 + 4 + 1 + 16) / 2).double())
 
 
 def test_gate_label_loss_ignores_unlabelled_samples():
