@@ -1,7 +1,8 @@
 """Check a robot's symbolic model against Pinocchio's numeric algorithms at random states.
 
 This is the engine's oracle, exposed to users as ``graybox verify``: for every quantity (mass
-matrix, nonlinear effects, ABA, frame Jacobians, Jdot v, contact-projected ddq per mode) it
+matrix, nonlinear effects, ABA, the sparse-Cholesky M^-1 (tau - b - g), M^-1, frame Jacobians,
+Jdot v, M^-1 J^T, contact-projected ddq per mode) it
 reports the largest relative error max|symbolic - numeric| / max(1, max|numeric|).
 """
 
@@ -17,7 +18,8 @@ from graybox.robot.robot import Robot, _random_configuration
 from graybox.symbolic.contact import DEFAULT_DAMPING
 from graybox.symbolic.modes import enumerate_modes
 
-TOLERANCES = {"M": 1e-9, "nle": 1e-9, "aba": 1e-9, "J": 1e-9, "Jdot_v": 1e-9, "contact": 1e-7}
+TOLERANCES = {"M": 1e-9, "nle": 1e-9, "aba": 1e-9, "cholesky": 1e-9, "Minv": 1e-9, "J": 1e-9,
+              "Jdot_v": 1e-9, "Minv_Jt": 1e-9, "contact": 1e-7}
 
 
 @dataclass(frozen=True)
@@ -75,12 +77,18 @@ def verify_robot(robot: Robot, contacts: Sequence[str] = (), n: int = 20, seed: 
 
     for _ in range(n):
         q, v, tau = random_state(model, rng)
-        m_s, nle_s, aba_s, _, jac_s, jdv_s, _ = (np.array(o) for o in fn(q, v, tau, p))
+        out = {k: np.array(o) for k, o in zip(fn.name_out(), fn(q, v, tau, p))}
+        m_s, nle_s, aba_s, jac_s, jdv_s = (out[k] for k in ("M", "nle", "ddq", "J", "Jdot_v"))
         m_ref = pin.crba(model, data, q)
         m_ref = np.triu(m_ref) + np.triu(m_ref, 1).T
         record("M", "", relative_error(m_s, m_ref))
         record("nle", "", relative_error(nle_s.ravel(), pin.nonLinearEffects(model, data, q, v)))
-        record("aba", "", relative_error(aba_s.ravel(), pin.aba(model, data, q, v, tau)))
+        aba_ref = pin.aba(model, data, q, v, tau)
+        record("aba", "", relative_error(aba_s.ravel(), aba_ref))
+        record("cholesky", "", relative_error(out["ddq_chol"].ravel(), aba_ref))
+        minv_ref = pin.computeMinverse(model, data, q)
+        minv_ref = np.triu(minv_ref) + np.triu(minv_ref, 1).T
+        record("Minv", "", relative_error(out["Minv"], minv_ref))
         pin.computeJointJacobians(model, data, q)
         pin.forwardKinematics(model, data, q, v, np.zeros(model.nv))
         pin.updateFramePlacements(model, data)
@@ -89,6 +97,8 @@ def verify_robot(robot: Robot, contacts: Sequence[str] = (), n: int = 20, seed: 
             a_ref = pin.getFrameClassicalAcceleration(model, data, f, pin.LOCAL_WORLD_ALIGNED)
             record("J", name, relative_error(jac_s[6 * a : 6 * a + 6], j_ref))
             record("Jdot_v", name, relative_error(jdv_s[6 * a : 6 * a + 6].ravel(), a_ref.vector))
+            record("Minv_Jt", name, relative_error(out["Minv_Jt"][:, 6 * a : 6 * a + 6],
+                                                   minv_ref @ j_ref.T))
         for mode, ddq_fn in ddq_fns.items():
             rows = robot.contact_rows(mode)
             ref = kkt_reference(model, data, q, v, tau, [robot.frame_id(c) for c in mode], rows)

@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from graybox._version import __version__
 from graybox.errors import GrayboxError
 
-SUBCOMMANDS = ("verify", "collect")
+SUBCOMMANDS = ("build-ext", "verify", "collect")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -26,8 +26,8 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--debug", action="store_true", help="show tracebacks on errors")
     sub = parser.add_subparsers(dest="command", required=True)
     for name in SUBCOMMANDS:
-        if importlib.util.find_spec(f"graybox.cli.{name}") is not None:
-            importlib.import_module(f"graybox.cli.{name}").register(sub)
+        if importlib.util.find_spec(f"graybox.cli.{name.replace('-', '_')}") is not None:
+            importlib.import_module(f"graybox.cli.{name.replace('-', '_')}").register(sub)
     return parser
 
 

@@ -26,19 +26,18 @@ import casadi as cs
 DEFAULT_DAMPING = 1e-8  # [m/N per unit of J A^-1 J^T]: Tikhonov term of the contact solve
 
 
-def projected_acceleration(ddq_free, minv, jc, jdot_v, damping: float = DEFAULT_DAMPING):
+def projected_acceleration(ddq_free, minv_jt, jc, jdot_v, damping: float = DEFAULT_DAMPING):
     """Return the contact-projected ddq (nv, 1).
 
     Args:
         ddq_free: unconstrained acceleration A^-1 (tau - b - g), shape (nv, 1).
-        minv: A^-1, shape (nv, nv).
+        minv_jt: A^-1 J_c^T, shape (nv, k).
         jc: contact Jacobian, shape (k, nv).
         jdot_v: Jdot_c qdot, shape (k, 1).
         damping: added to the diagonal of J_c A^-1 J_c^T before the solve.
     """
     if jc.shape[0] == 0:
         return ddq_free
-    minv_jt = minv @ jc.T  # A^-1 J_c^T
     lam_inv = jc @ minv_jt + damping * cs.SX.eye(jc.shape[0])  # Lambda_c^-1 (damped)
     r = cs.chol(lam_inv)  # lam_inv = r^T r, r upper triangular
     rhs = jc @ ddq_free + jdot_v
@@ -63,9 +62,14 @@ class CompliantContact:
     damping: str | float
 
 
-def compliant_force(contact_jac_lin, frame_pos, v, normal, offset, k, b):
-    """Return the generalized force J^T n F of a compliant contact (nv, 1)."""
+def compliant_acceleration(jac_lin, minv_jt_lin, frame_pos, v, normal, offset, k, b):
+    """Return A^-1 J^T n F, the acceleration a compliant contact's force F adds (nv, 1).
+
+    Args:
+        jac_lin: the frame's linear Jacobian, shape (3, nv).
+        minv_jt_lin: A^-1 of its transpose, shape (nv, 3).
+        frame_pos: the frame's world position, shape (3, 1).
+    """
     n = cs.DM(normal)
-    jn = n.T @ contact_jac_lin  # (1, nv)
-    force = k * (offset - n.T @ frame_pos) - b * (jn @ v)
-    return jn.T @ force
+    force = k * (offset - n.T @ frame_pos) - b * (n.T @ jac_lin @ v)
+    return minv_jt_lin @ n @ force

@@ -16,7 +16,7 @@ from graybox.robot.parameters import ParameterSet
 from graybox.symbolic.contact import (
     DEFAULT_DAMPING,
     CompliantContact,
-    compliant_force,
+    compliant_acceleration,
     projected_acceleration,
 )
 
@@ -43,19 +43,21 @@ def forward_dynamics_expr(
     frame_ids = list(dict.fromkeys([*contact_ids, *(f for f, _ in compliant)]))
     fn = rigid_body(frame_ids)
     p = params.full_vector(theta, frame_ids)
-    _, nle, ddq_aba, minv, jac, jdot_v, pos = fn(q, v, tau, p)
-    ddq_free = ddq_aba
+    out = dict(zip(fn.name_out(), fn(q, v, tau, p)))
+    jac, minv_jt = out["J"], out["Minv_Jt"]
+    # A^-1 (tau - b - g) by Pinocchio's sparse Cholesky: the same value as ABA in fewer ops.
+    ddq_free = out["ddq_chol"]
     for fid, surface in compliant:
-        a = frame_ids.index(fid)
-        k = _value(params, theta, surface.stiffness)
-        b = _value(params, theta, surface.damping)
-        gen = compliant_force(jac[6 * a : 6 * a + 3, :], pos[3 * a : 3 * a + 3], v,
-                              surface.normal, surface.offset, k, b)
-        ddq_free = ddq_free + minv @ gen
+        lin = slice(6 * frame_ids.index(fid), 6 * frame_ids.index(fid) + 3)
+        ddq_free = ddq_free + compliant_acceleration(
+            jac[lin, :], minv_jt[:, lin], out["frame_pos"][3 * frame_ids.index(fid) :][:3], v,
+            surface.normal, surface.offset, _value(params, theta, surface.stiffness),
+            _value(params, theta, surface.damping))
     sel = [6 * frame_ids.index(f) + r for f in contact_ids for r in rows]
     if not sel:
         return ddq_free
-    return projected_acceleration(ddq_free, minv, jac[sel, :], jdot_v[sel], damping)
+    return projected_acceleration(ddq_free, minv_jt[:, sel], jac[sel, :], out["Jdot_v"][sel],
+                                  damping)
 
 
 def _value(params: ParameterSet, theta, entry: str | float):

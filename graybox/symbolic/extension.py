@@ -12,7 +12,7 @@ import pinocchio as pin
 from graybox.errors import GrayboxError
 from graybox.symbolic.native_build import library_path
 
-ABI = b"graybox-rigid-body/1"
+ABI = b"graybox-rigid-body/2"
 
 
 @lru_cache(maxsize=1)

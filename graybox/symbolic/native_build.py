@@ -21,7 +21,7 @@ from filelock import FileLock
 from graybox.cache import cache_dir, content_hash
 from graybox.errors import CompilerError
 
-SOURCES = ("api.cpp", "dynamics.cpp", "frames.cpp")
+SOURCES = ("dynamics.cpp", "cholesky.cpp", "frames.cpp", "api.cpp")
 HEADERS = ("rigid_body.hpp",)
 LIB_NAME = "libgraybox_rigid_body.so"
 # The compile definitions that pinocchio's CMake config exports to its users.

@@ -10,7 +10,9 @@
 // which are trainable and substitutes constants (folded away by SX) for the others.
 //
 //   rigid_body(q[nq], v[nv], tau[nv], p[np]) ->
-//     M[nv x nv], nle[nv], ddq[nv], Minv[nv x nv], J[6 nf x nv], Jdot_v[6 nf], frame_pos[3 nf]
+//     M[nv x nv], nle[nv], ddq[nv] (ABA), Minv[nv x nv], J[6 nf x nv], Jdot_v[6 nf],
+//     frame_pos[3 nf], ddq_chol[nv] (= M^-1 (tau - nle) by sparse Cholesky),
+//     Minv_Jt[nv x 6 nf] (= M^-1 J^T by sparse Cholesky)
 //
 //   p = [ for joint i = 1..njoints-1: pi_i (10: Pinocchio's dynamic parameters m, mc, I),
 //                                     t_i (3: joint placement translation in the parent),
@@ -75,10 +77,13 @@ std::string build_rigid_body(const pinocchio::Model& model_d, const std::vector<
     for (int j = 0; j < 3; ++j) model.frames[f].placement.translation()[j] = p(k++);
   for (int j = 0; j < 3; ++j) model.gravity.linear()[j] = p(k++);
 
-  std::vector<SX> out = dynamics_terms(model, q, v, tau);
-  for (const SX& s : frame_terms(model, q, v, frames)) out.push_back(s);
-  casadi::Function fn("rigid_body", {q, v, tau, p}, out, {"q", "v", "tau", "p"},
-                      {"M", "nle", "ddq", "Minv", "J", "Jdot_v", "frame_pos"});
+  const std::vector<SX> kin = frame_terms(model, q, v, frames);          // J, Jdot_v, pos
+  const std::vector<SX> art = articulated_terms(model, q, v, tau);        // ddq, Minv
+  const std::vector<SX> chol = cholesky_terms(model, q, v, tau, kin[0]);  // M, nle, ddq, MinvJt
+  casadi::Function fn("rigid_body", {q, v, tau, p},
+                      {chol[0], chol[1], art[0], art[1], kin[0], kin[1], kin[2], chol[2], chol[3]},
+                      {"q", "v", "tau", "p"},
+                      {"M", "nle", "ddq", "Minv", "J", "Jdot_v", "frame_pos", "ddq_chol", "Minv_Jt"});
   return fn.serialize();
 }
 
@@ -122,5 +127,5 @@ int gb_integrate(const char* model_text, char** out) {
 
 void gb_free(char* p) { std::free(p); }
 
-const char* gb_abi() { return "graybox-rigid-body/1"; }
+const char* gb_abi() { return "graybox-rigid-body/2"; }
 }

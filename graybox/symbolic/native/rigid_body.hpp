@@ -20,8 +20,15 @@ using MatrixSX = Eigen::Matrix<SX, Eigen::Dynamic, Eigen::Dynamic>;
 VectorSX to_eigen(const SX& s);
 SX to_sx(const MatrixSX& m);
 
-// M (full, symmetric), nle = b + g, ddq of ABA, Minv (full, symmetric). Defined in dynamics.cpp.
-std::vector<SX> dynamics_terms(const ModelSX& model, const SX& q, const SX& v, const SX& tau);
+// Pinocchio fills only the upper triangle of M and Minv: mirror it. Defined in dynamics.cpp.
+SX symmetric_from_upper(const MatrixSX& m);
+
+// ddq of ABA, Minv (full, symmetric). Defined in dynamics.cpp.
+std::vector<SX> articulated_terms(const ModelSX& model, const SX& q, const SX& v, const SX& tau);
+
+// M (full), nle = b + g, M^-1 (tau - nle) and M^-1 J^T by sparse Cholesky. In cholesky.cpp.
+std::vector<SX> cholesky_terms(const ModelSX& model, const SX& q, const SX& v, const SX& tau,
+                               const SX& J);
 
 // J [6 nf x nv], Jdot_v [6 nf], frame_pos [3 nf], all LOCAL_WORLD_ALIGNED. Defined in frames.cpp.
 std::vector<SX> frame_terms(const ModelSX& model, const SX& q, const SX& v, const std::vector<int>& frames);

@@ -1,0 +1,35 @@
+# graybox: `make demo` and `make test` work from a fresh clone (they set up .venv first).
+VENV ?= .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.graybox-installed
+DEMO_OUT ?= runs/demo
+
+.PHONY: venv test demo lint bench clean
+
+venv: $(STAMP)
+
+# torch 2.13.0 first: it is the CPU wheel this project's machines carry; an unpinned torch
+# would download a multi-GB CUDA build. Then graybox (editable) with its pinned pin/casadi,
+# then the Pinocchio-on-CasADi extension, compiled once into graybox's cache.
+$(STAMP): pyproject.toml
+	python3 -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q torch==2.13.0
+	$(PY) -m pip install -q -e ".[dev]"
+	$(VENV)/bin/graybox build-ext
+	touch $(STAMP)
+
+test: venv
+	$(VENV)/bin/pytest -q
+
+demo: venv
+	$(VENV)/bin/graybox verify urdf/hopper.urdf --contacts toe,heel --n 10
+
+lint: venv
+	$(VENV)/bin/ruff check graybox tests benchmarks
+
+bench: venv
+	$(PY) benchmarks/whitebox.py
+
+clean:
+	rm -rf $(VENV) .pytest_cache .ruff_cache *.egg-info
