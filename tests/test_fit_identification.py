@@ -68,3 +68,17 @@ def test_nmoe_learns_and_moves_masses_towards_truth(oracle):
     report = evaluate(model, *data, mode=torch.zeros(len(data[0]), dtype=torch.long))
     assert report["gate_accuracy"] == 1.0 and 0 <= report["white_box_share"][0] <= 1
     assert report["rmse_per_mode"][0] == pytest.approx(report["rmse"])
+
+
+def test_diverging_white_box_stops_with_nan(oracle):
+    """A huge learning rate overflows exp(theta): the fit stops as "nan" with theta restored."""
+    from graybox.fit import FitWarning
+
+    ps, op, data = oracle
+    theta0 = perturbed_theta(ps, 0.5, torch.Generator().manual_seed(1))
+    wb = WhiteBoxExpert(op, theta0, params=ps)
+    model = mwb([wb], 4, 2, Normalizer.fit(*data), seed=0)
+    with pytest.warns(FitWarning, match="restored the weights of epoch 0"):
+        result = fit(model, data, FitConfig(epochs=3, lr=1e3, grad_clip=None), progress=False)
+    assert result.stopped_reason == "nan" and result.best_epoch == 0
+    assert torch.equal(wb.theta.detach(), theta0)

@@ -31,12 +31,19 @@ def model_dtype(model: Expert) -> torch.dtype:
     return torch.float64
 
 
+def model_device(model: Expert) -> torch.device:
+    """Return the device of the model's first parameter or buffer (the CPU if it has none)."""
+    for t in (*model.parameters(), *model.buffers()):
+        return t.device
+    return torch.device("cpu")
+
+
 @torch.no_grad()
 def predict(model: Expert, x: torch.Tensor, u: torch.Tensor, batch_size: int = 4096):
     """Return model(x, u) evaluated in eval mode by chunks, shape (N, nx)."""
     model.eval()
-    dtype = model_dtype(model)
-    x, u = x.to(dtype), u.to(dtype)
+    dtype, device = model_dtype(model), model_device(model)
+    x, u = x.to(device, dtype), u.to(device, dtype)
     return torch.cat([model(x[i:i + batch_size], u[i:i + batch_size])
                       for i in range(0, x.shape[0], batch_size)])
 
@@ -71,7 +78,9 @@ def evaluate(model: Expert, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tens
         - "parameters": {module path: {"names", "identified", "true", "relative_error"}} for
           every WhiteBoxExpert ("true"/"relative_error" entries are None when not given).
     """
-    x_next = x_next.to(model_dtype(model))
+    dtype, device = model_dtype(model), model_device(model)
+    x, u, x_next = x.to(device, dtype), u.to(device, dtype), x_next.to(device, dtype)
+    mode = mode.to(device) if mode is not None else None
     pred = predict(model, x, u)
     err = pred - x_next
     scale = target_scale(model)
@@ -90,8 +99,6 @@ def evaluate(model: Expert, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tens
 
 
 def _gate_metrics(model: CompetitiveMixture, x, u, labels) -> dict:
-    dtype = model_dtype(model)
-    x, u = x.to(dtype), u.to(dtype)
     h = model.responsibilities(x, u)
     out: dict = {"h_mean": h.mean(0).tolist()}
     known = labels >= 0 if labels is not None else None
@@ -101,7 +108,7 @@ def _gate_metrics(model: CompetitiveMixture, x, u, labels) -> dict:
         tied = any(isinstance(m, WhiteBoxExpert) for m in model.modules())
         if not tied:
             confusion = np.zeros((int(lab.max()) + 1, h.shape[1]))  # (modes, experts)
-            np.add.at(confusion, (lab.numpy(), pick.numpy()), 1)
+            np.add.at(confusion, (lab.cpu().numpy(), pick.cpu().numpy()), 1)
             rows, cols = linear_sum_assignment(-confusion)
             out["gate_accuracy_permuted"] = float(confusion[rows, cols].sum() / len(lab))
             out["gate_assignment"] = {int(r): int(c) for r, c in zip(rows, cols, strict=True)}

@@ -22,7 +22,7 @@ from tqdm.auto import tqdm
 from graybox.errors import DataError, GrayboxError
 from graybox.fit.checkpoint import BEST, LAST, load, save_atomic
 from graybox.fit.config import FitConfig, FitResult
-from graybox.fit.evaluate import model_dtype, predict
+from graybox.fit.evaluate import model_device, model_dtype, predict
 from graybox.nn.expert import Expert
 from graybox.nn.losses import loss
 from graybox.nn.white_box import WhiteBoxExpert
@@ -73,7 +73,7 @@ def _monitor(model, x, u, x_next, mode, config) -> tuple[float, float]:
     """Return (loss, RMSE in physical units) on a held-out set, in eval mode."""
     model.eval()
     value, n = 0.0, x.shape[0]
-    for idx in torch.arange(n).split(4096):
+    for idx in torch.arange(n, device=x.device).split(4096):
         m = mode[idx] if mode is not None else None
         value += float(loss(model, x[idx], u[idx], x_next[idx], m, config.label_weight)) * len(idx)
     rmse = float((predict(model, x, u) - x_next).pow(2).mean().sqrt())
@@ -88,7 +88,8 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
     Args:
         model: any Expert; its loss is chosen by ``graybox.nn.loss``.
         train: a TensorDataset (or tuple) of x (N, nx), u (N, nu), x_next (N, nx) and optional
-            integer contact-mode labels (N,) (-1 = unknown). Cast to the model's dtype.
+            integer contact-mode labels (N,) (-1 = unknown). Moved to the model's device and
+            dtype (that of its network weights; see ``model_dtype``).
         config: settings (FitConfig() if None).
         progress: show a tqdm bar with the training loss and validation RMSE.
         checkpoint_dir: if given, ``last.pt`` (resume point: model, optimizer, scheduler, RNG,
@@ -104,17 +105,17 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
     """
     config = config if config is not None else FitConfig()
     start = time.perf_counter()
-    dtype = model_dtype(model)
+    dtype, device = model_dtype(model), model_device(model)
     tensors = dataset_tensors(train)
-    x, u, x_next = (t.to(dtype) for t in tensors[:3])
-    mode = tensors[3].long() if len(tensors) == 4 else None
+    x, u, x_next = (t.to(device, dtype) for t in tensors[:3])
+    mode = tensors[3].to(device).long() if len(tensors) == 4 else None
     n = x.shape[0]
     gen = torch.Generator().manual_seed(config.seed)
     perm = torch.randperm(n, generator=gen)
     n_val = int(round(config.val_fraction * n)) if config.val_fraction > 0 else 0
     if n - n_val < 1 or (config.val_fraction > 0 and n_val < 1):
         raise DataError(f"{n} samples cannot be split with val_fraction={config.val_fraction}")
-    val_idx, train_idx = perm[:n_val], perm[n_val:]
+    val_idx, train_idx = perm[:n_val].to(device), perm[n_val:].to(device)
     mon_idx = val_idx if n_val else train_idx
     mon = (x[mon_idx], u[mon_idx], x_next[mon_idx], mode[mon_idx] if mode is not None else None)
 
@@ -156,7 +157,7 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
         while run["epoch"] < config.epochs:
             t0 = time.perf_counter()
             model.train()
-            order = train_idx[torch.randperm(len(train_idx), generator=gen)]
+            order = train_idx[torch.randperm(len(train_idx), generator=gen).to(device)]
             total, finite = 0.0, True
             for idx in order.split(config.batch_size):
                 optimizer.zero_grad(set_to_none=True)
