@@ -91,6 +91,7 @@ def test_resume_continues_an_interrupted_run_exactly(tmp_path):
     first = model(data)
     stopped = fit(first, data, CONFIG, progress=False, checkpoint_dir=tmp_path, callback=interrupt)
     assert stopped.stopped_reason == "interrupted" and len(stopped.history) == 3
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["best.pt", "last.pt"]  # no temp left
     state = load_checkpoint(tmp_path / "last.pt")
     assert state["epoch"] == 3 and len(state["history"]) == 3
     best = load_checkpoint(tmp_path / "best.pt")
