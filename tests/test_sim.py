@@ -57,8 +57,10 @@ def test_effects_change_the_model():
     """With effects on, armature enters the mass matrix and damping is set per joint."""
     spec = spec_of("half_cheetah")
     on, off = Simulator(spec).model, Simulator(spec, effects=False).model
-    assert np.allclose(on.dof_armature[3:], 0.1) and np.allclose(off.dof_armature, 0.0)
-    assert on.dof_damping[3] == 6.0 and off.dof_damping[3] == 0.0
+    armature, damping = spec.effects.armature["bthigh"], spec.effects.damping["bthigh"]
+    assert armature > 0 and damping > 0
+    assert np.allclose(on.dof_armature[3:], armature) and np.allclose(off.dof_armature, 0.0)
+    assert on.dof_damping[3] == damping and off.dof_damping[3] == 0.0
 
 
 def _cart_white_box(x, xd, u, spec, mass, h, steps):

@@ -121,6 +121,6 @@ def test_hash_tracks_content(tmp_path):
 def test_effects_scalar_or_per_joint():
     """A scalar effect applies to every actuated joint; a table sets joints one by one."""
     hop = load_spec(REPO / "models" / "hopper.toml").effects
-    assert dict(hop.damping) == dict.fromkeys(("thigh_joint", "leg_joint", "foot_joint"), 1.0)
+    assert dict(hop.damping) == dict.fromkeys(("thigh_joint", "leg_joint", "foot_joint"), 0.1)
     ch = load_spec(REPO / "models" / "half_cheetah.toml").effects
-    assert ch.damping["bthigh"] == 6.0 and ch.damping["ffoot"] == 1.5
+    assert ch.damping["bthigh"] == 0.06 and ch.damping["ffoot"] == 0.015
