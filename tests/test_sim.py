@@ -10,6 +10,7 @@ import pinocchio as pin
 import pytest
 
 from graybox.errors import FrameNotFound
+from graybox.sysid.whitebox import spec_robot
 from graybox.sim import Simulator
 from graybox.spec import load_spec
 
@@ -37,7 +38,7 @@ def test_mass_matrix_and_bias_match_pinocchio(name, rng):
     """With effects off, mj_fullM / qfrc_bias equal pin.crba / nonLinearEffects to 1e-8."""
     spec = spec_of(name)
     sim = Simulator(spec, effects=False)
-    model = pin.buildModelFromUrdf(spec.urdf)
+    model = spec_robot(spec).model  # the URDF plus the drives' known armature
     data = model.createData()
     m, d = sim.model, sim.data
     full = np.zeros((m.nv, m.nv))

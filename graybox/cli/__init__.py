@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from graybox._version import __version__
 from graybox.errors import GrayboxError
 
-SUBCOMMANDS = ("build-ext", "verify", "collect")
+SUBCOMMANDS = ("build-ext", "verify", "collect", "sysid")
 
 
 def build_parser() -> argparse.ArgumentParser:

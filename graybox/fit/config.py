@@ -27,6 +27,7 @@ class FitConfig:
         epochs: maximum number of passes over the training split.
         batch_size: minibatch size.
         lr: Adam's initial learning rate.
+        theta_lr: learning rate of white-box theta (log-masses etc.); None: ``lr``.
         weight_decay: L2 decay of network weights (white-box theta is never decayed: it
             would pull log-parameters towards 0, i.e. masses towards 1 kg).
         val_fraction: share of the data held out for validation, drawn with ``seed``; 0 monitors
@@ -43,6 +44,7 @@ class FitConfig:
     epochs: int = 200
     batch_size: int = 64
     lr: float = 1e-3
+    theta_lr: float | None = None
     weight_decay: float = 0.0
     val_fraction: float = 0.2
     patience: int | None = 20

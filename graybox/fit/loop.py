@@ -60,7 +60,8 @@ def _optimizer(model: Expert, config: FitConfig) -> torch.optim.Adam:
     params = [p for p in model.parameters() if p.requires_grad]
     groups = [{"params": [p for p in params if id(p) not in thetas],
                "weight_decay": config.weight_decay},
-              {"params": [p for p in params if id(p) in thetas], "weight_decay": 0.0}]
+              {"params": [p for p in params if id(p) in thetas], "weight_decay": 0.0,
+               "lr": config.theta_lr if config.theta_lr is not None else config.lr}]
     return torch.optim.Adam([g for g in groups if g["params"]], lr=config.lr)
 
 

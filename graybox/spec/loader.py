@@ -216,6 +216,7 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
                 joint=a.get("joint", _str, "a joint name"),
                 limit=a.get("limit", _pos, "a number > 0"),
                 gear=a.get("gear", _pos, "a number > 0"),
+                armature=a.get("armature", _nonneg, "a number >= 0 [kg m^2]", 0.0),
             )
         )
         a.done()

@@ -44,11 +44,14 @@ class ActuatorSpec:
         joint: URDF joint name.
         limit: symmetric torque [N·m] or force [N] limit; inputs lie in [-limit, limit].
         gear: MuJoCo motor gear; the simulator sets ``ctrl = u / gear``.
+        armature: reflected rotor inertia [kg·m² or kg] of the drive, a known property of the
+            robot: both the white box (Pinocchio's ``model.armature``) and the simulator have it.
     """
 
     joint: str
     limit: float
     gear: float
+    armature: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import casadi as cs
 import numpy as np
@@ -27,6 +28,16 @@ class WhiteBoxModels:
     robot: Robot
     params: ParameterSet
     steps: tuple[cs.Function, ...]
+
+
+def spec_robot(spec: SystemSpec) -> Robot:
+    """Return the spec's robot: its URDF plus the drives' known armature."""
+    model = Robot.from_urdf(spec.urdf).model
+    for act in spec.actuators:
+        if act.armature:
+            joint = model.joints[model.getJointId(act.joint)]
+            model.armature[joint.idx_v] = act.armature
+    return Robot(model, Path(spec.urdf))
 
 
 def spec_parameters(spec: SystemSpec, robot: Robot) -> ParameterSet:
@@ -59,7 +70,7 @@ def build_white_box(spec: SystemSpec, robot: Robot | None = None) -> WhiteBoxMod
     A mode whose frames are the wall's frame is the compliant wall contact (the paper's cart);
     any other mode holds its frames in rigid point contact (the paper's appendix B).
     """
-    robot = robot or Robot.from_urdf(spec.urdf)
+    robot = robot or spec_robot(spec)
     params = spec_parameters(spec, robot)
     steps = []
     for mode in spec.modes:

@@ -1,0 +1,99 @@
+"""Load a fitted model from a sysid run folder for prediction: ``model(x, u) -> x_next``."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from graybox.errors import GrayboxError
+from graybox.nn import Expert, Normalizer
+from graybox.spec import load_spec
+from graybox.spec.from_urdf import spec_from_urdf
+from graybox.spec.schema import SystemSpec
+from graybox.sysid.kinds import WHITE_BOX_KINDS, build_model, white_box_ops
+from graybox.sysid.whitebox import build_white_box
+
+
+def recipe(spec: SystemSpec) -> dict:
+    """Return how to rebuild ``spec``: its TOML path, or the URDF-only defaults' arguments."""
+    if spec.path:
+        return {"spec": spec.path}
+    return {"urdf": spec.urdf, "contacts": list(spec.contact_frames),
+            "actuated": list(spec.actuated_joints), "dt": spec.simulation.dt, "name": spec.name}
+
+
+def spec_of(recipe: dict) -> SystemSpec:
+    """Return the spec a recipe describes."""
+    if "spec" in recipe:
+        return load_spec(recipe["spec"])
+    return spec_from_urdf(recipe["urdf"], recipe["contacts"], recipe["actuated"], recipe["dt"],
+                          recipe["name"])
+
+
+class FittedModel:
+    """A fitted model for prediction, batched, on CPU or GPU.
+
+    Call it as ``model(x, u)`` with x (B, nx) and u (B, nu), numpy arrays or torch tensors
+    (one sample: (nx,), (nu,)); it returns x_next of the same kind and shape, without
+    gradients. ``.module`` is the underlying torch module for training or autograd.
+    """
+
+    def __init__(self, module: Expert, kind: str, spec: SystemSpec):
+        self.module, self.kind, self.spec = module, kind, spec
+
+    @property
+    def device(self) -> torch.device:
+        return next(iter(self.module.buffers())).device
+
+    def __call__(self, x, u):
+        is_numpy = not isinstance(x, torch.Tensor)
+        xt = torch.as_tensor(np.asarray(x) if is_numpy else x, dtype=torch.float64,
+                             device=self.device)
+        ut = torch.as_tensor(np.asarray(u) if is_numpy else u, dtype=torch.float64,
+                             device=self.device)
+        single = xt.ndim == 1
+        if single:
+            xt, ut = xt[None], ut[None]
+        with torch.no_grad():
+            out = self.module(xt, ut)
+        out = out[0] if single else out
+        return out.cpu().numpy() if is_numpy else out.to(x.dtype)
+
+    def parameters(self) -> dict[str, float]:
+        """Return the identified physical parameters by name (empty without a white box)."""
+        from graybox.nn import WhiteBoxExpert
+
+        for m in self.module.modules():
+            if isinstance(m, WhiteBoxExpert):
+                return dict(zip(m.param_names, m.physical().tolist()))
+        return {}
+
+
+def load(run: str | Path, kind: str = "nmoe", device: str | torch.device = "cpu",
+         backend: str | None = None) -> FittedModel:
+    """Return the fitted ``kind`` of a ``graybox sysid`` run folder.
+
+    Args:
+        run: the run folder (``--out``) or a ``models/<kind>.pt`` file.
+        device: where to predict; the white box then uses backend "torch" off the CPU.
+        backend: "c" or "torch" (default: "c" on the CPU, "torch" elsewhere).
+    """
+    path = Path(run)
+    path = path if path.is_file() else path / "models" / f"{kind}.pt"
+    if not path.is_file():
+        raise GrayboxError(f"no fitted model at {path}")
+    state = torch.load(path, map_location="cpu", weights_only=False)
+    spec = spec_of(state["recipe"])
+    device = torch.device(device)
+    backend = backend or ("c" if device.type == "cpu" else "torch")
+    ops, params, theta = [], None, None
+    if state["kind"] in WHITE_BOX_KINDS:
+        white = build_white_box(spec)
+        ops, params = white_box_ops(white.steps, backend), white.params
+        theta = torch.zeros(params.size, dtype=torch.float64)
+    module = build_model(state["kind"], spec, Normalizer(state["nx"], state["nu"]), ops=ops,
+                         params=params, theta_init=theta)
+    module.load_state_dict(state["state_dict"])
+    return FittedModel(module.to(device).eval(), state["kind"], spec)
