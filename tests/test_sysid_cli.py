@@ -1,0 +1,302 @@
+"""`graybox sysid` end to end, in-process: outputs, saved models, bad input, own robots, Ctrl-C.
+
+Every run is tiny (tens of samples, a few epochs): these tests check the plumbing and the
+files, not the quality of the fits.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from graybox.cli import main
+from graybox.data import collect, load_npz
+from graybox.spec import load_spec
+from graybox.sysid.kinds import KINDS
+
+REPO = Path(__file__).resolve().parents[1]
+CART = str(REPO / "models" / "cart_elastic_wall.toml")
+HOPPER = str(REPO / "models" / "hopper.toml")
+TINY = ["--n-train", "64", "--n-test", "128", "--no-progress"]
+
+
+def run_cli(argv: list[str]) -> tuple[int, str, str]:
+    """Return (exit code, stdout, stderr) of ``graybox <argv>`` run in-process."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(argv)
+    return code, out.getvalue(), err.getvalue()
+
+
+@pytest.fixture(scope="module")
+def cart_run(tmp_path_factory):
+    """A tiny run of all four kinds on the cart: (run folder, exit code, stdout)."""
+    out = tmp_path_factory.mktemp("cart") / "run"
+    code, stdout, _ = run_cli(["sysid", CART, "--out", str(out), *TINY, "--epochs", "5"])
+    return out, code, stdout
+
+
+@pytest.fixture(scope="module")
+def hopper_run(tmp_path_factory):
+    """A tiny nmoe + mwb run on the hopper: (run folder, exit code, stdout)."""
+    out = tmp_path_factory.mktemp("hopper") / "run"
+    code, stdout, _ = run_cli(["sysid", HOPPER, "--out", str(out), *TINY, "--epochs", "3",
+                               "--models", "nmoe,mwb"])
+    return out, code, stdout
+
+
+def check_report(report: dict, kinds: list[str], modes: list[str], n_train: int) -> None:
+    """Assert that ``report`` follows graybox.sysid.report's schema for these kinds."""
+    assert report["n_train"] == n_train and report["seed"] == 0
+    assert report["modes"] == modes and report["dropped_nonfinite"] == 0
+    assert list(report["models"]) == kinds
+    for kind, entry in report["models"].items():
+        assert np.isfinite(entry["test_rmse"]) and entry["test_rmse"] > 0
+        assert set(entry["test_rmse_per_mode"]) <= set(modes)
+        assert entry["fit_seconds"] > 0 and entry["n_params"] > 0
+        assert len(entry["val_rmse"]) == entry["epochs"]
+        assert ("parameters" in entry) == (kind in ("nmoe", "mwb"))
+    nmoe = report["models"]["nmoe"]
+    assert 0 <= nmoe["gate_accuracy"] <= 1
+    assert set(nmoe["white_box_share_per_mode"]) <= set(modes)
+    for row in nmoe["parameters"].values():
+        assert {"nominal", "initial", "identified", "true"} <= set(row)
+        assert all(np.isfinite(row[k]) for k in ("nominal", "initial", "identified"))
+
+
+def check_identified_masses(run: Path, report: dict) -> None:
+    """Assert that identified.urdf holds the report's identified masses (Pinocchio bodies)."""
+    import pinocchio as pin
+
+    model = pin.buildModelFromUrdf(str(run / "identified.urdf"))
+    masses = {name: row["identified"] for name, row in
+              report["models"]["nmoe"]["parameters"].items() if name.startswith("mass:")}
+    assert masses
+    for name, identified in masses.items():
+        frame = model.frames[model.getFrameId(name.split(":", 1)[1])]
+        # rel 1e-6: the massless contact frames fused into the body are not rescaled
+        assert model.inertias[frame.parentJoint].mass == pytest.approx(identified, rel=1e-6)
+
+
+def test_cart_run_writes_report_models_urdf_plots_and_table(cart_run):
+    """A cart run exits 0 and writes a schema-conformant report, models, URDF, plots, table."""
+    run, code, stdout = cart_run
+    assert code == 0
+    report = json.loads((run / "report.json").read_text())
+    assert report["system"] == "cart_elastic_wall"
+    check_report(report, list(KINDS), ["wall", "free"], 64)
+    for kind in KINDS:
+        assert (run / "models" / f"{kind}.pt").is_file()
+    check_identified_masses(run, report)
+    assert (run / "learning_curves.png").stat().st_size > 0
+    assert "test RMSE" in stdout
+    assert all(any(line.startswith(kind) for line in stdout.splitlines()) for kind in KINDS)
+
+
+def test_hopper_run_with_model_subset(hopper_run):
+    """A hopper run with --models nmoe,mwb reports and saves exactly those two models."""
+    run, code, stdout = hopper_run
+    assert code == 0
+    report = json.loads((run / "report.json").read_text())
+    check_report(report, ["nmoe", "mwb"], ["toe", "heel", "heel_toe", "free"], 64)
+    assert sorted(p.name for p in (run / "models").iterdir()) == ["mwb.pt", "nmoe.pt"]
+    assert all(row["true"] is not None for row in report["models"]["nmoe"]["parameters"].values())
+    check_identified_masses(run, report)
+    assert (run / "learning_curves.png").is_file() and "hopper" in stdout
+
+
+def test_loaded_model_reproduces_report_rmse(cart_run):
+    """load(run, "nmoe") predicts the saved test set with the report's RMSE, numpy and torch."""
+    from graybox.sysid.load import load
+
+    run, _, _ = cart_run
+    report = json.loads((run / "report.json").read_text())
+    test = load_npz(run / "data" / "test.npz")
+    model = load(run, "nmoe")
+    pred = model(test.x, test.u)
+    assert isinstance(pred, np.ndarray) and pred.shape == test.x_next.shape
+    rmse = float(np.sqrt(np.mean((pred - test.x_next) ** 2)))
+    assert rmse == pytest.approx(report["models"]["nmoe"]["test_rmse"], rel=1e-9)
+    pred_t = model(torch.tensor(test.x), torch.tensor(test.u))
+    assert isinstance(pred_t, torch.Tensor)
+    np.testing.assert_allclose(pred_t.numpy(), pred, rtol=1e-12, atol=1e-12)
+    one = model(test.x[0], test.u[0])
+    assert one.shape == test.x[0].shape
+    np.testing.assert_allclose(one, pred[0], rtol=1e-12, atol=1e-12)
+    identified = {k: v["identified"] for k, v in report["models"]["nmoe"]["parameters"].items()}
+    assert model.parameters() == pytest.approx(identified)
+
+
+def assert_usage_error(code: int, stderr: str, *fragments: str) -> None:
+    """Assert exit code 2 and a one-line error message holding ``fragments``, no traceback."""
+    assert code == 2
+    lines = stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("graybox sysid: error:"), stderr
+    assert "Traceback" not in stderr
+    for fragment in fragments:
+        assert fragment in lines[0]
+
+
+def save_cart_npz(path: Path, n: int, seed: int, *, x_width: int | None = None,
+                  nan_rows: tuple[int, ...] = ()) -> None:
+    """Save n cart transitions to path, optionally widening x or setting rows of x to NaN."""
+    data = collect(load_spec(CART), n, seed=seed)
+    x, x_next = data.x.copy(), data.x_next.copy()
+    if x_width is not None:
+        x, x_next = np.resize(x, (n, x_width)), np.resize(x_next, (n, x_width))
+    x[list(nan_rows)] = np.nan
+    np.savez(path, x=x, u=data.u, x_next=x_next)
+
+
+def test_unknown_model_kind_lists_kinds(tmp_path):
+    """An unknown --models kind exits 2 with a message listing the kinds."""
+    code, _, err = run_cli(["sysid", CART, "--out", str(tmp_path / "o"), "--models", "nmoe,gp"])
+    assert_usage_error(code, err, "gp", ", ".join(KINDS))
+
+
+def test_existing_out_needs_overwrite(tmp_path):
+    """A non-empty --out without --overwrite exits 2 and keeps the folder's files."""
+    (tmp_path / "keep.txt").write_text("mine")
+    code, _, err = run_cli(["sysid", CART, "--out", str(tmp_path), *TINY])
+    assert_usage_error(code, err, str(tmp_path), "--overwrite")
+    assert (tmp_path / "keep.txt").read_text() == "mine"
+
+
+def test_nonfinite_rows_rejected_then_dropped(tmp_path):
+    """NaN rows in --data exit 2 naming count and first rows; --drop-nonfinite drops them."""
+    data = tmp_path / "nan.npz"
+    save_cart_npz(data, 48, seed=3, nan_rows=(3, 7, 11))
+    argv = ["sysid", CART, "--data", str(data), "--out", str(tmp_path / "o"), "--models", "bb",
+            "--n-test", "32", "--epochs", "2", "--no-progress", "--no-plots"]
+    code, _, err = run_cli(argv)
+    assert_usage_error(code, err, "3 row(s)", "3, 7, 11", "--drop-nonfinite")
+    code, _, err = run_cli([*argv, "--drop-nonfinite", "--overwrite"])
+    assert code == 0, err
+    report = json.loads((tmp_path / "o" / "report.json").read_text())
+    assert report["dropped_nonfinite"] == 3 and report["n_train"] == 45
+
+
+def test_data_widths_must_match_spec(tmp_path):
+    """x wider than the spec's state exits 2 naming the data's and the spec's widths."""
+    data = tmp_path / "wide.npz"
+    save_cart_npz(data, 32, seed=4, x_width=3)
+    code, _, err = run_cli(["sysid", CART, "--data", str(data), "--test", str(data),
+                            "--out", str(tmp_path / "o"), "--no-progress"])
+    assert_usage_error(code, err, "x has width 3", "nx = 2", "nu = 1")
+
+
+@pytest.mark.xfail(strict=True, reason="graybox bug: without a white-box kind the state "
+                   "width is not checked against the spec's robot (see pipeline.identify)")
+def test_data_widths_checked_for_black_box_only(tmp_path):
+    """A black-box-only run also rejects x wider than the spec's state."""
+    data = tmp_path / "wide.npz"
+    save_cart_npz(data, 32, seed=4, x_width=3)
+    code, _, err = run_cli(["sysid", CART, "--data", str(data), "--test", str(data),
+                            "--models", "bb", "--epochs", "1", "--out", str(tmp_path / "o"),
+                            "--no-progress", "--no-plots"])
+    assert_usage_error(code, err, "x has width 3", "nx = 2")
+
+
+def test_urdf_without_data(tmp_path):
+    """--urdf without --data exits 2: there is nothing to simulate."""
+    code, _, err = run_cli(["sysid", "--urdf", str(REPO / "urdf" / "hopper.urdf"),
+                            "--actuated", "thigh_joint", "--out", str(tmp_path / "o")])
+    assert_usage_error(code, err, "--data")
+
+
+@pytest.mark.parametrize("n_train", ["0", "-5"])
+def test_non_positive_n_train(tmp_path, n_train):
+    """--n-train of 0 or less exits 2 naming the value."""
+    code, _, err = run_cli(["sysid", CART, "--n-train", n_train, "--out", str(tmp_path / "o")])
+    assert_usage_error(code, err, "--n-train", n_train)
+
+
+@pytest.mark.parametrize("contacts", [
+    "toe",
+    pytest.param("toe,heel", marks=pytest.mark.xfail(
+        strict=True, raises=RuntimeError, reason="graybox bug: spec_from_urdf names the "
+        "two-contact mode 'toe+heel' and build_white_box makes the casadi Function "
+        "'hopper_toe+heel', an invalid name")),
+])
+def test_own_robot_from_urdf_and_bare_npz(tmp_path, contacts):
+    """--urdf/--contacts/--actuated/--dt on an x/u/x_next NPZ fits; true values are null."""
+    spec = load_spec(HOPPER)
+    data = collect(spec, 80, seed=5)
+    path = tmp_path / "logs.npz"
+    np.savez(path, x=data.x, u=data.u, x_next=data.x_next)
+    out = tmp_path / "o"
+    code, stdout, err = run_cli([
+        "sysid", "--urdf", str(REPO / "urdf" / "hopper.urdf"), "--contacts", contacts,
+        "--actuated", "thigh_joint,leg_joint,foot_joint", "--dt", str(spec.simulation.dt),
+        "--data", str(path), "--models", "nmoe", "--epochs", "3", "--out", str(out),
+        "--no-progress"])
+    assert code == 0, err
+    report = json.loads((out / "report.json").read_text())
+    assert report["n_train"] == 64 and report["n_test"] == 16  # 20 % held out
+    params = report["models"]["nmoe"]["parameters"]
+    assert params and all(row["true"] is None for row in params.values())
+    assert all(row["initial"] == pytest.approx(row["nominal"]) for row in params.values())
+    assert (out / "identified.urdf").is_file() and "nmoe" in stdout
+    from graybox.sysid.load import load
+
+    model = load(out, "nmoe")  # rebuilt from the URDF-only recipe
+    assert model.parameters() == pytest.approx({k: v["identified"] for k, v in params.items()})
+
+
+def test_ctrl_c_keeps_report_and_checkpoint(tmp_path, monkeypatch):
+    """Ctrl-C in epoch 2 exits 130 with the interrupted model in report.json and last.pt."""
+    import graybox.sysid.pipeline as pipeline
+
+    real_fit = pipeline.fit
+
+    def interrupt_at_epoch_2(epoch, record):
+        if epoch == 2:
+            raise KeyboardInterrupt
+
+    def fit_until_ctrl_c(model, train, config=None, **kwargs):
+        return real_fit(model, train, config, callback=interrupt_at_epoch_2, **kwargs)
+
+    monkeypatch.setattr(pipeline, "fit", fit_until_ctrl_c)
+    out = tmp_path / "o"
+    code, _, err = run_cli(["sysid", CART, "--out", str(out), *TINY, "--epochs", "5",
+                            "--models", "nmoe,bb"])
+    assert code == 130
+    assert "interrupted during nmoe" in err
+    report = json.loads((out / "report.json").read_text())
+    assert report["interrupted"] == "nmoe" and list(report["models"]) == ["nmoe"]
+    assert report["models"]["nmoe"]["stopped_reason"] == "interrupted"
+    assert report["models"]["nmoe"]["epochs"] == 2
+    assert (out / "checkpoints" / "nmoe" / "last.pt").is_file()
+    assert (out / "models" / "nmoe.pt").is_file()
+
+
+@pytest.mark.xfail(strict=True, reason="graybox bug: a mass parameter is the Pinocchio body "
+                   "mass (fixed-joint children fused in) but write_identified_urdf scales only "
+                   "the named link's own <inertial>")
+def test_identified_urdf_scales_fused_body_mass(tmp_path):
+    """identified.urdf's body masses equal the identified values when a fixed child has mass."""
+    import pinocchio as pin
+
+    from graybox.robot import Robot
+    from graybox.sysid.report import write_identified_urdf
+
+    text = (REPO / "urdf" / "hopper.urdf").read_text()
+    heavy_toe = text.replace('<link name="toe">\n    <inertial>\n      <origin xyz="0 0 0"/>\n'
+                             '      <mass value="1e-6"/>',
+                             '<link name="toe">\n    <inertial>\n      <origin xyz="0 0 0"/>\n'
+                             '      <mass value="1.0"/>')
+    assert heavy_toe != text
+    src = tmp_path / "heavy_toe.urdf"
+    src.write_text(heavy_toe)
+    params = Robot.from_urdf(src).parameters(masses=True)
+    doubled = 2.0 * params.nominal
+    write_identified_urdf(str(src), tmp_path / "identified.urdf", params, doubled)
+    model = pin.buildModelFromUrdf(str(tmp_path / "identified.urdf"))
+    foot = model.frames[model.getFrameId("foot")].parentJoint
+    assert model.inertias[foot].mass == pytest.approx(doubled[params.names.index("mass:foot")])
