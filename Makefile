@@ -22,8 +22,10 @@ $(STAMP): pyproject.toml
 test: venv
 	$(VENV)/bin/pytest -q
 
+# The main job on an embedded default: identify the Hopper from 256 simulated transitions.
 demo: venv
-	$(VENV)/bin/graybox verify urdf/hopper.urdf --contacts toe,heel --n 10
+	$(VENV)/bin/graybox verify urdf/hopper.urdf --contacts toe,heel --n 5
+	$(VENV)/bin/graybox sysid models/hopper.toml --n-train 256 --seed 0 --out $(DEMO_OUT) --overwrite
 
 lint: venv
 	$(VENV)/bin/ruff check graybox tests benchmarks

@@ -191,8 +191,6 @@ def test_data_widths_must_match_spec(tmp_path):
     assert_usage_error(code, err, "x has width 3", "nx = 2", "nu = 1")
 
 
-@pytest.mark.xfail(strict=True, reason="graybox bug: without a white-box kind the state "
-                   "width is not checked against the spec's robot (see pipeline.identify)")
 def test_data_widths_checked_for_black_box_only(tmp_path):
     """A black-box-only run also rejects x wider than the spec's state."""
     data = tmp_path / "wide.npz"
@@ -217,13 +215,7 @@ def test_non_positive_n_train(tmp_path, n_train):
     assert_usage_error(code, err, "--n-train", n_train)
 
 
-@pytest.mark.parametrize("contacts", [
-    "toe",
-    pytest.param("toe,heel", marks=pytest.mark.xfail(
-        strict=True, raises=RuntimeError, reason="graybox bug: spec_from_urdf names the "
-        "two-contact mode 'toe+heel' and build_white_box makes the casadi Function "
-        "'hopper_toe+heel', an invalid name")),
-])
+@pytest.mark.parametrize("contacts", ["toe", "toe,heel"])
 def test_own_robot_from_urdf_and_bare_npz(tmp_path, contacts):
     """--urdf/--contacts/--actuated/--dt on an x/u/x_next NPZ fits; true values are null."""
     spec = load_spec(HOPPER)
@@ -260,6 +252,8 @@ def test_ctrl_c_keeps_report_and_checkpoint(tmp_path, monkeypatch):
             raise KeyboardInterrupt
 
     def fit_until_ctrl_c(model, train, config=None, **kwargs):
+        if kwargs.get("checkpoint_dir") is None:  # NMOE's MWB warm start runs to the end
+            return real_fit(model, train, config, **kwargs)
         return real_fit(model, train, config, callback=interrupt_at_epoch_2, **kwargs)
 
     monkeypatch.setattr(pipeline, "fit", fit_until_ctrl_c)
@@ -276,9 +270,6 @@ def test_ctrl_c_keeps_report_and_checkpoint(tmp_path, monkeypatch):
     assert (out / "models" / "nmoe.pt").is_file()
 
 
-@pytest.mark.xfail(strict=True, reason="graybox bug: a mass parameter is the Pinocchio body "
-                   "mass (fixed-joint children fused in) but write_identified_urdf scales only "
-                   "the named link's own <inertial>")
 def test_identified_urdf_scales_fused_body_mass(tmp_path):
     """identified.urdf's body masses equal the identified values when a fixed child has mass."""
     import pinocchio as pin

@@ -37,6 +37,8 @@ class FitConfig:
         lr_schedule: plateau schedule, None for a constant lr.
         grad_clip: max global gradient norm, None for no clipping.
         label_weight: weight of the cross-entropy of h against contact-mode labels (0 = off).
+        checkpoint_seconds: write ``last.pt`` after an epoch only if this long has passed since
+            the last write (0: after every epoch); it is always written when the fit ends.
         seed: seeds the validation split and the minibatch shuffling (a torch.Generator).
             Weight initialisation is the builders' ``seed``, not this one.
     """
@@ -51,6 +53,7 @@ class FitConfig:
     lr_schedule: Plateau | None = field(default_factory=Plateau)
     grad_clip: float | None = 10.0
     label_weight: float = 0.0
+    checkpoint_seconds: float = 0.0
     seed: int = 0
 
 

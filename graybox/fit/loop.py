@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from tqdm.auto import tqdm
+from tqdm.std import tqdm  # tqdm.auto warns in kernels without ipywidgets
 
 from graybox.errors import DataError, GrayboxError
 from graybox.fit.checkpoint import BEST, LAST, load, save_atomic
@@ -152,6 +152,7 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
                 "config": dataclasses.asdict(config), **run}
 
     reason = "max_epochs"
+    last_saved, saved_epoch = -float("inf"), run["epoch"]  # the first epoch is always written
     bar = tqdm(total=config.epochs, initial=run["epoch"], disable=not progress, desc="fit",
                unit="epoch", leave=False)
     try:
@@ -196,8 +197,10 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
                 scheduler.step(val_loss)
             bar.update(1)
             bar.set_postfix(loss=f"{record['train_loss']:.3g}", val_rmse=f"{val_rmse:.3g}")
-            if last_path is not None:
+            if last_path is not None and (time.perf_counter() - last_saved
+                                          >= config.checkpoint_seconds):
                 save_atomic(payload(), last_path)
+                last_saved, saved_epoch = time.perf_counter(), run["epoch"]
             if callback is not None:
                 callback(run["epoch"], record)
             if config.patience is not None and run["bad_epochs"] >= config.patience:
@@ -208,7 +211,10 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
     finally:
         bar.close()
 
-    # last.pt already holds the last completed epoch; the partial epoch is discarded.
+    # last.pt holds a completed epoch (an interrupted epoch's partial updates are discarded);
+    # a fit that ended normally writes its final state if the throttle skipped it.
+    if last_path is not None and reason != "interrupted" and saved_epoch != run["epoch"]:
+        save_atomic(payload(), last_path)
     model.load_state_dict(best_state)
     if checkpoint_dir is not None:
         save_atomic(copy.copy(best_state), Path(checkpoint_dir) / BEST)

@@ -48,7 +48,7 @@ def _check(white_boxes: Sequence[WhiteBoxExpert], nx: int, nu: int, normalizer: 
 
 def nmoe(white_boxes: Sequence[WhiteBoxExpert], nx: int, nu: int, normalizer: Normalizer,
          mlp_hidden: Sequence[int] = (32,), gate_hidden: int = 16,
-         seed: int | None = None) -> CompetitiveMixture:
+         seed: int | None = None, white_box_prior: float | None = None) -> CompetitiveMixture:
     """Return the NMOE: competitive over modes of cooperative(MLP, white-box) (paper sec. 3).
 
     Args:
@@ -58,12 +58,16 @@ def nmoe(white_boxes: Sequence[WhiteBoxExpert], nx: int, nu: int, normalizer: No
         mlp_hidden: hidden widths of each black-box expert.
         gate_hidden: hidden width of every gate (g per mode and h).
         seed: initialisation seed.
+        white_box_prior: if given, every g starts near [1 - p, p] (trust the physics first;
+            see ``Gate(prior=...)``); None: the default initialisation (g ~ [0.5, 0.5]).
     """
     _check(white_boxes, nx, nu, normalizer)
     norm = copy.deepcopy(normalizer)
+    prior = None if white_box_prior is None else [1.0 - white_box_prior, white_box_prior]
     with seeded(seed):
         modes = [CooperativeMixture([MLPExpert(nx, nu, mlp_hidden, normalizer=norm), wb],
-                                    Gate(nx + nu, 2, gate_hidden, norm)) for wb in white_boxes]
+                                    Gate(nx + nu, 2, gate_hidden, norm, prior=prior))
+                 for wb in white_boxes]
         return CompetitiveMixture(modes, Gate(nx + nu, len(modes), gate_hidden, norm))
 
 

@@ -24,10 +24,12 @@ class Gate(nn.Module):
         n_experts: K.
         hidden: hidden width; 0 for a linear softmax gate.
         normalizer: statistics to normalise [x; u] with (identity if None; shared).
+        prior: initial responsibilities (K,), positive, summing to 1: the output layer starts
+            with bias log(prior) and weights scaled by 0.1, so h(x) ~ prior everywhere at first.
     """
 
     def __init__(self, n_in: int, n_experts: int, hidden: int = 16,
-                 normalizer: Normalizer | None = None):
+                 normalizer: Normalizer | None = None, prior=None):
         super().__init__()
         if normalizer is not None and normalizer.nx + normalizer.nu != n_in:
             raise ShapeError("Gate: normalizer nx + nu", str(n_in),
@@ -39,6 +41,14 @@ class Gate(nn.Module):
                                      nn.Linear(hidden, n_experts))
         else:
             self.net = nn.Sequential(nn.Linear(n_in, n_experts))
+        if prior is not None:
+            prior = torch.as_tensor(prior, dtype=torch.float32)
+            if prior.shape != (n_experts,) or bool((prior <= 0).any()):
+                raise ShapeError("Gate: prior", f"({n_experts},) positive", str(list(prior)))
+            out = self.net[-1]
+            with torch.no_grad():
+                out.weight.mul_(0.1)
+                out.bias.copy_(torch.log(prior / prior.sum()))
 
     def logits(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return the pre-softmax scores, shape (B, K)."""

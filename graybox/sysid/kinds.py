@@ -19,6 +19,10 @@ from graybox.torchop import to_torch
 
 KINDS = ("nmoe", "bb", "mbb", "mwb")
 WHITE_BOX_KINDS = ("nmoe", "mwb")
+# NMOE's cooperative gates start trusting the white box (g_wb ~ 0.9): early in training the
+# experts then differ by their physics, which is what lets h find the contact modes before
+# the MLPs can absorb the difference. None gives the plain initialisation.
+NMOE_WHITE_BOX_PRIOR: float | None = 0.9
 
 
 def check_kinds(kinds: Sequence[str]) -> tuple[str, ...]:
@@ -58,7 +62,8 @@ def build_model(kind: str, spec: SystemSpec, normalizer: Normalizer, *, ops: Seq
         for wb in experts[1:]:
             wb.theta = experts[0].theta  # one robot, one set of physical parameters
         if kind == "nmoe":
-            model = builders.nmoe(experts, nx, nu, normalizer, net.nmoe_hidden, gate, seed=seed)
+            model = builders.nmoe(experts, nx, nu, normalizer, net.nmoe_hidden, gate, seed=seed,
+                                  white_box_prior=NMOE_WHITE_BOX_PRIOR)
         else:
             model = builders.mwb(experts, nx, nu, normalizer, gate, seed=seed)
     elif kind == "bb":

@@ -16,8 +16,8 @@ import torch
 
 from graybox._version import __version__
 from graybox.data.dataset import Dataset
-from graybox.fit import FitConfig, FitResult, evaluate, fit
-from graybox.nn import Expert, Normalizer, perturbed_theta
+from graybox.fit import FitConfig, FitResult, Plateau, evaluate, fit
+from graybox.nn import CompetitiveMixture, Expert, Normalizer, WhiteBoxExpert, perturbed_theta
 from graybox.spec.schema import SystemSpec
 from graybox.sysid import data as D
 from graybox.sysid.kinds import (
@@ -27,7 +27,11 @@ from graybox.sysid.kinds import (
     n_trainable,
     white_box_ops,
 )
-from graybox.sysid.whitebox import RAIL_ANGLE, WhiteBoxModels, build_white_box
+from graybox.sysid.whitebox import RAIL_ANGLE, WhiteBoxModels, build_white_box, spec_robot
+
+
+# NMOE starts from the fitted MWB's top gate and parameters (see warm_start_from_mwb).
+NMOE_WARM_START = True
 
 
 @dataclass
@@ -44,12 +48,18 @@ class SysidResult:
 def default_fit_config(n_train: int, seed: int) -> FitConfig:
     """Return graybox's default fit settings for ``n_train`` samples.
 
-    Small datasets get more epochs (each epoch is only a few minibatches); early stopping on a
-    20 % validation split ends every fit once the validation loss stalls for 30 epochs.
+    Budgets are set in optimizer steps, not epochs, so that small datasets (a few minibatches
+    per epoch) still train: at most ~20k steps, early stopping after ~1500 steps without
+    validation improvement (at least 30 epochs), and the learning rate halved after a third of
+    that. A 20 % validation split is held out.
     """
-    epochs = int(np.clip(200_000 // max(n_train, 1), 150, 1000))
-    return FitConfig(epochs=epochs, batch_size=64, lr=3e-3, theta_lr=1e-2, patience=30,
-                     grad_clip=10.0, seed=seed)
+    batch = 64
+    steps_per_epoch = max(1, -(-int(0.8 * n_train) // batch))
+    patience = max(30, 1500 // steps_per_epoch)
+    epochs = int(np.clip(20_000 // steps_per_epoch, 200, 2000))
+    return FitConfig(epochs=epochs, batch_size=batch, lr=3e-3, theta_lr=1e-2, patience=patience,
+                     lr_schedule=Plateau(0.5, max(10, patience // 3), 1e-5), grad_clip=10.0,
+                     checkpoint_seconds=2.0, seed=seed)
 
 
 def identify(
@@ -65,6 +75,7 @@ def identify(
     out: Path | None = None,
     progress: bool = True,
     log: Callable[[str], None] = lambda s: None,
+    threads: int | None = 1,
 ) -> SysidResult:
     """Fit each model kind on ``train`` and evaluate it on ``test``.
 
@@ -79,10 +90,25 @@ def identify(
             white-box starts from a perturbed guess) or only the user's guess (start there).
         out: folder for checkpoints (``out/checkpoints/<kind>/``).
         log: receives one line per finished model.
+        threads: torch intra-op threads during the fits (None: leave torch's setting). The
+            networks are small: one thread is several times faster than two contending ones.
     """
+    previous = torch.get_num_threads()
+    if threads is not None:
+        torch.set_num_threads(threads)
+    try:
+        return _identify(spec, train, test, kinds, seed, config, backend, true_values, out,
+                         progress, log)
+    finally:
+        torch.set_num_threads(previous)
+
+
+def _identify(spec, train, test, kinds, seed, config, backend, true_values, out, progress,
+              log) -> SysidResult:
     kinds = check_kinds(kinds)
     white = build_white_box(spec) if any(k in WHITE_BOX_KINDS for k in kinds) else None
-    nx = train.x.shape[1] if white is None else white.robot.nq + white.robot.nv
+    robot = white.robot if white is not None else spec_robot(spec)
+    nx = robot.nq + robot.nv
     D.check_widths(train, spec, nx, "train")
     D.check_widths(test, spec, train.x.shape[1], "test")
     config = config or default_fit_config(len(train), seed)
@@ -99,16 +125,31 @@ def identify(
               "modes": list(spec.mode_names), "models": {}}
     result = SysidResult(report, white=white)
     truth = dict(zip(params.names, params.nominal)) if (params and true_values) else None
-    for kind in kinds:
+    # MWB first: NMOE starts from its fitted top gate and parameters (see warm_start_from_mwb).
+    order = sorted(kinds, key=lambda k: (k != "mwb", kinds.index(k))) if NMOE_WARM_START else kinds
+    for kind in order:
         model = build_model(kind, spec, normalizer, ops=ops, params=params, theta_init=theta0,
                             seed=seed)
         ckpt = out / "checkpoints" / kind if out is not None else None
         t0 = time.perf_counter()
+        warm = 0.0
+        if kind == "nmoe" and NMOE_WARM_START:
+            mwb, warm = result.models.get("mwb"), result.report["models"].get("mwb", {}).get(
+                "fit_seconds", 0.0)
+            if mwb is None:
+                mwb = build_model("mwb", spec, normalizer, ops=ops, params=params,
+                                  theta_init=theta0, seed=seed)
+                if fit(mwb, train_t, config, progress=progress).stopped_reason == "interrupted":
+                    result.interrupted, report["interrupted"] = True, kind
+                    break
+            warm_start_from_mwb(model, mwb)
         fitted = fit(model, train_t, config, progress=progress, checkpoint_dir=ckpt)
-        seconds = time.perf_counter() - t0
+        seconds = time.perf_counter() - t0 + warm
         metrics = evaluate(model, *test_t[:3], test_t[3] if len(test_t) == 4 else None,
                            true_params=truth)
         entry = model_entry(kind, model, fitted, metrics, spec, params, theta0, seconds)
+        if kind == "nmoe" and NMOE_WARM_START:
+            entry["warm_start"] = "mwb"
         report["models"][kind] = entry
         result.models[kind], result.fits[kind] = model, fitted
         log(f"{kind}: test RMSE {entry['test_rmse']:.4g} in {seconds:.1f} s "
@@ -117,7 +158,24 @@ def identify(
             result.interrupted = True
             report["interrupted"] = kind
             break
+    report["models"] = {k: report["models"][k] for k in kinds if k in report["models"]}
     return result
+
+
+def warm_start_from_mwb(nmoe: CompetitiveMixture, mwb: CompetitiveMixture) -> None:
+    """Start NMOE from a fitted MWB: its top gate h and its physical parameters theta.
+
+    Trained from scratch, NMOE's top gate tends to collapse onto one expert: a cooperative
+    expert's MLP can absorb another mode's physics, so nothing makes h split the modes. MWB's
+    experts cannot, and its h does find the contact modes (measured: cart, 98 %). NMOE then
+    trains everything, h included, from there; ``fit_seconds`` includes the MWB fit.
+    """
+    nmoe.gate.load_state_dict(mwb.gate.state_dict())
+    theta = next(m.theta for m in mwb.modules() if isinstance(m, WhiteBoxExpert))
+    with torch.no_grad():
+        for m in nmoe.modules():
+            if isinstance(m, WhiteBoxExpert):
+                m.theta.copy_(theta)
 
 
 def model_entry(kind, model, fitted: FitResult, metrics: dict, spec: SystemSpec, params,

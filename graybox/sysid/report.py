@@ -88,11 +88,13 @@ def save_model(path: Path, kind: str, model: torch.nn.Module, recipe: dict) -> N
 
 
 def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> None:
-    """Write the URDF with identified masses (inertia scaled alike) and lengths through yourdfpy.
+    """Write the URDF with identified masses and lengths through yourdfpy.
 
-    A mass ratio r scales the link's mass and inertia tensor; a length ratio s scales the
-    child joints' origins, the link's inertial origin, and its inertia tensor by s^2 (the same
-    maps as the white box; see graybox.robot.parameters).
+    A parameter names a Pinocchio body: its link plus every link fused to it by fixed joints.
+    A mass ratio r scales the mass and inertia tensor of each of those links; a length ratio s
+    scales the origins of the joints leaving them (moving and fixed), their inertial origins,
+    and their inertia tensors by s^2: the same maps as the white box
+    (graybox.robot.parameters).
     """
     import yourdfpy
 
@@ -106,23 +108,41 @@ def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> 
     for name, kind, nominal, value in zip(params.names, params.kinds, params.nominal, physical):
         if kind not in ("mass", "length"):
             continue
-        link = links[name.split(":", 1)[1]]
+        body = _fused_links(robot, name.split(":", 1)[1])
         ratio = float(value / nominal)
-        if kind == "mass" and link.inertial is not None:
-            link.inertial.mass = float(link.inertial.mass) * ratio
-            link.inertial.inertia = np.asarray(link.inertial.inertia) * ratio
+        for link_name in body:
+            inertial = links[link_name].inertial
+            if inertial is None:
+                continue
+            if kind == "mass":
+                inertial.mass = float(inertial.mass) * ratio
+                inertial.inertia = np.asarray(inertial.inertia) * ratio
+            else:
+                if inertial.origin is not None:
+                    inertial.origin = _scaled_origin(inertial.origin, ratio)
+                inertial.inertia = np.asarray(inertial.inertia) * ratio**2
         if kind == "length":
             for joint in robot.joints:
-                if joint.parent == link.name and joint.origin is not None:
-                    origin = np.array(joint.origin, dtype=float)
-                    origin[:3, 3] *= ratio
-                    joint.origin = origin
-            if link.inertial is not None:
-                if link.inertial.origin is not None:
-                    origin = np.array(link.inertial.origin, dtype=float)
-                    origin[:3, 3] *= ratio
-                    link.inertial.origin = origin
-                link.inertial.inertia = np.asarray(link.inertial.inertia) * ratio**2
+                if joint.parent in body and joint.origin is not None:
+                    joint.origin = _scaled_origin(joint.origin, ratio)
     tmp = dst.with_suffix(".tmp")
     urdf.write_xml_file(str(tmp))
     os.replace(tmp, dst)
+
+
+def _fused_links(robot, link: str) -> set[str]:
+    """Return ``link`` and every link attached to it through fixed joints (one body)."""
+    body, frontier = {link}, [link]
+    while frontier:
+        parent = frontier.pop()
+        for joint in robot.joints:
+            if joint.parent == parent and joint.type == "fixed" and joint.child not in body:
+                body.add(joint.child)
+                frontier.append(joint.child)
+    return body
+
+
+def _scaled_origin(origin, ratio: float) -> np.ndarray:
+    out = np.array(origin, dtype=float)
+    out[:3, 3] *= ratio
+    return out

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -79,8 +80,14 @@ def build_white_box(spec: SystemSpec, robot: Robot | None = None) -> WhiteBoxMod
         else:
             kwargs = {"contact": tuple(mode.contacts)}
         steps.append(robot.step(spec.simulation.dt, spec.actuated_joints, params=params,
-                                name=f"{spec.name}_{mode.name}", **kwargs))
+                                name=_identifier(f"{spec.name}_{mode.name}"), **kwargs))
     return WhiteBoxModels(robot, params, tuple(steps))
+
+
+def _identifier(text: str) -> str:
+    """Return ``text`` as a valid casadi Function name (letters, digits, underscores)."""
+    out = re.sub(r"\W", "_", text)
+    return out if out[:1].isalpha() else f"f_{out}"
 
 
 def true_parameters(spec: SystemSpec, params: ParameterSet) -> np.ndarray:
