@@ -1,6 +1,40 @@
-"""graybox: gray-box system identification of robots with Nested Mixtures of Experts."""
+"""graybox: gray-box system identification of robots with Nested Mixtures of Experts.
+
+The names below are imported on first use, so that ``import graybox`` (and the CLI) stays
+light: ``graybox.Robot``, ``graybox.to_torch``, ``graybox.load_spec``, ``graybox.collect``,
+``graybox.identify``, ``graybox.fit``, ``graybox.evaluate``, ``graybox.load``, and the model
+kinds ``graybox.NMOE``, ``graybox.BB``, ``graybox.MBB``, ``graybox.MWB`` (``.from_spec``).
+"""
+
+from importlib import import_module
 
 from graybox._version import __version__
 from graybox.errors import GrayboxError
 
-__all__ = ["__version__", "GrayboxError"]
+_LAZY = {
+    "Robot": "graybox.robot",
+    "ParameterSet": "graybox.robot",
+    "to_torch": "graybox.torchop",
+    "load_spec": "graybox.spec",
+    "collect": "graybox.data",
+    "Dataset": "graybox.data.dataset",
+    "load_npz": "graybox.data.dataset",
+    "save_npz": "graybox.data.dataset",
+    "identify": "graybox.sysid.pipeline",
+    "fit": "graybox.fit",
+    "FitConfig": "graybox.fit",
+    "evaluate": "graybox.fit",
+    "load": "graybox.sysid.load",
+    "NMOE": "graybox.sysid.api",
+    "BB": "graybox.sysid.api",
+    "MBB": "graybox.sysid.api",
+    "MWB": "graybox.sysid.api",
+}
+
+__all__ = ["__version__", "GrayboxError", *_LAZY]
+
+
+def __getattr__(name: str):
+    if name in _LAZY:
+        return getattr(import_module(_LAZY[name]), name)
+    raise AttributeError(f"module 'graybox' has no attribute {name!r}")

@@ -1,0 +1,29 @@
+"""The top-level Python API: lazy names, model kinds from a spec, fit/evaluate/load."""
+
+from __future__ import annotations
+
+import graybox
+
+
+def test_lazy_names_resolve():
+    """Every advertised top-level name resolves."""
+    for name in graybox.__all__:
+        assert getattr(graybox, name) is not None
+
+
+def test_model_kinds_from_spec_fit_and_evaluate():
+    """NMOE.from_spec builds a model that graybox.fit trains and graybox.evaluate scores."""
+    spec = graybox.load_spec("models/cart_elastic_wall.toml")
+    train = graybox.collect(spec, 64, seed=0)
+    test = graybox.collect(spec, 64, seed=1)
+    model = graybox.NMOE.from_spec(spec, train, seed=0)
+    assert model.nx == 2 and model.nu == 1
+    import torch
+
+    tensors = [torch.tensor(a) for a in (train.x, train.u, train.x_next, train.mode)]
+    before = graybox.evaluate(model, *[torch.tensor(a) for a in (test.x, test.u, test.x_next)])
+    result = graybox.fit(model, tensors, graybox.FitConfig(epochs=5, seed=0), progress=False)
+    after = graybox.evaluate(model, *[torch.tensor(a) for a in (test.x, test.u, test.x_next)])
+    assert len(result.history) == 5
+    assert after["rmse"] < before["rmse"]
+    assert graybox.BB.from_spec(spec, train).nx == 2
