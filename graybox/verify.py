@@ -18,8 +18,17 @@ from graybox.robot.robot import Robot, _random_configuration
 from graybox.symbolic.contact import DEFAULT_DAMPING
 from graybox.symbolic.modes import enumerate_modes
 
-TOLERANCES = {"M": 1e-9, "nle": 1e-9, "aba": 1e-9, "cholesky": 1e-9, "Minv": 1e-9, "J": 1e-9,
-              "Jdot_v": 1e-9, "Minv_Jt": 1e-9, "contact": 1e-7}
+TOLERANCES = {
+    "M": 1e-9,
+    "nle": 1e-9,
+    "aba": 1e-9,
+    "cholesky": 1e-9,
+    "Minv": 1e-9,
+    "J": 1e-9,
+    "Jdot_v": 1e-9,
+    "Minv_Jt": 1e-9,
+    "contact": 1e-7,
+}
 
 
 @dataclass(frozen=True)
@@ -44,8 +53,11 @@ def relative_error(a: np.ndarray, b: np.ndarray) -> float:
 
 def random_state(model: pin.Model, rng: np.random.Generator) -> tuple[np.ndarray, ...]:
     """Return (q, v, tau): a bounded random configuration, N(0, 1) velocities and torques."""
-    return _random_configuration(model, rng), rng.standard_normal(model.nv), \
-        rng.standard_normal(model.nv)
+    return (
+        _random_configuration(model, rng),
+        rng.standard_normal(model.nv),
+        rng.standard_normal(model.nv),
+    )
 
 
 def kkt_reference(model, data, q, v, tau, frame_ids, rows, damping=DEFAULT_DAMPING):
@@ -53,15 +65,26 @@ def kkt_reference(model, data, q, v, tau, frame_ids, rows, damping=DEFAULT_DAMPI
     pin.computeJointJacobians(model, data, q)
     pin.forwardKinematics(model, data, q, v, np.zeros(model.nv))
     pin.updateFramePlacements(model, data)
-    jac = np.vstack([pin.getFrameJacobian(model, data, f, pin.LOCAL_WORLD_ALIGNED)[list(rows)]
-                     for f in frame_ids])
-    gamma = np.concatenate([
-        pin.getFrameClassicalAcceleration(model, data, f, pin.LOCAL_WORLD_ALIGNED).vector[list(rows)]
-        for f in frame_ids])
+    jac = np.vstack(
+        [
+            pin.getFrameJacobian(model, data, f, pin.LOCAL_WORLD_ALIGNED)[list(rows)]
+            for f in frame_ids
+        ]
+    )
+    gamma = np.concatenate(
+        [
+            pin.getFrameClassicalAcceleration(model, data, f, pin.LOCAL_WORLD_ALIGNED).vector[
+                list(rows)
+            ]
+            for f in frame_ids
+        ]
+    )
     return pin.forwardDynamics(model, data, q, v, tau, jac, gamma, damping)
 
 
-def verify_robot(robot: Robot, contacts: Sequence[str] = (), n: int = 20, seed: int = 0) -> list[Check]:
+def verify_robot(
+    robot: Robot, contacts: Sequence[str] = (), n: int = 20, seed: int = 0
+) -> list[Check]:
     """Return one Check per quantity (and per contact mode) over ``n`` random states."""
     model, data = robot.model, robot.model.createData()
     ids = [robot.frame_id(c) for c in contacts]
@@ -97,8 +120,11 @@ def verify_robot(robot: Robot, contacts: Sequence[str] = (), n: int = 20, seed: 
             a_ref = pin.getFrameClassicalAcceleration(model, data, f, pin.LOCAL_WORLD_ALIGNED)
             record("J", name, relative_error(jac_s[6 * a : 6 * a + 6], j_ref))
             record("Jdot_v", name, relative_error(jdv_s[6 * a : 6 * a + 6].ravel(), a_ref.vector))
-            record("Minv_Jt", name, relative_error(out["Minv_Jt"][:, 6 * a : 6 * a + 6],
-                                                   minv_ref @ j_ref.T))
+            record(
+                "Minv_Jt",
+                name,
+                relative_error(out["Minv_Jt"][:, 6 * a : 6 * a + 6], minv_ref @ j_ref.T),
+            )
         for mode, ddq_fn in ddq_fns.items():
             rows = robot.contact_rows(mode)
             ref = kkt_reference(model, data, q, v, tau, [robot.frame_id(c) for c in mode], rows)
@@ -118,6 +144,8 @@ def format_checks(checks: Sequence[Check]) -> str:
     """Return the checks as an aligned text table."""
     lines = [f"{'quantity':<10} {'mode/frame':<28} {'max rel. error':>14} {'tolerance':>10}  ok"]
     for c in checks:
-        lines.append(f"{c.quantity:<10} {c.mode or '-':<28} {c.error:>14.3e} {c.tolerance:>10.0e}"
-                     f"  {'yes' if c.ok else 'NO'}")
+        lines.append(
+            f"{c.quantity:<10} {c.mode or '-':<28} {c.error:>14.3e} {c.tolerance:>10.0e}"
+            f"  {'yes' if c.ok else 'NO'}"
+        )
     return "\n".join(lines)

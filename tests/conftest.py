@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -12,7 +12,7 @@ REPO = Path(__file__).resolve().parents[1]
 URDF = REPO / "urdf"
 
 
-@lru_cache(maxsize=None)
+@cache
 def load_robot(source: str):
     """Return a session-cached Robot for an example-robot-data name or a project URDF stem."""
     from graybox.robot import Robot

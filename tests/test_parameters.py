@@ -32,8 +32,12 @@ def test_mass_change_matches_a_heavier_model(rng):
     data = model.createData()
     for _ in range(3):
         q, v, tau = random_state(model, rng)
-        np.testing.assert_allclose(_aba(fn, q, v, tau, ps.to_theta(values)),
-                                   pin.aba(model, data, q, v, tau), rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(
+            _aba(fn, q, v, tau, ps.to_theta(values)),
+            pin.aba(model, data, q, v, tau),
+            rtol=1e-9,
+            atol=1e-9,
+        )
 
 
 @pytest.mark.parametrize("link", ["leg", "foot"])
@@ -61,8 +65,9 @@ def test_length_change_matches_a_longer_model(link, rng):
     assert np.isclose(link_length(model, j), s * ps.nominal[0])
     for _ in range(3):
         q, v, tau = random_state(model, rng)
-        np.testing.assert_allclose(_aba(fn, q, v, tau, theta), _aba(ref, q, v, tau, np.zeros(0)),
-                                   rtol=1e-9, atol=1e-9)
+        np.testing.assert_allclose(
+            _aba(fn, q, v, tau, theta), _aba(ref, q, v, tau, np.zeros(0)), rtol=1e-9, atol=1e-9
+        )
 
 
 def test_gravity_pitch_tilts_gravity(rng):
@@ -73,12 +78,15 @@ def test_gravity_pitch_tilts_gravity(rng):
     delta = 0.2
     model = robot.model
     g = np.array([0, 0, -9.81])
-    rot = np.array([[np.cos(delta), 0, np.sin(delta)], [0, 1, 0], [-np.sin(delta), 0, np.cos(delta)]])
+    rot = np.array(
+        [[np.cos(delta), 0, np.sin(delta)], [0, 1, 0], [-np.sin(delta), 0, np.cos(delta)]]
+    )
     model.gravity.linear = rot @ g
     data = model.createData()
     q, v, tau = random_state(model, rng)
-    np.testing.assert_allclose(_aba(fn, q, v, tau, [delta]), pin.aba(model, data, q, v, tau),
-                               rtol=1e-9, atol=1e-9)
+    np.testing.assert_allclose(
+        _aba(fn, q, v, tau, [delta]), pin.aba(model, data, q, v, tau), rtol=1e-9, atol=1e-9
+    )
 
 
 def test_log_cholesky_round_trip_and_validity(rng):
@@ -90,7 +98,8 @@ def test_log_cholesky_round_trip_and_validity(rng):
     np.testing.assert_allclose(back, pi, rtol=1e-10, atol=1e-12)
     for _ in range(20):
         body = pin.Inertia.FromDynamicParameters(
-            np.array(cs.evalf(log_cholesky_to_pi(cs.DM(rng.standard_normal(10))))).ravel())
+            np.array(cs.evalf(log_cholesky_to_pi(cs.DM(rng.standard_normal(10))))).ravel()
+        )
         assert body.mass > 0
         moments = np.linalg.eigvalsh(body.inertia)
         assert moments.min() > 0
@@ -105,8 +114,9 @@ def test_inertia_parameters_reproduce_nominal(rng):
     fn = robot.forward_dynamics(params=ps)
     model, data = robot.model, robot.model.createData()
     q, v, tau = random_state(model, rng)
-    np.testing.assert_allclose(_aba(fn, q, v, tau, ps.theta_nominal),
-                               pin.aba(model, data, q, v, tau), rtol=1e-8, atol=1e-8)
+    np.testing.assert_allclose(
+        _aba(fn, q, v, tau, ps.theta_nominal), pin.aba(model, data, q, v, tau), rtol=1e-8, atol=1e-8
+    )
 
 
 def test_theta_round_trip_and_positivity():

@@ -12,7 +12,13 @@ from graybox.symbolic.modes import check_mode, enumerate_modes
 
 @pytest.mark.parametrize(
     ("name", "nq", "nv"),
-    [("double_pendulum", 2, 2), ("ur5", 6, 6), ("panda", 9, 9), ("solo12", 19, 18), ("go1", 19, 18)],
+    [
+        ("double_pendulum", 2, 2),
+        ("ur5", 6, 6),
+        ("panda", 9, 9),
+        ("solo12", 19, 18),
+        ("go1", 19, 18),
+    ],
 )
 def test_example_robot_data_names_load(name, nq, nv):
     """Each example-robot-data name loads with its natural root joint."""

@@ -1,8 +1,8 @@
-"""casadi.Function -> torch: values equal CasADi's, gradients pass gradcheck, bad input is caught."""
+"""casadi.Function -> torch: values equal CasADi, gradients pass gradcheck, bad input is caught."""
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
@@ -10,13 +10,12 @@ import torch
 from conftest import load_robot
 
 from graybox.errors import CompilerError, GrayboxError, ShapeError
-from graybox.torchop import to_torch
-from graybox.torchop import c_backend
+from graybox.torchop import c_backend, to_torch
 
 HOPPER_ACTUATED = ("thigh_joint", "leg_joint", "foot_joint")
 
 
-@lru_cache(maxsize=None)
+@cache
 def hopper_toe_step():
     """The hopper's toe-contact step with trainable masses: (x[12], u[3], theta[4]) -> x_next."""
     robot = load_robot("hopper")
@@ -24,7 +23,7 @@ def hopper_toe_step():
     return robot.step(0.008, HOPPER_ACTUATED, contact=("toe",), params=ps), ps
 
 
-@lru_cache(maxsize=None)
+@cache
 def op(backend: str):
     return to_torch(hopper_toe_step()[0], backend)
 
@@ -34,8 +33,9 @@ def _inputs(batch, gen, dtype=torch.float64, requires_grad=False):
     x = torch.randn(batch, 12, generator=gen, dtype=dtype) * 0.3
     x[:, 1] += 1.2
     u = torch.randn(batch, 3, generator=gen, dtype=dtype)
-    theta = torch.tensor(ps.theta_nominal, dtype=dtype) + 0.1 * torch.randn(4, generator=gen,
-                                                                            dtype=dtype)
+    theta = torch.tensor(ps.theta_nominal, dtype=dtype) + 0.1 * torch.randn(
+        4, generator=gen, dtype=dtype
+    )
     return [t.requires_grad_(requires_grad) for t in (x, u, theta)]
 
 

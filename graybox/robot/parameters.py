@@ -86,7 +86,9 @@ class ParameterSet:
         try:
             return self.names.index(name)
         except ValueError:
-            raise GrayboxError(f"unknown parameter {name!r}; have: {', '.join(self.names)}") from None
+            raise GrayboxError(
+                f"unknown parameter {name!r}; have: {', '.join(self.names)}"
+            ) from None
 
     def value_expr(self, theta: cs.SX, name: str):
         """Return the physical value of entry ``name`` as a casadi expression of theta."""
@@ -127,10 +129,16 @@ class ParameterSet:
         if "gravity:roll" in entries or "gravity:pitch" in entries:
             roll = theta[entries["gravity:roll"]] if "gravity:roll" in entries else 0
             pitch = theta[entries["gravity:pitch"]] if "gravity:pitch" in entries else 0
-            rx = cs.vertcat(cs.horzcat(1, 0, 0), cs.horzcat(0, cs.cos(roll), -cs.sin(roll)),
-                            cs.horzcat(0, cs.sin(roll), cs.cos(roll)))
-            ry = cs.vertcat(cs.horzcat(cs.cos(pitch), 0, cs.sin(pitch)), cs.horzcat(0, 1, 0),
-                            cs.horzcat(-cs.sin(pitch), 0, cs.cos(pitch)))
+            rx = cs.vertcat(
+                cs.horzcat(1, 0, 0),
+                cs.horzcat(0, cs.cos(roll), -cs.sin(roll)),
+                cs.horzcat(0, cs.sin(roll), cs.cos(roll)),
+            )
+            ry = cs.vertcat(
+                cs.horzcat(cs.cos(pitch), 0, cs.sin(pitch)),
+                cs.horzcat(0, 1, 0),
+                cs.horzcat(-cs.sin(pitch), 0, cs.cos(pitch)),
+            )
             gravity = rx @ ry @ gravity
         parts.append(gravity)
         return cs.vertcat(*parts)
@@ -140,7 +148,11 @@ def body_names(model: pin.Model) -> tuple[str, ...]:
     """Return, per joint index, the name of the URDF link it moves ("universe" for 0)."""
     names = ["universe"] + [""] * (model.njoints - 1)
     for frame in model.frames:
-        if frame.type == pin.FrameType.BODY and frame.parentJoint > 0 and not names[frame.parentJoint]:
+        if (
+            frame.type == pin.FrameType.BODY
+            and frame.parentJoint > 0
+            and not names[frame.parentJoint]
+        ):
             names[frame.parentJoint] = frame.name
     return tuple(n or model.names[j] for j, n in enumerate(names))
 
@@ -151,8 +163,11 @@ def link_length(model: pin.Model, joint: int) -> float:
     if len(children) == 1:
         length = float(np.linalg.norm(model.jointPlacements[children[0]].translation))
     else:
-        attached = [np.linalg.norm(f.placement.translation) for f in model.frames
-                    if f.parentJoint == joint and f.type != pin.FrameType.JOINT]
+        attached = [
+            np.linalg.norm(f.placement.translation)
+            for f in model.frames
+            if f.parentJoint == joint and f.type != pin.FrameType.JOINT
+        ]
         length = float(max(attached, default=0.0))
     if length <= 0:
         raise GrayboxError(f"link of joint {model.names[joint]!r} has no measurable length")
@@ -175,14 +190,19 @@ def build_parameter_set(
         if choice is True:
             # Massless or near-massless dummy links (a planar root chain) are not parameters.
             heaviest = max(model.inertias[j].mass for j in range(model.njoints))
-            return [j for j in range(1, model.njoints)
-                    if model.inertias[j].mass > DUMMY_MASS_RATIO * heaviest]
+            return [
+                j
+                for j in range(1, model.njoints)
+                if model.inertias[j].mass > DUMMY_MASS_RATIO * heaviest
+            ]
         if choice is False or choice is None:
             return []
         unknown = [c for c in choice if c not in joint_of]
         if unknown:
-            raise GrayboxError(f"unknown link(s) for {what}: {', '.join(unknown)}; moving links: "
-                               f"{', '.join(bodies[1:])}")
+            raise GrayboxError(
+                f"unknown link(s) for {what}: {', '.join(unknown)}; moving links: "
+                f"{', '.join(bodies[1:])}"
+            )
         return [joint_of[c] for c in choice]
 
     names, nominal, kinds = [], [], []
@@ -192,7 +212,11 @@ def build_parameter_set(
             continue
         if model.inertias[j].mass <= 0:
             raise GrayboxError(f"link {bodies[j]!r} has zero mass: it cannot be scaled")
-        names.append(f"mass:{bodies[j]}"), nominal.append(model.inertias[j].mass), kinds.append("mass")
+        (
+            names.append(f"mass:{bodies[j]}"),
+            nominal.append(model.inertias[j].mass),
+            kinds.append("mass"),
+        )
     for j in pick(list(lengths), "lengths"):
         if j in inertia_joints:
             raise GrayboxError(f"link {bodies[j]!r}: choose either its length or its inertia")
@@ -202,9 +226,15 @@ def build_parameter_set(
         try:
             coords = pi_to_log_cholesky(model.inertias[j].toDynamicParameters())
         except ValueError as exc:
-            raise GrayboxError(f"link {bodies[j]!r}: {exc}; it cannot be an inertia parameter") from None
+            raise GrayboxError(
+                f"link {bodies[j]!r}: {exc}; it cannot be an inertia parameter"
+            ) from None
         for k in range(10):
-            names.append(f"inertia:{bodies[j]}:{k}"), nominal.append(coords[k]), kinds.append("inertia")
+            (
+                names.append(f"inertia:{bodies[j]}:{k}"),
+                nominal.append(coords[k]),
+                kinds.append("inertia"),
+            )
     for axis in gravity:
         if axis not in ("roll", "pitch"):
             raise GrayboxError(f"gravity tilt axis must be 'roll' or 'pitch', got {axis!r}")
@@ -213,5 +243,6 @@ def build_parameter_set(
         names.append(name), nominal.append(float(value)), kinds.append("scalar")
     if len(set(names)) != len(names):
         raise GrayboxError(f"duplicated parameter names: {names}")
-    return ParameterSet(tuple(names), np.array(nominal, dtype=float), tuple(kinds), model.copy(),
-                        bodies)
+    return ParameterSet(
+        tuple(names), np.array(nominal, dtype=float), tuple(kinds), model.copy(), bodies
+    )

@@ -37,8 +37,13 @@ from graybox.symbolic.modes import enumerate_modes
 _EMPTY = MappingProxyType({})
 
 
-def spec_from_urdf(urdf: str | Path, contacts: Sequence[str], actuated: Sequence[str], dt: float,
-                   name: str | None = None) -> SystemSpec:
+def spec_from_urdf(
+    urdf: str | Path,
+    contacts: Sequence[str],
+    actuated: Sequence[str],
+    dt: float,
+    name: str | None = None,
+) -> SystemSpec:
     """Return a SystemSpec with graybox's defaults for a URDF (see the module docstring)."""
     path = Path(urdf).expanduser().resolve()
     if not path.is_file():
@@ -47,23 +52,28 @@ def spec_from_urdf(urdf: str | Path, contacts: Sequence[str], actuated: Sequence
         raise GrayboxError(f"dt must be positive, got {dt}")
     if not actuated:
         raise GrayboxError("--actuated: name at least one actuated joint")
-    modes = tuple(ModeSpec("+".join(m) if m else "free", tuple(m))
-                  for m in enumerate_modes(tuple(contacts)))
+    modes = tuple(
+        ModeSpec("+".join(m) if m else "free", tuple(m)) for m in enumerate_modes(tuple(contacts))
+    )
     return SystemSpec(
         name=name or path.stem,
         path="",
-        hash=content_hash(path.read_bytes(), ",".join(contacts), ",".join(actuated), str(dt), length=16),
+        hash=content_hash(
+            path.read_bytes(), ",".join(contacts), ",".join(actuated), str(dt), length=16
+        ),
         urdf=str(path),
         description=f"{path.name} (no spec file: graybox defaults)",
         simulation=SimulationSpec(dt=dt, substeps=1, floor=False, contact_force_threshold=1.0),
         actuators=tuple(ActuatorSpec(j, float("inf"), 1.0) for j in actuated),
         contact_frames=tuple(contacts),
         modes=modes,
-        effects=EffectsSpec(_EMPTY, _EMPTY, _EMPTY, (0.02, 1.0), (0.9, 0.95, 0.001, 0.5, 2.0),
-                            1.0, 1.0),
+        effects=EffectsSpec(
+            _EMPTY, _EMPTY, _EMPTY, (0.02, 1.0), (0.9, 0.95, 0.001, 0.5, 2.0), 1.0, 1.0
+        ),
         wall=None,
-        sampling=SamplingSpec(_EMPTY, _EMPTY, _EMPTY, "none", None, None, (0.0, 0.0), (0.0, 0.0),
-                              1, None),
+        sampling=SamplingSpec(
+            _EMPTY, _EMPTY, _EMPTY, "none", None, None, (0.0, 0.0), (0.0, 0.0), 1, None
+        ),
         parameters=ParametersSpec(True, (), 0.0, False, False, False),
         networks=NetworkSpec("elu", (32,), (16,), (256, 256), (128,)),
         mppi=MPPISpec(64, 64, 0.01, 0.1),

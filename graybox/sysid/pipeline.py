@@ -29,7 +29,6 @@ from graybox.sysid.kinds import (
 )
 from graybox.sysid.whitebox import RAIL_ANGLE, WhiteBoxModels, build_white_box, spec_robot
 
-
 # NMOE starts from the fitted MWB's top gate and parameters (see warm_start_from_mwb).
 NMOE_WARM_START = True
 
@@ -57,9 +56,17 @@ def default_fit_config(n_train: int, seed: int) -> FitConfig:
     steps_per_epoch = max(1, -(-int(0.8 * n_train) // batch))
     patience = max(30, 1500 // steps_per_epoch)
     epochs = int(np.clip(20_000 // steps_per_epoch, 200, 2000))
-    return FitConfig(epochs=epochs, batch_size=batch, lr=3e-3, theta_lr=1e-2, patience=patience,
-                     lr_schedule=Plateau(0.5, max(10, patience // 3), 1e-5), grad_clip=10.0,
-                     checkpoint_seconds=2.0, seed=seed)
+    return FitConfig(
+        epochs=epochs,
+        batch_size=batch,
+        lr=3e-3,
+        theta_lr=1e-2,
+        patience=patience,
+        lr_schedule=Plateau(0.5, max(10, patience // 3), 1e-5),
+        grad_clip=10.0,
+        checkpoint_seconds=2.0,
+        seed=seed,
+    )
 
 
 def identify(
@@ -97,14 +104,16 @@ def identify(
     if threads is not None:
         torch.set_num_threads(threads)
     try:
-        return _identify(spec, train, test, kinds, seed, config, backend, true_values, out,
-                         progress, log)
+        return _identify(
+            spec, train, test, kinds, seed, config, backend, true_values, out, progress, log
+        )
     finally:
         torch.set_num_threads(previous)
 
 
-def _identify(spec, train, test, kinds, seed, config, backend, true_values, out, progress,
-              log) -> SysidResult:
+def _identify(
+    spec, train, test, kinds, seed, config, backend, true_values, out, progress, log
+) -> SysidResult:
     kinds = check_kinds(kinds)
     white = build_white_box(spec) if any(k in WHITE_BOX_KINDS for k in kinds) else None
     robot = white.robot if white is not None else spec_robot(spec)
@@ -120,40 +129,54 @@ def _identify(spec, train, test, kinds, seed, config, backend, true_values, out,
         params = white.params
         error = spec.parameters.initial_error if true_values else 0.0
         theta0 = perturbed_theta(params, error, torch.Generator().manual_seed(seed))
-    report = {"system": spec.name, "graybox_version": __version__, "n_train": len(train),
-              "n_test": len(test), "seed": seed, "backend": backend,
-              "modes": list(spec.mode_names), "models": {}}
+    report = {
+        "system": spec.name,
+        "graybox_version": __version__,
+        "n_train": len(train),
+        "n_test": len(test),
+        "seed": seed,
+        "backend": backend,
+        "modes": list(spec.mode_names),
+        "models": {},
+    }
     result = SysidResult(report, white=white)
     truth = dict(zip(params.names, params.nominal)) if (params and true_values) else None
     # MWB first: NMOE starts from its fitted top gate and parameters (see warm_start_from_mwb).
     order = sorted(kinds, key=lambda k: (k != "mwb", kinds.index(k))) if NMOE_WARM_START else kinds
     for kind in order:
-        model = build_model(kind, spec, normalizer, ops=ops, params=params, theta_init=theta0,
-                            seed=seed)
+        model = build_model(
+            kind, spec, normalizer, ops=ops, params=params, theta_init=theta0, seed=seed
+        )
         ckpt = out / "checkpoints" / kind if out is not None else None
         t0 = time.perf_counter()
         warm = 0.0
         if kind == "nmoe" and NMOE_WARM_START:
-            mwb, warm = result.models.get("mwb"), result.report["models"].get("mwb", {}).get(
-                "fit_seconds", 0.0)
+            mwb, warm = (
+                result.models.get("mwb"),
+                result.report["models"].get("mwb", {}).get("fit_seconds", 0.0),
+            )
             if mwb is None:
-                mwb = build_model("mwb", spec, normalizer, ops=ops, params=params,
-                                  theta_init=theta0, seed=seed)
+                mwb = build_model(
+                    "mwb", spec, normalizer, ops=ops, params=params, theta_init=theta0, seed=seed
+                )
                 if fit(mwb, train_t, config, progress=progress).stopped_reason == "interrupted":
                     result.interrupted, report["interrupted"] = True, kind
                     break
             warm_start_from_mwb(model, mwb)
         fitted = fit(model, train_t, config, progress=progress, checkpoint_dir=ckpt)
         seconds = time.perf_counter() - t0 + warm
-        metrics = evaluate(model, *test_t[:3], test_t[3] if len(test_t) == 4 else None,
-                           true_params=truth)
+        metrics = evaluate(
+            model, *test_t[:3], test_t[3] if len(test_t) == 4 else None, true_params=truth
+        )
         entry = model_entry(kind, model, fitted, metrics, spec, params, theta0, seconds)
         if kind == "nmoe" and NMOE_WARM_START:
             entry["warm_start"] = "mwb"
         report["models"][kind] = entry
         result.models[kind], result.fits[kind] = model, fitted
-        log(f"{kind}: test RMSE {entry['test_rmse']:.4g} in {seconds:.1f} s "
-            f"({fitted.stopped_reason}, best epoch {fitted.best_epoch})")
+        log(
+            f"{kind}: test RMSE {entry['test_rmse']:.4g} in {seconds:.1f} s "
+            f"({fitted.stopped_reason}, best epoch {fitted.best_epoch})"
+        )
         if fitted.stopped_reason == "interrupted":
             result.interrupted = True
             report["interrupted"] = kind
@@ -178,14 +201,17 @@ def warm_start_from_mwb(nmoe: CompetitiveMixture, mwb: CompetitiveMixture) -> No
                 m.theta.copy_(theta)
 
 
-def model_entry(kind, model, fitted: FitResult, metrics: dict, spec: SystemSpec, params,
-                theta0, seconds: float) -> dict:
+def model_entry(
+    kind, model, fitted: FitResult, metrics: dict, spec: SystemSpec, params, theta0, seconds: float
+) -> dict:
     """Return the report entry of one fitted model (see the README's report schema)."""
     names = spec.mode_names
     entry = {
         "test_rmse": metrics["rmse"],
         "test_rmse_normalized": metrics["rmse_normalized"],
-        "test_rmse_per_mode": {names[int(m)]: v for m, v in metrics.get("rmse_per_mode", {}).items()},
+        "test_rmse_per_mode": {
+            names[int(m)]: v for m, v in metrics.get("rmse_per_mode", {}).items()
+        },
         "fit_seconds": seconds,
         "n_params": n_trainable(model),
         "epochs": len(fitted.history),
@@ -199,9 +225,9 @@ def model_entry(kind, model, fitted: FitResult, metrics: dict, spec: SystemSpec,
         entry["gate_accuracy_permuted"] = metrics["gate_accuracy_permuted"]
     if "white_box_share_per_mode" in metrics:
         entry["white_box_share_per_mode"] = {
-            names[int(m)]: v for m, v in metrics["white_box_share_per_mode"].items()}
-        entry["white_box_share"] = {names[int(i)]: v
-                                    for i, v in metrics["white_box_share"].items()}
+            names[int(m)]: v for m, v in metrics["white_box_share_per_mode"].items()
+        }
+        entry["white_box_share"] = {names[int(i)]: v for i, v in metrics["white_box_share"].items()}
     if kind in WHITE_BOX_KINDS and params is not None:
         entry["parameters"] = parameter_table(params, theta0, metrics)
     return entry
@@ -215,13 +241,20 @@ def parameter_table(params, theta0, metrics: dict) -> dict:
     for i, name in enumerate(params.names):
         true = first["true"][i] if first["true"] is not None else None
         ident = first["identified"][i]
-        row = {"nominal": float(params.nominal[i]), "initial": float(initial[i]),
-               "identified": float(ident), "true": true}
+        row = {
+            "nominal": float(params.nominal[i]),
+            "initial": float(initial[i]),
+            "identified": float(ident),
+            "true": true,
+        }
         if true is not None and true != 0:
             row["relative_error_initial"] = abs(initial[i] - true) / abs(true)
             row["relative_error_identified"] = abs(ident - true) / abs(true)
         elif true is not None:
-            row["error_initial"], row["error_identified"] = abs(initial[i] - true), abs(ident - true)
+            row["error_initial"], row["error_identified"] = (
+                abs(initial[i] - true),
+                abs(ident - true),
+            )
         table[name] = row
     if RAIL_ANGLE in table:  # report the incline the tilt implies (see sysid.whitebox)
         table[RAIL_ANGLE]["unit"] = "rad (rail incline = nominal incline + this)"

@@ -30,8 +30,10 @@ class Signature:
             ("output", i, fn.sparsity_out(i)) for i in range(fn.n_out())
         ]:
             if sp.size2() != 1 and sp.size1() * sp.size2() != 0:
-                raise GrayboxError(f"{fn.name()}: {kind} {n} must be a column vector, "
-                                   f"got {sp.size1()}x{sp.size2()}")
+                raise GrayboxError(
+                    f"{fn.name()}: {kind} {n} must be a column vector, "
+                    f"got {sp.size1()}x{sp.size2()}"
+                )
         return cls(
             fn.name(),
             tuple(fn.name_in()),
@@ -50,15 +52,19 @@ class Signature:
             ShapeError: naming the input, the expected and the actual shape or dtype.
         """
         if len(inputs) != len(self.in_dims):
-            raise ShapeError(f"{self.name}: inputs", f"{len(self.in_dims)} tensors "
-                             f"({', '.join(self.in_names)})", f"{len(inputs)}")
+            raise ShapeError(
+                f"{self.name}: inputs",
+                f"{len(self.in_dims)} tensors ({', '.join(self.in_names)})",
+                f"{len(inputs)}",
+            )
         batch, dtype, device = None, None, None
         for name, dim, t in zip(self.in_names, self.in_dims, inputs):
             if not isinstance(t, torch.Tensor):
                 raise ShapeError(f"{self.name}: input {name!r}", "a torch.Tensor", type(t).__name__)
             if t.dtype not in DTYPES:
-                raise ShapeError(f"{self.name}: input {name!r} dtype", "float32 or float64",
-                                 str(t.dtype))
+                raise ShapeError(
+                    f"{self.name}: input {name!r} dtype", "float32 or float64", str(t.dtype)
+                )
             if dtype is not None and t.dtype != dtype:
                 raise ShapeError(f"{self.name}: input {name!r} dtype", str(dtype), str(t.dtype))
             if device is not None and t.device != device:
@@ -68,6 +74,8 @@ class Signature:
                 continue
             if t.ndim != 2 or t.shape[1] != dim or (batch is not None and t.shape[0] != batch):
                 expected = f"({'B' if batch is None else batch}, {dim}) or ({dim},)"
-                raise ShapeError(f"{self.name}: input {name!r} shape", expected, str(tuple(t.shape)))
+                raise ShapeError(
+                    f"{self.name}: input {name!r} shape", expected, str(tuple(t.shape))
+                )
             batch = t.shape[0]
         return batch, dtype, device

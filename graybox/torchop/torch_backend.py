@@ -16,27 +16,60 @@ from graybox.errors import GrayboxError
 from graybox.torchop.signature import Signature
 
 _BINARY = {
-    cs.OP_ADD: "({a} + {b})", cs.OP_SUB: "({a} - {b})", cs.OP_MUL: "({a} * {b})",
-    cs.OP_DIV: "({a} / {b})", cs.OP_POW: "_pow({a}, {b})", cs.OP_CONSTPOW: "_pow({a}, {b})",
-    cs.OP_ATAN2: "_atan2({a}, {b})", cs.OP_FMIN: "_fmin({a}, {b})", cs.OP_FMAX: "_fmax({a}, {b})",
-    cs.OP_LT: "_cmp('lt', {a}, {b})", cs.OP_LE: "_cmp('le', {a}, {b})",
-    cs.OP_EQ: "_cmp('eq', {a}, {b})", cs.OP_NE: "_cmp('ne', {a}, {b})",
-    cs.OP_AND: "_cmp('logical_and', {a}, {b})", cs.OP_OR: "_cmp('logical_or', {a}, {b})",
+    cs.OP_ADD: "({a} + {b})",
+    cs.OP_SUB: "({a} - {b})",
+    cs.OP_MUL: "({a} * {b})",
+    cs.OP_DIV: "({a} / {b})",
+    cs.OP_POW: "_pow({a}, {b})",
+    cs.OP_CONSTPOW: "_pow({a}, {b})",
+    cs.OP_ATAN2: "_atan2({a}, {b})",
+    cs.OP_FMIN: "_fmin({a}, {b})",
+    cs.OP_FMAX: "_fmax({a}, {b})",
+    cs.OP_LT: "_cmp('lt', {a}, {b})",
+    cs.OP_LE: "_cmp('le', {a}, {b})",
+    cs.OP_EQ: "_cmp('eq', {a}, {b})",
+    cs.OP_NE: "_cmp('ne', {a}, {b})",
+    cs.OP_AND: "_cmp('logical_and', {a}, {b})",
+    cs.OP_OR: "_cmp('logical_or', {a}, {b})",
     cs.OP_IF_ELSE_ZERO: "_ifz({a}, {b})",
-    cs.OP_COPYSIGN: "_copysign({a}, {b})", cs.OP_FMOD: "_fmod({a}, {b})",
+    cs.OP_COPYSIGN: "_copysign({a}, {b})",
+    cs.OP_FMOD: "_fmod({a}, {b})",
     cs.OP_HYPOT: "_hypot({a}, {b})",
 }
 _UNARY = {
-    cs.OP_ASSIGN: "{a}", cs.OP_NEG: "(-{a})", cs.OP_SQ: "({a} * {a})", cs.OP_TWICE: "(2.0 * {a})",
-    cs.OP_INV: "(1.0 / {a})", cs.OP_NOT: "_cmp('eq', {a}, 0.0)",
-    **{op: f"_u('{name}', {{a}})" for op, name in [
-        (cs.OP_EXP, "exp"), (cs.OP_LOG, "log"), (cs.OP_SQRT, "sqrt"), (cs.OP_SIN, "sin"),
-        (cs.OP_COS, "cos"), (cs.OP_TAN, "tan"), (cs.OP_ASIN, "asin"), (cs.OP_ACOS, "acos"),
-        (cs.OP_ATAN, "atan"), (cs.OP_SINH, "sinh"), (cs.OP_COSH, "cosh"), (cs.OP_TANH, "tanh"),
-        (cs.OP_ASINH, "asinh"), (cs.OP_ACOSH, "acosh"), (cs.OP_ATANH, "atanh"),
-        (cs.OP_FABS, "abs"), (cs.OP_FLOOR, "floor"), (cs.OP_CEIL, "ceil"), (cs.OP_ERF, "erf"),
-        (cs.OP_SIGN, "sign"), (cs.OP_LOG1P, "log1p"), (cs.OP_EXPM1, "expm1"),
-    ]},
+    cs.OP_ASSIGN: "{a}",
+    cs.OP_NEG: "(-{a})",
+    cs.OP_SQ: "({a} * {a})",
+    cs.OP_TWICE: "(2.0 * {a})",
+    cs.OP_INV: "(1.0 / {a})",
+    cs.OP_NOT: "_cmp('eq', {a}, 0.0)",
+    **{
+        op: f"_u('{name}', {{a}})"
+        for op, name in [
+            (cs.OP_EXP, "exp"),
+            (cs.OP_LOG, "log"),
+            (cs.OP_SQRT, "sqrt"),
+            (cs.OP_SIN, "sin"),
+            (cs.OP_COS, "cos"),
+            (cs.OP_TAN, "tan"),
+            (cs.OP_ASIN, "asin"),
+            (cs.OP_ACOS, "acos"),
+            (cs.OP_ATAN, "atan"),
+            (cs.OP_SINH, "sinh"),
+            (cs.OP_COSH, "cosh"),
+            (cs.OP_TANH, "tanh"),
+            (cs.OP_ASINH, "asinh"),
+            (cs.OP_ACOSH, "acosh"),
+            (cs.OP_ATANH, "atanh"),
+            (cs.OP_FABS, "abs"),
+            (cs.OP_FLOOR, "floor"),
+            (cs.OP_CEIL, "ceil"),
+            (cs.OP_ERF, "erf"),
+            (cs.OP_SIGN, "sign"),
+            (cs.OP_LOG1P, "log1p"),
+            (cs.OP_EXPM1, "expm1"),
+        ]
+    },
 }
 _MATH = {"abs": abs, "sign": lambda a: float((a > 0) - (a < 0))}
 
@@ -48,7 +81,11 @@ def _u(name, a):
 
 
 def _t(a, like):
-    return a if isinstance(a, torch.Tensor) else torch.as_tensor(a, dtype=like.dtype, device=like.device)
+    return (
+        a
+        if isinstance(a, torch.Tensor)
+        else torch.as_tensor(a, dtype=like.dtype, device=like.device)
+    )
 
 
 def _like(a, b):
@@ -100,8 +137,9 @@ def _cmp(name, a, b):
 def _ifz(cond, value):
     if not isinstance(cond, torch.Tensor):
         return value if cond != 0 else 0.0
-    return torch.where(cond != 0, _t(value, cond), torch.zeros((), dtype=cond.dtype,
-                                                                device=cond.device))
+    return torch.where(
+        cond != 0, _t(value, cond), torch.zeros((), dtype=cond.dtype, device=cond.device)
+    )
 
 
 _RUNTIME = {n: g for n, g in globals().items() if n.startswith("_") and callable(g)}
@@ -110,8 +148,9 @@ _RUNTIME = {n: g for n, g in globals().items() if n.startswith("_") and callable
 def translate(fn: cs.Function) -> str:
     """Return Python source of ``def run(inputs) -> list of output column lists``."""
     if not fn.is_a("SXFunction"):
-        raise GrayboxError(f"{fn.name()}: the torch backend needs an SX Function; "
-                           "use fn.expand() first")
+        raise GrayboxError(
+            f"{fn.name()}: the torch backend needs an SX Function; use fn.expand() first"
+        )
     sig = Signature.of(fn)
     lines = ["def run(inputs):"]
     outs = [[None] * d for d in sig.out_dims]
@@ -160,11 +199,20 @@ class TorchOp:
         cols = [t.reshape(1, -1) if t.ndim == 1 else t for t in inputs]
         results = []
         for columns, dim in zip(self._run(cols), self.signature.out_dims):
-            full = [c.expand(rows) if isinstance(c, torch.Tensor) and c.shape[0] != rows else c
-                    for c in columns]
-            full = [c if isinstance(c, torch.Tensor) else
-                    torch.full((rows,), c, dtype=dtype, device=device) for c in full]
-            out = torch.stack(full, dim=1) if dim else torch.zeros(rows, 0, dtype=dtype,
-                                                                   device=device)
+            full = [
+                c.expand(rows) if isinstance(c, torch.Tensor) and c.shape[0] != rows else c
+                for c in columns
+            ]
+            full = [
+                c
+                if isinstance(c, torch.Tensor)
+                else torch.full((rows,), c, dtype=dtype, device=device)
+                for c in full
+            ]
+            out = (
+                torch.stack(full, dim=1)
+                if dim
+                else torch.zeros(rows, 0, dtype=dtype, device=device)
+            )
             results.append(out if batch is not None else out[0])
         return results[0] if len(results) == 1 else tuple(results)
