@@ -8,7 +8,8 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((REPO / "notebooks").glob("*.ipynb"))
-SMALL = {"GRAYBOX_NB_N_TRAIN": "64", "GRAYBOX_NB_N_TEST": "128", "GRAYBOX_NB_EPOCHS": "3"}
+SMALL = {"GRAYBOX_NB_N_TRAIN": "64", "GRAYBOX_NB_N_TEST": "128", "GRAYBOX_NB_EPOCHS": "3",
+         "GRAYBOX_RESULTS": str(REPO / "tests" / "data" / "bench_demo")}  # paper_figures
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])

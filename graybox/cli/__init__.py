@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from graybox._version import __version__
 from graybox.errors import GrayboxError
 
-SUBCOMMANDS = ("build-ext", "verify", "collect", "sysid")
+SUBCOMMANDS = ("build-ext", "verify", "collect", "sysid", "bench", "mbrl")
 
 
 def build_parser() -> argparse.ArgumentParser:

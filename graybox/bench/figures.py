@@ -1,0 +1,216 @@
+"""The paper's figures, drawn from the benchmark CSVs alone (matplotlib, written to files).
+
+Every function reads whatever its CSV holds (a partial sweep draws the runs present) and
+returns the PNG path, or None when the CSV is missing or has no usable rows.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections.abc import Callable
+from pathlib import Path
+
+import numpy as np
+
+from graybox.bench.results import ResultsStore
+from graybox.bench.sweep import SYSTEMS
+
+MODEL_STYLE = {"nmoe": ("NMOE", "C3"), "bb": ("BB", "C0"), "mbb": ("MBB", "C1"),
+               "mwb": ("MWB", "C2")}
+# File names under a results folder (see ``graybox.bench.run``).
+DATA_EFFICIENCY = ("data_efficiency", "results.csv", "data_efficiency.png")
+GATING_REACHER = ("gating", "gating_reacher.csv", "gating_reacher.png")
+GATING_CART_PHASE = ("gating", "gating_cart_phase.csv", None)
+GATING_CART_TRAJ = ("gating", "gating_cart_trajectories.csv", "gating_cart.png")
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _finite(v) -> bool:
+    return v is not None and math.isfinite(v)
+
+
+def read_table(path: Path) -> dict[str, np.ndarray] | None:
+    """Return a numeric CSV (header row, then numbers) as columns; None if missing or empty."""
+    path = Path(path)
+    if not path.is_file():
+        return None
+    with path.open() as fh:
+        rows = list(csv.DictReader(fh))
+    if not rows:
+        return None
+    return {k: np.array([float(r[k]) if r[k] not in ("", None) else np.nan for r in rows])
+            for k in rows[0]}
+
+
+def write_table(path: Path, columns: dict[str, np.ndarray]) -> None:
+    """Write equal-length columns as a CSV with a header row (floats to 6 digits)."""
+    names = list(columns)
+
+    def cells(values):
+        values = np.asarray(values)
+        if values.dtype.kind == "f":
+            return [f"{v:.6g}" for v in values]
+        return [str(v) for v in values.tolist()]
+
+    with Path(path).open("w", newline="") as fh:
+        w = csv.writer(fh, lineterminator="\n")
+        w.writerow(names)
+        w.writerows(zip(*(cells(columns[n]) for n in names)))
+
+
+def data_efficiency(results_csv: Path, png: Path) -> Path | None:
+    """Plot median and interquartile range over seeds of test RMSE against training size.
+
+    One log-log panel per system, one line per model (the paper's validation-error figure).
+    """
+    results_csv = Path(results_csv)
+    if not results_csv.is_file():
+        return None
+    rows = [r for r in ResultsStore(results_csv).rows if _finite(r["test_rmse"])]
+    if not rows:
+        return None
+    present = {r["system"] for r in rows}
+    systems = [s for s in SYSTEMS if s in present] + sorted(present - set(SYSTEMS))
+    plt = _pyplot()
+    fig, axes = plt.subplots(1, len(systems), figsize=(4.2 * len(systems), 3.6), squeeze=False)
+    for ax, system in zip(axes[0], systems):
+        mine = [r for r in rows if r["system"] == system]
+        models = [m for m in MODEL_STYLE if any(r["model"] == m for r in mine)] + sorted(
+            {r["model"] for r in mine} - set(MODEL_STYLE))
+        for model in models:
+            label, color = MODEL_STYLE.get(model, (model, None))
+            sizes = sorted({r["n_train"] for r in mine if r["model"] == model})
+            q = np.array([np.percentile([r["test_rmse"] for r in mine
+                                         if r["model"] == model and r["n_train"] == n],
+                                        [25, 50, 75]) for n in sizes])
+            ax.plot(sizes, q[:, 1], "o-", color=color, label=label, ms=4)
+            ax.fill_between(sizes, q[:, 0], q[:, 2], color=color, alpha=0.2, lw=0)
+        ax.set(xscale="log", yscale="log", title=system, xlabel="training samples")
+        ax.set_xscale("log", base=2)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0][0].set_ylabel("test RMSE (next state)")
+    axes[0][-1].legend(fontsize=8)
+    seeds = len({r["seed"] for r in rows})
+    fig.suptitle(f"median and interquartile range over {seeds} seed(s)", fontsize=9)
+    fig.tight_layout()
+    return _save(fig, plt, png)
+
+
+def gating_cart(phase_csv: Path, trajectories_csv: Path, png: Path) -> Path | None:
+    """Plot h_1 over the phase plane with the zero-input trajectories on it, and h(t).
+
+    Left: background h_1(x, xdot, u = 0), trajectory states coloured by h_1 (the paper's
+    figure a). Right: h_1 and h_2 along each trajectory.
+    """
+    phase, traj = read_table(phase_csv), read_table(trajectories_csv)
+    if traj is None:
+        return None
+    plt = _pyplot()
+    fig, (ax, ax_t) = plt.subplots(1, 2, figsize=(10, 4))
+    style = dict(vmin=0.0, vmax=1.0, cmap="coolwarm")
+    if phase is not None:
+        n = int(round(np.sqrt(len(phase["x"]))))
+        if n * n == len(phase["x"]):
+            ax.pcolormesh(phase["x"].reshape(n, n), phase["xdot"].reshape(n, n),
+                          phase["h1"].reshape(n, n), shading="auto", alpha=0.6, **style)
+    ids = np.unique(traj["trajectory"])
+    for k in ids:
+        sel = traj["trajectory"] == k
+        ax.plot(traj["x"][sel], traj["xdot"][sel], color="k", lw=0.5, alpha=0.6)
+        points = ax.scatter(traj["x"][sel], traj["xdot"][sel], c=traj["h1"][sel], s=9,
+                            edgecolors="k", linewidths=0.2, **style)
+        ax_t.plot(traj["step"][sel], traj["h1"][sel], label=f"h_1, trajectory {int(k) + 1}")
+        ax_t.plot(traj["step"][sel], traj["h2"][sel], ls="--", color=ax_t.lines[-1].get_color(),
+                  label=f"h_2, trajectory {int(k) + 1}")
+    fig.colorbar(points, ax=ax, label="h_1 (wall contact)")
+    ax.axvline(0.0, color="k", lw=0.8, ls=":")
+    ax.set(xlabel="x [m]", ylabel="xdot [m/s]", title="top gate h on zero-input trajectories")
+    ax_t.set(xlabel="step (dt = 0.01 s)", ylabel="responsibility", ylim=(-0.05, 1.05),
+             title="h_1 (wall) and h_2 (free) along the trajectories")
+    ax_t.legend(fontsize=7)
+    fig.tight_layout()
+    return _save(fig, plt, png)
+
+
+def gating_reacher(results_csv: Path, png: Path) -> Path | None:
+    """Plot NMOE's mean white-box responsibility E[g_wb] against the joint damping/friction.
+
+    One bar per level (median over seeds), the seeds as dots (the paper's figure b).
+    """
+    results_csv = Path(results_csv)
+    if not results_csv.is_file():
+        return None
+    rows = [r for r in ResultsStore(results_csv).rows
+            if r["model"] == "nmoe" and _finite(r["white_box_share"])]
+    if not rows:
+        return None
+    levels = sorted({r["effects_scale"] for r in rows})
+    plt = _pyplot()
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    for i, level in enumerate(levels):
+        mine = [r for r in rows if r["effects_scale"] == level]
+        shares = [r["white_box_share"] for r in mine]
+        ax.bar(i, np.median(shares), color="C2", alpha=0.6)
+        ax.plot(np.full(len(shares), i), shares, "k.", ms=5)
+    labels = []
+    for level in levels:
+        r = next(r for r in rows if r["effects_scale"] == level)
+        labels.append(f"x{level:g}\nb={r['damping']:.2g}\nmu={r['frictionloss']:.2g}")
+    ax.set_xticks(range(len(levels)), labels, fontsize=8)
+    ax.set(ylim=(0, 1), ylabel="E[g_wb] (white-box responsibility)",
+           title=f"{rows[0]['system']}: NMOE's trust in the white box")
+    fig.tight_layout()
+    return _save(fig, plt, png)
+
+
+def regenerate(results_dir: Path, out_dir: Path | None = None,
+               log: Callable[[str], None] = lambda s: None) -> dict[str, Path | None]:
+    """Redraw every figure from the CSVs under ``results_dir``; missing CSVs are skipped.
+
+    Args:
+        out_dir: where the PNGs go (None: next to their CSVs).
+        log: receives one line per figure (written or skipped).
+    """
+    results_dir = Path(results_dir)
+
+    def target(folder, name):
+        base = Path(out_dir) if out_dir is not None else results_dir / folder
+        base.mkdir(parents=True, exist_ok=True)
+        return base / name
+
+    def src(folder, name):
+        return results_dir / folder / name
+
+    done = {}
+    folder, csv_name, png = DATA_EFFICIENCY
+    if src(folder, csv_name).is_file():
+        done[png] = data_efficiency(src(folder, csv_name), target(folder, png))
+    folder, csv_name, png = GATING_CART_TRAJ
+    if src(folder, csv_name).is_file():
+        done[png] = gating_cart(src(*GATING_CART_PHASE[:2]), src(folder, csv_name),
+                                target(folder, png))
+    folder, csv_name, png = GATING_REACHER
+    if src(folder, csv_name).is_file():
+        done[png] = gating_reacher(src(folder, csv_name), target(folder, png))
+    for spec in (DATA_EFFICIENCY, GATING_CART_TRAJ, GATING_REACHER):
+        path = done.setdefault(spec[2], None)
+        log(f"{spec[2]}: {path}" if path else
+            f"{spec[2]}: skipped (no rows in {results_dir / spec[0] / spec[1]})")
+    return done
+
+
+def _save(fig, plt, png: Path) -> Path:
+    png = Path(png)
+    png.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+    return png

@@ -1,0 +1,98 @@
+"""`graybox bench`: the paper's supervised experiments (data-efficiency sweep, gating studies)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from graybox.errors import UsageError
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="the paper's data-efficiency sweep and gating studies (Ray)",
+                       description="Reproduce the paper's supervised experiments. Fits run as "
+                       "Ray tasks (one CPU each) on a local Ray or a cluster; results resume.")
+    studies = p.add_subparsers(dest="study", required=True)
+
+    d = studies.add_parser("data-efficiency", help="test RMSE against training size",
+                           description="Fit each model kind for each system, training size and "
+                           "seed; evaluate on a fixed 2^12-sample test set per system. Writes "
+                           "results.csv (one row per run; finished runs are skipped), "
+                           "test_sets/ and data_efficiency.png to --out.")
+    d.add_argument("--systems", default="reacher,cart_elastic_wall,hopper,half_cheetah")
+    d.add_argument("--sizes", default="256,512,1024,2048,4096", help="training sizes")
+    d.add_argument("--seeds", type=int, default=5, help="seeds 0..N-1 (5)")
+    d.add_argument("--models", default="nmoe,bb,mbb,mwb", help="comma-separated model kinds")
+    d.add_argument("--out", default="results/data_efficiency")
+    _common(d)
+    d.set_defaults(handler=run_data_efficiency)
+
+    g = studies.add_parser("gating", help="what the gates h (cart) and g (reacher) learn",
+                           description="Cart: NMOE's top gate h on three zero-input simulated "
+                           "trajectories and the phase plane. Reacher: NMOE's mean white-box "
+                           "responsibility E[g] against the simulated joint damping and "
+                           "friction. Writes CSVs and gating_cart.png, gating_reacher.png.")
+    g.add_argument("--seeds", type=int, default=3, help="seeds 0..N-1 per reacher level (3); "
+                   "the cart uses seed 0")
+    g.add_argument("--n-train", type=int, default=1024, help="training samples (1024)")
+    g.add_argument("--levels", default="0,1,10,30",
+                   help="factors on the reacher spec's joint damping and friction (0,1,10,30)")
+    g.add_argument("--parts", default="cart,reacher", help="which studies: cart,reacher")
+    g.add_argument("--out", default="results/gating")
+    _common(g)
+    g.set_defaults(handler=run_gating)
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--address", default=None,
+                   help="Ray cluster address (host:port, ray://host:port or auto; default: a "
+                   "local Ray on this machine's cores)")
+    p.add_argument("--workers", type=int, default=None,
+                   help="at most N fits at once (a local Ray gets N CPUs; default: all cores)")
+    p.add_argument("--epochs", type=int, default=None,
+                   help="cap on the epochs (default: graybox's budget by size; for tests)")
+    p.add_argument("--n-test", type=int, default=4096, help="test samples (4096, the paper's)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _names(text: str) -> list[str]:
+    return [s.strip() for s in text.split(",") if s.strip()]
+
+
+def _numbers(text: str, what: str, conv=int) -> list:
+    try:
+        return [conv(s) for s in _names(text)]
+    except ValueError:
+        raise UsageError(f"{what}: expected comma-separated numbers, got {text!r}") from None
+
+
+def _log(line: str) -> None:
+    print(line, file=sys.stderr)
+
+
+def run_data_efficiency(args: argparse.Namespace) -> int:
+    from graybox.bench.run import data_efficiency
+
+    if args.seeds < 1:
+        raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
+    s = data_efficiency(args.out, _names(args.systems), _numbers(args.sizes, "--sizes"),
+                        list(range(args.seeds)), _names(args.models), address=args.address,
+                        workers=args.workers, epochs=args.epochs, n_test=args.n_test,
+                        progress=not args.no_progress, log=_log)
+    print(f"data-efficiency: {s.fitted} runs fitted, {s.skipped} skipped; results in "
+          f"{args.out}/results.csv" + "".join(f"; figure {p}" for p in s.figures))
+    return 0
+
+
+def run_gating(args: argparse.Namespace) -> int:
+    from graybox.bench.run import gating
+
+    if args.seeds < 1:
+        raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
+    s = gating(args.out, list(range(args.seeds)), n_train=args.n_train,
+               levels=_numbers(args.levels, "--levels", float), address=args.address,
+               workers=args.workers, epochs=args.epochs, n_test=args.n_test,
+               parts=_names(args.parts), progress=not args.no_progress, log=_log)
+    print(f"gating: {s.fitted} fits, {s.skipped} skipped; results in {args.out}"
+          + "".join(f"; figure {p}" for p in s.figures))
+    return 0
