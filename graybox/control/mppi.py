@@ -1,0 +1,148 @@
+"""MPPI (Williams et al. 2017, ``pytorch_mppi.MPPI``) on any graybox dynamics model.
+
+Dynamics: a callable ``(x (K, nx), u (K, nu)) -> x_next (K, nx)`` on tensors: an ``Expert``
+module, a :class:`~graybox.sysid.load.FittedModel`, or :class:`TruthDynamics` (MuJoCo itself,
+one Simulator looped over the K rows). Running cost: minus the spec's reward of the next state
+(:class:`graybox.envs.rewards.Reward`), a rollout of a non-finite state earning 0.
+
+Settings come from ``spec.mppi`` (the paper's table 2): horizon T, samples K, temperature λ and
+noise Σ. MPPI samples in the normalized input ``a = u / limit`` in [-1, 1]: Σ is the covariance
+``noise · I`` of ``a`` (one value for every system, whatever its torque units), and the sampled
+``a`` are clamped to [-1, 1] before the dynamics see ``u = limit · a``.
+
+Randomness: each ``act`` draws MPPI's noise from torch's global RNG re-seeded, inside
+``torch.random.fork_rng``, from the controller's own numpy Generator (seeded with ``seed``),
+so that a controller is reproducible and leaves the caller's RNG alone.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+import torch
+from pytorch_mppi import MPPI
+
+from graybox.control.fused import FusedNMOE
+from graybox.envs.rewards import Reward
+from graybox.errors import GrayboxError
+from graybox.nn import CompetitiveMixture
+from graybox.sim import Simulator
+from graybox.spec.schema import SystemSpec
+
+Dynamics = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
+
+
+class TruthDynamics:
+    """The ground truth as an MPPI model: a Simulator stepped from each of the K rows.
+
+    Rows whose state or input is not finite give NaN without stepping MuJoCo.
+
+    Args:
+        spec: the system spec.
+        effects: simulate its hard-to-model effects (True: the environment's own physics).
+    """
+
+    def __init__(self, spec: SystemSpec, *, effects: bool = True):
+        self.sim = Simulator(spec, effects=effects)
+
+    def __call__(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
+        xs, us = x.detach().cpu().double().numpy(), u.detach().cpu().double().numpy()
+        out = np.full_like(xs, np.nan)
+        for k in range(xs.shape[0]):
+            if np.all(np.isfinite(xs[k])) and np.all(np.isfinite(us[k])):
+                self.sim.set_state(xs[k])
+                out[k] = self.sim.step(us[k])
+        return torch.from_numpy(out).to(device=x.device, dtype=x.dtype)
+
+
+def model_dynamics(model) -> Dynamics:
+    """Return ``model`` (an Expert module or a FittedModel) as a batched tensor callable."""
+    if isinstance(model, torch.nn.Module):
+        model.eval()
+    return lambda x, u: model(x, u)
+
+
+class Controller:
+    """An MPPI controller in physical inputs: ``act(x) -> u``.
+
+    Args:
+        mppi: the pytorch_mppi.MPPI instance (in normalized inputs).
+        u_limit: actuator limits [N·m or N], shape (nu,).
+        seed: seed of the noise draws.
+    """
+
+    def __init__(self, mppi: MPPI, u_limit: np.ndarray, *, seed: int):
+        self.mppi = mppi
+        self.u_limit = np.array(u_limit, dtype=float)
+        self._rng = np.random.default_rng(seed)
+
+    def reset(self) -> None:
+        """Forget the nominal input sequence (start of an episode): all zeros."""
+        self.mppi.U = torch.zeros_like(self.mppi.U)
+
+    def act(self, x: np.ndarray) -> np.ndarray:
+        """Return the input u, shape (nu,), for the state x, shape (nx,); may be non-finite."""
+        state = torch.as_tensor(np.asarray(x, dtype=float), dtype=self.mppi.dtype)
+        with torch.random.fork_rng(devices=[]), torch.no_grad():
+            torch.manual_seed(int(self._rng.integers(2**63 - 1)))
+            a = self.mppi.command(state)
+        return a.detach().cpu().double().numpy().reshape(-1) * self.u_limit
+
+
+def running_cost(reward: Reward) -> Callable[[torch.Tensor, torch.Tensor], torch.Tensor]:
+    """Return MPPI's running cost: ``-reward(x_next)``, 0 for a non-finite rollout state."""
+    return lambda x, u: -reward.torch(x, u)
+
+
+def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
+                    device: str | torch.device = "cpu", seed: int = 0,
+                    horizon: int | None = None, samples: int | None = None,
+                    fuse: bool = True) -> Controller:
+    """Return an MPPI controller of ``spec`` planning with ``dynamics``.
+
+    Args:
+        spec: the system; ``spec.mppi`` gives T, K, λ and Σ.
+        dynamics: an Expert, a FittedModel, TruthDynamics, or any batched tensor callable.
+        reward: the task reward (default: built from the spec and its URDF).
+        device: where MPPI's tensors live (the model must be there too).
+        seed: seed of MPPI's noise.
+        horizon, samples: override T and K (tests, quick runs).
+        fuse: plan with a :class:`~graybox.control.fused.FusedNMOE` snapshot when ``dynamics``
+            is an NMOE module (the same function, about twice as fast; rebuild the controller
+            after a refit).
+
+    Raises:
+        GrayboxError: the spec has no usable MPPI settings.
+    """
+    m = spec.mppi
+    if m is None or not (m.horizon >= 1 and m.samples >= 1 and m.temperature > 0
+                         and m.noise > 0):
+        raise GrayboxError(f"{spec.name}: the spec has no usable [mppi] settings (horizon, "
+                           "samples, temperature, noise)")
+    state_names = Simulator(spec, effects=False).state_names
+    if reward is None:
+        from graybox.sysid.whitebox import spec_robot
+
+        reward = Reward(spec, state_names, spec_robot(spec).model)
+    limit = np.array([a.limit for a in spec.actuators])
+    nu = len(limit)
+    device = torch.device(device)
+    dtype = torch.float64
+    scale = torch.tensor(limit, dtype=dtype, device=device)
+    fn = dynamics
+    if isinstance(dynamics, torch.nn.Module):
+        fn = model_dynamics(dynamics)
+        if fuse and isinstance(dynamics, CompetitiveMixture):
+            try:
+                fn = FusedNMOE(dynamics)
+            except GrayboxError:  # another mixture (MBB, MWB): plan with the module
+                pass
+    T = int(horizon or m.horizon)
+    K = int(samples or m.samples)
+    sigma = m.noise * torch.eye(nu, dtype=dtype)
+    mppi = MPPI(fn, running_cost(reward), len(state_names), noise_sigma=sigma, num_samples=K,
+                horizon=T, device=device, lambda_=m.temperature,
+                u_min=-torch.ones(nu, dtype=dtype), u_max=torch.ones(nu, dtype=dtype),
+                u_scale=scale, U_init=torch.zeros(T, nu, dtype=dtype, device=device))
+    return Controller(mppi, limit, seed=seed)

@@ -1,0 +1,141 @@
+"""A Gymnasium environment for one system spec, stepped by its MuJoCo ground truth.
+
+Observation: the state ``x = [q; v]`` (``Simulator.state_names``), float64; the Box bounds are
+float32's largest value, i.e. "any finite state" (Gymnasium's checker warns on infinite bounds).
+Action: the input ``u`` [N·m or N] in the actuator limits ``[-limit, limit]`` (clipped there).
+Reward: the spec's ``[reward]`` (:class:`graybox.envs.rewards.Reward`) of the next state.
+
+Start states: a nominal state plus uniform noise of ``±init_noise`` on every coordinate
+(positions [rad or m] and velocities), drawn with the env's ``np_random``:
+
+- Reacher: the arm stretched along +x at rest (q = 0);
+- cart: at rest against the wall's surface (slider = 0 touches it);
+- Hopper, HalfCheetah: joints at 0, at rest, the height joint solved after the noise so that
+  the lowest contact point (frame minus its collision sphere) touches the floor.
+
+Termination: a non-finite state, a velocity beyond ten times its sampling range (a blown-up
+simulation, as in ``graybox.data.collect``'s rollouts), or, for systems with
+``sampling.min_base_height``, the base height below it (fallen: only the contact frames collide,
+so a fallen body would sink through the floor). Truncation: after ``max_episode_steps``
+(:data:`EPISODE_STEPS` by default: 2 s for the Reacher, 3 s for the others).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import gymnasium as gym
+import numpy as np
+
+from graybox.envs.rewards import Reward
+from graybox.errors import GrayboxError
+from graybox.sim import Simulator
+from graybox.spec import SystemSpec, load_spec
+
+MODELS = Path(__file__).resolve().parents[2] / "models"
+EPISODE_STEPS = {"reacher": 200, "cart_elastic_wall": 300, "hopper": 300, "half_cheetah": 300}
+DEFAULT_EPISODE_STEPS = 200
+INIT_NOISE = {"reacher": 0.1, "cart_elastic_wall": 0.01, "hopper": 0.005, "half_cheetah": 0.005}
+DEFAULT_INIT_NOISE = 0.01
+
+
+def resolve_spec(spec: SystemSpec | str | Path) -> SystemSpec:
+    """Return a spec given itself, a TOML path, or a name under the repo's ``models/``."""
+    if isinstance(spec, SystemSpec):
+        return spec
+    path = Path(spec)
+    if not path.suffix and not path.exists():
+        path = MODELS / f"{path.name}.toml"
+    return load_spec(str(path))
+
+
+class SystemEnv(gym.Env):
+    """The MBRL task of one system (see the module docstring).
+
+    Args:
+        spec: a SystemSpec, a spec TOML path, or a spec name in ``models/``.
+        max_episode_steps: steps before truncation (default :data:`EPISODE_STEPS`).
+        init_noise: half-width of the uniform start-state noise (default :data:`INIT_NOISE`).
+        render_mode: unsupported; must be None.
+    """
+
+    metadata = {"render_modes": []}
+
+    def __init__(self, spec: SystemSpec | str | Path, *, max_episode_steps: int | None = None,
+                 init_noise: float | None = None, render_mode: str | None = None):
+        if render_mode is not None:
+            raise GrayboxError(f"render_mode {render_mode!r} is not supported")
+        self.system = resolve_spec(spec)
+        name = self.system.name
+        self.sim = Simulator(self.system)
+        from graybox.sysid.whitebox import spec_robot
+
+        self.reward_fn = Reward(self.system, self.sim.state_names, spec_robot(self.system).model)
+        self.max_episode_steps = int(max_episode_steps or EPISODE_STEPS.get(
+            name, DEFAULT_EPISODE_STEPS))
+        self.init_noise = float(INIT_NOISE.get(name, DEFAULT_INIT_NOISE)
+                                if init_noise is None else init_noise)
+        self.u_limit = np.array([a.limit for a in self.system.actuators])
+        self.action_space = gym.spaces.Box(-self.u_limit, self.u_limit, dtype=np.float64)
+        big = float(np.finfo(np.float32).max)
+        self.observation_space = gym.spaces.Box(-big, big, (self.sim.nx,), np.float64)
+        s = self.system.sampling
+        joints = self.sim.joint_names
+        v_range = np.array([max(abs(lo), abs(hi)) for lo, hi in
+                            (s.v.get(j, (0.0, 0.0)) for j in joints)])
+        self._v_bound = 10.0 * v_range + 1e-9
+        self._height = (joints.index(s.height_joint)
+                        if s.placement == "ground" and s.height_joint in joints else None)
+        self._min_height = s.min_base_height if self._height is not None else None
+        m = self.sim.model
+        self._radius = np.array([
+            float(m.geom_size[g, 0].max()) if (g := np.flatnonzero(
+                m.geom_bodyid == m.body(frame).id)).size else 0.0
+            for frame in self.system.contact_frames])
+        self._steps = 0
+
+    def contact_clearance(self, q: np.ndarray) -> float:
+        """Return the height [m] of the lowest contact point above the floor at positions q.
+
+        The lowest point of a contact frame is its position minus its collision sphere's
+        radius. Sets the simulator's state (call it before ``reset``, not during an episode).
+        """
+        self.sim.set_state(np.concatenate([q, np.zeros(self.sim.nv)]))
+        return float((self.sim.frame_positions()[:, 2] - self._radius).min())
+
+    def nominal_state(self) -> np.ndarray:
+        """Return the noise-free start state, shape (nx,)."""
+        return self._place(np.zeros(self.sim.nx))
+
+    def _place(self, x: np.ndarray) -> np.ndarray:
+        if self._height is not None:
+            q = x[: self.sim.nq].copy()
+            q[self._height] = 0.0
+            x[self._height] = -self.contact_clearance(q)
+        return x
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        """Start an episode; ``options={"state": x}`` starts from a given state instead."""
+        super().reset(seed=seed)
+        if options and "state" in options:
+            x = np.array(options["state"], dtype=np.float64)
+        else:
+            noise = self.np_random.uniform(-self.init_noise, self.init_noise, self.sim.nx)
+            x = self._place(noise)
+        self.sim.set_state(x)
+        self._steps = 0
+        return self.sim.get_state(), {}
+
+    def step(self, action):
+        """Apply ``action`` (clipped to the limits) for one ``dt``."""
+        u = np.clip(np.asarray(action, dtype=np.float64), -self.u_limit, self.u_limit)
+        x = self.sim.step(u)
+        self._steps += 1
+        finite = bool(np.all(np.isfinite(x)))
+        terminated = not finite or bool(np.any(np.abs(x[self.sim.nq:]) > self._v_bound))
+        if finite and self._min_height is not None:
+            terminated = terminated or bool(x[self._height] < self._min_height)
+        reward = float(self.reward_fn(x, u)) if finite else 0.0
+        truncated = self._steps >= self.max_episode_steps and not terminated
+        info = {"mode": self.sim.last_mode()}
+        return x, reward, terminated, truncated, info

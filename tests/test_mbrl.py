@@ -1,0 +1,124 @@
+"""Online model-based RL: MPPI on graybox models, the `graybox mbrl` loop, its files and resume."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+import graybox.control.online as online
+from graybox.cli import main
+from graybox.control import TruthDynamics, make_controller
+from graybox.control.online import COLUMNS, OnlineConfig, one_step_rmse, run_episode, run_online
+from graybox.envs import SystemEnv
+from graybox.spec import load_spec
+
+REPO = Path(__file__).resolve().parents[1]
+REACHER = str(REPO / "models" / "reacher.toml")
+TINY = ["--episodes", "2", "--episode-steps", "8", "--horizon", "4", "--samples", "8",
+        "--initial", "32", "--fit-steps", "8", "--refit-steps", "4", "--no-progress"]
+
+
+def read_rows(path: Path) -> list[dict]:
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+class NaNController:
+    """A controller whose MPPI step always returns NaN."""
+
+    def reset(self) -> None:
+        pass
+
+    def act(self, x):
+        return np.full(2, np.nan)
+
+
+def test_mbrl_cli_writes_episodes_and_resumes(tmp_path):
+    """A tiny run writes one CSV row per episode; a rerun with more episodes adds only the new."""
+    out = tmp_path / "run"
+    assert main(["mbrl", REACHER, "--model", "bb", "--out", str(out), *TINY]) == 0
+    rows = read_rows(out / "episodes.csv")
+    assert tuple(rows[0]) == COLUMNS
+    assert [(r["system"], r["model"], r["seed"], r["episode"]) for r in rows] == [
+        ("reacher", "bb", "0", "0"), ("reacher", "bb", "0", "1")]
+    assert all(r["steps"] == "8" and r["failed"] == "0" for r in rows)
+    for name in ("buffer.npz", "checkpoint.pt", "learning_curve.png"):
+        assert (out / name).is_file()
+    more = [a if a != "2" else "3" for a in TINY]
+    assert main(["mbrl", REACHER, "--model", "bb", "--out", str(out), *more]) == 0
+    again = read_rows(out / "episodes.csv")
+    assert again[:2] == rows and [r["episode"] for r in again] == ["0", "1", "2"]
+    assert int(again[2]["n_buffer"]) == 32 + 3 * 8
+
+
+def test_nmoe_run_refits_a_white_box_model(tmp_path):
+    """A tiny NMOE run (first fit via MWB, warm-started refits) finishes with finite errors."""
+    spec = load_spec(REACHER)
+    config = OnlineConfig(episodes=1, initial_samples=32, episode_steps=5, horizon=3, samples=4,
+                          fit_steps=4, refit_steps=2)
+    rows = run_online(spec, "nmoe", tmp_path, config, progress=False)
+    assert len(rows) == 1 and np.isfinite(rows[0]["model_rmse"])
+
+
+def test_nonfinite_mppi_input_fails_the_episode():
+    """A non-finite MPPI input ends the episode as failed, before stepping the environment."""
+    env = SystemEnv("reacher", max_episode_steps=5)
+    result = run_episode(env, NaNController(), seed=0)
+    assert result["failed"] and result["steps"] == 0 and len(result["data"]) == 0
+
+
+def test_run_goes_on_after_a_failed_episode(tmp_path, monkeypatch):
+    """Failed episodes are recorded as failed and the loop runs the next episode."""
+    monkeypatch.setattr(online, "make_controller", lambda *a, **k: NaNController())
+    spec = load_spec(REACHER)
+    config = OnlineConfig(episodes=2, initial_samples=16, episode_steps=5, fit_steps=2,
+                          refit_steps=1)
+    rows = run_online(spec, "bb", tmp_path, config, progress=False)
+    assert [r["failed"] for r in rows] == [1, 1]
+    assert np.isnan(rows[0]["model_rmse"])
+
+
+def test_truth_model_predicts_its_own_episode_exactly():
+    """MPPI on the MuJoCo truth gives finite inputs and a one-step error of 0 on its episode."""
+    spec = load_spec(REACHER)
+    env = SystemEnv(spec, max_episode_steps=4)
+    truth = TruthDynamics(spec)
+    controller = make_controller(spec, truth, reward=env.reward_fn, seed=0, horizon=3, samples=4)
+    result = run_episode(env, controller, seed=0)
+    assert not result["failed"] and result["steps"] == 4
+    assert one_step_rmse(truth, result["data"]) == 0.0
+
+
+def test_controller_is_reproducible_and_leaves_torch_rng_alone():
+    """Two controllers with one seed give the same input; the global torch RNG is untouched."""
+    spec = load_spec(REACHER)
+    env = SystemEnv(spec)
+    x = env.nominal_state()
+    model = lambda x, u: x  # noqa: E731  (a model where nothing moves)
+    state = torch.random.get_rng_state()
+    u = [make_controller(spec, model, seed=3, horizon=4, samples=8).act(x) for _ in range(2)]
+    np.testing.assert_array_equal(u[0], u[1])
+    assert torch.equal(torch.random.get_rng_state(), state)
+    assert np.all(np.abs(u[0]) <= env.u_limit)
+
+
+@pytest.mark.parametrize("args", [["--model", "foo"], ["--model", "bb", "--episodes", "0"]])
+def test_bad_arguments_exit_2(tmp_path, capsys, args):
+    """An unknown --model or a count below 1 is a one-line error with exit code 2."""
+    assert main(["mbrl", REACHER, "--out", str(tmp_path / "run"), *args]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith("graybox mbrl: error:") and "\n" not in err
+
+
+def test_spec_without_mppi_exits_2(tmp_path, capsys):
+    """A spec without an [mppi] table is a one-line error with exit code 2."""
+    text = Path(REACHER).read_text().replace('"../urdf/', f'"{REPO}/urdf/')
+    head, tail = text.split("[mppi]")
+    spec = tmp_path / "no_mppi.toml"
+    spec.write_text(head + tail[tail.index("[reward]"):])
+    assert main(["mbrl", str(spec), "--model", "bb", "--out", str(tmp_path / "run"), *TINY]) == 2
+    assert "mppi" in capsys.readouterr().err
