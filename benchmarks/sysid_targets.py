@@ -12,6 +12,7 @@ accuracies and parameter errors over the seeds found.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 from pathlib import Path
 
@@ -19,20 +20,23 @@ import numpy as np
 
 from graybox.data import collect
 from graybox.spec import load_spec
-from graybox.sysid.pipeline import identify
+from graybox.sysid.pipeline import default_fit_config, identify
 from graybox.sysid.report import write_json_atomic
 
 REPO = Path(__file__).resolve().parents[1]
 
 
-def run_one(system: str, n_train: int, n_test: int, seed: int, models, out: Path) -> dict:
+def run_one(system: str, n_train: int, n_test: int, seed: int, models, out: Path,
+            label_weight: float = 0.0) -> dict:
     path = out / f"{system}-n{n_train}-seed{seed}.json"
     if path.is_file():
         return json.loads(path.read_text())
     spec = load_spec(REPO / "models" / f"{system}.toml")
     train = collect(spec, n_train, seed=seed)
     test = collect(spec, n_test, seed=10_000 + seed)
-    report = identify(spec, train, test, models, seed=seed, progress=False).report
+    config = dataclasses.replace(default_fit_config(n_train, seed), label_weight=label_weight)
+    report = identify(spec, train, test, models, seed=seed, config=config, progress=False).report
+    report["label_weight"] = label_weight
     write_json_atomic(path, report)
     return report
 
@@ -72,6 +76,8 @@ def main(argv=None) -> None:
     parser.add_argument("--n-test", type=int, default=4096)
     parser.add_argument("--models", default="nmoe,bb,mbb,mwb")
     parser.add_argument("--out", default=str(REPO / "results" / "sysid_targets"))
+    parser.add_argument("--label-weight", type=float, default=0.0,
+                        help="supervise h with contact labels (0: off, the paper's setting)")
     parser.add_argument("--summary-only", action="store_true")
     args = parser.parse_args(argv)
     out = Path(args.out)
@@ -79,10 +85,11 @@ def main(argv=None) -> None:
     if not args.summary_only:
         for system in args.systems.split(","):
             for seed in map(int, args.seeds.split(",")):
-                r = run_one(system, args.n_train, args.n_test, seed, args.models.split(","), out)
+                r = run_one(system, args.n_train, args.n_test, seed, args.models.split(","), out,
+                            args.label_weight)
                 print(system, args.n_train, seed,
                       {k: round(e["test_rmse"], 5) for k, e in r["models"].items()}, flush=True)
-    reports = [json.loads(p.read_text()) for p in sorted(out.glob("*.json"))]
+    reports = [json.loads(p.read_text()) for p in sorted(out.glob(f"*-n{args.n_train}-*.json"))]
     print("\n".join(summarize(reports)))
 
 
