@@ -150,3 +150,14 @@ def test_solo12_two_feet_step_matches_casadi():
     assert np.abs(got - ref).max() <= 1e-12 * max(1.0, np.abs(ref).max())
     quat = got[:, 3:7]
     np.testing.assert_allclose(np.linalg.norm(quat, axis=1), 1.0, atol=1e-12)
+
+
+def test_no_grad_path_equals_autograd_path():
+    """Under no_grad the C op skips autograd's bookkeeping and returns the same values."""
+    gen = torch.Generator().manual_seed(8)
+    x, u, theta = _inputs(16, gen, requires_grad=True)
+    with_graph = op("c")(x, u, theta)
+    with torch.no_grad():
+        without = op("c")(x, u, theta)
+    assert with_graph.requires_grad and not without.requires_grad
+    torch.testing.assert_close(without, with_graph.detach(), rtol=0, atol=0)

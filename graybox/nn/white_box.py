@@ -34,7 +34,9 @@ class WhiteBoxExpert(Expert):
             raise GrayboxError(f"white-box op must take (x, u, theta), got inputs "
                                f"{op.signature.in_names}")
         self.nx, self.nu, n_theta = dims
-        theta = torch.as_tensor(np.array(theta_init, dtype=float)).clone()
+        theta = (theta_init.detach().to("cpu", torch.float64).clone()
+                 if isinstance(theta_init, torch.Tensor)
+                 else torch.as_tensor(np.array(theta_init, dtype=float)))
         if theta.shape != (n_theta,):
             raise ShapeError("WhiteBoxExpert: theta_init", f"({n_theta},)", str(tuple(theta.shape)))
         if params is not None and params.size != n_theta:

@@ -164,7 +164,11 @@ class COp:
         if device.type != "cpu":
             raise CompilerError(f'backend "c" runs on the CPU; got tensors on {device}. '
                                 'Use backend="torch" for other devices')
-        outs = _CFunction.apply(self, batch, *inputs)
+        if torch.is_grad_enabled() and any(t.requires_grad for t in inputs):
+            outs = _CFunction.apply(self, batch, *inputs)
+        else:  # no graph to record (e.g. planning under no_grad): skip autograd's bookkeeping
+            xs = [x.to(torch.float64).contiguous() for x in inputs]
+            outs = tuple(y.to(inputs[0].dtype) for y in self.forward_raw(batch, xs))
         return outs[0] if len(outs) == 1 else outs
 
     def forward_raw(self, batch: int | None, xs: list[torch.Tensor]) -> list[torch.Tensor]:
