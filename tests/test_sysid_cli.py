@@ -291,3 +291,31 @@ def test_identified_urdf_scales_fused_body_mass(tmp_path):
     model = pin.buildModelFromUrdf(str(tmp_path / "identified.urdf"))
     foot = model.frames[model.getFrameId("foot")].parentJoint
     assert model.inertias[foot].mass == pytest.approx(doubled[params.names.index("mass:foot")])
+
+
+def test_resume_continues_an_interrupted_run(tmp_path, monkeypatch):
+    """--resume reuses the run's data and continues a fit from its last checkpoint."""
+    import graybox.sysid.pipeline as pipeline
+
+    real_fit = pipeline.fit
+    calls = []
+
+    def interrupt_once(model, train, config=None, **kwargs):
+        calls.append(kwargs.get("resume", False))
+        if kwargs.get("checkpoint_dir") is not None and len(calls) == 1:
+            def stop(epoch, record):
+                if epoch == 2:
+                    raise KeyboardInterrupt
+            return real_fit(model, train, config, callback=stop, **kwargs)
+        return real_fit(model, train, config, **kwargs)
+
+    monkeypatch.setattr(pipeline, "fit", interrupt_once)
+    out = tmp_path / "o"
+    args = ["sysid", CART, "--out", str(out), *TINY, "--epochs", "4", "--models", "bb"]
+    code, _, _ = run_cli(args)
+    assert code == 130
+    code, _, err = run_cli([*args, "--resume"])
+    assert code == 0, err
+    report = json.loads((out / "report.json").read_text())
+    assert calls[-1] is True and "interrupted" not in report
+    assert report["models"]["bb"]["epochs"] == 4  # 2 before the interrupt, 2 after resuming

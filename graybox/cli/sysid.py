@@ -25,6 +25,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", help="output folder (default runs/<system>-seed<seed>)")
     p.add_argument("--overwrite", action="store_true", help="allow an existing --out")
+    p.add_argument("--resume", action="store_true",
+                   help="continue an interrupted run in --out from its checkpoints and data")
     p.add_argument("--drop-nonfinite", action="store_true", help="drop rows with NaN/inf")
     p.add_argument("--backend", choices=["c", "torch"], default="c", help="white-box backend")
     p.add_argument("--label-weight", type=float, default=0.0,

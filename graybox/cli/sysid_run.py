@@ -33,7 +33,9 @@ def _spec(args):
 
 def _out_dir(args, spec) -> Path:
     out = Path(args.out or f"runs/{spec.name}-seed{args.seed}")
-    if out.exists() and any(out.iterdir()):
+    if args.resume and args.overwrite:
+        raise GrayboxError("--resume continues --out; --overwrite replaces it: choose one")
+    if out.exists() and any(out.iterdir()) and not args.resume:
         if not args.overwrite:
             raise GrayboxError(f"--out {out} exists and is not empty; pass --overwrite to replace")
         shutil.rmtree(out)
@@ -55,6 +57,9 @@ def _datasets(args, spec, simulated: bool, out: Path, say):
         train = load_npz(args.data)
         train, dropped = D.finite(train, args.data, args.drop_nonfinite)
         train = D.take(train, args.n_train, args.seed)
+    elif args.resume and (out / "data" / "train.npz").is_file():
+        train, dropped = load_npz(out / "data" / "train.npz"), 0
+        say(f"resuming with the run's {len(train)} training transitions")
     else:
         if not simulated:
             raise GrayboxError("no --data and no simulator")
@@ -69,6 +74,8 @@ def _datasets(args, spec, simulated: bool, out: Path, say):
         test = load_npz(args.test)
         test, dropped_test = D.finite(test, args.test, args.drop_nonfinite)
         dropped += dropped_test
+    elif args.resume and (out / "data" / "test.npz").is_file():
+        test = load_npz(out / "data" / "test.npz")
     elif simulated:
         if args.n_test < 1:
             raise GrayboxError(f"--n-test must be positive, got {args.n_test}")
@@ -110,7 +117,7 @@ def execute(args, out=sys.stdout) -> int:
                                  **({"epochs": args.epochs} if args.epochs else {}))
     result = identify(spec, train, test, kinds, seed=args.seed, config=config,
                       backend=args.backend, true_values=simulated, out=out_dir,
-                      progress=not args.no_progress, log=say)
+                      progress=not args.no_progress, log=say, resume=args.resume)
     report = result.report
     report["dropped_nonfinite"] = dropped
     report["label_weight"] = args.label_weight

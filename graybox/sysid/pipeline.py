@@ -83,6 +83,7 @@ def identify(
     progress: bool = True,
     log: Callable[[str], None] = lambda s: None,
     threads: int | None = 1,
+    resume: bool = False,
 ) -> SysidResult:
     """Fit each model kind on ``train`` and evaluate it on ``test``.
 
@@ -99,20 +100,23 @@ def identify(
         log: receives one line per finished model.
         threads: torch intra-op threads during the fits (None: leave torch's setting). The
             networks are small: one thread is several times faster than two contending ones.
+        resume: continue each kind's fit from ``out/checkpoints/<kind>/last.pt`` if present.
     """
     previous = torch.get_num_threads()
     if threads is not None:
         torch.set_num_threads(threads)
     try:
         return _identify(
-            spec, train, test, kinds, seed, config, backend, true_values, out, progress, log
+            spec, train, test, kinds, seed, config, backend, true_values, out, progress, log,
+            resume,
         )
     finally:
         torch.set_num_threads(previous)
 
 
 def _identify(
-    spec, train, test, kinds, seed, config, backend, true_values, out, progress, log
+    spec, train, test, kinds, seed, config, backend, true_values, out, progress, log,
+    resume=False,
 ) -> SysidResult:
     kinds = check_kinds(kinds)
     white = build_white_box(spec) if any(k in WHITE_BOX_KINDS for k in kinds) else None
@@ -163,7 +167,8 @@ def _identify(
                     result.interrupted, report["interrupted"] = True, kind
                     break
             warm_start_from_mwb(model, mwb)
-        fitted = fit(model, train_t, config, progress=progress, checkpoint_dir=ckpt)
+        fitted = fit(model, train_t, config, progress=progress, checkpoint_dir=ckpt,
+                     resume=resume and ckpt is not None)
         seconds = time.perf_counter() - t0 + warm
         metrics = evaluate(
             model, *test_t[:3], test_t[3] if len(test_t) == 4 else None, true_params=truth
