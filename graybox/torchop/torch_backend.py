@@ -7,6 +7,7 @@ translation is Python source compiled once per Function.
 
 from __future__ import annotations
 
+import functools
 import math
 
 import casadi as cs
@@ -99,32 +100,10 @@ def _pair(fn, a, b):
     return fn(_t(a, ref), _t(b, ref))
 
 
-def _pow(a, b):
-    return _pair(torch.pow, a, b)
-
-
-def _atan2(a, b):
-    return _pair(torch.atan2, a, b)
-
-
-def _fmin(a, b):
-    return _pair(torch.minimum, a, b)
-
-
-def _fmax(a, b):
-    return _pair(torch.maximum, a, b)
-
-
-def _copysign(a, b):
-    return _pair(torch.copysign, a, b)
-
-
-def _fmod(a, b):
-    return _pair(torch.fmod, a, b)
-
-
-def _hypot(a, b):
-    return _pair(torch.hypot, a, b)
+# Binary functions of mixed tensor/float operands, by the names the generated code uses.
+_PAIRS = {"_pow": torch.pow, "_atan2": torch.atan2, "_fmin": torch.minimum,
+          "_fmax": torch.maximum, "_copysign": torch.copysign, "_fmod": torch.fmod,
+          "_hypot": torch.hypot}
 
 
 def _cmp(name, a, b):
@@ -143,6 +122,7 @@ def _ifz(cond, value):
 
 
 _RUNTIME = {n: g for n, g in globals().items() if n.startswith("_") and callable(g)}
+_RUNTIME.update({name: functools.partial(_pair, fn) for name, fn in _PAIRS.items()})
 
 
 def translate(fn: cs.Function) -> str:
