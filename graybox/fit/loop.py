@@ -39,29 +39,41 @@ def dataset_tensors(train) -> tuple[torch.Tensor, ...]:
         raise DataError(f"expected (x, u, x_next[, mode]), got {len(tensors)} tensors")
     x, u, x_next = tensors[:3]
     n = x.shape[0]
-    if x.ndim != 2 or x_next.shape != x.shape or u.ndim != 2 or any(t.shape[0] != n
-                                                                     for t in tensors):
-        raise DataError("inconsistent shapes (x, u, x_next[, mode]): "
-                        + ", ".join(str(tuple(t.shape)) for t in tensors))
+    if (
+        x.ndim != 2
+        or x_next.shape != x.shape
+        or u.ndim != 2
+        or any(t.shape[0] != n for t in tensors)
+    ):
+        raise DataError(
+            "inconsistent shapes (x, u, x_next[, mode]): "
+            + ", ".join(str(tuple(t.shape)) for t in tensors)
+        )
     bad = ~(torch.isfinite(x).all(1) & torch.isfinite(u).all(1) & torch.isfinite(x_next).all(1))
     if bool(bad.any()):
-        raise DataError(f"{int(bad.sum())} of {n} samples hold NaN or inf (first: row "
-                        f"{int(bad.nonzero()[0])})")
+        raise DataError(
+            f"{int(bad.sum())} of {n} samples hold NaN or inf (first: row {int(bad.nonzero()[0])})"
+        )
     return tensors
 
 
 def _white_boxes(model: Expert) -> dict[str, WhiteBoxExpert]:
-    return {name or "white_box": m for name, m in model.named_modules()
-            if isinstance(m, WhiteBoxExpert)}
+    return {
+        name or "white_box": m for name, m in model.named_modules() if isinstance(m, WhiteBoxExpert)
+    }
 
 
 def _optimizer(model: Expert, config: FitConfig) -> torch.optim.Adam:
     thetas = {id(m.theta) for m in _white_boxes(model).values()}
     params = [p for p in model.parameters() if p.requires_grad]
-    groups = [{"params": [p for p in params if id(p) not in thetas],
-               "weight_decay": config.weight_decay},
-              {"params": [p for p in params if id(p) in thetas], "weight_decay": 0.0,
-               "lr": config.theta_lr if config.theta_lr is not None else config.lr}]
+    groups = [
+        {"params": [p for p in params if id(p) not in thetas], "weight_decay": config.weight_decay},
+        {
+            "params": [p for p in params if id(p) in thetas],
+            "weight_decay": 0.0,
+            "lr": config.theta_lr if config.theta_lr is not None else config.lr,
+        },
+    ]
     return torch.optim.Adam([g for g in groups if g["params"]], lr=config.lr)
 
 
@@ -81,9 +93,15 @@ def _monitor(model, x, u, x_next, mode, config) -> tuple[float, float]:
     return value / n, rmse
 
 
-def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = True,
-        checkpoint_dir: str | Path | None = None, resume: bool = False,
-        callback: Callable[[int, dict], None] | None = None) -> FitResult:
+def fit(
+    model: Expert,
+    train,
+    config: FitConfig | None = None,
+    progress: bool = True,
+    checkpoint_dir: str | Path | None = None,
+    resume: bool = False,
+    callback: Callable[[int, dict], None] | None = None,
+) -> FitResult:
     """Train ``model`` in place on (x, u, x_next[, mode]) and return the run's record.
 
     Args:
@@ -122,9 +140,13 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
 
     optimizer = _optimizer(model, config)
     plateau = config.lr_schedule
-    scheduler = (torch.optim.lr_scheduler.ReduceLROnPlateau(
-        optimizer, factor=plateau.factor, patience=plateau.patience, min_lr=plateau.min_lr)
-        if plateau is not None else None)
+    scheduler = (
+        torch.optim.lr_scheduler.ReduceLROnPlateau(
+            optimizer, factor=plateau.factor, patience=plateau.patience, min_lr=plateau.min_lr
+        )
+        if plateau is not None
+        else None
+    )
     white_boxes = _white_boxes(model)
     last_path = Path(checkpoint_dir) / LAST if checkpoint_dir is not None else None
 
@@ -135,26 +157,55 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
         if scheduler is not None and state["scheduler"] is not None:
             scheduler.load_state_dict(state["scheduler"])
         gen.set_state(state["generator"])
-        run = {k: state[k] for k in ("epoch", "history", "trajectory", "best_val", "best_epoch",
-                                     "bad_epochs", "initial_val")}
+        run = {
+            k: state[k]
+            for k in (
+                "epoch",
+                "history",
+                "trajectory",
+                "best_val",
+                "best_epoch",
+                "bad_epochs",
+                "initial_val",
+            )
+        }
         best_state = state["best_state"]
     else:
         initial_val, _ = _monitor(model, *mon, config)
-        run = {"epoch": 0, "history": [], "best_val": initial_val, "best_epoch": 0,
-               "bad_epochs": 0, "initial_val": initial_val,
-               "trajectory": {k: [wb.physical().tolist()] for k, wb in white_boxes.items()}}
+        run = {
+            "epoch": 0,
+            "history": [],
+            "best_val": initial_val,
+            "best_epoch": 0,
+            "bad_epochs": 0,
+            "initial_val": initial_val,
+            "trajectory": {k: [wb.physical().tolist()] for k, wb in white_boxes.items()},
+        }
         best_state = _snapshot(model)
 
     def payload() -> dict:
-        return {"format": 1, "model": model.state_dict(), "optimizer": optimizer.state_dict(),
-                "scheduler": scheduler.state_dict() if scheduler is not None else None,
-                "generator": gen.get_state(), "best_state": best_state,
-                "config": dataclasses.asdict(config), **run}
+        return {
+            "format": 1,
+            "model": model.state_dict(),
+            "optimizer": optimizer.state_dict(),
+            "scheduler": scheduler.state_dict() if scheduler is not None else None,
+            "generator": gen.get_state(),
+            "best_state": best_state,
+            "config": dataclasses.asdict(config),
+            **run,
+        }
 
     reason = "max_epochs"
     last_saved, saved_epoch = -float("inf"), run["epoch"]  # the first epoch is always written
-    bar = tqdm(total=config.epochs, initial=run["epoch"], disable=not progress, desc="fit",
-               unit="epoch", leave=False)
+    # disable=None: a bar on a terminal, none in logs (a bar per epoch would flood them)
+    bar = tqdm(
+        total=config.epochs,
+        initial=run["epoch"],
+        disable=None if progress else True,
+        desc="fit",
+        unit="epoch",
+        leave=False,
+    )
     try:
         while run["epoch"] < config.epochs:
             t0 = time.perf_counter()
@@ -163,8 +214,14 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
             total, finite = 0.0, True
             for idx in order.split(config.batch_size):
                 optimizer.zero_grad(set_to_none=True)
-                value = loss(model, x[idx], u[idx], x_next[idx],
-                             mode[idx] if mode is not None else None, config.label_weight)
+                value = loss(
+                    model,
+                    x[idx],
+                    u[idx],
+                    x_next[idx],
+                    mode[idx] if mode is not None else None,
+                    config.label_weight,
+                )
                 if not torch.isfinite(value):
                     finite = False
                     break
@@ -182,9 +239,14 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
                 break
             run["epoch"] += 1
             lr = optimizer.param_groups[0]["lr"]
-            record = {"epoch": run["epoch"], "train_loss": total / len(train_idx),
-                      "val_loss": val_loss, "val_rmse": val_rmse, "lr": lr,
-                      "time": time.perf_counter() - t0}
+            record = {
+                "epoch": run["epoch"],
+                "train_loss": total / len(train_idx),
+                "val_loss": val_loss,
+                "val_rmse": val_rmse,
+                "lr": lr,
+                "time": time.perf_counter() - t0,
+            }
             run["history"].append(record)
             for k, wb in white_boxes.items():
                 run["trajectory"][k].append(wb.physical().tolist())
@@ -197,8 +259,9 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
                 scheduler.step(val_loss)
             bar.update(1)
             bar.set_postfix(loss=f"{record['train_loss']:.3g}", val_rmse=f"{val_rmse:.3g}")
-            if last_path is not None and (time.perf_counter() - last_saved
-                                          >= config.checkpoint_seconds):
+            if last_path is not None and (
+                time.perf_counter() - last_saved >= config.checkpoint_seconds
+            ):
                 save_atomic(payload(), last_path)
                 last_saved, saved_epoch = time.perf_counter(), run["epoch"]
             if callback is not None:
@@ -223,18 +286,25 @@ def fit(model: Expert, train, config: FitConfig | None = None, progress: bool = 
         warnings.warn(message, FitWarning, stacklevel=2)
     elif progress and reason == "interrupted":
         tqdm.write(message)
-    return FitResult(history=list(run["history"]), best_epoch=run["best_epoch"],
-                     best_val_loss=run["best_val"], initial_val_loss=run["initial_val"],
-                     stopped_reason=reason, seconds=time.perf_counter() - start,
-                     theta_trajectory={k: np.array(v) for k, v in run["trajectory"].items()},
-                     message=message)
+    return FitResult(
+        history=list(run["history"]),
+        best_epoch=run["best_epoch"],
+        best_val_loss=run["best_val"],
+        initial_val_loss=run["initial_val"],
+        stopped_reason=reason,
+        seconds=time.perf_counter() - start,
+        theta_trajectory={k: np.array(v) for k, v in run["trajectory"].items()},
+        message=message,
+    )
 
 
 def _message(reason: str, run: dict) -> str:
     done, best = run["epoch"], run["best_epoch"]
     if reason == "nan":
-        return (f"fit stopped: non-finite loss or gradient in epoch {done + 1}; restored the "
-                f"weights of epoch {best}. Lower the learning rate or enable grad_clip.")
+        return (
+            f"fit stopped: non-finite loss or gradient in epoch {done + 1}; restored the "
+            f"weights of epoch {best}. Lower the learning rate or enable grad_clip."
+        )
     if reason == "interrupted":
         return f"fit interrupted after {done} epochs; restored the weights of epoch {best}."
     if reason not in ("converged", "max_epochs"):
