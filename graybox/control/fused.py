@@ -77,6 +77,9 @@ class FusedNMOE:
         self.mlp = _stacked_layers([m.experts[0].mlp for m in modes])
         self.gates = _stacked_layers([m.gate.net for m in modes])
         self.white = [(m.experts[1].op, m.experts[1].theta.detach().clone()) for m in modes]
+        bank = getattr(modes[0].experts[1], "bank", None)
+        shared = all(getattr(m.experts[1], "bank", None) is bank for m in modes)
+        self.bank = bank if shared else None
         self.top = model.gate
         self.n_modes = len(modes)
 
@@ -87,7 +90,11 @@ class FusedNMOE:
         black = self.normalizer.step_from_unit(x.unsqueeze(0), _apply(self.mlp, z))
         g = torch.softmax(_apply(self.gates, z), dim=-1)  # (M, B, 2): [black, white]
         uu = u.to(x.dtype)
-        white = torch.stack([op(x, uu, theta.to(x.dtype)) for op, theta in self.white])
+        if self.bank is not None:  # all modes in one op: (B, M, nx) -> (M, B, nx)
+            white = self.bank.op(x, uu, self.white[0][1].to(x.dtype)).reshape(
+                x.shape[0], self.n_modes, -1).transpose(0, 1)
+        else:
+            white = torch.stack([op(x, uu, theta.to(x.dtype)) for op, theta in self.white])
         o = g[..., :1] * black + g[..., 1:] * white
         h = self.top(x, u).transpose(0, 1).unsqueeze(-1).to(o.dtype)  # (M, B, 1)
         return (h * o).sum(0)

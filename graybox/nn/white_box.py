@@ -52,9 +52,19 @@ class WhiteBoxExpert(Expert):
         self.param_names = tuple(param_names)
         self.theta = nn.Parameter(theta)
 
+    def share(self, bank, index: int) -> None:
+        """Evaluate through ``bank`` (all modes in one op), taking its mode ``index``.
+
+        The experts sharing a bank must share ``theta`` (one robot); the bank's op computes
+        the same function as ``op`` for this mode (see graybox.nn.step_bank).
+        """
+        self.bank, self.index = bank, index
+
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return x_next, shape (B, nx), in x's dtype."""
         self.check_inputs(x, u)
+        if getattr(self, "bank", None) is not None:
+            return self.bank(x, u, self.theta)[..., self.index, :]
         return self.op(x, u.to(x.dtype), self.theta.to(x.dtype))
 
     def physical(self) -> np.ndarray:

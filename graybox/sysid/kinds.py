@@ -13,6 +13,7 @@ import torch
 
 from graybox.errors import GrayboxError
 from graybox.nn import Expert, Normalizer, WhiteBoxExpert, builders
+from graybox.nn.step_bank import StepBank, combined_step
 from graybox.robot import ParameterSet
 from graybox.spec.schema import SystemSpec
 from graybox.torchop import to_torch
@@ -61,6 +62,10 @@ def build_model(kind: str, spec: SystemSpec, normalizer: Normalizer, *, ops: Seq
         experts = [WhiteBoxExpert(op, theta_init, params=params) for op in ops]
         for wb in experts[1:]:
             wb.theta = experts[0].theta  # one robot, one set of physical parameters
+        if len(ops) > 1 and all(getattr(op, "fn", None) is not None for op in ops):
+            bank = StepBank(_combined_op(tuple(ops)), len(ops))
+            for i, wb in enumerate(experts):
+                wb.share(bank, i)
         if kind == "nmoe":
             model = builders.nmoe(experts, nx, nu, normalizer, net.nmoe_hidden, gate, seed=seed,
                                   white_box_prior=NMOE_WHITE_BOX_PRIOR)
@@ -71,6 +76,18 @@ def build_model(kind: str, spec: SystemSpec, normalizer: Normalizer, *, ops: Seq
     else:
         model = builders.mbb(len(spec.modes), nx, nu, normalizer, net.mbb_hidden, gate, seed=seed)
     return model.double()
+
+
+_COMBINED: dict[tuple[int, ...], object] = {}
+
+
+def _combined_op(ops: tuple) -> object:
+    """Return the torch op of all modes' steps in one function (built once per set of ops)."""
+    key = tuple(id(op) for op in ops)
+    if key not in _COMBINED:
+        backend = ops[0].backend
+        _COMBINED[key] = (ops, to_torch(combined_step([op.fn for op in ops]), backend))
+    return _COMBINED[key][1]
 
 
 def n_trainable(model: Expert) -> int:

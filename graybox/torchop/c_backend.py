@@ -150,6 +150,7 @@ class COp:
 
     def __init__(self, fn: cs.Function):
         self.signature = Signature.of(fn)
+        self.fn = fn  # the casadi Function this op evaluates
         self.library, self.key = compile_library(generate_source(fn))
         lib = ctypes.CDLL(str(self.library))
         pp = ctypes.POINTER(ctypes.c_void_p)

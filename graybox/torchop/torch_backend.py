@@ -168,6 +168,7 @@ class TorchOp:
 
     def __init__(self, fn: cs.Function):
         self.signature = Signature.of(fn)
+        self.fn = fn  # the casadi Function this op evaluates
         namespace = dict(_RUNTIME, torch=torch, float=float)
         exec(compile(translate(fn), f"<graybox-torch:{fn.name()}>", "exec"), namespace)
         self._run = namespace["run"]

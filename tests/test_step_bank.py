@@ -1,0 +1,88 @@
+"""All modes' white-box steps in one op: same values and gradients as the separate steps."""
+
+from __future__ import annotations
+
+from functools import cache
+
+import torch
+
+from graybox.nn import Normalizer
+from graybox.nn.step_bank import combined_step
+from graybox.spec import load_spec
+from graybox.sysid.kinds import build_model, white_box_ops
+from graybox.sysid.whitebox import build_white_box
+from graybox.torchop import to_torch
+
+
+@cache
+def hopper():
+    spec = load_spec("models/hopper.toml")
+    white = build_white_box(spec)
+    return spec, white, white_box_ops(white.steps, "c")
+
+
+def _batch(seed: int, n: int = 5):
+    gen = torch.Generator().manual_seed(seed)
+    x = 0.3 * torch.randn(n, 12, generator=gen, dtype=torch.float64)
+    x[:, 1] += 1.2
+    return x, torch.randn(n, 3, generator=gen, dtype=torch.float64)
+
+
+def test_combined_step_equals_each_mode():
+    """The CSE'd all-modes function stacks exactly the per-mode next states."""
+    _, white, ops = hopper()
+    combined = to_torch(combined_step(white.steps), "c")
+    x, u = _batch(0)
+    theta = torch.tensor(white.params.theta_nominal)
+    together = combined(x, u, theta).reshape(5, len(ops), 12)
+    for i, op in enumerate(ops):
+        torch.testing.assert_close(together[:, i], op(x, u, theta), rtol=1e-12, atol=1e-12)
+
+
+def test_bank_in_a_model_matches_separate_ops_and_follows_theta():
+    """Experts served by the bank return their own op's values, also after theta changes."""
+    spec, white, ops = hopper()
+    x, u = _batch(1, 64)
+    norm = Normalizer.fit(x, u, x + 0.01)
+    theta = torch.tensor(white.params.theta_nominal)
+    model = build_model("mwb", spec, norm, ops=ops, params=white.params, theta_init=theta)
+    experts = list(model.experts)
+    assert all(e.bank is experts[0].bank for e in experts)
+    for _ in range(2):
+        for i, expert in enumerate(experts):
+            torch.testing.assert_close(expert(x, u), ops[i](x, u, expert.theta.detach()),
+                                       rtol=1e-12, atol=1e-12)
+        with torch.no_grad():
+            experts[0].theta.add_(0.1)  # in place: the cache must notice
+
+
+def test_gradients_through_the_bank():
+    """d(sum of outputs)/d theta through the shared, cached bank equals central differences."""
+    spec, white, ops = hopper()
+    x, u = _batch(2, 3)
+    norm = Normalizer.fit(x, u, x + 0.01)
+    theta = torch.tensor(white.params.theta_nominal)
+    model = build_model("mwb", spec, norm, ops=ops, params=white.params, theta_init=theta)
+    param = model.experts[0].theta
+
+    def out(t):
+        with torch.no_grad():
+            param.copy_(t)
+        return model(x, u)
+
+    t0 = param.detach().clone()
+    y = model(x, u).sum()
+    (grad,) = torch.autograd.grad(y, param)
+    eps = 1e-4  # the heel+toe mode's damped solve is ill-conditioned: smaller steps are noise
+    numeric = torch.zeros_like(t0)
+    for k in range(t0.numel()):
+        d = torch.zeros_like(t0)
+        d[k] = eps
+        numeric[k] = (out(t0 + d).sum() - out(t0 - d).sum()) / (2 * eps)
+    with torch.no_grad():
+        param.copy_(t0)
+    torch.testing.assert_close(grad, numeric, rtol=1e-4, atol=1e-6)
+    for e in model.experts:  # the separate per-mode ops give the same gradient
+        e.bank = None
+    (separate,) = torch.autograd.grad(model(x, u).sum(), param)
+    torch.testing.assert_close(grad, separate, rtol=1e-8, atol=1e-10)  # CSE reorders ops
