@@ -9,6 +9,9 @@ from pathlib import Path
 
 from graybox.errors import GrayboxError
 
+# What a sysid run folder holds; --overwrite deletes only folders that hold one of these.
+RUN_MARKERS = ("report.json", "checkpoints", "models", "data")
+
 
 def _spec(args):
     from graybox.data.dataset import load_npz
@@ -35,9 +38,14 @@ def _out_dir(args, spec) -> Path:
     out = Path(args.out or f"runs/{spec.name}-seed{args.seed}")
     if args.resume and args.overwrite:
         raise GrayboxError("--resume continues --out; --overwrite replaces it: choose one")
+    if out.exists() and not out.is_dir():
+        raise GrayboxError(f"--out {out} is a file")
     if out.exists() and any(out.iterdir()) and not args.resume:
         if not args.overwrite:
             raise GrayboxError(f"--out {out} exists and is not empty; pass --overwrite to replace")
+        if not any((out / name).exists() for name in RUN_MARKERS):
+            raise GrayboxError(f"--out {out} is not a graybox run folder (none of "
+                               f"{', '.join(RUN_MARKERS)}): refusing to delete it")
         shutil.rmtree(out)
     try:
         (out / "models").mkdir(parents=True, exist_ok=True)

@@ -14,6 +14,8 @@ build it again), and it computes no gradients.
 
 from __future__ import annotations
 
+import copy
+
 import torch
 from torch import nn
 
@@ -73,14 +75,14 @@ class FusedNMOE:
                for m in modes):
             raise GrayboxError("cannot fuse an NMOE whose experts use different normalizers")
         self.nx, self.nu = model.nx, model.nu
-        self.normalizer = norm
+        self.normalizer = copy.deepcopy(norm)
         self.mlp = _stacked_layers([m.experts[0].mlp for m in modes])
         self.gates = _stacked_layers([m.gate.net for m in modes])
         self.white = [(m.experts[1].op, m.experts[1].theta.detach().clone()) for m in modes]
         bank = getattr(modes[0].experts[1], "bank", None)
         shared = all(getattr(m.experts[1], "bank", None) is bank for m in modes)
         self.bank = bank if shared else None
-        self.top = model.gate
+        self.top = copy.deepcopy(model.gate)  # a snapshot, like the weights above
         self.n_modes = len(modes)
 
     @torch.no_grad()

@@ -17,6 +17,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+import zipfile
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -119,15 +120,17 @@ def load_npz(path: str | os.PathLike) -> Dataset:
     """
     path = os.fspath(path)
     try:
-        with np.load(path, allow_pickle=False) as npz:
+        with open(path, "rb") as fh, np.load(fh, allow_pickle=False) as npz:
             missing = [k for k in ("x", "u", "x_next") if k not in npz.files]
             if missing:
                 raise DataError(f"{path}: missing arrays {missing} (has {npz.files})")
             mode = npz["mode"] if "mode" in npz.files else None
             meta = json.loads(str(npz["meta"])) if "meta" in npz.files else {}
             x, u, x_next = npz["x"], npz["u"], npz["x_next"]
-    except (OSError, ValueError) as exc:
-        raise DataError(f"cannot read dataset {path!r}: {exc}") from exc
+    except (OSError, ValueError, TypeError, AttributeError, zipfile.BadZipFile) as exc:
+        raise DataError(f"cannot read dataset {path!r} (an .npz archive): {exc}") from exc
+    if not isinstance(meta, dict):
+        raise DataError(f"{path}: meta must be a JSON object, got {type(meta).__name__}")
     try:
         return Dataset(x, u, x_next, mode, meta)
     except ShapeError as exc:

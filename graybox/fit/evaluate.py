@@ -40,18 +40,27 @@ def model_device(model: Expert) -> torch.device:
 
 @torch.no_grad()
 def predict(model: Expert, x: torch.Tensor, u: torch.Tensor, batch_size: int = 4096):
-    """Return model(x, u) evaluated in eval mode by chunks, shape (N, nx)."""
+    """Return model(x, u) evaluated in eval mode by chunks without gradients, shape (N, nx).
+
+    The model's train/eval mode is restored afterwards.
+    """
+    was_training = model.training
     model.eval()
     dtype, device = model_dtype(model), model_device(model)
     x, u = x.to(device, dtype), u.to(device, dtype)
-    return torch.cat([model(x[i:i + batch_size], u[i:i + batch_size])
-                      for i in range(0, x.shape[0], batch_size)])
+    try:
+        with torch.no_grad():
+            return torch.cat([model(x[i:i + batch_size], u[i:i + batch_size])
+                              for i in range(0, x.shape[0], batch_size)])
+    finally:
+        model.train(was_training)
 
 
 def _rmse(err: torch.Tensor) -> float:
     return float(err.pow(2).mean().sqrt()) if err.numel() else float("nan")
 
 
+@torch.no_grad()
 @torch.no_grad()
 def evaluate(model: Expert, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tensor,
              mode: torch.Tensor | None = None,

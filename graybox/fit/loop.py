@@ -206,8 +206,11 @@ def fit(
         unit="epoch",
         leave=False,
     )
+    already = config.patience is not None and run["bad_epochs"] >= config.patience
+    if already:  # resumed from a fit that had converged: nothing left to train
+        reason = "converged"
     try:
-        while run["epoch"] < config.epochs:
+        while not already and run["epoch"] < config.epochs:
             t0 = time.perf_counter()
             model.train()
             order = train_idx[torch.randperm(len(train_idx), generator=gen).to(device)]

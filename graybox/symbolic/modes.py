@@ -12,9 +12,10 @@ def check_mode(mode: Sequence[str], frame_names: Iterable[str]) -> tuple[str, ..
     """Return ``mode`` as a tuple after checking it names distinct, existing frames."""
     from graybox.errors import FrameNotFound
 
-    mode = tuple(mode)
     if isinstance(mode, str):
-        raise GrayboxError("a contact mode is a tuple of frame names, not a string")
+        raise GrayboxError(f"a contact mode is a tuple of frame names, not a string: use "
+                           f"({mode!r},)")
+    mode = tuple(mode)
     known = set(frame_names)
     for name in mode:
         if name not in known:

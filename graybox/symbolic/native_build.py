@@ -103,11 +103,17 @@ def _build(out_dir: Path, lib: Path, verbose: bool) -> None:
         objects.append(obj)
         cmd = [*common, "-c", str(src / name), "-o", str(obj)]
         procs.append((cmd, subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)))
-    for cmd, proc in procs:
-        out, _ = proc.communicate()
-        if proc.returncode != 0:
-            tail = out.decode(errors="replace")[-4000:]
-            raise CompilerError(f"compiling the extension failed: {' '.join(cmd)}\n{tail}")
+    try:
+        for cmd, proc in procs:
+            out, _ = proc.communicate()
+            if proc.returncode != 0:
+                tail = out.decode(errors="replace")[-4000:]
+                raise CompilerError(f"compiling the extension failed: {' '.join(cmd)}\n{tail}")
+    finally:
+        for _, proc in procs:  # a failure (or Ctrl-C) leaves no compiler running
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
     tmp = lib.with_suffix(f".tmp{os.getpid()}")
     link = [cxx, "-shared", *map(str, objects), "-o", str(tmp),
             f"-L{prefix / 'lib'}", f"-L{casadi_dir}",

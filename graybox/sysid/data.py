@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import torch
 
@@ -17,6 +19,17 @@ def check_widths(data: Dataset, spec: SystemSpec, robot_nx: int, what: str) -> N
         raise DataError(f"{what}: x has width {data.x.shape[1]} and u {data.u.shape[1]}, but "
                         f"{spec.name} has nx = {robot_nx} ([q; v]) and nu = {nu} "
                         f"({', '.join(spec.actuated_joints)})")
+    if data.mode is not None and ((data.mode < -1) | (data.mode >= len(spec.modes))).any():
+        raise DataError(f"{what}: mode labels must lie in [-1, {len(spec.modes) - 1}] "
+                        f"({', '.join(spec.mode_names)}); got {sorted(set(data.mode.tolist()))}")
+    dt = data.meta.get("dt")
+    if dt is not None and not math.isclose(float(dt), spec.simulation.dt, rel_tol=1e-9):
+        raise DataError(f"{what}: the data's dt is {dt} s but {spec.name}'s is "
+                        f"{spec.simulation.dt} s")
+    names = data.meta.get("mode_names")
+    if names is not None and data.mode is not None and list(names) != list(spec.mode_names):
+        raise DataError(f"{what}: the data's modes {list(names)} are not {spec.name}'s "
+                        f"{list(spec.mode_names)}")
 
 
 def nonfinite_rows(data: Dataset) -> np.ndarray:

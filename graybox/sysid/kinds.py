@@ -55,7 +55,14 @@ def build_model(kind: str, spec: SystemSpec, normalizer: Normalizer, *, ops: Seq
     """
     check_kinds([kind])
     nx, nu = normalizer.nx, normalizer.nu
-    net, gate = spec.networks, spec.networks.gate_hidden[0] if spec.networks.gate_hidden else 0
+    net = spec.networks
+    if net.activation != "elu":
+        raise GrayboxError(f"{spec.name}: networks.activation {net.activation!r} is not "
+                           "supported; the paper's networks use 'elu'")
+    if len(net.gate_hidden) > 1:
+        raise GrayboxError(f"{spec.name}: networks.gate_hidden has {len(net.gate_hidden)} "
+                           "layers; gates have one hidden layer (the paper's FC(16, softmax))")
+    gate = net.gate_hidden[0] if net.gate_hidden else 0
     if kind in WHITE_BOX_KINDS:
         if not ops or theta_init is None:
             raise GrayboxError(f"{kind} needs the white-box ops and an initial theta")

@@ -19,7 +19,7 @@ from graybox.sysid.whitebox import build_white_box
 def recipe(spec: SystemSpec) -> dict:
     """Return how to rebuild ``spec``: its TOML path, or the URDF-only defaults' arguments."""
     if spec.path:
-        return {"spec": spec.path}
+        return {"spec": str(Path(spec.path).resolve()), "spec_hash": spec.hash}
     return {"urdf": spec.urdf, "contacts": list(spec.contact_frames),
             "actuated": list(spec.actuated_joints), "dt": spec.simulation.dt, "name": spec.name}
 
@@ -84,7 +84,10 @@ def load(run: str | Path, kind: str = "nmoe", device: str | torch.device = "cpu"
     path = path if path.is_file() else path / "models" / f"{kind}.pt"
     if not path.is_file():
         raise GrayboxError(f"no fitted model at {path}")
-    state = torch.load(path, map_location="cpu", weights_only=False)
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # a corrupt or foreign file: pickle and zip errors vary
+        raise GrayboxError(f"cannot read the fitted model {path}: {exc}") from None
     spec = spec_of(state["recipe"])
     device = torch.device(device)
     backend = backend or ("c" if device.type == "cpu" else "torch")
@@ -95,5 +98,9 @@ def load(run: str | Path, kind: str = "nmoe", device: str | torch.device = "cpu"
         theta = torch.zeros(params.size, dtype=torch.float64)
     module = build_model(state["kind"], spec, Normalizer(state["nx"], state["nu"]), ops=ops,
                          params=params, theta_init=theta)
-    module.load_state_dict(state["state_dict"])
+    try:
+        module.load_state_dict(state["state_dict"])
+    except RuntimeError as exc:
+        raise GrayboxError(f"{path} does not fit {spec.name}'s current spec (did its modes or "
+                           f"networks change since the run?): {str(exc).splitlines()[0]}") from None
     return FittedModel(module.to(device).eval(), state["kind"], spec)

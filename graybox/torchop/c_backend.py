@@ -214,7 +214,6 @@ class _CFunction(torch.autograd.Function):
     @torch.autograd.function.once_differentiable
     def backward(ctx, *grads):
         xs = ctx.saved_tensors
-        ybars = [g if g is not None else torch.zeros(1) for g in grads]
         ybars = [torch.zeros(ctx.op.signature.out_dims[j] if ctx.batch is None
                              else (ctx.batch, ctx.op.signature.out_dims[j]), dtype=torch.float64)
                  if grads[j] is None else grads[j] for j in range(len(grads))]

@@ -29,6 +29,8 @@ class Signature:
         for kind, n, sp in [("input", i, fn.sparsity_in(i)) for i in range(fn.n_in())] + [
             ("output", i, fn.sparsity_out(i)) for i in range(fn.n_out())
         ]:
+            if kind == "input" and sp.nnz() != sp.numel():
+                raise GrayboxError(f"{fn.name()}: input {n} is sparse; use dense inputs")
             if sp.size2() != 1 and sp.size1() * sp.size2() != 0:
                 raise GrayboxError(
                     f"{fn.name()}: {kind} {n} must be a column vector, "

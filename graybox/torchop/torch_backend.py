@@ -169,6 +169,10 @@ class TorchOp:
     def __init__(self, fn: cs.Function):
         self.signature = Signature.of(fn)
         self.fn = fn  # the casadi Function this op evaluates
+        if fn.is_a("SXFunction"):  # outputs by row, not by nonzero: densify them
+            ins = fn.sx_in()
+            fn = cs.Function(fn.name(), ins, [cs.densify(o) for o in fn.call(ins)],
+                             fn.name_in(), fn.name_out())
         namespace = dict(_RUNTIME, torch=torch, float=float)
         exec(compile(translate(fn), f"<graybox-torch:{fn.name()}>", "exec"), namespace)
         self._run = namespace["run"]
