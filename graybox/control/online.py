@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from graybox.atomic import atomic_write
 from graybox.control.mppi import Controller, TruthDynamics, make_controller
 from graybox.data import Dataset, collect, load_npz, save_npz
 from graybox.envs.system_env import SystemEnv
@@ -286,12 +287,12 @@ def _save(out: Path, identity: dict, rows: list[dict], buffer, learner) -> None:
 
 def write_csv(path: Path, rows: list[dict]) -> None:
     """Write the episode rows (:data:`COLUMNS`) to ``path`` atomically."""
-    tmp = path.with_name(f".{path.name}.tmp")
-    with open(tmp, "w", newline="") as fh:
+    def write(fh) -> None:
         writer = csv.DictWriter(fh, fieldnames=COLUMNS)
         writer.writeheader()
         writer.writerows(rows)
-    tmp.replace(path)
+
+    atomic_write(path, write, text=True)
 
 
 def plot_learning_curve(rows: list[dict], path: Path) -> None:

@@ -16,7 +16,6 @@ from __future__ import annotations
 
 import json
 import os
-import tempfile
 import zipfile
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -24,6 +23,7 @@ from typing import Any
 
 import numpy as np
 
+from graybox.atomic import atomic_write
 from graybox.errors import DataError, ShapeError
 
 
@@ -96,20 +96,12 @@ def save_npz(path: str | os.PathLike, dataset: Dataset) -> None:
     if dataset.mode is not None:
         arrays["mode"] = dataset.mode
     arrays["meta"] = np.array(json.dumps(dict(dataset.meta), sort_keys=True))
+    if not os.path.isdir(folder):
+        raise DataError(f"cannot write {path!r}: no such folder")
     try:
-        fd, tmp = tempfile.mkstemp(dir=folder, prefix=".tmp-", suffix=".npz")
+        atomic_write(path, lambda fh: np.savez(fh, **arrays))
     except OSError as exc:
         raise DataError(f"cannot write {path!r}: {exc.strerror}") from exc
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            np.savez(fh, **arrays)
-        os.replace(tmp, path)
-    except BaseException as exc:
-        if os.path.exists(tmp):
-            os.remove(tmp)
-        if isinstance(exc, OSError):
-            raise DataError(f"cannot write {path!r}: {exc.strerror}") from exc
-        raise
 
 
 def load_npz(path: str | os.PathLike) -> Dataset:

@@ -2,12 +2,11 @@
 
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import torch
 
+from graybox.atomic import atomic_write
 from graybox.errors import GrayboxError
 
 LAST = "last.pt"  # the resume point: the state after the last completed epoch
@@ -18,17 +17,7 @@ def save_atomic(payload: dict, path: str | Path) -> Path:
     """Write ``payload`` with torch.save so that ``path`` is either the old or the new file."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            torch.save(payload, f)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
-    return path
+    return atomic_write(path, lambda f: torch.save(payload, f))
 
 
 def load(path: str | Path) -> dict:

@@ -19,28 +19,19 @@ from __future__ import annotations
 
 import json
 import math
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
 import torch
 
+from graybox.atomic import atomic_write
 from graybox.errors import GrayboxError
 
 
 def write_json_atomic(path: Path, payload: dict) -> None:
-    """Write ``payload`` as JSON to ``path`` through a temporary file and os.replace."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=".json")
-    try:
-        with os.fdopen(fd, "w") as fh:
-            json.dump(_plain(payload), fh, indent=2, sort_keys=False)
-            fh.write("\n")
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.remove(tmp)
+    """Write ``payload`` as JSON to ``path`` atomically."""
+    text = json.dumps(_plain(payload), indent=2, sort_keys=False) + "\n"
+    atomic_write(path, lambda fh: fh.write(text), text=True)
 
 
 def _plain(obj):
@@ -125,9 +116,11 @@ def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> 
             for joint in robot.joints:
                 if joint.parent in body and joint.origin is not None:
                     joint.origin = _scaled_origin(joint.origin, ratio)
-    tmp = dst.with_suffix(".tmp")
-    urdf.write_xml_file(str(tmp))
-    os.replace(tmp, dst)
+    from lxml import etree
+
+    xml = etree.tostring(urdf.write_xml(), xml_declaration=True, pretty_print=True,
+                         encoding="UTF-8")
+    atomic_write(dst, lambda fh: fh.write(xml))
 
 
 def _fused_links(robot, link: str) -> set[str]:
