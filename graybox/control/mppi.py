@@ -84,7 +84,9 @@ class Controller:
     def act(self, x: np.ndarray) -> np.ndarray:
         """Return the input u, shape (nu,), for the state x, shape (nx,); may be non-finite."""
         state = torch.as_tensor(np.asarray(x, dtype=float), dtype=self.mppi.dtype)
-        with torch.random.fork_rng(devices=[]), torch.no_grad():
+        device = self.mppi.U.device
+        devices = [device] if device.type == "cuda" else []  # restore the GPU's RNG too
+        with torch.random.fork_rng(devices=devices), torch.no_grad():
             torch.manual_seed(int(self._rng.integers(2**63 - 1)))
             a = self.mppi.command(state)
         return a.detach().cpu().double().numpy().reshape(-1) * self.u_limit

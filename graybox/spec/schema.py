@@ -148,7 +148,9 @@ class ParametersSpec:
     Attributes:
         masses: link names whose masses are trainable, or True for every moving link.
         lengths: link names whose lengths are trainable.
-        initial_error: relative error of the initial guess (0.5: within ±50 %).
+        initial_error: relative error of the initial guess (0.5: within ±50 %). For an entry
+            whose nominal value is 0 (the cart's rail tilt, in rad) it is the absolute
+            half-width of the initial draw instead (0.5: within ±0.5 rad).
         wall_stiffness, wall_damping, rail_angle: cart-only trainable flags.
     """
 

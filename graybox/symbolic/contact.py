@@ -47,7 +47,10 @@ def projected_acceleration(ddq_free, minv_jt, jc, jdot_v, damping: float = DEFAU
 
 @dataclass(frozen=True)
 class CompliantContact:
-    """A one-sided spring-damper surface touched by a frame, active in the modes that list it.
+    """A spring-damper surface touched by a frame, acting in the modes that list it.
+
+    The white box applies it throughout such a mode (it pulls too when the frame is outside;
+    the top gate decides where the mode holds); only the simulator's wall is one-sided.
 
     The surface is {p : normal . p = offset} in the world; the force on the frame is
     F = k (offset - normal . p) - b (normal . v) along ``normal`` (the paper's elastic wall:

@@ -38,7 +38,8 @@ def _take(rc: int, out: ctypes.c_void_p) -> str:
 
 
 def rigid_body_function(model: pin.Model, frame_ids: Sequence[int]) -> cs.Function:
-    """Return ``rigid_body(q, v, tau, p) -> (M, nle, ddq, Minv, J, Jdot_v, frame_pos)``.
+    """Return ``rigid_body(q, v, tau, p) -> (M, nle, ddq, Minv, J, Jdot_v, frame_pos, ddq_chol,
+    Minv_Jt)``.
 
     See ``native/api.cpp`` for the layout of ``p``; frame quantities are LOCAL_WORLD_ALIGNED,
     six rows (linear, angular) per frame in ``J`` and ``Jdot_v``.
