@@ -105,3 +105,18 @@ def test_atomic_write_gives_ordinary_permissions_and_no_leftovers(tmp_path):
     finally:
         os.umask(mask)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["r.json"]
+
+
+def test_internal_errors_are_one_line_with_exit_1(monkeypatch, capsys):
+    """An unexpected exception prints one line (no traceback) and exits 1; --debug re-raises."""
+    import graybox.verify as verify
+
+    def boom(*args, **kwargs):
+        raise RuntimeError("kaput\nsecond line")
+
+    monkeypatch.setattr(verify, "verify_robot", boom)
+    assert main(["verify", "double_pendulum", "--n", "1"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "RuntimeError: kaput" in err[0] and "--debug" in err[0]
+    with pytest.raises(RuntimeError):
+        main(["--debug", "verify", "double_pendulum", "--n", "1"])
