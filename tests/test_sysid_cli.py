@@ -319,3 +319,15 @@ def test_resume_continues_an_interrupted_run(tmp_path, monkeypatch):
     report = json.loads((out / "report.json").read_text())
     assert calls[-1] is True and "interrupted" not in report
     assert report["models"]["bb"]["epochs"] == 4  # 2 before the interrupt, 2 after resuming
+
+
+def test_torch_backend_run_matches_the_c_backend(tmp_path):
+    """--backend torch (the GPU path, on the CPU here) gives the C backend's results."""
+    results = {}
+    for backend in ("c", "torch"):
+        out = tmp_path / backend
+        code, _, err = run_cli(["sysid", CART, "--out", str(out), *TINY, "--epochs", "3",
+                                "--models", "mwb", "--backend", backend])
+        assert code == 0, err
+        results[backend] = json.loads((out / "report.json").read_text())["models"]["mwb"]
+    assert results["torch"]["test_rmse"] == pytest.approx(results["c"]["test_rmse"], rel=1e-9)
