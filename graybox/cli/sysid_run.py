@@ -132,8 +132,7 @@ def execute(args, out=sys.stdout) -> int:
     for kind, model in result.models.items():
         save_model(out_dir / "models" / f"{kind}.pt", kind, model, recipe(spec))
     if result.white is not None:
-        wb_kind = "nmoe" if "nmoe" in result.models else next(
-            (k for k in result.models if k == "mwb"), None)
+        wb_kind = next((k for k in ("nmoe", "mwb") if k in result.models), None)
         if wb_kind is not None:
             table = report["models"][wb_kind]["parameters"]
             values = [table[n]["identified"] for n in result.white.params.names]

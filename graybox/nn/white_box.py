@@ -51,6 +51,7 @@ class WhiteBoxExpert(Expert):
         self.params = params
         self.param_names = tuple(param_names)
         self.theta = nn.Parameter(theta)
+        self.bank, self.index = None, 0  # see share()
 
     def share(self, bank, index: int) -> None:
         """Evaluate through ``bank`` (all modes in one op), taking its mode ``index``.
@@ -63,7 +64,7 @@ class WhiteBoxExpert(Expert):
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return x_next, shape (B, nx), in x's dtype."""
         self.check_inputs(x, u)
-        if getattr(self, "bank", None) is not None:
+        if self.bank is not None:
             return self.bank(x, u, self.theta)[..., self.index, :]
         return self.op(x, u.to(x.dtype), self.theta.to(x.dtype))
 

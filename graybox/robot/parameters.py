@@ -206,22 +206,21 @@ def build_parameter_set(
         return [joint_of[c] for c in choice]
 
     names, nominal, kinds = [], [], []
+
+    def add(name: str, value: float, kind: str) -> None:
+        names.append(name), nominal.append(float(value)), kinds.append(kind)
+
     inertia_joints = pick(inertias, "inertias")
     for j in pick(masses, "masses"):
         if j in inertia_joints:
             continue
         if model.inertias[j].mass <= 0:
             raise GrayboxError(f"link {bodies[j]!r} has zero mass: it cannot be scaled")
-        (
-            names.append(f"mass:{bodies[j]}"),
-            nominal.append(model.inertias[j].mass),
-            kinds.append("mass"),
-        )
+        add(f"mass:{bodies[j]}", model.inertias[j].mass, "mass")
     for j in pick(list(lengths), "lengths"):
         if j in inertia_joints:
             raise GrayboxError(f"link {bodies[j]!r}: choose either its length or its inertia")
-        names.append(f"length:{bodies[j]}"), nominal.append(link_length(model, j))
-        kinds.append("length")
+        add(f"length:{bodies[j]}", link_length(model, j), "length")
     for j in inertia_joints:
         try:
             coords = pi_to_log_cholesky(model.inertias[j].toDynamicParameters())
@@ -230,17 +229,13 @@ def build_parameter_set(
                 f"link {bodies[j]!r}: {exc}; it cannot be an inertia parameter"
             ) from None
         for k in range(10):
-            (
-                names.append(f"inertia:{bodies[j]}:{k}"),
-                nominal.append(coords[k]),
-                kinds.append("inertia"),
-            )
+            add(f"inertia:{bodies[j]}:{k}", coords[k], "inertia")
     for axis in gravity:
         if axis not in ("roll", "pitch"):
             raise GrayboxError(f"gravity tilt axis must be 'roll' or 'pitch', got {axis!r}")
-        names.append(f"gravity:{axis}"), nominal.append(0.0), kinds.append("gravity")
+        add(f"gravity:{axis}", 0.0, "gravity")
     for name, value in (extra or {}).items():
-        names.append(name), nominal.append(float(value)), kinds.append("scalar")
+        add(name, value, "scalar")
     if len(set(names)) != len(names):
         raise GrayboxError(f"duplicated parameter names: {names}")
     return ParameterSet(

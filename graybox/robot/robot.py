@@ -159,7 +159,7 @@ class Robot:
             compliant: spring-damper surfaces acting in this mode.
             damping: Tikhonov term of the contact solve (see graybox.symbolic.contact).
         """
-        fn, _ = self._ddq_builder(contact, params, rows, compliant, damping)
+        fn = self._ddq_builder(contact, params, rows, compliant, damping)
         q, v = cs.SX.sym("q", self.nq), cs.SX.sym("v", self.nv)
         tau, theta = cs.SX.sym("tau", self.nv), cs.SX.sym("theta", _n_theta(params))
         ddq = fn(q, v, tau, theta)
@@ -186,7 +186,7 @@ class Robot:
                                    f"{', '.join(self.joint_names)}")
             if self._model.joints[self._model.getJointId(joint)].nv != 1:
                 raise GrayboxError(f"actuated joint {joint!r} must have one degree of freedom")
-        ddq_of, _ = self._ddq_builder(contact, params, rows, compliant, damping)
+        ddq_of = self._ddq_builder(contact, params, rows, compliant, damping)
         st = selection_matrix(self._model, actuated)
         return step_function(name, self._model, self.integrate_function(), ddq_of, st,
                              _n_theta(params), dt)
@@ -199,10 +199,10 @@ class Robot:
         surfaces = [(self.frame_id(c.frame), c) for c in compliant]
 
         def ddq_of(q, v, tau, theta):
-            return forward_dynamics_expr(self._model, self.rigid_body, q, v, tau, theta, params,
-                                         ids, rows, surfaces, damping)
+            return forward_dynamics_expr(self.rigid_body, q, v, tau, theta, params, ids, rows,
+                                         surfaces, damping)
 
-        return ddq_of, params
+        return ddq_of
 
 
 def _n_theta(params: ParameterSet | None) -> int:

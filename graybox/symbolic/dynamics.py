@@ -24,7 +24,6 @@ RigidBodyFactory = Callable[[Sequence[int]], cs.Function]
 
 
 def forward_dynamics_expr(
-    model: pin.Model,
     rigid_body: RigidBodyFactory,
     q, v, tau, theta,
     params: ParameterSet,

@@ -7,7 +7,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import casadi as cs
-import numpy as np
 
 from graybox.robot import ParameterSet, Robot
 from graybox.spec.schema import SystemSpec
@@ -89,7 +88,3 @@ def _identifier(text: str) -> str:
     out = re.sub(r"\W", "_", text)
     return out if out[:1].isalpha() else f"f_{out}"
 
-
-def true_parameters(spec: SystemSpec, params: ParameterSet) -> np.ndarray:
-    """Return the simulator's values of the trainable parameters (it uses the same URDF)."""
-    return params.nominal.copy()
