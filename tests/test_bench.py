@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import csv
 import logging
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from graybox.bench import figures
@@ -168,3 +170,43 @@ def test_a_failing_task_is_reported_after_the_others_finish(local_ray):
         run_tasks([(halve, ("a", 2)), (halve, ("bad", -1)), (halve, ("c", 4))],
                   lambda i, v: got.__setitem__(i, v), max_in_flight=2)
     assert got == {0: 1.0, 2: 2.0}
+
+
+MBRL_TINY = ["--systems", "cart_elastic_wall", "--models", "mwb,truth", "--seeds", "2",
+             "--episodes", "2", "--episode-steps", "4", "--horizon", "3", "--samples", "4",
+             "--fit-steps", "10", "--refit-steps", "3", "--initial-samples", "32",
+             "--no-progress"]
+
+
+def test_mbrl_study_gathers_every_run_then_rerun_skips(local_ray, tmp_path, capsys):
+    """The study runs each (model, seed) once, gathers the rows, summarizes against the truth,
+    and a rerun skips every finished run."""
+    from graybox.bench import mbrl_figure
+
+    out = tmp_path / "mbrl"
+    assert main(["bench", "mbrl", *MBRL_TINY, "--out", str(out)]) == 0
+    assert "4 runs done, 0 skipped" in capsys.readouterr().out
+    with open(out / "results.csv") as fh:
+        rows = list(csv.DictReader(fh))
+    assert {(r["model"], r["seed"], r["episode"]) for r in rows} == {
+        (m, s, e) for m in ("mwb", "truth") for s in "01" for e in "01"}
+    assert all(int(r["steps"]) == 4 for r in rows)
+    summary = {r["model"]: r for r in mbrl_figure.summary(out / "results.csv")}
+    truth_final = np.mean([float(r["return"]) for r in rows
+                           if r["model"] == "truth" and r["episode"] == "1"])
+    assert summary["truth"]["final_mean"] == pytest.approx(truth_final)
+    assert summary["truth"]["final_vs_truth"] == pytest.approx(1.0)
+    assert summary["mwb"]["seeds"] == 2 and summary["mwb"]["episodes"] == 2
+    assert (out / "mbrl.png").stat().st_size > 0 and (out / "summary.csv").is_file()
+    before = (out / "results.csv").read_text()
+    assert main(["bench", "mbrl", *MBRL_TINY, "--out", str(out)]) == 0
+    assert "0 runs done, 4 skipped" in capsys.readouterr().out
+    assert (out / "results.csv").read_text() == before
+
+
+@pytest.mark.parametrize("args", [["--models", "bogus"], ["--systems", "nope"],
+                                  ["--seeds", "0"], ["--episodes", "0"]])
+def test_mbrl_study_bad_arguments_exit_2(tmp_path, capsys, args):
+    out = ["--out", str(tmp_path / "m"), "--no-progress"]
+    assert main(["bench", "mbrl", *args, *out]) == 2
+    assert capsys.readouterr().err.count("\n") == 1

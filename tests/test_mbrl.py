@@ -122,3 +122,36 @@ def test_spec_without_mppi_exits_2(tmp_path, capsys):
     spec.write_text(head + tail[tail.index("[reward]"):])
     assert main(["mbrl", str(spec), "--model", "bb", "--out", str(tmp_path / "run"), *TINY]) == 2
     assert "mppi" in capsys.readouterr().err
+
+
+def test_running_cost_penalizes_speeds_beyond_the_bound_and_nonfinite_states():
+    from graybox.control.mppi import NONFINITE_COST, SPEED_PENALTY, running_cost, speed_limits
+    from graybox.sim import Simulator
+
+    spec = load_spec("models/reacher.toml")
+    env = SystemEnv(spec)
+    v_max = speed_limits(spec, Simulator(spec, effects=False).joint_names)
+    np.testing.assert_allclose(v_max, [10.0, 10.0])  # 2 x the sampling range of +-5 rad/s
+    cost = running_cost(env.reward_fn, v_max)
+    x = torch.tensor([[0.3, 0.2, 1.0, -9.9], [0.3, 0.2, 20.0, 0.0], [0.3, 0.2, np.nan, 0.0]],
+                     dtype=torch.float64)
+    c = cost(x, torch.zeros(3, 2, dtype=torch.float64))
+    reward = env.reward_fn.torch(x[:2])
+    assert c[0] == pytest.approx(-float(reward[0]))  # inside the bound: the reward alone
+    assert c[1] == pytest.approx(-float(reward[1]) + SPEED_PENALTY * 1.0)  # 2x the bound
+    assert c[2] == NONFINITE_COST
+
+
+def test_batched_truth_matches_the_simulator_row_by_row():
+    """The mujoco.rollout path equals Simulator.step per row (Hopper, contacts in the batch)."""
+    from graybox.data import collect
+
+    spec = load_spec("models/hopper.toml")
+    data = collect(spec, 64, seed=3)
+    truth = TruthDynamics(spec)
+    x, u = torch.tensor(data.x), torch.tensor(data.u)
+    x[5, 0] = np.nan  # a non-finite row gives NaN and leaves the others alone
+    batched = truth(x, u)
+    assert torch.isnan(batched[5]).all()
+    keep = torch.arange(64) != 5
+    np.testing.assert_array_equal(batched[keep].numpy(), data.x_next[keep.numpy()])

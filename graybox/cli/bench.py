@@ -42,6 +42,24 @@ def register(sub: argparse._SubParsersAction) -> None:
     _common(g)
     g.set_defaults(handler=run_gating)
 
+    m = studies.add_parser("mbrl", help="MPPI on online-refitted models (paper, figure 5)",
+                           description="Run `graybox mbrl` for each system, model and seed as "
+                           "Ray tasks, with the study's reduced per-system settings "
+                           "(graybox.bench.mbrl.STUDY). Run folders go to --out/runs/ and "
+                           "resume; results.csv, mbrl.png and summary.csv go to --out.")
+    m.add_argument("--systems", default="reacher,cart_elastic_wall,hopper,half_cheetah")
+    m.add_argument("--models", default="nmoe,bb,mbb,mwb,truth", help="comma-separated models")
+    m.add_argument("--seeds", type=int, default=5, help="seeds 0..N-1 (5)")
+    m.add_argument("--out", default="results/mbrl")
+    m.add_argument("--address", default=None, help="Ray cluster address (default: local Ray)")
+    m.add_argument("--workers", type=int, default=None, help="at most N runs at once")
+    m.add_argument("--no-progress", action="store_true", help="no progress bar")
+    small = m.add_argument_group("overrides of the study's settings, for every system")
+    for name in ("episodes", "episode-steps", "horizon", "samples", "refit-steps",
+                 "fit-steps", "initial-samples"):
+        small.add_argument(f"--{name}", type=int, default=None)
+    m.set_defaults(handler=run_mbrl)
+
 
 def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--address", default=None,
@@ -95,4 +113,33 @@ def run_gating(args: argparse.Namespace) -> int:
                parts=_names(args.parts), progress=not args.no_progress, log=_log)
     print(f"gating: {s.fitted} fits, {s.skipped} skipped; results in {args.out}"
           + "".join(f"; figure {p}" for p in s.figures))
+    return 0
+
+
+def run_mbrl(args: argparse.Namespace) -> int:
+    from graybox.bench import mbrl_figure
+    from graybox.bench.figures import write_table
+    from graybox.bench.mbrl import OVERRIDABLE, mbrl_study
+    from graybox.bench.sweep import spec_path
+
+    if args.seeds < 1:
+        raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
+    if args.workers is not None and args.workers < 1:
+        raise UsageError(f"--workers must be >= 1, got {args.workers}")
+    systems = _names(args.systems)
+    for system in systems:
+        spec_path(system)
+    overrides = {k: getattr(args, k) for k in OVERRIDABLE}
+    ran, skipped = mbrl_study(args.out, systems, _names(args.models), list(range(args.seeds)),
+                              address=args.address, workers=args.workers,
+                              progress=not args.no_progress, log=_log, **overrides)
+    from pathlib import Path
+
+    out = Path(args.out)
+    png = mbrl_figure.figure(out / "results.csv", out / "mbrl.png")
+    rows = mbrl_figure.summary(out / "results.csv")
+    if rows:
+        write_table(out / "summary.csv", {k: [r[k] for r in rows] for k in rows[0]})
+    print(f"mbrl: {ran} runs done, {skipped} skipped; results in {out}/results.csv"
+          + (f"; figure {png}" if png else ""))
     return 0

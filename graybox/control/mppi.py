@@ -19,6 +19,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
+import mujoco
 import numpy as np
 import torch
 from pytorch_mppi import MPPI
@@ -36,7 +37,10 @@ Dynamics = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 class TruthDynamics:
     """The ground truth as an MPPI model: a Simulator stepped from each of the K rows.
 
-    Rows whose state or input is not finite give NaN without stepping MuJoCo.
+    Rows whose state or input is not finite give NaN without stepping MuJoCo. Systems without
+    a wall step all K rows in one ``mujoco.rollout`` call (one thread; the same physics as
+    ``Simulator.step``, 1.5x faster than a Python loop on the Hopper); the wall's force is
+    applied between ``mj_step1`` and ``mj_step2``, so the cart loops.
 
     Args:
         spec: the system spec.
@@ -45,15 +49,34 @@ class TruthDynamics:
 
     def __init__(self, spec: SystemSpec, *, effects: bool = True):
         self.sim = Simulator(spec, effects=effects)
+        self._batched = spec.wall is None
 
     def __call__(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         xs, us = x.detach().cpu().double().numpy(), u.detach().cpu().double().numpy()
         out = np.full_like(xs, np.nan)
-        for k in range(xs.shape[0]):
-            if np.all(np.isfinite(xs[k])) and np.all(np.isfinite(us[k])):
+        ok = np.isfinite(xs).all(-1) & np.isfinite(us).all(-1)
+        if self._batched and ok.any():
+            out[ok] = self._rollout(xs[ok], us[ok])
+        else:
+            for k in np.flatnonzero(ok):
                 self.sim.set_state(xs[k])
                 out[k] = self.sim.step(us[k])
         return torch.from_numpy(out).to(device=x.device, dtype=x.dtype)
+
+    def _rollout(self, xs: np.ndarray, us: np.ndarray) -> np.ndarray:
+        """Step every row for ``dt`` with ``mujoco.rollout``; return the next states."""
+        from mujoco import rollout
+
+        sim = self.sim
+        m, nq, nv = sim.model, sim.nq, sim.nv
+        spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
+        state0 = np.zeros((len(xs), mujoco.mj_stateSize(m, spec)))
+        state0[:, 1:1 + nq + nv] = xs  # [time, qpos, qvel, act, ...]; time 0, no act
+        ctrl = np.repeat((us / sim._gear)[:, None, :], sim.spec.simulation.substeps, axis=1)
+        states, _ = rollout.rollout(m, sim.data, state0, ctrl,
+                                    nstep=sim.spec.simulation.substeps,
+                                    initial_warmstart=np.zeros((len(xs), nv)))
+        return states[:, -1, 1:1 + nq + nv]
 
 
 def model_dynamics(model) -> Dynamics:
@@ -92,9 +115,45 @@ class Controller:
         return a.detach().cpu().double().numpy().reshape(-1) * self.u_limit
 
 
-def running_cost(reward: Reward) -> Callable[[torch.Tensor, torch.Tensor], torch.Tensor]:
-    """Return MPPI's running cost: ``-reward(x_next)``, 0 for a non-finite rollout state."""
-    return lambda x, u: -reward.torch(x, u)
+SPEED_PENALTY = 10.0  # cost per step of a velocity at twice its bound (see running_cost)
+NONFINITE_COST = 1e3  # cost per step of a non-finite planned state (a blown-up rollout)
+
+
+def speed_limits(spec: SystemSpec, joint_names) -> np.ndarray:
+    """Return the planning speed bound per velocity coordinate: ``spec.mppi.speed_bound`` times
+    the largest magnitude of the joint's sampling velocity range (inf where it has none)."""
+    span = np.array([max(map(abs, spec.sampling.v.get(j, (0.0, 0.0)))) for j in joint_names])
+    return np.where(span > 0, spec.mppi.speed_bound * span, np.inf)
+
+
+def running_cost(reward: Reward, v_max: np.ndarray | None = None
+                 ) -> Callable[[torch.Tensor, torch.Tensor], torch.Tensor]:
+    """Return MPPI's running cost of a planned state ``x`` (the state after the step).
+
+    The cost is ``-reward(x) + SPEED_PENALTY · Σ_j relu(|v_j| / v_max_j - 1)²`` over the
+    velocity coordinates ``v = x[-len(v_max):]``; a non-finite state costs
+    :data:`NONFINITE_COST`, more than any finite one.
+
+    The speed term is graybox's, not the paper's: a learned model is only trusted near its
+    data, and without the term MPPI exploited model errors at speeds far outside it (the
+    Reacher planned 32 rad/s against data of ±5 rad/s, and its return collapsed to 0).
+    """
+    nv = 0 if v_max is None else len(v_max)
+    if v_max is None:
+        v_max = np.zeros(0)
+    finite = torch.tensor(np.isfinite(v_max))
+    limit = torch.tensor(np.where(np.isfinite(v_max), v_max, 1.0))
+
+    def cost(x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
+        c = -reward.torch(x, u)
+        if nv:
+            lim, mask = limit.to(x), finite.to(x.device)
+            excess = torch.relu(x[..., -nv:].abs() / lim - 1.0) * mask
+            c = c + SPEED_PENALTY * excess.pow(2).sum(-1)
+        return torch.where(torch.isfinite(x).all(-1) & torch.isfinite(c), c,
+                           torch.full_like(c, NONFINITE_COST))
+
+    return cost
 
 
 def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
@@ -122,7 +181,8 @@ def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
                          and m.noise > 0):
         raise GrayboxError(f"{spec.name}: the spec has no usable [mppi] settings (horizon, "
                            "samples, temperature, noise)")
-    state_names = Simulator(spec, effects=False).state_names
+    sim = Simulator(spec, effects=False)
+    state_names = sim.state_names
     if reward is None:
         from graybox.sysid.whitebox import spec_robot
 
@@ -143,7 +203,8 @@ def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
     T = int(horizon or m.horizon)
     K = int(samples or m.samples)
     sigma = m.noise * torch.eye(nu, dtype=dtype)
-    mppi = MPPI(fn, running_cost(reward), len(state_names), noise_sigma=sigma, num_samples=K,
+    mppi = MPPI(fn, running_cost(reward, speed_limits(spec, sim.joint_names)),
+                len(state_names), noise_sigma=sigma, num_samples=K,
                 horizon=T, device=device, lambda_=m.temperature,
                 u_min=-torch.ones(nu, dtype=dtype), u_max=torch.ones(nu, dtype=dtype),
                 u_scale=scale, U_init=torch.zeros(T, nu, dtype=dtype, device=device))

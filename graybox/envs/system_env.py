@@ -9,7 +9,9 @@ Start states: a nominal state plus uniform noise of ``±init_noise`` on every co
 (positions [rad or m] and velocities), drawn with the env's ``np_random``:
 
 - Reacher: the arm stretched along +x at rest (q = 0);
-- cart: at rest against the wall's surface (slider = 0 touches it);
+- cart: at rest 0.3 m up the rail (:data:`START`; slider = 0 touches the wall), so that it
+  falls onto the wall and can pump energy from its bounce (from rest on the wall, with its
+  3 N below gravity's 4.9 N, even the truth model's MPPI found no way up in 300 steps);
 - Hopper, HalfCheetah: joints at 0, at rest, the height joint solved after the noise so that
   the lowest contact point (frame minus its collision sphere) touches the floor.
 
@@ -37,6 +39,7 @@ EPISODE_STEPS = {"reacher": 200, "cart_elastic_wall": 300, "hopper": 300, "half_
 DEFAULT_EPISODE_STEPS = 200
 INIT_NOISE = {"reacher": 0.1, "cart_elastic_wall": 0.01, "hopper": 0.005, "half_cheetah": 0.005}
 DEFAULT_INIT_NOISE = 0.01
+START = {"cart_elastic_wall": {"slider": 0.3}}  # nominal joint positions other than 0
 
 
 def resolve_spec(spec: SystemSpec | str | Path) -> SystemSpec:
@@ -92,6 +95,9 @@ class SystemEnv(gym.Env):
             float(m.geom_size[g, 0].max()) if (g := np.flatnonzero(
                 m.geom_bodyid == m.body(frame).id)).size else 0.0
             for frame in self.system.contact_frames])
+        self._start = np.zeros(self.sim.nx)
+        for joint, value in START.get(name, {}).items():
+            self._start[joints.index(joint)] = value
         self._steps = 0
 
     def contact_clearance(self, q: np.ndarray) -> float:
@@ -105,7 +111,7 @@ class SystemEnv(gym.Env):
 
     def nominal_state(self) -> np.ndarray:
         """Return the noise-free start state, shape (nx,)."""
-        return self._place(np.zeros(self.sim.nx))
+        return self._place(self._start.copy())
 
     def _place(self, x: np.ndarray) -> np.ndarray:
         if self._height is not None:
@@ -121,7 +127,7 @@ class SystemEnv(gym.Env):
             x = np.array(options["state"], dtype=np.float64)
         else:
             noise = self.np_random.uniform(-self.init_noise, self.init_noise, self.sim.nx)
-            x = self._place(noise)
+            x = self._place(self._start + noise)
         self.sim.set_state(x)
         self._steps = 0
         return self.sim.get_state(), {}

@@ -301,6 +301,7 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
         samples=t.get("samples", _int, "an integer >= 1"),
         temperature=t.get("temperature", _pos, "a number > 0"),
         noise=t.get("noise", _pos, "a number > 0"),
+        speed_bound=t.get("speed_bound", _pos, "a number > 0 (inf: no bound)", 2.0),
     )
     t.done()
     reward = _reward(root.table("reward", required=True))

@@ -175,12 +175,18 @@ class NetworkSpec:
 
 @dataclass(frozen=True)
 class MPPISpec:
-    """MPPI settings (paper, table 2): horizon T, samples K, temperature λ, noise Σ."""
+    """MPPI settings (paper, table 2): horizon T, samples K, temperature λ, noise Σ.
+
+    ``speed_bound`` (graybox's addition, not the paper's): planned states whose velocities leave
+    ``speed_bound`` times the spec's sampling velocity range pay a penalty (see
+    :func:`graybox.control.mppi.running_cost`); ``inf`` disables it.
+    """
 
     horizon: int
     samples: int
     temperature: float
     noise: float
+    speed_bound: float = 2.0
 
 
 @dataclass(frozen=True)

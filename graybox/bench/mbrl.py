@@ -1,0 +1,146 @@
+"""The paper's MBRL study (section 4.4, figure 5): ``graybox mbrl`` runs for every system, model
+and seed, as Ray tasks, gathered into one CSV.
+
+Each (system, model, seed) is one Ray task running :func:`graybox.control.online.run_online`
+in ``<out>/runs/<system>-<model>-seed<seed>/``; a run folder resumes after its last finished
+episode, so an interrupted study picks up where it stopped. When a run finishes, its rows join
+``<out>/results.csv`` (the columns of :data:`graybox.control.online.COLUMNS`), rebuilt from
+every run folder's ``episodes.csv``.
+
+:data:`STUDY` holds the reduced per-system settings of the committed study (the paper's
+episode counts and MPPI sizes cost hours per run on two cores): fewer and shorter episodes,
+smaller T and K than ``[mppi]``, and shorter refits. Any of them can be overridden for all
+systems at once.
+
+This module plans and runs; the figure is :func:`graybox.bench.figures.mbrl`.
+"""
+
+from __future__ import annotations
+
+import csv
+import dataclasses
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+from graybox.atomic import atomic_write
+from graybox.bench.sweep import spec_path
+from graybox.control.online import COLUMNS, CSV, MODEL_CHOICES, OnlineConfig, run_online
+from graybox.errors import UsageError
+from graybox.spec import load_spec
+
+MODELS = ("nmoe", "bb", "mbb", "mwb", "truth")
+STUDY = {  # the committed study's settings per system (see the module docstring)
+    "reacher": OnlineConfig(episodes=6, episode_steps=100, horizon=32, samples=64,
+                            refit_steps=500),
+    "cart_elastic_wall": OnlineConfig(episodes=6, episode_steps=150, horizon=40, samples=32,
+                                      refit_steps=500),
+    "hopper": OnlineConfig(episodes=6, episode_steps=100, horizon=32, samples=64,
+                           refit_steps=500),
+    "half_cheetah": OnlineConfig(episodes=6, episode_steps=100, horizon=32, samples=64,
+                                 refit_steps=500),
+}
+DEFAULT = OnlineConfig(episodes=6, episode_steps=100, horizon=32, samples=64, refit_steps=500)
+OVERRIDABLE = ("episodes", "episode_steps", "horizon", "samples", "refit_steps", "fit_steps",
+               "initial_samples")
+
+
+def run_name(system: str, model: str, seed: int) -> str:
+    """Return the run folder's name under ``<out>/runs``."""
+    return f"{system}-{model}-seed{seed}"
+
+
+def study_config(system: str, seed: int, **overrides) -> OnlineConfig:
+    """Return the study's settings for ``system`` and ``seed``; None overrides are ignored."""
+    given = {k: v for k, v in overrides.items() if v is not None}
+    unknown = sorted(set(given) - set(OVERRIDABLE))
+    if unknown:
+        raise UsageError(f"cannot override {', '.join(unknown)}; overridable: "
+                         f"{', '.join(OVERRIDABLE)}")
+    bad = {k: v for k, v in given.items() if not (isinstance(v, int) and v >= 1)}
+    if bad:
+        raise UsageError(f"settings must be integers >= 1, got {bad}")
+    return dataclasses.replace(STUDY.get(system, DEFAULT), seed=seed, **given)
+
+
+def _task(spec_file: str, model: str, out: str, config: OnlineConfig) -> list[dict]:
+    """One Ray task: run (or resume) one online run; return its rows."""
+    return run_online(load_spec(spec_file), model, out, config, progress=False)
+
+
+def mbrl_study(out: Path, systems: Sequence[str], models: Sequence[str], seeds: Sequence[int],
+               *, address: str | None = None, workers: int | None = None,
+               progress: bool = True, log: Callable[[str], None] = lambda s: None,
+               **overrides) -> tuple[int, int]:
+    """Run every (system, model, seed) not finished under ``out``; write results.csv.
+
+    Returns:
+        (runs done now, runs found finished).
+
+    Raises:
+        UsageError, UnknownSystem: bad arguments (nothing is run).
+        ClusterUnavailable, TasksFailed: as ``graybox bench data-efficiency``.
+    """
+    from graybox.bench.ray_pool import ray_session, run_tasks
+
+    out = Path(out).resolve()  # Ray workers may run elsewhere
+    unknown = sorted(set(models) - set(MODEL_CHOICES))
+    if unknown or not models:
+        raise UsageError(f"unknown model(s) {', '.join(unknown) or '(none)'}; choose from "
+                         f"{', '.join(MODEL_CHOICES)}")
+    if not seeds:
+        raise UsageError("at least one seed is needed")
+    specs = {s: str(spec_path(s)) for s in systems}
+    calls, skipped = [], 0
+    for seed in seeds:  # seed-major: an interrupted study has whole seeds of every system
+        for system in systems:
+            config = study_config(system, seed, **overrides)
+            for model in models:
+                folder = out / "runs" / run_name(system, model, seed)
+                if len(read_rows(folder / CSV)) >= config.episodes:
+                    skipped += 1
+                    continue
+                calls.append((_task, (specs[system], model, str(folder), config)))
+    if skipped:
+        log(f"{skipped} runs already finished under {out}/runs: skipped")
+    if calls:
+        from tqdm.std import tqdm
+
+        bar = tqdm(total=len(calls), disable=not progress, desc="mbrl study", unit="run")
+
+        def done(i: int, rows: list[dict]) -> None:
+            gather(out)
+            bar.update(1)
+
+        try:
+            with ray_session(address, workers):
+                run_tasks(calls, done, max_in_flight=workers)
+        finally:
+            bar.close()
+            gather(out)
+    else:
+        gather(out)
+    return len(calls), skipped
+
+
+def read_rows(path: Path) -> list[dict]:
+    """Return the rows of one ``episodes.csv`` (none if it does not exist)."""
+    if not Path(path).is_file():
+        return []
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
+
+
+def gather(out: Path) -> Path:
+    """Rebuild ``<out>/results.csv`` from every ``<out>/runs/*/episodes.csv``; return its path."""
+    rows = [row for folder in sorted((Path(out) / "runs").glob("*"))
+            for row in read_rows(folder / CSV)]
+    path = Path(out) / "results.csv"
+
+    def write(fh) -> None:
+        writer = csv.DictWriter(fh, fieldnames=COLUMNS)
+        writer.writeheader()
+        writer.writerows(rows)
+
+    Path(out).mkdir(parents=True, exist_ok=True)
+    atomic_write(path, write, text=True)
+    return path

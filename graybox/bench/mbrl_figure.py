@@ -1,0 +1,96 @@
+"""The MBRL study's figure and summary (paper, figure 5), from ``results.csv`` alone.
+
+Per system: the cumulative return over the episodes (mean ± std over seeds) for each model,
+and the final performance, the last episode's return (mean ± std). A failed episode (MPPI gave
+a non-finite input) counts with the return it earned before it stopped.
+"""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+
+from graybox.bench.figures import MODEL_STYLE, _pyplot
+from graybox.bench.sweep import SYSTEMS
+
+STYLE = {**MODEL_STYLE, "truth": ("truth (MuJoCo)", "k")}
+ORDER = ("truth", "nmoe", "mwb", "mbb", "bb")
+
+
+def returns(path: Path) -> dict[tuple[str, str], np.ndarray]:
+    """Return {(system, model): returns (seeds, episodes)} of the seeds with all episodes."""
+    with open(path, newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    runs: dict[tuple[str, str, int], dict[int, float]] = {}
+    for r in rows:
+        runs.setdefault((r["system"], r["model"], int(r["seed"])), {})[int(r["episode"])] = \
+            float(r["return"])
+    out: dict[tuple[str, str], list] = {}
+    for (system, model, _), by_episode in sorted(runs.items()):
+        out.setdefault((system, model), []).append(by_episode)
+    table = {}
+    for key, seeds in out.items():
+        n = min(len(s) for s in seeds)
+        table[key] = np.array([[s[e] for e in range(n)] for s in seeds if all(
+            e in s for e in range(n))])
+    return table
+
+
+def summary(path: Path) -> list[dict]:
+    """Return one row per (system, model): seeds, episodes, final return mean/std, total
+    return mean/std, and the final return as a fraction of the truth's (mean over seeds)."""
+    table = returns(path)
+    rows = []
+    for (system, model), r in sorted(table.items(), key=lambda kv: _key(kv[0])):
+        truth = table.get((system, "truth"))
+        final = r[:, -1]
+        rows.append({"system": system, "model": model, "seeds": r.shape[0],
+                     "episodes": r.shape[1], "final_mean": float(final.mean()),
+                     "final_std": float(final.std()), "total_mean": float(r.sum(1).mean()),
+                     "total_std": float(r.sum(1).std()),
+                     "final_vs_truth": float(final.mean() / truth[:, -1].mean())
+                     if truth is not None and truth[:, -1].mean() > 0 else float("nan")})
+    return rows
+
+
+def _key(key: tuple[str, str]) -> tuple[int, int]:
+    system, model = key
+    return (SYSTEMS.index(system) if system in SYSTEMS else 99,
+            ORDER.index(model) if model in ORDER else 99)
+
+
+def figure(path: Path, png: Path) -> Path | None:
+    """Draw the study's figure from ``path`` to ``png``; None if the CSV has no full run."""
+    if not Path(path).is_file():
+        return None
+    table = returns(path)
+    systems = sorted({s for s, _ in table}, key=lambda s: _key((s, "")))
+    if not systems:
+        return None
+    plt = _pyplot()
+    fig, axes = plt.subplots(2, len(systems), figsize=(4.2 * len(systems), 7), squeeze=False)
+    for col, system in enumerate(systems):
+        top, bottom = axes[0, col], axes[1, col]
+        models = [m for m in ORDER if (system, m) in table]
+        for i, model in enumerate(models):
+            label, color = STYLE.get(model, (model, None))
+            r = table[(system, model)]
+            cum = np.cumsum(r, axis=1)
+            ep = np.arange(1, r.shape[1] + 1)
+            top.plot(ep, cum.mean(0), "o-", color=color, label=label, ms=3)
+            top.fill_between(ep, cum.mean(0) - cum.std(0), cum.mean(0) + cum.std(0),
+                             color=color, alpha=0.15)
+            bottom.bar(i, r[:, -1].mean(), yerr=r[:, -1].std(), color=color, capsize=3)
+        top.set(title=system, xlabel="episode", ylabel="cumulative return")
+        bottom.set(xticks=range(len(models)), ylabel="final-episode return")
+        bottom.set_xticklabels([STYLE.get(m, (m,))[0].split(" ")[0] for m in models])
+        if col == 0:
+            top.legend(fontsize=8)
+    n = {r.shape[0] for r in table.values()}
+    fig.suptitle(f"MBRL with MPPI, mean ± std over {'/'.join(map(str, sorted(n)))} seeds")
+    fig.tight_layout()
+    fig.savefig(png, dpi=120)
+    plt.close(fig)
+    return Path(png)
