@@ -155,3 +155,14 @@ def test_batched_truth_matches_the_simulator_row_by_row():
     assert torch.isnan(batched[5]).all()
     keep = torch.arange(64) != 5
     np.testing.assert_array_equal(batched[keep].numpy(), data.x_next[keep.numpy()])
+
+
+def test_resuming_with_other_settings_is_refused(tmp_path, capsys):
+    """A run folder is never resumed under other settings: exit 2 naming what differs."""
+    out = tmp_path / "run"
+    assert main(["mbrl", REACHER, "--model", "bb", "--out", str(out), *TINY]) == 0
+    capsys.readouterr()
+    other = [a if a != "--horizon" else "--samples" for a in TINY]  # T back to the spec's
+    assert main(["mbrl", REACHER, "--model", "bb", "--out", str(out), *other]) == 2
+    err = capsys.readouterr().err
+    assert "holds another run" in err and "horizon" in err and err.count("\n") == 1

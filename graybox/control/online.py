@@ -13,7 +13,8 @@ The loop, for one system, model kind and seed:
 3. after every episode ``--out`` gets ``buffer.npz`` (all transitions so far),
    ``checkpoint.pt`` (model weights, episodes done, the rows), ``episodes.csv`` and
    ``learning_curve.png``. A run started again on the same folder resumes after its last
-   finished episode.
+   finished episode, if it has the same settings (spec content hash, seed, sizes and budgets;
+   only ``episodes`` may grow); a folder of other settings is an error, never reused.
 
 ``kind = "truth"`` plans with MuJoCo itself (:class:`~graybox.control.mppi.TruthDynamics`)
 and learns nothing. An MPPI step that returns a non-finite input ends its episode as failed
@@ -219,11 +220,16 @@ def _run(spec, kind, out: Path, config: OnlineConfig, progress, log) -> list[dic
     out.mkdir(parents=True, exist_ok=True)
     env = SystemEnv(spec, max_episode_steps=config.episode_steps)
     identity = {"system": spec.name, "model": kind, "seed": config.seed}
+    settings = {**identity, "spec_hash": spec.hash, "env_steps": env.max_episode_steps,
+                **{k: v for k, v in dataclasses.asdict(config).items() if k != "episodes"}}
     learner, rows, buffer = None, [], None
     state = load_state(out / CHECKPOINT) if (out / CHECKPOINT).is_file() else None
     if state is not None:
-        if state["identity"] != identity:
-            raise GrayboxError(f"{out} holds the run {state['identity']}, not {identity}")
+        if state.get("settings") != settings:
+            old = state.get("settings") or state["identity"]
+            diff = sorted(k for k in settings if old.get(k) != settings[k])
+            raise GrayboxError(f"{out} holds another run (it differs in {', '.join(diff)}); "
+                               "use a new --out, or delete the folder to start over")
         rows = list(state["rows"])
         if state["n_buffer"]:
             full = load_npz(out / BUFFER)
@@ -236,7 +242,7 @@ def _run(spec, kind, out: Path, config: OnlineConfig, progress, log) -> list[dic
         buffer = collect(spec, config.initial_samples, seed=config.seed)
         learner = _Learner(spec, kind, config, Normalizer.fit(*D.tensors(buffer)[:3]))
         learner.first_fit(buffer)
-        _save(out, identity, rows, buffer, learner)
+        _save(out, settings, rows, buffer, learner)
     dynamics = TruthDynamics(spec) if kind == "truth" else learner.model
     from tqdm.std import tqdm
 
@@ -264,7 +270,7 @@ def _run(spec, kind, out: Path, config: OnlineConfig, progress, log) -> list[dic
                    "fit_seconds": time.perf_counter() - t1,
                    "seconds": time.perf_counter() - t0, "n_buffer": len(buffer)}
             rows.append(row)
-            _save(out, identity, rows, buffer, learner)
+            _save(out, settings, rows, buffer, learner)
             bar.update(1)
             bar.set_postfix(ret=f"{row['return']:.3g}", rmse=f"{rmse:.3g}")
     finally:
@@ -272,11 +278,11 @@ def _run(spec, kind, out: Path, config: OnlineConfig, progress, log) -> list[dic
     return rows
 
 
-def _save(out: Path, identity: dict, rows: list[dict], buffer, learner) -> None:
+def _save(out: Path, settings: dict, rows: list[dict], buffer, learner) -> None:
     """Write the buffer, then the checkpoint (the resume point), then the CSV and the plot."""
     if buffer is not None:
         save_npz(out / BUFFER, buffer)
-    save_atomic({"format": 1, "identity": identity, "rows": rows,
+    save_atomic({"format": 2, "settings": settings, "rows": rows,
                  "n_buffer": len(buffer) if buffer is not None else 0,
                  "model": learner.model.state_dict() if learner is not None else None},
                 out / CHECKPOINT)
