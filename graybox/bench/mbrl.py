@@ -29,17 +29,14 @@ from graybox.errors import UsageError
 from graybox.spec import load_spec
 
 MODELS = ("nmoe", "bb", "mbb", "mwb", "truth")
+_COMMON = dict(episodes=6, initial_samples=32, refit_steps=500)
 STUDY = {  # the committed study's settings per system (see the module docstring)
-    "reacher": OnlineConfig(episodes=6, episode_steps=100, horizon=32, samples=64,
-                            refit_steps=500),
-    "cart_elastic_wall": OnlineConfig(episodes=6, episode_steps=150, horizon=40, samples=32,
-                                      refit_steps=500),
-    "hopper": OnlineConfig(episodes=6, episode_steps=100, horizon=32, samples=64,
-                           refit_steps=500),
-    "half_cheetah": OnlineConfig(episodes=6, episode_steps=100, horizon=32, samples=64,
-                                 refit_steps=500),
+    "reacher": OnlineConfig(episode_steps=100, horizon=32, samples=64, **_COMMON),
+    "cart_elastic_wall": OnlineConfig(episode_steps=150, horizon=40, samples=32, **_COMMON),
+    "hopper": OnlineConfig(episode_steps=150, horizon=64, samples=64, **_COMMON),
+    "half_cheetah": OnlineConfig(episode_steps=150, horizon=64, samples=64, **_COMMON),
 }
-DEFAULT = OnlineConfig(episodes=6, episode_steps=100, horizon=32, samples=64, refit_steps=500)
+DEFAULT = OnlineConfig(episode_steps=100, horizon=32, samples=64, **_COMMON)
 OVERRIDABLE = ("episodes", "episode_steps", "horizon", "samples", "refit_steps", "fit_steps",
                "initial_samples")
 

@@ -26,6 +26,7 @@ from pytorch_mppi import MPPI
 
 from graybox.control.fused import FusedNMOE
 from graybox.envs.rewards import Reward
+from graybox.envs.system_env import Limit, fall_limits
 from graybox.errors import GrayboxError
 from graybox.nn import CompetitiveMixture
 from graybox.sim import Simulator
@@ -117,6 +118,7 @@ class Controller:
 
 SPEED_PENALTY = 10.0  # cost per step of a velocity at twice its bound (see running_cost)
 NONFINITE_COST = 1e3  # cost per step of a non-finite planned state (a blown-up rollout)
+FALL_COST = 1.0  # cost per step of a planned state the environment ends as fallen (see below)
 
 
 def speed_limits(spec: SystemSpec, joint_names) -> np.ndarray:
@@ -126,17 +128,22 @@ def speed_limits(spec: SystemSpec, joint_names) -> np.ndarray:
     return np.where(span > 0, spec.mppi.speed_bound * span, np.inf)
 
 
-def running_cost(reward: Reward, v_max: np.ndarray | None = None
+def running_cost(reward: Reward, v_max: np.ndarray | None = None,
+                 fall: tuple[Limit, Limit] = (None, None)
                  ) -> Callable[[torch.Tensor, torch.Tensor], torch.Tensor]:
     """Return MPPI's running cost of a planned state ``x`` (the state after the step).
 
     The cost is ``-reward(x) + SPEED_PENALTY · Σ_j relu(|v_j| / v_max_j - 1)²`` over the
-    velocity coordinates ``v = x[-len(v_max):]``; a non-finite state costs
-    :data:`NONFINITE_COST`, more than any finite one.
+    velocity coordinates ``v = x[-len(v_max):]``, plus :data:`FALL_COST` where the state is
+    fallen (``fall = ((i, h), (j, p))``: ``x[i] < h`` or ``|x[j]| > p``, the environment's
+    termination; see ``SystemEnv.fall_limits``); a
+    non-finite state costs :data:`NONFINITE_COST`, more than any finite one.
 
-    The speed term is graybox's, not the paper's: a learned model is only trusted near its
-    data, and without the term MPPI exploited model errors at speeds far outside it (the
-    Reacher planned 32 rad/s against data of ±5 rad/s, and its return collapsed to 0).
+    Both extra terms are graybox's, not the paper's. The speed term: a learned model is only
+    trusted near its data, and without it MPPI exploited model errors at speeds far outside it
+    (the Reacher planned 32 rad/s against data of ±5 rad/s, and its return collapsed to 0). The
+    fall term: the paper's Hopper reward is 0 both standing still and fallen, so MPPI, even on
+    the truth, lunged forward for a few steps of reward and fell.
     """
     nv = 0 if v_max is None else len(v_max)
     if v_max is None:
@@ -146,6 +153,11 @@ def running_cost(reward: Reward, v_max: np.ndarray | None = None
 
     def cost(x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         c = -reward.torch(x, u)
+        height, pitch = fall
+        if height is not None:
+            c = c + FALL_COST * (x[..., height[0]] < height[1]).to(c.dtype)
+        if pitch is not None:
+            c = c + FALL_COST * (x[..., pitch[0]].abs() > pitch[1]).to(c.dtype)
         if nv:
             lim, mask = limit.to(x), finite.to(x.device)
             excess = torch.relu(x[..., -nv:].abs() / lim - 1.0) * mask
@@ -187,7 +199,7 @@ def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
         from graybox.sysid.whitebox import spec_robot
 
         reward = Reward(spec, state_names, spec_robot(spec).model)
-    limit = np.array([a.limit for a in spec.actuators])
+    limit = m.input_scale * np.array([a.limit for a in spec.actuators])
     nu = len(limit)
     device = torch.device(device)
     dtype = torch.float64
@@ -203,7 +215,8 @@ def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
     T = int(horizon or m.horizon)
     K = int(samples or m.samples)
     sigma = m.noise * torch.eye(nu, dtype=dtype)
-    mppi = MPPI(fn, running_cost(reward, speed_limits(spec, sim.joint_names)),
+    fall = fall_limits(spec, sim.joint_names)
+    mppi = MPPI(fn, running_cost(reward, speed_limits(spec, sim.joint_names), fall),
                 len(state_names), noise_sigma=sigma, num_samples=K,
                 horizon=T, device=device, lambda_=m.temperature,
                 u_min=-torch.ones(nu, dtype=dtype), u_max=torch.ones(nu, dtype=dtype),

@@ -18,7 +18,8 @@ Start states: a nominal state plus uniform noise of ``±init_noise`` on every co
 Termination: a non-finite state, a velocity beyond ten times its sampling range (a blown-up
 simulation, as in ``graybox.data.collect``'s rollouts), or, for systems with
 ``sampling.min_base_height``, the base height below it (fallen: only the contact frames collide,
-so a fallen body would sink through the floor). Truncation: after ``max_episode_steps``
+so a fallen body would sink through the floor), and for those with ``reward.max_base_pitch``
+the pitch beyond it (:meth:`SystemEnv.fallen`). Truncation: after ``max_episode_steps``
 (:data:`EPISODE_STEPS` by default: 2 s for the Reacher, 3 s for the others).
 """
 
@@ -40,6 +41,21 @@ DEFAULT_EPISODE_STEPS = 200
 INIT_NOISE = {"reacher": 0.1, "cart_elastic_wall": 0.01, "hopper": 0.005, "half_cheetah": 0.005}
 DEFAULT_INIT_NOISE = 0.01
 START = {"cart_elastic_wall": {"slider": 0.3}}  # nominal joint positions other than 0
+
+
+Limit = tuple[int, float] | None
+
+
+def fall_limits(spec: SystemSpec, joint_names) -> tuple[Limit, Limit]:
+    """Return the fallen-state limits: ((height index, min height) or None, (pitch index,
+    max |pitch|) or None), indices into the state ``x = [q; v]``."""
+    s, names = spec.sampling, list(joint_names)
+    height = ((names.index(s.height_joint), s.min_base_height)
+              if s.placement == "ground" and s.height_joint in names
+              and s.min_base_height is not None else None)
+    p = spec.reward.max_base_pitch
+    pitch = (names.index(s.pitch_joint), p) if p is not None and s.pitch_joint in names else None
+    return height, pitch
 
 
 def resolve_spec(spec: SystemSpec | str | Path) -> SystemSpec:
@@ -89,7 +105,7 @@ class SystemEnv(gym.Env):
         self._v_bound = 10.0 * v_range + 1e-9
         self._height = (joints.index(s.height_joint)
                         if s.placement == "ground" and s.height_joint in joints else None)
-        self._min_height = s.min_base_height if self._height is not None else None
+        self._fall = fall_limits(self.system, joints)
         m = self.sim.model
         self._radius = np.array([
             float(m.geom_size[g, 0].max()) if (g := np.flatnonzero(
@@ -120,6 +136,12 @@ class SystemEnv(gym.Env):
             x[self._height] = -self.contact_clearance(q)
         return x
 
+    def fallen(self, x: np.ndarray) -> bool:
+        """Return whether the state x is a fallen one (base too low or pitched too far)."""
+        height, pitch = self._fall
+        return bool((height is not None and x[height[0]] < height[1])
+                    or (pitch is not None and abs(x[pitch[0]]) > pitch[1]))
+
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         """Start an episode; ``options={"state": x}`` starts from a given state instead."""
         super().reset(seed=seed)
@@ -139,8 +161,7 @@ class SystemEnv(gym.Env):
         self._steps += 1
         finite = bool(np.all(np.isfinite(x)))
         terminated = not finite or bool(np.any(np.abs(x[self.sim.nq:]) > self._v_bound))
-        if finite and self._min_height is not None:
-            terminated = terminated or bool(x[self._height] < self._min_height)
+        terminated = terminated or (finite and self.fallen(x))
         reward = float(self.reward_fn(x, u)) if finite else 0.0
         truncated = self._steps >= self.max_episode_steps and not terminated
         info = {"mode": self.sim.last_mode()}

@@ -91,6 +91,13 @@ def _pos(v: Any) -> float:
     return f
 
 
+def _fraction(v: Any) -> float:
+    f = _num(v)
+    if not 0 < f <= 1:
+        raise ValueError("must be in (0, 1]")
+    return f
+
+
 def _nonneg(v: Any) -> float:
     f = _num(v)
     if not f >= 0:
@@ -302,6 +309,7 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
         temperature=t.get("temperature", _pos, "a number > 0"),
         noise=t.get("noise", _pos, "a number > 0"),
         speed_bound=t.get("speed_bound", _pos, "a number > 0 (inf: no bound)", 2.0),
+        input_scale=t.get("input_scale", _fraction, "a number in (0, 1]", 1.0),
     )
     t.done()
     reward = _reward(root.table("reward", required=True))
@@ -367,5 +375,6 @@ def _reward(t: _Table) -> RewardSpec:
         )
         r.done()
     target = t.get("target", _list(_num), "an array of numbers", ())
+    max_pitch = t.get("max_base_pitch", _pos, "a number > 0 [rad]", None)
     t.done()
-    return RewardSpec(tuple(terms), target)
+    return RewardSpec(tuple(terms), target, max_pitch)

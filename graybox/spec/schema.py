@@ -179,7 +179,8 @@ class MPPISpec:
 
     ``speed_bound`` (graybox's addition, not the paper's): planned states whose velocities leave
     ``speed_bound`` times the spec's sampling velocity range pay a penalty (see
-    :func:`graybox.control.mppi.running_cost`); ``inf`` disables it.
+    :func:`graybox.control.mppi.running_cost`); ``inf`` disables it. ``input_scale`` (also
+    graybox's): MPPI plans inputs in ``±input_scale · limit`` (1: the actuators' full range).
     """
 
     horizon: int
@@ -187,6 +188,7 @@ class MPPISpec:
     temperature: float
     noise: float
     speed_bound: float = 2.0
+    input_scale: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -200,10 +202,16 @@ class RewardTermSpec:
 
 @dataclass(frozen=True)
 class RewardSpec:
-    """The reward: the product of its terms; ``target`` holds task constants."""
+    """The reward: the product of its terms; ``target`` holds task constants.
+
+    ``max_base_pitch`` [rad]: the episode ends as fallen when the base's pitch joint
+    (``sampling.pitch_joint``) leaves ±this (gym's Hopper: 0.2), as it does below
+    ``sampling.min_base_height``; None: no pitch limit.
+    """
 
     terms: tuple[RewardTermSpec, ...]
     target: tuple[float, ...]
+    max_base_pitch: float | None = None
 
 
 @dataclass(frozen=True)
