@@ -113,6 +113,26 @@ def test_fallen_hopper_terminates(envs):
     assert terminated and not truncated
 
 
+def test_pitched_over_hopper_terminates(envs):
+    """The Hopper's episode terminates once |pitch| exceeds reward.max_base_pitch, not before."""
+    env = envs["graybox/Hopper-v0"]
+    limit = env.system.reward.max_base_pitch
+    pitch = env.sim.joint_names.index(env.system.sampling.pitch_joint)
+    for angle, ends in ((limit - 0.05, False), (limit + 0.05, True)):
+        x = env.nominal_state()
+        x[pitch] = angle
+        assert env.fallen(x) == ends
+        env.reset(seed=0, options={"state": x})
+        assert env.step(np.zeros(env.sim.nu))[2] == ends
+
+
+def test_cart_starts_above_the_wall(envs):
+    """The cart's episodes start at rest 0.3 m up the rail (START), within the noise."""
+    env = envs["graybox/CartWithElasticWall-v0"]
+    x, _ = env.reset(seed=0)
+    assert abs(x[0] - 0.3) <= env.init_noise and abs(x[1]) <= env.init_noise
+
+
 def test_episode_truncates_after_max_steps():
     """An episode is truncated after max_episode_steps steps."""
     env = SystemEnv("cart_elastic_wall", max_episode_steps=3)

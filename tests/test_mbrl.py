@@ -106,6 +106,36 @@ def test_controller_is_reproducible_and_leaves_torch_rng_alone():
     assert np.all(np.abs(u[0]) <= env.u_limit)
 
 
+def test_input_scale_bounds_the_planned_inputs():
+    """With [mppi] input_scale s, MPPI's inputs stay within s times the actuator limits."""
+    import dataclasses
+
+    spec = load_spec("models/hopper.toml")
+    assert spec.mppi.input_scale == 0.2
+    env = SystemEnv(spec)
+    for scale in (0.2, 1.0):
+        s = dataclasses.replace(spec, mppi=dataclasses.replace(spec.mppi, input_scale=scale))
+        controller = make_controller(s, lambda x, u: x, seed=0, horizon=3, samples=16)
+        u = np.array([controller.act(env.nominal_state()) for _ in range(5)])
+        np.testing.assert_allclose(controller.u_limit, scale * env.u_limit)
+        assert np.all(np.abs(u) <= scale * env.u_limit * (1 + 1e-12))
+        assert np.abs(u).max() > 0
+
+
+def test_fall_cost_is_added_below_the_height_and_beyond_the_pitch():
+    """The running cost adds FALL_COST for a planned state the environment ends as fallen."""
+    from graybox.control.mppi import FALL_COST, running_cost
+
+    env = SystemEnv("hopper")
+    cost = running_cost(env.reward_fn, None, ((1, 0.5), (2, 0.4)))
+    x = torch.tensor(np.stack([env.nominal_state()] * 3))
+    x[1, 1] = 0.4  # below the height
+    x[2, 2] = -0.5  # pitched over
+    c = cost(x, torch.zeros(3, 3, dtype=torch.float64))
+    base = -env.reward_fn.torch(x)
+    np.testing.assert_allclose((c - base).numpy(), [0.0, FALL_COST, FALL_COST])
+
+
 @pytest.mark.parametrize("args", [["--model", "foo"], ["--model", "bb", "--episodes", "0"]])
 def test_bad_arguments_exit_2(tmp_path, capsys, args):
     """An unknown --model or a count below 1 is a one-line error with exit code 2."""

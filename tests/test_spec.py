@@ -124,3 +124,27 @@ def test_effects_scalar_or_per_joint():
     assert dict(hop.damping) == dict.fromkeys(("thigh_joint", "leg_joint", "foot_joint"), 0.1)
     ch = load_spec(REPO / "models" / "half_cheetah.toml").effects
     assert ch.damping["bthigh"] == 0.06 and ch.damping["ffoot"] == 0.015
+
+
+@pytest.mark.parametrize("old,new,key", [
+    ("input_scale = 0.2", "input_scale = 1.5", "mppi.input_scale"),
+    ("input_scale = 0.2", "input_scale = 0", "mppi.input_scale"),
+    ("input_scale = 0.2", "speed_bound = -1.0", "mppi.speed_bound"),
+    ("max_base_pitch = 0.4", "max_base_pitch = -0.4", "reward.max_base_pitch"),
+])
+def test_mbrl_settings_out_of_range_name_the_key(tmp_path, old, new, key):
+    """[mppi] input_scale outside (0, 1], a speed_bound or max_base_pitch <= 0 are errors."""
+    with pytest.raises(SpecError) as err:
+        load_spec(spec_text("hopper", tmp_path, old, new))
+    assert err.value.key == key
+
+
+def test_mbrl_settings_default_when_absent(tmp_path):
+    """Without them: the full input range, speeds bounded at 2x the sampling range, no pitch
+    limit."""
+    path = spec_text("hopper", tmp_path, "max_base_pitch = 0.4", "")
+    text = path.read_text().replace("input_scale = 0.2", "")
+    path.write_text(text)
+    spec = load_spec(path)
+    assert (spec.mppi.input_scale, spec.mppi.speed_bound) == (1.0, 2.0)
+    assert spec.reward.max_base_pitch is None
