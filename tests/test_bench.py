@@ -147,13 +147,13 @@ def test_data_efficiency_figure_from_a_partial_csv(tmp_path):
 
 
 def test_regenerate_draws_every_figure_from_the_demo_csvs(tmp_path):
-    """The committed demo CSVs give all three figures; a missing folder gives notes only."""
+    """The committed demo CSVs give all four figures; a missing folder gives notes only."""
     done = figures.regenerate(DEMO, tmp_path)
     assert sorted(p.name for p in done.values() if p) == [
-        "data_efficiency.png", "gating_cart.png", "gating_reacher.png"]
+        "data_efficiency.png", "gating_cart.png", "gating_reacher.png", "mbrl.png"]
     notes = []
     assert not any(figures.regenerate(tmp_path / "nothing", tmp_path, log=notes.append).values())
-    assert len(notes) == 3 and all("skipped" in n for n in notes)
+    assert len(notes) == 4 and all("skipped" in n for n in notes)
 
 
 def test_a_failing_task_is_reported_after_the_others_finish(local_ray):

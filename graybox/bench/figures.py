@@ -23,6 +23,7 @@ DATA_EFFICIENCY = ("data_efficiency", "results.csv", "data_efficiency.png")
 GATING_REACHER = ("gating", "gating_reacher.csv", "gating_reacher.png")
 GATING_CART_PHASE = ("gating", "gating_cart_phase.csv", None)
 GATING_CART_TRAJ = ("gating", "gating_cart_trajectories.csv", "gating_cart.png")
+MBRL = ("mbrl", "results.csv", "mbrl.png")
 
 
 def _pyplot():
@@ -201,7 +202,12 @@ def regenerate(results_dir: Path, out_dir: Path | None = None,
     folder, csv_name, png = GATING_REACHER
     if src(folder, csv_name).is_file():
         done[png] = gating_reacher(src(folder, csv_name), target(folder, png))
-    for spec in (DATA_EFFICIENCY, GATING_CART_TRAJ, GATING_REACHER):
+    folder, csv_name, png = MBRL
+    if src(folder, csv_name).is_file():
+        from graybox.bench import mbrl_figure
+
+        done[png] = mbrl_figure.figure(src(folder, csv_name), target(folder, png))
+    for spec in (DATA_EFFICIENCY, GATING_CART_TRAJ, GATING_REACHER, MBRL):
         path = done.setdefault(spec[2], None)
         log(f"{spec[2]}: {path}" if path else
             f"{spec[2]}: skipped (no rows in {results_dir / spec[0] / spec[1]})")
