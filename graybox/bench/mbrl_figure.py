@@ -3,6 +3,10 @@
 Per system: the cumulative return over the episodes (mean ± std over seeds) for each model,
 and the final performance, the last episode's return (mean ± std). A failed episode (MPPI gave
 a non-finite input) counts with the return it earned before it stopped.
+
+The truth model learns nothing, so its episodes are samples of one performance: its reference
+return is the mean over all its episodes and seeds, and where it ran fewer episodes than the
+learned models its cumulative curve is continued (dashed) at that mean.
 """
 
 from __future__ import annotations
@@ -39,19 +43,25 @@ def returns(path: Path) -> dict[tuple[str, str], np.ndarray]:
 
 
 def summary(path: Path) -> list[dict]:
-    """Return one row per (system, model): seeds, episodes, final return mean/std, total
-    return mean/std, and the final return as a fraction of the truth's (mean over seeds)."""
+    """Return one row per (system, model): seeds, episodes, the final (last-episode) return's
+    mean and std over seeds, the total return's, the total over the first ``common`` episodes
+    (the fewest any learned model of the system ran, for learning-speed comparisons), and the
+    final return as a fraction of the truth's reference (its mean episode return)."""
     table = returns(path)
     rows = []
     for (system, model), r in sorted(table.items(), key=lambda kv: _key(kv[0])):
         truth = table.get((system, "truth"))
+        reference = float(truth.mean()) if truth is not None else float("nan")
+        learned = [v.shape[1] for (s, m), v in table.items() if s == system and m != "truth"]
+        common = min(learned) if learned else r.shape[1]
         final = r[:, -1]
         rows.append({"system": system, "model": model, "seeds": r.shape[0],
                      "episodes": r.shape[1], "final_mean": float(final.mean()),
                      "final_std": float(final.std()), "total_mean": float(r.sum(1).mean()),
-                     "total_std": float(r.sum(1).std()),
-                     "final_vs_truth": float(final.mean() / truth[:, -1].mean())
-                     if truth is not None and truth[:, -1].mean() > 0 else float("nan")})
+                     "total_std": float(r.sum(1).std()), "common_episodes": common,
+                     "common_total_mean": float(r[:, :common].sum(1).mean()),
+                     "final_vs_truth": float(final.mean() / reference)
+                     if reference > 0 else float("nan")})
     return rows
 
 
@@ -74,6 +84,7 @@ def figure(path: Path, png: Path) -> Path | None:
     for col, system in enumerate(systems):
         top, bottom = axes[0, col], axes[1, col]
         models = [m for m in ORDER if (system, m) in table]
+        longest = max(table[(system, m)].shape[1] for m in models)
         for i, model in enumerate(models):
             label, color = STYLE.get(model, (model, None))
             r = table[(system, model)]
@@ -82,6 +93,10 @@ def figure(path: Path, png: Path) -> Path | None:
             top.plot(ep, cum.mean(0), "o-", color=color, label=label, ms=3)
             top.fill_between(ep, cum.mean(0) - cum.std(0), cum.mean(0) + cum.std(0),
                              color=color, alpha=0.15)
+            if model == "truth" and r.shape[1] < longest:  # continued at its mean return
+                more = np.arange(r.shape[1], longest + 1)
+                top.plot(more, cum.mean(0)[-1] + r.mean() * (more - r.shape[1]), "--",
+                         color=color, lw=1)
             bottom.bar(i, r[:, -1].mean(), yerr=r[:, -1].std(), color=color, capsize=3)
         top.set(title=system, xlabel="episode", ylabel="cumulative return")
         bottom.set(xticks=range(len(models)), ylabel="final-episode return")
