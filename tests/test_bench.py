@@ -192,15 +192,22 @@ def test_mbrl_study_gathers_every_run_then_rerun_skips(local_ray, tmp_path, caps
         (m, s, e) for m in ("mwb", "truth") for s in "01" for e in "01"}
     assert all(int(r["steps"]) == 4 for r in rows)
     summary = {r["model"]: r for r in mbrl_figure.summary(out / "results.csv")}
+    truth = [float(r["return"]) for r in rows if r["model"] == "truth"]
     truth_final = np.mean([float(r["return"]) for r in rows
                            if r["model"] == "truth" and r["episode"] == "1"])
     assert summary["truth"]["final_mean"] == pytest.approx(truth_final)
-    assert summary["truth"]["final_vs_truth"] == pytest.approx(1.0)
+    assert summary["mwb"]["final_vs_truth"] == pytest.approx(
+        summary["mwb"]["final_mean"] / np.mean(truth))
     assert summary["mwb"]["seeds"] == 2 and summary["mwb"]["episodes"] == 2
     assert (out / "mbrl.png").stat().st_size > 0 and (out / "summary.csv").is_file()
     before = (out / "results.csv").read_text()
     assert main(["bench", "mbrl", *MBRL_TINY, "--out", str(out)]) == 0
     assert "0 runs done, 4 skipped" in capsys.readouterr().out
+    assert (out / "results.csv").read_text() == before
+    other = [a if a != "3" else "5" for a in MBRL_TINY]  # another horizon, the same folders
+    assert main(["bench", "mbrl", *other, "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "holds another run" in err and "horizon" in err
     assert (out / "results.csv").read_text() == before
 
 

@@ -125,9 +125,12 @@ def test_input_scale_bounds_the_planned_inputs():
 def test_fall_cost_is_added_below_the_height_and_beyond_the_pitch():
     """The running cost adds FALL_COST for a planned state the environment ends as fallen."""
     from graybox.control.mppi import FALL_COST, running_cost
+    from graybox.envs.system_env import fall_limits
 
     env = SystemEnv("hopper")
-    cost = running_cost(env.reward_fn, None, ((1, 0.5), (2, 0.4)))
+    fall = fall_limits(env.system, env.sim.joint_names)
+    assert fall == ((1, 0.5), (2, 0.4))  # rootz >= 0.5 m, |rooty| <= 0.4 rad
+    cost = running_cost(env.reward_fn, None, fall)
     x = torch.tensor(np.stack([env.nominal_state()] * 3))
     x[1, 1] = 0.4  # below the height
     x[2, 2] = -0.5  # pitched over
@@ -170,6 +173,9 @@ def test_running_cost_penalizes_speeds_beyond_the_bound_and_nonfinite_states():
     assert c[0] == pytest.approx(-float(reward[0]))  # inside the bound: the reward alone
     assert c[1] == pytest.approx(-float(reward[1]) + SPEED_PENALTY * 1.0)  # 2x the bound
     assert c[2] == NONFINITE_COST
+    fast = x[1:2].clone()
+    fast[0, 2] = 1e6  # a finite but absurd speed still costs less than a blow-up
+    assert cost(fast, torch.zeros(1, 2, dtype=torch.float64))[0] < NONFINITE_COST
 
 
 def test_batched_truth_matches_the_simulator_row_by_row():

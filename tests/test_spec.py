@@ -148,3 +148,11 @@ def test_mbrl_settings_default_when_absent(tmp_path):
     spec = load_spec(path)
     assert (spec.mppi.input_scale, spec.mppi.speed_bound) == (1.0, 2.0)
     assert spec.reward.max_base_pitch is None
+
+
+def test_max_base_pitch_needs_a_ground_placed_base(tmp_path):
+    """A pitch limit on a system without a ground-placed base (no pitch joint) is an error."""
+    path = spec_text("reacher", tmp_path, "[reward]", "[reward]\nmax_base_pitch = 0.3")
+    with pytest.raises(SpecError) as err:
+        load_spec(path)
+    assert err.value.key == "reward.max_base_pitch"

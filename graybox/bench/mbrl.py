@@ -12,7 +12,10 @@ episode counts and MPPI sizes cost hours per run on two cores): fewer and shorte
 smaller T and K than ``[mppi]``, and shorter refits. Any of them can be overridden for all
 systems at once.
 
-This module plans and runs; the figure is :func:`graybox.bench.figures.mbrl`.
+``results.csv`` gathers every run folder under ``<out>/runs`` (also those of an earlier call
+with other systems or models); use a fresh ``--out`` for a separate study.
+
+This module plans and runs; the figure and summary are :mod:`graybox.bench.mbrl_figure`.
 """
 
 from __future__ import annotations
@@ -24,11 +27,17 @@ from pathlib import Path
 
 from graybox.atomic import atomic_write
 from graybox.bench.sweep import spec_path
-from graybox.control.online import COLUMNS, CSV, MODEL_CHOICES, OnlineConfig, run_online
+from graybox.control.online import (
+    COLUMNS,
+    CSV,
+    MODEL_CHOICES,
+    OnlineConfig,
+    resume_state,
+    run_online,
+)
 from graybox.errors import UsageError
 from graybox.spec import load_spec
 
-MODELS = ("nmoe", "bb", "mbb", "mwb", "truth")
 _COMMON = dict(episodes=6, initial_samples=32, refit_steps=500)
 STUDY = {  # the committed study's settings per system (see the module docstring)
     "reacher": OnlineConfig(episode_steps=100, horizon=32, samples=64, **_COMMON),
@@ -80,23 +89,27 @@ def mbrl_study(out: Path, systems: Sequence[str], models: Sequence[str], seeds: 
     from graybox.bench.ray_pool import ray_session, run_tasks
 
     out = Path(out).resolve()  # Ray workers may run elsewhere
+    systems, models, seeds = (list(dict.fromkeys(v)) for v in (systems, models, seeds))
     unknown = sorted(set(models) - set(MODEL_CHOICES))
     if unknown or not models:
         raise UsageError(f"unknown model(s) {', '.join(unknown) or '(none)'}; choose from "
                          f"{', '.join(MODEL_CHOICES)}")
-    if not seeds:
-        raise UsageError("at least one seed is needed")
-    specs = {s: str(spec_path(s)) for s in systems}
+    if not seeds or not systems:
+        raise UsageError("at least one system and one seed are needed")
+    specs = {s: load_spec(spec_path(s)) for s in systems}
     calls, skipped = [], 0
     for seed in seeds:  # seed-major: an interrupted study has whole seeds of every system
         for system in systems:
             config = study_config(system, seed, **overrides)
             for model in models:
                 folder = out / "runs" / run_name(system, model, seed)
-                if len(read_rows(folder / CSV)) >= config.episodes:
+                # a folder of other settings (an edited spec, other sizes) is an error here,
+                # before anything runs; never a silently reused result
+                state = resume_state(folder, specs[system], model, config)
+                if state is not None and len(state["rows"]) >= config.episodes:
                     skipped += 1
                     continue
-                calls.append((_task, (specs[system], model, str(folder), config)))
+                calls.append((_task, (specs[system].path, model, str(folder), config)))
     if skipped:
         log(f"{skipped} runs already finished under {out}/runs: skipped")
     if calls:

@@ -24,7 +24,8 @@ ORDER = ("truth", "nmoe", "mwb", "mbb", "bb")
 
 
 def returns(path: Path) -> dict[tuple[str, str], np.ndarray]:
-    """Return {(system, model): returns (seeds, episodes)} of the seeds with all episodes."""
+    """Return {(system, model): returns (seeds, episodes)}: the seeds that ran episodes 0..n-1,
+    n the most any seed of that (system, model) ran (an unfinished seed is left out)."""
     with open(path, newline="") as fh:
         rows = list(csv.DictReader(fh))
     runs: dict[tuple[str, str, int], dict[int, float]] = {}
@@ -36,17 +37,24 @@ def returns(path: Path) -> dict[tuple[str, str], np.ndarray]:
         out.setdefault((system, model), []).append(by_episode)
     table = {}
     for key, seeds in out.items():
-        n = min(len(s) for s in seeds)
-        table[key] = np.array([[s[e] for e in range(n)] for s in seeds if all(
-            e in s for e in range(n))])
+        n = max(len(s) for s in seeds)
+        full = [[s[e] for e in range(n)] for s in seeds if all(e in s for e in range(n))]
+        if full:
+            table[key] = np.array(full)
     return table
+
+
+def _std(values: np.ndarray, axis: int = 0) -> np.ndarray:
+    """The sample standard deviation (ddof 1) over seeds; 0 for a single seed."""
+    return values.std(axis=axis, ddof=1) if values.shape[axis] > 1 else 0 * values.mean(axis)
 
 
 def summary(path: Path) -> list[dict]:
     """Return one row per (system, model): seeds, episodes, the final (last-episode) return's
-    mean and std over seeds, the total return's, the total over the first ``common`` episodes
-    (the fewest any learned model of the system ran, for learning-speed comparisons), and the
-    final return as a fraction of the truth's reference (its mean episode return)."""
+    mean and sample std over seeds, the total return's, the total over the first ``common``
+    episodes (the fewest any learned model of the system ran, for learning-speed comparisons;
+    the truth's continued at its mean where it ran fewer), and the final return as a fraction
+    of the truth's reference (its mean episode return)."""
     table = returns(path)
     rows = []
     for (system, model), r in sorted(table.items(), key=lambda kv: _key(kv[0])):
@@ -55,11 +63,13 @@ def summary(path: Path) -> list[dict]:
         learned = [v.shape[1] for (s, m), v in table.items() if s == system and m != "truth"]
         common = min(learned) if learned else r.shape[1]
         final = r[:, -1]
+        common_total = r[:, :common].sum(1).mean() + (
+            max(0, common - r.shape[1]) * float(r.mean()) if model == "truth" else 0.0)
         rows.append({"system": system, "model": model, "seeds": r.shape[0],
                      "episodes": r.shape[1], "final_mean": float(final.mean()),
-                     "final_std": float(final.std()), "total_mean": float(r.sum(1).mean()),
-                     "total_std": float(r.sum(1).std()), "common_episodes": common,
-                     "common_total_mean": float(r[:, :common].sum(1).mean()),
+                     "final_std": float(_std(final)), "total_mean": float(r.sum(1).mean()),
+                     "total_std": float(_std(r.sum(1))), "common_episodes": common,
+                     "common_total_mean": float(common_total),
                      "final_vs_truth": float(final.mean() / reference)
                      if reference > 0 else float("nan")})
     return rows
@@ -91,20 +101,21 @@ def figure(path: Path, png: Path) -> Path | None:
             cum = np.cumsum(r, axis=1)
             ep = np.arange(1, r.shape[1] + 1)
             top.plot(ep, cum.mean(0), "o-", color=color, label=label, ms=3)
-            top.fill_between(ep, cum.mean(0) - cum.std(0), cum.mean(0) + cum.std(0),
+            top.fill_between(ep, cum.mean(0) - _std(cum), cum.mean(0) + _std(cum),
                              color=color, alpha=0.15)
             if model == "truth" and r.shape[1] < longest:  # continued at its mean return
                 more = np.arange(r.shape[1], longest + 1)
                 top.plot(more, cum.mean(0)[-1] + r.mean() * (more - r.shape[1]), "--",
                          color=color, lw=1)
-            bottom.bar(i, r[:, -1].mean(), yerr=r[:, -1].std(), color=color, capsize=3)
+            bottom.bar(i, r[:, -1].mean(), yerr=_std(r[:, -1]), color=color, capsize=3)
         top.set(title=system, xlabel="episode", ylabel="cumulative return")
         bottom.set(xticks=range(len(models)), ylabel="final-episode return")
         bottom.set_xticklabels([STYLE.get(m, (m,))[0].split(" ")[0] for m in models])
         if col == 0:
             top.legend(fontsize=8)
     n = {r.shape[0] for r in table.values()}
-    fig.suptitle(f"MBRL with MPPI, mean ± std over {'/'.join(map(str, sorted(n)))} seeds")
+    fig.suptitle(f"MBRL with MPPI, mean ± std (sample) over {'/'.join(map(str, sorted(n)))} "
+                 "seeds")
     fig.tight_layout()
     fig.savefig(png, dpi=120)
     plt.close(fig)

@@ -2,13 +2,15 @@
 
 Dynamics: a callable ``(x (K, nx), u (K, nu)) -> x_next (K, nx)`` on tensors: an ``Expert``
 module, a :class:`~graybox.sysid.load.FittedModel`, or :class:`TruthDynamics` (MuJoCo itself,
-one Simulator looped over the K rows). Running cost: minus the spec's reward of the next state
-(:class:`graybox.envs.rewards.Reward`), a rollout of a non-finite state earning 0.
+the K rows in one ``mujoco.rollout``). Running cost: minus the spec's reward of the next state
+(:class:`graybox.envs.rewards.Reward`), plus graybox's speed and fall terms
+(:func:`running_cost`).
 
 Settings come from ``spec.mppi`` (the paper's table 2): horizon T, samples K, temperature λ and
 noise Σ. MPPI samples in the normalized input ``a = u / limit`` in [-1, 1]: Σ is the covariance
 ``noise · I`` of ``a`` (one value for every system, whatever its torque units), and the sampled
-``a`` are clamped to [-1, 1] before the dynamics see ``u = limit · a``.
+``a`` are clamped to [-1, 1] before the dynamics see ``u = limit · a``, where ``limit`` is
+``spec.mppi.input_scale`` times the actuator limits.
 
 Randomness: each ``act`` draws MPPI's noise from torch's global RNG re-seeded, inside
 ``torch.random.fork_rng``, from the controller's own numpy Generator (seeded with ``seed``),
@@ -92,7 +94,8 @@ class Controller:
 
     Args:
         mppi: the pytorch_mppi.MPPI instance (in normalized inputs).
-        u_limit: actuator limits [N·m or N], shape (nu,).
+        u_limit: the planned inputs' limits [N·m or N], shape (nu,): ``input_scale`` times the
+            actuator limits.
         seed: seed of the noise draws.
     """
 
@@ -134,10 +137,11 @@ def running_cost(reward: Reward, v_max: np.ndarray | None = None,
     """Return MPPI's running cost of a planned state ``x`` (the state after the step).
 
     The cost is ``-reward(x) + SPEED_PENALTY · Σ_j relu(|v_j| / v_max_j - 1)²`` over the
-    velocity coordinates ``v = x[-len(v_max):]``, plus :data:`FALL_COST` where the state is
-    fallen (``fall = ((i, h), (j, p))``: ``x[i] < h`` or ``|x[j]| > p``, the environment's
-    termination; see ``SystemEnv.fall_limits``); a
-    non-finite state costs :data:`NONFINITE_COST`, more than any finite one.
+    velocity coordinates ``v = x[-len(v_max):]``, plus :data:`FALL_COST` for each fallen
+    condition the state meets (``fall = ((i, h), (j, p))``: ``x[i] < h``, ``|x[j]| > p``, the
+    environment's termination; see :func:`graybox.envs.system_env.fall_limits`). A finite
+    state's cost is capped at half :data:`NONFINITE_COST`, what a non-finite state costs, so
+    that a blown-up rollout is always the worst.
 
     Both extra terms are graybox's, not the paper's. The speed term: a learned model is only
     trusted near its data, and without it MPPI exploited model errors at speeds far outside it
@@ -162,6 +166,7 @@ def running_cost(reward: Reward, v_max: np.ndarray | None = None,
             lim, mask = limit.to(x), finite.to(x.device)
             excess = torch.relu(x[..., -nv:].abs() / lim - 1.0) * mask
             c = c + SPEED_PENALTY * excess.pow(2).sum(-1)
+        c = c.clamp(max=0.5 * NONFINITE_COST)  # any finite state costs less than a blow-up
         return torch.where(torch.isfinite(x).all(-1) & torch.isfinite(c), c,
                            torch.full_like(c, NONFINITE_COST))
 

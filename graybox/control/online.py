@@ -36,7 +36,7 @@ import torch
 from graybox.atomic import atomic_write
 from graybox.control.mppi import Controller, TruthDynamics, make_controller
 from graybox.data import Dataset, collect, load_npz, save_npz
-from graybox.envs.system_env import SystemEnv
+from graybox.envs.system_env import DEFAULT_EPISODE_STEPS, EPISODE_STEPS, SystemEnv
 from graybox.errors import GrayboxError, UsageError
 from graybox.fit import FitConfig, fit, save_atomic
 from graybox.fit import load_checkpoint as load_state
@@ -216,20 +216,44 @@ def run_online(spec: SystemSpec, kind: str, out: str | Path, config: OnlineConfi
         torch.set_num_threads(previous)
 
 
+def run_settings(spec: SystemSpec, kind: str, config: OnlineConfig) -> dict:
+    """Return what identifies a run: all but ``episodes`` must match for a resume."""
+    steps = config.episode_steps or EPISODE_STEPS.get(spec.name, DEFAULT_EPISODE_STEPS)
+    return {"system": spec.name, "model": kind, "seed": config.seed, "spec_hash": spec.hash,
+            "env_steps": int(steps),
+            **{k: v for k, v in dataclasses.asdict(config).items() if k != "episodes"}}
+
+
+def resume_state(out: Path, spec: SystemSpec, kind: str, config: OnlineConfig) -> dict | None:
+    """Return the checkpoint of the run in ``out`` (None: no run there yet).
+
+    Raises:
+        GrayboxError: ``out`` holds a run of other settings (named), or another checkpoint.
+    """
+    path = Path(out) / CHECKPOINT
+    if not path.is_file():
+        return None
+    state = load_state(path)
+    settings = run_settings(spec, kind, config)
+    if not isinstance(state, dict) or state.get("settings") != settings:
+        old = (state.get("settings") or state.get("identity") or {}) if isinstance(
+            state, dict) else {}
+        diff = sorted(k for k in settings if old.get(k) != settings[k])
+        raise GrayboxError(f"{out} holds another run (it differs in {', '.join(diff)}); "
+                           "use a new --out, or delete the folder to start over")
+    return state
+
+
 def _run(spec, kind, out: Path, config: OnlineConfig, progress, log) -> list[dict]:
+    if out.exists() and not out.is_dir():
+        raise GrayboxError(f"{out} is a file, not a run folder")
     out.mkdir(parents=True, exist_ok=True)
     env = SystemEnv(spec, max_episode_steps=config.episode_steps)
     identity = {"system": spec.name, "model": kind, "seed": config.seed}
-    settings = {**identity, "spec_hash": spec.hash, "env_steps": env.max_episode_steps,
-                **{k: v for k, v in dataclasses.asdict(config).items() if k != "episodes"}}
+    settings = run_settings(spec, kind, config)
     learner, rows, buffer = None, [], None
-    state = load_state(out / CHECKPOINT) if (out / CHECKPOINT).is_file() else None
+    state = resume_state(out, spec, kind, config)
     if state is not None:
-        if state.get("settings") != settings:
-            old = state.get("settings") or state["identity"]
-            diff = sorted(k for k in settings if old.get(k) != settings[k])
-            raise GrayboxError(f"{out} holds another run (it differs in {', '.join(diff)}); "
-                               "use a new --out, or delete the folder to start over")
         rows = list(state["rows"])
         if state["n_buffer"]:
             full = load_npz(out / BUFFER)

@@ -312,7 +312,11 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
         input_scale=t.get("input_scale", _fraction, "a number in (0, 1]", 1.0),
     )
     t.done()
-    reward = _reward(root.table("reward", required=True))
+    reward_table = root.table("reward", required=True)
+    reward = _reward(reward_table)
+    if reward.max_base_pitch is not None and sampling.placement != "ground":
+        reward_table.fail("max_base_pitch", 'needs sampling.placement = "ground" (its '
+                          "pitch_joint is the base's pitch)")
     root.done()
     return SystemSpec(
         name=os.path.splitext(os.path.basename(path))[0],
