@@ -51,11 +51,14 @@ def test_tolerance_is_zero_far_away_and_an_indicator_without_margin():
 
 
 def test_tolerance_torch_equals_numpy(rng):
-    """The torch tolerance equals the numpy one, for finite and infinite bounds."""
-    s = rng.uniform(-5, 15, 200)
-    for bounds, margin in [((2.0, np.inf), 2.0), ((-0.35, 0.35), 0.0), ((-np.inf, 1.0), 0.5)]:
-        np.testing.assert_array_equal(tolerance_torch(torch.tensor(s), bounds, margin).numpy(),
-                                      tolerance(s, bounds, margin))
+    """The torch tolerance equals the numpy one (to rounding), for every kind of bounds and
+    margin, NaN included."""
+    s = np.concatenate([rng.uniform(-5, 15, 200), [np.nan, 2.0, 0.35, -0.35, 1.0]])
+    for bounds, margin in [((2.0, np.inf), 2.0), ((-0.35, 0.35), 0.0), ((-np.inf, 1.0), 0.5),
+                           ((-0.35, 0.35), 0.7), ((2.0, np.inf), 0.0), ((-np.inf, 1.0), 0.0),
+                           ((-np.inf, np.inf), 0.0), ((-np.inf, np.inf), 1.0)]:
+        np.testing.assert_allclose(tolerance_torch(torch.tensor(s), bounds, margin).numpy(),
+                                   tolerance(s, bounds, margin), rtol=0, atol=1e-12)
 
 
 @pytest.mark.parametrize("env_id", list(ENV_IDS))

@@ -149,26 +149,30 @@ def running_cost(reward: Reward, v_max: np.ndarray | None = None,
     fall term: the paper's Hopper reward is 0 both standing still and fallen, so MPPI, even on
     the truth, lunged forward for a few steps of reward and fell.
     """
-    nv = 0 if v_max is None else len(v_max)
-    if v_max is None:
-        v_max = np.zeros(0)
-    finite = torch.tensor(np.isfinite(v_max))
-    limit = torch.tensor(np.where(np.isfinite(v_max), v_max, 1.0))
+    v_max = np.zeros(0) if v_max is None else np.asarray(v_max, dtype=float)
+    nv = len(v_max)
+    # 1 / v_max, 0 where unbounded (relu(0 - 1) = 0); cached per dtype and device
+    inverse = np.where(np.isfinite(v_max), 1.0 / np.where(np.isfinite(v_max), v_max, 1.0), 0.0)
+    cache: dict = {}
+    height, pitch = fall
 
     def cost(x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
-        c = -reward.torch(x, u)
-        height, pitch = fall
+        # in-place ops on a fresh tensor: this runs K x T times per control step
+        c = reward.torch(x, u).neg_()
         if height is not None:
-            c = c + FALL_COST * (x[..., height[0]] < height[1]).to(c.dtype)
+            c.add_(x[..., height[0]] < height[1], alpha=FALL_COST)
         if pitch is not None:
-            c = c + FALL_COST * (x[..., pitch[0]].abs() > pitch[1]).to(c.dtype)
+            c.add_(x[..., pitch[0]].abs() > pitch[1], alpha=FALL_COST)
         if nv:
-            lim, mask = limit.to(x), finite.to(x.device)
-            excess = torch.relu(x[..., -nv:].abs() / lim - 1.0) * mask
-            c = c + SPEED_PENALTY * excess.pow(2).sum(-1)
-        c = c.clamp(max=0.5 * NONFINITE_COST)  # any finite state costs less than a blow-up
-        return torch.where(torch.isfinite(x).all(-1) & torch.isfinite(c), c,
-                           torch.full_like(c, NONFINITE_COST))
+            key = (x.dtype, x.device)
+            if key not in cache:
+                cache[key] = torch.as_tensor(inverse, dtype=x.dtype, device=x.device)
+            excess = (x[..., -nv:].abs() * cache[key]).sub_(1.0).clamp_(min=0.0)
+            c.add_(excess.square_().sum(-1), alpha=SPEED_PENALTY)
+        # x's sum is NaN or inf for a non-finite state: 0 * it makes the cost NaN there, and
+        # NaN becomes NONFINITE_COST after the cap that keeps every finite cost below it
+        c.add_(x.sum(-1), alpha=0.0).clamp_(max=0.5 * NONFINITE_COST)
+        return c.nan_to_num_(nan=NONFINITE_COST)
 
     return cost
 

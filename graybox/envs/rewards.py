@@ -18,6 +18,7 @@ A non-finite state earns 0.
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -57,14 +58,29 @@ def tolerance(s: np.ndarray, bounds: tuple[float, float], margin: float) -> np.n
 
 
 def tolerance_torch(s: torch.Tensor, bounds: tuple[float, float], margin: float) -> torch.Tensor:
-    """Return :func:`tolerance` for a tensor (same dtype and device)."""
+    """Return :func:`tolerance` for a tensor (same dtype and device).
+
+    Written for MPPI, which calls it K x T times per control step: one-sided bounds take the
+    few-op forms ``clamp(1 + (s - lb) / margin, 0, 1)`` and ``clamp(1 - (s - ub) / margin, 0,
+    1)``; NaN gives 0 as in :func:`tolerance`.
+    """
     lb, ub = bounds
-    inside = (s >= lb) & (s <= ub)
+    lower, upper = math.isfinite(lb), math.isfinite(ub)
     if margin == 0:
-        return inside.to(s.dtype)
-    distance = torch.where(s < lb, lb - s, s - ub) / margin
-    value = torch.where(inside, torch.ones_like(s), (1.0 - distance).clamp(0.0, 1.0))
-    return torch.nan_to_num(value, nan=0.0)
+        if lower and upper:
+            return ((s >= lb) & (s <= ub)).to(s.dtype)
+        if lower or upper:
+            return (s >= lb).to(s.dtype) if lower else (s <= ub).to(s.dtype)
+        return (s == s).to(s.dtype)  # 1, and 0 for NaN
+    if lower and upper:
+        value = (1.0 - torch.maximum(lb - s, s - ub) / margin).clamp_(0.0, 1.0)
+    elif lower:
+        value = (s * (1.0 / margin) + (1.0 - lb / margin)).clamp_(0.0, 1.0)
+    elif upper:
+        value = (s * (-1.0 / margin) + (1.0 + ub / margin)).clamp_(0.0, 1.0)
+    else:
+        value = torch.ones_like(s) + 0.0 * s
+    return value.nan_to_num_(nan=0.0)
 
 
 class PlanarChain:
@@ -161,7 +177,8 @@ class Reward:
 
     def torch(self, x: torch.Tensor, u: torch.Tensor | None = None) -> torch.Tensor:
         """Return the reward for states x (K, nx) as a tensor (K,); u (K, nu) is unused."""
-        r = torch.ones(x.shape[:-1], dtype=x.dtype, device=x.device)
+        r = None
         for term, signal in zip(self.terms, self._signals):
-            r = r * tolerance_torch(signal(x, torch), term.bounds, term.margin)
-        return r
+            t = tolerance_torch(signal(x, torch), term.bounds, term.margin)
+            r = t if r is None else r.mul_(t)
+        return torch.ones(x.shape[:-1], dtype=x.dtype, device=x.device) if r is None else r
