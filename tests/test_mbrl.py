@@ -122,6 +122,25 @@ def test_input_scale_bounds_the_planned_inputs():
         assert np.abs(u).max() > 0
 
 
+def test_dynamics_see_physical_inputs_within_the_scaled_limits():
+    """MPPI hands the dynamics u = input_scale * limit * a, a in [-1, 1]: physical units, the
+    scaled bound reached by the clamped samples."""
+    spec = load_spec("models/hopper.toml")
+    env = SystemEnv(spec)
+    seen = []
+
+    def model(x, u):
+        seen.append(u.abs().amax(0))
+        return x
+
+    make_controller(spec, model, seed=0, horizon=3, samples=64).act(env.nominal_state())
+    peak = torch.stack(seen).amax(0).numpy()
+    bound = spec.mppi.input_scale * env.u_limit
+    # the noise (std 0.32 of the bound) reaches past half of it: physical u, not normalized a
+    assert np.all(peak <= bound * (1 + 1e-12)) and np.all(peak > 0.5 * bound)
+
+
+
 def test_fall_cost_is_added_below_the_height_and_beyond_the_pitch():
     """The running cost adds FALL_COST for a planned state the environment ends as fallen."""
     from graybox.control.mppi import FALL_COST, running_cost
