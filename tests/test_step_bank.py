@@ -28,6 +28,16 @@ def _batch(seed: int, n: int = 5):
     return x, torch.randn(n, 3, generator=gen, dtype=torch.float64)
 
 
+def _mwb(seed: int, n: int):
+    """An MWB of the Hopper at nominal theta (its experts share one bank) and a batch."""
+    spec, white, ops = hopper()
+    x, u = _batch(seed, n)
+    norm = Normalizer.fit(x, u, x + 0.01)
+    theta = torch.tensor(white.params.theta_nominal)
+    model = build_model("mwb", spec, norm, ops=ops, params=white.params, theta_init=theta)
+    return ops, x, u, model
+
+
 def test_combined_step_equals_each_mode():
     """The CSE'd all-modes function stacks exactly the per-mode next states."""
     _, white, ops = hopper()
@@ -41,11 +51,7 @@ def test_combined_step_equals_each_mode():
 
 def test_bank_in_a_model_matches_separate_ops_and_follows_theta():
     """Experts served by the bank return their own op's values, also after theta changes."""
-    spec, white, ops = hopper()
-    x, u = _batch(1, 64)
-    norm = Normalizer.fit(x, u, x + 0.01)
-    theta = torch.tensor(white.params.theta_nominal)
-    model = build_model("mwb", spec, norm, ops=ops, params=white.params, theta_init=theta)
+    ops, x, u, model = _mwb(1, 64)
     experts = list(model.experts)
     assert all(e.bank is experts[0].bank for e in experts)
     for _ in range(2):
@@ -58,11 +64,7 @@ def test_bank_in_a_model_matches_separate_ops_and_follows_theta():
 
 def test_gradients_through_the_bank():
     """d(sum of outputs)/d theta through the shared, cached bank equals central differences."""
-    spec, white, ops = hopper()
-    x, u = _batch(2, 3)
-    norm = Normalizer.fit(x, u, x + 0.01)
-    theta = torch.tensor(white.params.theta_nominal)
-    model = build_model("mwb", spec, norm, ops=ops, params=white.params, theta_init=theta)
+    _, x, u, model = _mwb(2, 3)
     param = model.experts[0].theta
 
     def out(t):

@@ -25,15 +25,17 @@ import dataclasses
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from graybox.atomic import atomic_write
+from graybox.bench import mbrl_figure
+from graybox.bench.figures import write_table
+from graybox.bench.run import RunSummary
 from graybox.bench.sweep import spec_path
 from graybox.control.online import (
-    COLUMNS,
     CSV,
     MODEL_CHOICES,
     OnlineConfig,
     resume_state,
     run_online,
+    write_csv,
 )
 from graybox.errors import UsageError
 from graybox.spec import load_spec
@@ -76,11 +78,12 @@ def _task(spec_file: str, model: str, out: str, config: OnlineConfig) -> list[di
 def mbrl_study(out: Path, systems: Sequence[str], models: Sequence[str], seeds: Sequence[int],
                *, address: str | None = None, workers: int | None = None,
                progress: bool = True, log: Callable[[str], None] = lambda s: None,
-               **overrides) -> tuple[int, int]:
-    """Run every (system, model, seed) not finished under ``out``; write results.csv.
+               **overrides) -> RunSummary:
+    """Run every (system, model, seed) not finished under ``out``; write results.csv, the
+    figure ``mbrl.png`` and ``summary.csv`` (:mod:`graybox.bench.mbrl_figure`).
 
     Returns:
-        (runs done now, runs found finished).
+        the runs done now (``fitted``), found finished (``skipped``), and the figure.
 
     Raises:
         UsageError, UnknownSystem: bad arguments (nothing is run).
@@ -126,10 +129,14 @@ def mbrl_study(out: Path, systems: Sequence[str], models: Sequence[str], seeds: 
                 run_tasks(calls, done, max_in_flight=workers)
         finally:
             bar.close()
-            gather(out)
-    else:
-        gather(out)
-    return len(calls), skipped
+    results = gather(out)
+    summary = RunSummary(fitted=len(calls), skipped=skipped)
+    png = mbrl_figure.figure(results, out / "mbrl.png")
+    summary.figures += [png] if png else []
+    rows = mbrl_figure.summary(results)
+    if rows:
+        write_table(out / "summary.csv", {k: [r[k] for r in rows] for k in rows[0]})
+    return summary
 
 
 def read_rows(path: Path) -> list[dict]:
@@ -145,12 +152,6 @@ def gather(out: Path) -> Path:
     rows = [row for folder in sorted((Path(out) / "runs").glob("*"))
             for row in read_rows(folder / CSV)]
     path = Path(out) / "results.csv"
-
-    def write(fh) -> None:
-        writer = csv.DictWriter(fh, fieldnames=COLUMNS)
-        writer.writeheader()
-        writer.writerows(rows)
-
     Path(out).mkdir(parents=True, exist_ok=True)
-    atomic_write(path, write, text=True)
+    write_csv(path, rows)
     return path

@@ -51,9 +51,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--models", default="nmoe,bb,mbb,mwb,truth", help="comma-separated models")
     m.add_argument("--seeds", type=int, default=5, help="seeds 0..N-1 (5)")
     m.add_argument("--out", default="results/mbrl")
-    m.add_argument("--address", default=None, help="Ray cluster address (default: local Ray)")
-    m.add_argument("--workers", type=int, default=None, help="at most N runs at once")
-    m.add_argument("--no-progress", action="store_true", help="no progress bar")
+    _ray_options(m)
     small = m.add_argument_group("overrides of the study's settings, for every system")
     for name in ("episodes", "episode-steps", "horizon", "samples", "refit-steps",
                  "fit-steps", "initial-samples"):
@@ -61,16 +59,20 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.set_defaults(handler=run_mbrl)
 
 
-def _common(p: argparse.ArgumentParser) -> None:
+def _ray_options(p: argparse.ArgumentParser) -> None:
     p.add_argument("--address", default=None,
                    help="Ray cluster address (host:port, ray://host:port or auto; default: a "
                    "local Ray on this machine's cores)")
     p.add_argument("--workers", type=int, default=None,
-                   help="at most N fits at once (a local Ray gets N CPUs; default: all cores)")
+                   help="at most N tasks at once (a local Ray gets N CPUs; default: all cores)")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+
+
+def _common(p: argparse.ArgumentParser) -> None:
+    _ray_options(p)
     p.add_argument("--epochs", type=int, default=None,
                    help="cap on the epochs (default: graybox's budget by size; for tests)")
     p.add_argument("--n-test", type=int, default=4096, help="test samples (4096, the paper's)")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
 def _names(text: str) -> list[str]:
@@ -117,29 +119,16 @@ def run_gating(args: argparse.Namespace) -> int:
 
 
 def run_mbrl(args: argparse.Namespace) -> int:
-    from graybox.bench import mbrl_figure
-    from graybox.bench.figures import write_table
     from graybox.bench.mbrl import OVERRIDABLE, mbrl_study
-    from graybox.bench.sweep import spec_path
 
     if args.seeds < 1:
         raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers must be >= 1, got {args.workers}")
-    systems = _names(args.systems)
-    for system in systems:
-        spec_path(system)
     overrides = {k: getattr(args, k) for k in OVERRIDABLE}
-    ran, skipped = mbrl_study(args.out, systems, _names(args.models), list(range(args.seeds)),
-                              address=args.address, workers=args.workers,
-                              progress=not args.no_progress, log=_log, **overrides)
-    from pathlib import Path
-
-    out = Path(args.out)
-    png = mbrl_figure.figure(out / "results.csv", out / "mbrl.png")
-    rows = mbrl_figure.summary(out / "results.csv")
-    if rows:
-        write_table(out / "summary.csv", {k: [r[k] for r in rows] for k in rows[0]})
-    print(f"mbrl: {ran} runs done, {skipped} skipped; results in {out}/results.csv"
-          + (f"; figure {png}" if png else ""))
+    s = mbrl_study(args.out, _names(args.systems), _names(args.models), list(range(args.seeds)),
+                   address=args.address, workers=args.workers, progress=not args.no_progress,
+                   log=_log, **overrides)
+    print(f"mbrl: {s.fitted} runs done, {s.skipped} skipped; results in {args.out}/results.csv"
+          + "".join(f"; figure {p}" for p in s.figures))
     return 0

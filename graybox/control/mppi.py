@@ -24,11 +24,12 @@ from collections.abc import Callable
 import mujoco
 import numpy as np
 import torch
+from mujoco import rollout
 from pytorch_mppi import MPPI
 
 from graybox.control.fused import FusedNMOE
 from graybox.envs.rewards import Reward
-from graybox.envs.system_env import Limit, fall_limits
+from graybox.envs.system_env import Limit, fall_limits, velocity_span
 from graybox.errors import GrayboxError
 from graybox.nn import CompetitiveMixture
 from graybox.sim import Simulator
@@ -68,8 +69,6 @@ class TruthDynamics:
 
     def _rollout(self, xs: np.ndarray, us: np.ndarray) -> np.ndarray:
         """Step every row for ``dt`` with ``mujoco.rollout``; return the next states."""
-        from mujoco import rollout
-
         sim = self.sim
         m, nq, nv = sim.model, sim.nq, sim.nv
         spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -127,7 +126,7 @@ FALL_COST = 1.0  # cost per step of a planned state the environment ends as fall
 def speed_limits(spec: SystemSpec, joint_names) -> np.ndarray:
     """Return the planning speed bound per velocity coordinate: ``spec.mppi.speed_bound`` times
     the largest magnitude of the joint's sampling velocity range (inf where it has none)."""
-    span = np.array([max(map(abs, spec.sampling.v.get(j, (0.0, 0.0)))) for j in joint_names])
+    span = velocity_span(spec, joint_names)
     return np.where(span > 0, spec.mppi.speed_bound * span, np.inf)
 
 

@@ -249,8 +249,8 @@ def _run(spec, kind, out: Path, config: OnlineConfig, progress, log) -> list[dic
         raise GrayboxError(f"{out} is a file, not a run folder")
     out.mkdir(parents=True, exist_ok=True)
     env = SystemEnv(spec, max_episode_steps=config.episode_steps)
-    identity = {"system": spec.name, "model": kind, "seed": config.seed}
     settings = run_settings(spec, kind, config)
+    identity = {k: settings[k] for k in ("system", "model", "seed")}
     learner, rows, buffer = None, [], None
     state = resume_state(out, spec, kind, config)
     if state is not None:

@@ -46,6 +46,12 @@ START = {"cart_elastic_wall": {"slider": 0.3}}  # nominal joint positions other 
 Limit = tuple[int, float] | None
 
 
+def velocity_span(spec: SystemSpec, joint_names) -> np.ndarray:
+    """Return the largest |v| of each joint's sampling velocity range (0 where it has none)."""
+    return np.array([max(map(abs, spec.sampling.v.get(j, (0.0, 0.0)))) for j in joint_names],
+                    dtype=float)
+
+
 def fall_limits(spec: SystemSpec, joint_names) -> tuple[Limit, Limit]:
     """Return the fallen-state limits: ((height index, min height) or None, (pitch index,
     max |pitch|) or None), indices into the state ``x = [q; v]``."""
@@ -100,9 +106,7 @@ class SystemEnv(gym.Env):
         self.observation_space = gym.spaces.Box(-big, big, (self.sim.nx,), np.float64)
         s = self.system.sampling
         joints = self.sim.joint_names
-        v_range = np.array([max(abs(lo), abs(hi)) for lo, hi in
-                            (s.v.get(j, (0.0, 0.0)) for j in joints)])
-        self._v_bound = 10.0 * v_range + 1e-9
+        self._v_bound = 10.0 * velocity_span(self.system, joints) + 1e-9
         self._height = (joints.index(s.height_joint)
                         if s.placement == "ground" and s.height_joint in joints else None)
         self._fall = fall_limits(self.system, joints)
