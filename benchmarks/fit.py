@@ -42,7 +42,7 @@ def main() -> None:
 
     kinds = tuple(k for k in args.models.split(",") if k)
     report = identify(spec, train, test, kinds, seed=args.seed, progress=False).report
-    rows = report["models"]
+    rows = report.to_dict()["models"]
     print(f"{'model':<6} {'fit [s]':>8} {'epochs':>6} {'best':>5} {'stopped':>10} "
           f"{'s/epoch':>8} {'test RMSE':>10} {'params':>7}")
     for kind, e in rows.items():

@@ -2,14 +2,14 @@
 
 Run: .venv/bin/python benchmarks/mppi.py [--models nmoe,nmoe-module,bb,truth] [--steps 5]
 
-Builds untrained NMOE and BB models of models/hopper.toml (``graybox.sysid.kinds.build_model``,
+Builds untrained NMOE and BB models of models/hopper.toml (``graybox.kinds.assemble``,
 white-box backend "c", normalizer fitted on 256 uniform samples) and the MuJoCo truth
 (``TruthDynamics``), then times ``Controller.act`` (one MPPI command: K x T model steps plus
 costs) from the environment's start state under ``torch.set_num_threads(1)``, after one
-warm-up step. "nmoe" is what ``make_controller`` plans with (the ``FusedNMOE`` snapshot),
-"nmoe-module" the NMOE module itself. Prints wall-clock ms per control step for each model
-(and the process CPU time, which a machine busy with other work inflates less) and the line
-`nmoe <ms> ms per control step (goal <= 100 ms)`.
+warm-up step. "nmoe" is what ``make_controller`` plans with (the model's ``planner()``, a
+``FusedNMOE``), "nmoe-module" the NMOE module itself. Prints wall-clock ms per control step
+for each model (and the process CPU time, which a machine busy with other work inflates
+less) and the line `nmoe <ms> ms per control step (goal <= 100 ms)`.
 """
 
 from __future__ import annotations
@@ -23,12 +23,11 @@ import torch
 
 from graybox.control import TruthDynamics, make_controller
 from graybox.data import collect
+from graybox.data import ops as D
 from graybox.envs import SystemEnv
-from graybox.nn import Normalizer, perturbed_theta
+from graybox.kinds import assemble
+from graybox.nn import Normalizer
 from graybox.spec import load_spec
-from graybox.sysid import data as D
-from graybox.sysid.kinds import build_model, white_box_ops
-from graybox.sysid.whitebox import build_white_box
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -36,12 +35,7 @@ REPO = Path(__file__).resolve().parents[1]
 def dynamics_of(kind: str, spec, normalizer):
     if kind == "truth":
         return TruthDynamics(spec)
-    ops, params, theta = [], None, None
-    if kind in ("nmoe", "mwb"):
-        white = build_white_box(spec)
-        ops, params = white_box_ops(white.steps, "c"), white.params
-        theta = perturbed_theta(params, 0.5, torch.Generator().manual_seed(0))
-    return build_model(kind, spec, normalizer, ops=ops, params=params, theta_init=theta).eval()
+    return assemble(spec, "c", 0).build(kind, normalizer).eval()
 
 
 def main() -> None:

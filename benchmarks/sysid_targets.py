@@ -19,9 +19,10 @@ from pathlib import Path
 import numpy as np
 
 from graybox.data import collect
+from graybox.fit import default_fit_config
 from graybox.spec import load_spec
-from graybox.sysid.pipeline import default_fit_config, identify
-from graybox.sysid.report import write_json_atomic
+from graybox.sysid.files import write_json_atomic
+from graybox.sysid.pipeline import identify
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -36,9 +37,10 @@ def run_one(system: str, n_train: int, n_test: int, seed: int, models, out: Path
     test = collect(spec, n_test, seed=10_000 + seed)
     config = dataclasses.replace(default_fit_config(n_train, seed), label_weight=label_weight)
     report = identify(spec, train, test, models, seed=seed, config=config, progress=False).report
-    report["label_weight"] = label_weight
-    write_json_atomic(path, report)
-    return report
+    report.label_weight = label_weight
+    payload = report.to_dict()
+    write_json_atomic(path, payload)
+    return payload
 
 
 def summarize(reports: list[dict]) -> list[str]:

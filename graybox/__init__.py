@@ -2,8 +2,9 @@
 
 The names below are imported on first use, so that ``import graybox`` (and the CLI) stays
 light: ``graybox.Robot``, ``graybox.to_torch``, ``graybox.load_spec``, ``graybox.collect``,
-``graybox.identify``, ``graybox.fit``, ``graybox.evaluate``, ``graybox.load``, and the model
-kinds ``graybox.NMOE``, ``graybox.BB``, ``graybox.MBB``, ``graybox.MWB`` (``.from_spec``).
+``graybox.identify``, ``graybox.fit``, ``graybox.evaluate``, ``graybox.load``, and every
+registered model kind by its label, ``graybox.NMOE``, ``graybox.BB``, ``graybox.MBB``,
+``graybox.MWB`` (``.from_spec``), or by name, ``graybox.kind("nmoe")``.
 """
 
 from importlib import import_module
@@ -25,16 +26,17 @@ _LAZY = {
     "FitConfig": "graybox.fit",
     "evaluate": "graybox.fit",
     "load": "graybox.sysid.load",
-    "NMOE": "graybox.sysid.api",
-    "BB": "graybox.sysid.api",
-    "MBB": "graybox.sysid.api",
-    "MWB": "graybox.sysid.api",
+    "kind": "graybox.sysid.api",
 }
 
-__all__ = ["__version__", "GrayboxError", *_LAZY]
+__all__ = ["__version__", "GrayboxError", *_LAZY, "NMOE", "BB", "MBB", "MWB"]
 
 
 def __getattr__(name: str):
     if name in _LAZY:
         return getattr(import_module(_LAZY[name]), name)
+    if name.isupper():  # a model kind by its label: graybox.NMOE, graybox.BB, ...
+        found = import_module("graybox.sysid.api").by_label(name)
+        if found is not None:
+            return found
     raise AttributeError(f"module 'graybox' has no attribute {name!r}")

@@ -33,6 +33,10 @@ class ShapeError(GrayboxError):
         super().__init__(f"{what}: expected {expected}, got {actual}")
 
 
+class DeviceError(ShapeError):
+    """Tensors on a device the operation cannot use, or on different devices."""
+
+
 class CompilerError(GrayboxError):
     """The C toolchain is missing or failed."""
 

@@ -8,8 +8,11 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from graybox.cache import cache_root
+
 REPO = Path(__file__).resolve().parents[1]
 URDF = REPO / "urdf"
+_USER_NATIVE = cache_root() / "native"  # the user's extension builds (see tmp_cache_with_extension)
 
 
 @cache
@@ -25,3 +28,29 @@ def load_robot(source: str):
 def rng():
     """A seeded generator, fresh for each test."""
     return np.random.default_rng(1234)
+
+
+@pytest.fixture
+def tmp_cache(tmp_path, monkeypatch):
+    """An empty, temporary graybox cache (``GRAYBOX_CACHE``): for tests that build or damage
+    cached libraries. Nothing in it is shared, not even the Pinocchio extension."""
+    root = tmp_path / "graybox-cache"
+    root.mkdir()
+    monkeypatch.setenv("GRAYBOX_CACHE", str(root))
+    return root
+
+
+@pytest.fixture
+def tmp_cache_with_extension(tmp_cache):
+    """A temporary graybox cache that shares only the Pinocchio extension with the user's cache.
+
+    Compiled kernels (``ops/``) land in the temporary folder, so a test may damage them
+    without touching the user's cache. The extension (``native/``: about 3 minutes and 80 MB
+    per pin/casadi version) is not rebuilt per test: ``native/`` is a symlink to the user's
+    ``native/`` folder, resolved when this module was imported (before any test changed
+    ``GRAYBOX_CACHE``). graybox checks that library against its manifest before loading it,
+    and builds it there only if it is missing or damaged, as any graybox run would.
+    """
+    _USER_NATIVE.mkdir(parents=True, exist_ok=True)
+    (tmp_cache / "native").symlink_to(_USER_NATIVE, target_is_directory=True)
+    return tmp_cache

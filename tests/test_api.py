@@ -25,5 +25,18 @@ def test_model_kinds_from_spec_fit_and_evaluate():
     result = graybox.fit(model, tensors, graybox.FitConfig(epochs=5, seed=0), progress=False)
     after = graybox.evaluate(model, *[torch.tensor(a) for a in (test.x, test.u, test.x_next)])
     assert len(result.history) == 5
-    assert after["rmse"] < before["rmse"]
+    assert after.rmse < before.rmse
     assert graybox.BB.from_spec(spec, train).nx == 2
+    assert graybox.kind("mwb").from_spec("cart_elastic_wall", train).nx == 2  # by name
+
+
+def test_every_registered_kind_is_an_attribute():
+    """graybox.<LABEL> exists for every registered kind; an unknown label is an AttributeError."""
+    import pytest
+
+    from graybox import kinds
+
+    for name in kinds.names():
+        assert getattr(graybox, kinds.get(name).label.upper()).kind == name
+    with pytest.raises(AttributeError):
+        graybox.GP  # noqa: B018

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from graybox.bench import figures
+from graybox.bench.regenerate import regenerate
 from graybox.bench.results import COLUMNS, ResultsCorrupted, ResultsStore
 from graybox.bench.sweep import plan
 from graybox.cli import main
@@ -58,23 +59,29 @@ def test_sweep_writes_rows_then_rerun_skips(local_ray, tmp_path, capsys):
     assert (out / "results.csv").read_text() == before
 
 
-def test_gating_cart_writes_trajectories(local_ray, tmp_path):
-    """The cart gating study writes h on three zero-input trajectories and its figure."""
+def test_gating_phase_writes_trajectories(local_ray, tmp_path):
+    """The phase gating study (the cart's [study] gating) writes h on three zero-input
+    trajectories and its figure."""
     out = tmp_path / "gating"
-    assert main(["bench", "gating", "--parts", "cart", "--seeds", "1", "--n-train", "16",
+    assert main(["bench", "gating", "--parts", "phase", "--seeds", "1", "--n-train", "16",
                  "--epochs", "1", "--n-test", "64", "--no-progress", "--out", str(out)]) == 0
-    traj = figures.read_table(out / "gating_cart_trajectories.csv")
+    traj = figures.read_table(out / "gating_cart_elastic_wall_trajectories.csv")
     assert set(traj["trajectory"]) == {0.0, 1.0, 2.0}
     assert ((traj["h1"] + traj["h2"] - 1.0) ** 2).max() < 1e-12
-    assert (out / "gating_cart.png").is_file()
+    assert (out / "gating_cart_elastic_wall.png").is_file()
 
 
 def test_plan_fits_only_missing_kinds():
     """A cell with some kinds finished is planned with the missing kinds only."""
-    done = {("cart_elastic_wall", "bb", 16, 0, 1.0), ("cart_elastic_wall", "mwb", 16, 0, 1.0),
-            ("cart_elastic_wall", "bb", 32, 0, 1.0)}
-    cells = plan(["cart_elastic_wall"], [16, 32], [0], ["bb", "mwb"], done)
+    done = {("cart_elastic_wall", "bb", 16, 0, 1.0, "h"), ("cart_elastic_wall", "mwb", 16, 0,
+                                                             1.0, "h"),
+            ("cart_elastic_wall", "bb", 32, 0, 1.0, "h")}
+    cells = plan(["cart_elastic_wall"], [16, 32], [0], ["bb", "mwb"], done,
+                 hashes={"cart_elastic_wall": "h"})
     assert [(c.n_train, c.kinds) for c in cells] == [(32, ("mwb",))]
+    edited = plan(["cart_elastic_wall"], [16, 32], [0], ["bb", "mwb"], done,
+                  hashes={"cart_elastic_wall": "other"})  # an edited spec: nothing is done
+    assert [(c.n_train, c.kinds) for c in edited] == [(16, ("bb", "mwb")), (32, ("bb", "mwb"))]
 
 
 def test_append_keeps_rows_and_leaves_no_temp_files(tmp_path):
@@ -148,12 +155,28 @@ def test_data_efficiency_figure_from_a_partial_csv(tmp_path):
 
 def test_regenerate_draws_every_figure_from_the_demo_csvs(tmp_path):
     """The committed demo CSVs give all four figures; a missing folder gives notes only."""
-    done = figures.regenerate(DEMO, tmp_path)
+    done = regenerate(DEMO, tmp_path)
     assert sorted(p.name for p in done.values() if p) == [
-        "data_efficiency.png", "gating_cart.png", "gating_reacher.png", "mbrl.png"]
+        "data_efficiency.png", "gating_cart_elastic_wall.png", "gating_reacher.png", "mbrl.png"]
     notes = []
-    assert not any(figures.regenerate(tmp_path / "nothing", tmp_path, log=notes.append).values())
-    assert len(notes) == 4 and all("skipped" in n for n in notes)
+    assert not any(regenerate(tmp_path / "nothing", tmp_path, log=notes.append).values())
+    assert len(notes) == 2 and all("skipped" in n for n in notes)
+
+
+def test_a_legacy_csv_without_spec_hash_is_read_and_upgraded(tmp_path):
+    """A results CSV of an older graybox (no spec_hash column) reads with spec_hash None, and
+    the next append rewrites it with the column."""
+    path = tmp_path / "results.csv"
+    legacy = [c for c in COLUMNS if c != "spec_hash"]
+    row = _row()
+    path.write_text(",".join(legacy) + "\n" + ",".join(
+        "" if row[c] is None else str(row[c]) for c in legacy) + "\n")
+    store = ResultsStore(path)
+    assert store.rows[0]["spec_hash"] is None and store.rows[0]["test_rmse"] == 0.1
+    store.append([_row(seed=1, spec_hash="abc")])
+    again = ResultsStore(path)
+    assert path.read_text().splitlines()[0].split(",") == list(COLUMNS)
+    assert [r["spec_hash"] for r in again.rows] == [None, "abc"]
 
 
 def test_a_failing_task_is_reported_after_the_others_finish(local_ray):

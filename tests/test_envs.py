@@ -10,8 +10,8 @@ import torch
 from gymnasium.utils.env_checker import check_env
 
 from graybox.envs import ENV_IDS, SystemEnv, tolerance, tolerance_torch
-from graybox.envs.rewards import FINGERTIP_FRAME, PlanarChain
-from graybox.sysid.whitebox import spec_robot
+from graybox.envs.rewards import PlanarChain
+from graybox.robot import Robot
 
 
 @pytest.fixture(scope="module")
@@ -77,8 +77,8 @@ def test_torch_reward_equals_numpy_reward(envs, env_id, rng):
 def test_fingertip_kinematics_match_mujoco(envs, rng):
     """The Reacher's planar fingertip kinematics (from the Pinocchio model) equal MuJoCo's."""
     env = envs["graybox/Reacher-v0"]
-    chain = PlanarChain(spec_robot(env.system).model, FINGERTIP_FRAME)
-    body = env.sim.model.body(FINGERTIP_FRAME).id
+    chain = PlanarChain(Robot.from_urdf(env.system.urdf).model, "fingertip")
+    body = env.sim.model.body("fingertip").id
     for q in rng.uniform(-3, 3, (10, 2)):
         env.sim.set_state(np.concatenate([q, [0.0, 0.0]]))
         mujoco.mj_kinematics(env.sim.model, env.sim.data)

@@ -48,10 +48,10 @@ def test_rmse_and_per_mode_rmse_match_hand_values():
     x_next = x.clone()
     x_next[0] += torch.tensor([3.0, 4.0], dtype=torch.float64)  # mode 0 only
     report = evaluate(model, x, u, x_next, mode=mode)
-    assert report["rmse"] == pytest.approx(math.sqrt(25 / 8))
-    assert report["rmse_per_mode"] == {0: pytest.approx(math.sqrt(25 / 4)), 1: 0.0}
-    assert report["count_per_mode"] == {0: 2, 1: 2}
-    assert report["parameters"] == {}
+    assert report.rmse == pytest.approx(math.sqrt(25 / 8))
+    assert report.rmse_per_mode == {0: pytest.approx(math.sqrt(25 / 4)), 1: 0.0}
+    assert report.count_per_mode == {0: 2, 1: 2}
+    assert report.parameters == {} and report.gate is None
 
 
 def test_black_box_gate_accuracy_is_reported_up_to_permutation():
@@ -59,9 +59,9 @@ def test_black_box_gate_accuracy_is_reported_up_to_permutation():
     x, u, mode = data()
     model = CompetitiveMixture([Shift(0.0), Shift(1.0)], sign_gate(flip=False))
     report = evaluate(model, x, u, x + 1.0, mode=mode)
-    assert report["gate_accuracy"] == 0.0
-    assert report["gate_accuracy_permuted"] == 1.0
-    assert report["gate_assignment"] == {0: 1, 1: 0}
+    assert report.gate.accuracy == 0.0
+    assert report.gate.accuracy_permuted == 1.0
+    assert report.gate.assignment == {0: 1, 1: 0}
     tied = evaluate(CompetitiveMixture([Shift(0.0), Shift(1.0)], sign_gate(flip=True)),
                     x, u, x + 1.0, mode=mode)
-    assert tied["gate_accuracy"] == 1.0
+    assert tied.gate.accuracy == 1.0

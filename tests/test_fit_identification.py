@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import torch
 
-from graybox.fit import FitConfig, evaluate, fit
+from graybox.fit import FitConfig, evaluate, fit, model_dtype
 from graybox.nn import Normalizer, WhiteBoxExpert, mwb, nmoe, perturbed_theta
 
 
@@ -51,8 +51,7 @@ def test_white_box_recovers_masses_from_50_percent_error(oracle):
     assert trajectory.shape == (len(result.history) + 1, 2)
     np.testing.assert_allclose(trajectory[0], ps.physical(theta0))
     report = evaluate(model, *data, true_params=dict(zip(ps.names, ps.nominal, strict=True)))
-    np.testing.assert_allclose(report["parameters"]["experts.0"]["relative_error"], after,
-                               rtol=1e-6)
+    np.testing.assert_allclose(report.parameters["experts.0"].relative_error, after, rtol=1e-6)
 
 
 def test_nmoe_learns_and_moves_masses_towards_truth(oracle):
@@ -66,8 +65,12 @@ def test_nmoe_learns_and_moves_masses_towards_truth(oracle):
     assert result.best_val_loss < 0.05 * result.initial_val_loss
     assert np.all(relative_error(ps, wb.physical()) < relative_error(ps, ps.physical(theta0)))
     report = evaluate(model, *data, mode=torch.zeros(len(data[0]), dtype=torch.long))
-    assert report["gate_accuracy"] == 1.0 and 0 <= report["white_box_share"][0] <= 1
-    assert report["rmse_per_mode"][0] == pytest.approx(report["rmse"])
+    with torch.no_grad():  # the reported share is the cooperative gate's white-box weight
+        x, u = (t.to(model_dtype(model)) for t in data[:2])
+        g_wb = model.experts[0].gate(x, u)[:, 1].mean()
+    assert report.gate.white_box_share[0] == pytest.approx(float(g_wb), rel=1e-12)
+    assert report.gate.white_box_share_per_mode[0] == pytest.approx(float(g_wb), rel=1e-12)
+    assert report.rmse_per_mode[0] == pytest.approx(report.rmse)
 
 
 def test_diverging_white_box_stops_with_nan(oracle):

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import pytest
 import torch
 
@@ -26,7 +28,7 @@ def model(data):
 
 
 def strip_time(history):
-    return [{k: v for k, v in r.items() if k != "time"} for r in history]
+    return [dataclasses.replace(r, time=0.0) for r in history]
 
 
 def test_same_seed_gives_identical_history():
@@ -100,6 +102,8 @@ def test_resume_continues_an_interrupted_run_exactly(tmp_path):
     resumed = fit(model(data), data, CONFIG, progress=False, checkpoint_dir=tmp_path, resume=True)
     assert resumed.stopped_reason == "max_epochs"
     assert strip_time(resumed.history) == strip_time(reference.history)
+    # the resumed fit's time includes the first call's (checkpointed) time
+    assert resumed.seconds > state["seconds"] > 0
 
 
 def test_non_finite_data_is_rejected():

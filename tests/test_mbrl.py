@@ -12,7 +12,8 @@ import torch
 import graybox.control.online as online
 from graybox.cli import main
 from graybox.control import TruthDynamics, make_controller
-from graybox.control.online import COLUMNS, OnlineConfig, one_step_rmse, run_episode, run_online
+from graybox.control.online import COLUMNS, OnlineConfig, one_step_rmse, run_episode
+from graybox.control.run_folder import run_online
 from graybox.envs import SystemEnv
 from graybox.spec import load_spec
 

@@ -1,4 +1,5 @@
-"""Losses: the competitive loss by hand, its M = 1 case, gate supervision, the dispatch."""
+"""Losses: the competitive loss by hand, its M = 1 case, gate supervision, and each model's
+own objective (its ``loss`` method)."""
 
 from __future__ import annotations
 
@@ -10,7 +11,6 @@ from graybox.nn import (
     Gate,
     competitive_loss,
     gate_label_loss,
-    loss,
     mse_loss,
 )
 
@@ -57,7 +57,7 @@ def test_competitive_loss_matches_hand_computation():
     assert torch.isclose(competitive_loss(model, x, u, y, scale), torch.tensor(expected).double())
     # the prediction is the mixture, but the loss is not the mixture's error
     assert not torch.isclose(mse_loss(model, x, u, y, scale), torch.tensor(expected).double())
-    assert torch.isclose(loss(model, x, u, y, scale=scale), torch.tensor(expected).double())
+    assert torch.isclose(model.loss(x, u, y, scale=scale), torch.tensor(expected).double())
 
 
 def test_competitive_loss_with_one_expert_is_mse():
@@ -66,7 +66,7 @@ def test_competitive_loss_with_one_expert_is_mse():
     model = CompetitiveMixture([expert], Gate(3, 1).double())
     _, x, u, y = tiny()
     assert torch.isclose(competitive_loss(model, x, u, y), mse_loss(expert, x, u, y))
-    assert torch.isclose(loss(expert, x, u, y), torch.tensor((0 + 4 + 1 + 16) / 2).double())
+    assert torch.isclose(expert.loss(x, u, y), torch.tensor((0 + 4 + 1 + 16) / 2).double())
 
 
 def test_gate_label_loss_ignores_unlabelled_samples():
@@ -82,6 +82,6 @@ def test_label_weight_adds_supervision_only_when_on():
     """loss() adds label_weight * cross-entropy(h, mode); label_weight 0 leaves it unchanged."""
     model, x, u, y = tiny()
     mode = torch.tensor([1, 0])
-    base = loss(model, x, u, y, mode=mode)
+    base = model.loss(x, u, y, mode=mode)
     ce = gate_label_loss(model.responsibilities(x, u), mode)
-    assert torch.isclose(loss(model, x, u, y, mode=mode, label_weight=0.5), base + 0.5 * ce)
+    assert torch.isclose(model.loss(x, u, y, mode=mode, label_weight=0.5), base + 0.5 * ce)

@@ -10,9 +10,9 @@ import pinocchio as pin
 import pytest
 
 from graybox.errors import FrameNotFound
+from graybox.kinds import spec_robot
 from graybox.sim import Simulator
 from graybox.spec import load_spec
-from graybox.sysid.whitebox import spec_robot
 
 REPO = Path(__file__).resolve().parents[1]
 SYSTEMS = ["reacher", "cart_elastic_wall", "hopper", "half_cheetah"]

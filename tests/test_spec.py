@@ -6,12 +6,14 @@ from pathlib import Path
 
 import pytest
 
+from graybox import kinds
 from graybox.errors import SpecError
-from graybox.spec import SystemSpec, load_spec
+from graybox.kinds import assemble, kind_options
+from graybox.spec import SystemSpec, load_spec, system_names
 
 REPO = Path(__file__).resolve().parents[1]
 SPECS = sorted((REPO / "models").glob("*.toml"))
-PAPER_MODES = {
+PAPER_MODES = {  # the paper's four systems keep the paper's modes
     "reacher": ("free",),
     "cart_elastic_wall": ("wall", "free"),
     "hopper": ("toe", "heel", "heel_toe", "free"),
@@ -29,34 +31,57 @@ def spec_text(name: str, tmp_path: Path, old: str = "", new: str = "") -> Path:
     return path
 
 
-def test_all_four_systems_have_specs():
-    """models/ holds exactly the paper's four systems."""
-    assert {p.stem for p in SPECS} == set(PAPER_MODES)
+def test_the_catalog_lists_every_spec_file():
+    """The bundled systems are exactly models/*.toml, the paper's four among them."""
+    assert set(system_names()) == {p.stem for p in SPECS}
+    assert set(PAPER_MODES) <= set(system_names())
 
 
 @pytest.mark.parametrize("path", SPECS, ids=lambda p: p.stem)
 def test_spec_loads(path):
-    """Each spec parses; name is the stem, the URDF is absolute, modes are the paper's."""
+    """Each spec parses; name is the stem, the URDF is absolute, the paper's systems keep the
+    paper's modes, and every kind's options are valid."""
     spec = load_spec(path)
     assert isinstance(spec, SystemSpec)
     assert spec.name == path.stem
     assert Path(spec.urdf).is_absolute() and Path(spec.urdf).is_file()
-    assert spec.mode_names == PAPER_MODES[spec.name]
+    assert spec.mode_names == PAPER_MODES.get(spec.name, spec.mode_names)
     assert len(spec.hash) == 16
-    assert spec.mppi.temperature == 0.01
-    assert spec.networks.nmoe_hidden == (32,) and spec.networks.gate_hidden == (16,)
+    assert spec.networks.gate_hidden == (16,)
+    assert assemble(spec).gate_hidden == 16
+    for name in kinds.names():
+        assert set(kind_options(spec, name)) == set(kinds.get(name).options)
 
 
 def test_network_sizes_follow_the_appendix():
-    """bb/mbb widths: [32]/[32] for Reacher and cart, [256, 256]/[128] for the legged robots."""
+    """nmoe/bb/mbb widths: [32]/[32]/[32] for Reacher and cart, [32]/[256, 256]/[128] for the
+    legged robots (the paper's appendix A.1)."""
     for name, bb, mbb in [
         ("reacher", (32,), (32,)),
         ("cart_elastic_wall", (32,), (32,)),
         ("hopper", (256, 256), (128,)),
         ("half_cheetah", (256, 256), (128,)),
     ]:
-        net = load_spec(REPO / "models" / f"{name}.toml").networks
-        assert (net.bb_hidden, net.mbb_hidden) == (bb, mbb)
+        spec = load_spec(REPO / "models" / f"{name}.toml")
+        assert kind_options(spec, "nmoe")["hidden"] == (32,)
+        assert (kind_options(spec, "bb")["hidden"], kind_options(spec, "mbb")["hidden"]) == (
+            bb, mbb)
+
+
+@pytest.mark.parametrize("old,new,key,fragment", [
+    ("nmoe = { hidden = [32] }", "nmoe = { hidden = [32], depth = 2 }", "networks.nmoe.depth",
+     "unknown option"),
+    ("nmoe = { hidden = [32] }", "nmoe = { hidden = [0] }", "networks.nmoe.hidden",
+     "layer widths"),
+    ("nmoe = { hidden = [32] }", "gp = { hidden = [32] }", "networks.gp", "not a model kind"),
+])
+def test_bad_kind_options_name_the_key(tmp_path, old, new, key, fragment):
+    """An unknown option, a bad width or a table of an unknown kind names its dotted key."""
+    spec = load_spec(spec_text("hopper", tmp_path, old, new))
+    with pytest.raises(SpecError) as err:
+        assemble(spec)
+        kind_options(spec, "nmoe")
+    assert err.value.key == key and fragment in str(err.value)
 
 
 def test_mode_index_maps_contact_sets():

@@ -6,19 +6,18 @@ from functools import cache
 
 import torch
 
+from graybox.kinds import assemble
 from graybox.nn import Normalizer
 from graybox.nn.step_bank import combined_step
 from graybox.spec import load_spec
-from graybox.sysid.kinds import build_model, white_box_ops
-from graybox.sysid.whitebox import build_white_box
 from graybox.torchop import to_torch
 
 
 @cache
 def hopper():
-    spec = load_spec("models/hopper.toml")
-    white = build_white_box(spec)
-    return spec, white, white_box_ops(white.steps, "c")
+    """The Hopper's assembly at nominal theta, its white box and per-mode ops."""
+    assembly = assemble(load_spec("models/hopper.toml"), "c", 0, initial_error=0.0)
+    return assembly, assembly.white, assembly.white.ops
 
 
 def _batch(seed: int, n: int = 5):
@@ -30,12 +29,10 @@ def _batch(seed: int, n: int = 5):
 
 def _mwb(seed: int, n: int):
     """An MWB of the Hopper at nominal theta (its experts share one bank) and a batch."""
-    spec, white, ops = hopper()
+    assembly, _, ops = hopper()
     x, u = _batch(seed, n)
     norm = Normalizer.fit(x, u, x + 0.01)
-    theta = torch.tensor(white.params.theta_nominal)
-    model = build_model("mwb", spec, norm, ops=ops, params=white.params, theta_init=theta)
-    return ops, x, u, model
+    return ops, x, u, assembly.build("mwb", norm)
 
 
 def test_combined_step_equals_each_mode():

@@ -17,8 +17,10 @@ import torch
 
 from graybox.cli import main
 from graybox.data import collect, load_npz
+from graybox.kinds import default_kinds
 from graybox.spec import load_spec
-from graybox.sysid.kinds import KINDS
+
+KINDS = default_kinds()
 
 REPO = Path(__file__).resolve().parents[1]
 CART = str(REPO / "models" / "cart_elastic_wall.toml")
@@ -63,7 +65,6 @@ def check_report(report: dict, kinds: list[str], modes: list[str], n_train: int)
         assert len(entry["val_rmse"]) == entry["epochs"]
         assert ("parameters" in entry) == (kind in ("nmoe", "mwb"))
     nmoe = report["models"]["nmoe"]
-    assert 0 <= nmoe["gate_accuracy"] <= 1
     assert set(nmoe["white_box_share_per_mode"]) <= set(modes)
     for row in nmoe["parameters"].values():
         assert {"nominal", "initial", "identified", "true"} <= set(row)
@@ -243,9 +244,9 @@ def test_own_robot_from_urdf_and_bare_npz(tmp_path, contacts):
 
 def test_ctrl_c_keeps_report_and_checkpoint(tmp_path, monkeypatch):
     """Ctrl-C in epoch 2 exits 130 with the interrupted model in report.json and last.pt."""
-    import graybox.sysid.pipeline as pipeline
+    import graybox.fit as fitting
 
-    real_fit = pipeline.fit
+    real_fit = fitting.fit
 
     def interrupt_at_epoch_2(epoch, record):
         if epoch == 2:
@@ -256,7 +257,7 @@ def test_ctrl_c_keeps_report_and_checkpoint(tmp_path, monkeypatch):
             return real_fit(model, train, config, **kwargs)
         return real_fit(model, train, config, callback=interrupt_at_epoch_2, **kwargs)
 
-    monkeypatch.setattr(pipeline, "fit", fit_until_ctrl_c)
+    monkeypatch.setattr(fitting, "fit", fit_until_ctrl_c)
     out = tmp_path / "o"
     code, _, err = run_cli(["sysid", CART, "--out", str(out), *TINY, "--epochs", "5",
                             "--models", "nmoe,bb"])
@@ -275,7 +276,7 @@ def test_identified_urdf_scales_fused_body_mass(tmp_path):
     import pinocchio as pin
 
     from graybox.robot import Robot
-    from graybox.sysid.report import write_identified_urdf
+    from graybox.sysid.files import write_identified_urdf
 
     text = (REPO / "urdf" / "hopper.urdf").read_text()
     heavy_toe = text.replace('<link name="toe">\n    <inertial>\n      <origin xyz="0 0 0"/>\n'
@@ -295,9 +296,9 @@ def test_identified_urdf_scales_fused_body_mass(tmp_path):
 
 def test_resume_continues_an_interrupted_run(tmp_path, monkeypatch):
     """--resume reuses the run's data and continues a fit from its last checkpoint."""
-    import graybox.sysid.pipeline as pipeline
+    import graybox.fit as fitting
 
-    real_fit = pipeline.fit
+    real_fit = fitting.fit
     calls = []
 
     def interrupt_once(model, train, config=None, **kwargs):
@@ -309,7 +310,7 @@ def test_resume_continues_an_interrupted_run(tmp_path, monkeypatch):
             return real_fit(model, train, config, callback=stop, **kwargs)
         return real_fit(model, train, config, **kwargs)
 
-    monkeypatch.setattr(pipeline, "fit", interrupt_once)
+    monkeypatch.setattr(fitting, "fit", interrupt_once)
     out = tmp_path / "o"
     args = ["sysid", CART, "--out", str(out), *TINY, "--epochs", "4", "--models", "bb"]
     code, _, _ = run_cli(args)

@@ -1,4 +1,9 @@
-"""casadi.Function -> torch: values equal CasADi, gradients pass gradcheck, bad input is caught."""
+"""casadi.Function -> torch: values equal CasADi, gradients pass gradcheck, bad input is caught.
+
+Every test runs in a temporary graybox cache (``tmp_cache_with_extension``, autouse below): the
+kernels these tests compile never touch the user's cache. The damaged-cache tests live in
+``test_cache.py``.
+"""
 
 from __future__ import annotations
 
@@ -9,10 +14,16 @@ import pytest
 import torch
 from conftest import load_robot
 
-from graybox.errors import CompilerError, GrayboxError, ShapeError
+from graybox.errors import CompilerError, DeviceError, GrayboxError, ShapeError
 from graybox.torchop import c_backend, to_torch
 
 HOPPER_ACTUATED = ("thigh_joint", "leg_joint", "foot_joint")
+
+
+@pytest.fixture(autouse=True)
+def _temporary_cache(tmp_cache_with_extension):
+    """Compile into a temporary cache (see conftest.tmp_cache_with_extension)."""
+    return tmp_cache_with_extension
 
 
 @cache
@@ -21,6 +32,14 @@ def hopper_toe_step():
     robot = load_robot("hopper")
     ps = robot.parameters(masses=True)
     return robot.step(0.008, HOPPER_ACTUATED, contact=("toe",), params=ps), ps
+
+
+@cache
+def free_flyer_robot(source: str):
+    """Return a session-cached Robot with a free-flyer root joint."""
+    from graybox.robot import Robot
+
+    return Robot.from_urdf(source, root_joint="free_flyer")
 
 
 @cache
@@ -99,25 +118,48 @@ def test_bad_shapes_and_dtypes_are_refused(backend):
 
 
 def test_c_backend_rejects_non_cpu_devices():
-    """The C backend refuses tensors off the CPU before touching their buffers."""
+    """The C backend refuses tensors off the CPU with a DeviceError (a ShapeError), before
+    touching their buffers, and points to the torch backend."""
     gen = torch.Generator().manual_seed(5)
     x, u, theta = _inputs(2, gen)
-    with pytest.raises(CompilerError, match='backend="torch"'):
+    with pytest.raises(DeviceError, match=r"input device: expected the CPU.*backend=\"torch\""):
         op("c")(x.to("meta"), u.to("meta"), theta.to("meta"))
+    assert issubclass(DeviceError, ShapeError) and not issubclass(DeviceError, CompilerError)
 
 
-def test_corrupt_cache_entry_is_rebuilt():
-    """A truncated cached library is detected and rebuilt, not crashed on."""
-    fn = hopper_toe_step()[0]
-    first = to_torch(fn, "c")
-    # Replace the file (as a crash mid-write would leave it); the loaded copy stays mapped.
-    broken = first.library.with_suffix(".broken")
-    broken.write_bytes(b"not a shared object")
-    broken.replace(first.library)
-    again = to_torch(fn, "c")
-    gen = torch.Generator().manual_seed(6)
+@pytest.mark.parametrize("backend", ["c", "torch"])
+def test_inputs_on_different_devices_are_a_device_error(backend):
+    """Inputs on two devices raise DeviceError naming the input and both devices."""
+    gen = torch.Generator().manual_seed(5)
     x, u, theta = _inputs(2, gen)
-    torch.testing.assert_close(again(x, u, theta), op("torch")(x, u, theta), rtol=1e-12, atol=1e-12)
+    with pytest.raises(DeviceError, match=r"'u' device: expected cpu, got meta"):
+        op(backend)(x, u.to("meta"), theta)
+
+
+@cache
+def hopper_two_contact_step():
+    """The hopper's toe+heel step (dt 0.01): its near-singular contact inertia broke float32."""
+    robot = load_robot("hopper")
+    ps = robot.parameters(masses=True)
+    return robot.step(0.01, HOPPER_ACTUATED, contact=("toe", "heel"), params=ps)
+
+
+@pytest.mark.parametrize("backend", ["c", "torch"])
+def test_float32_is_computed_in_float64_inside(backend):
+    """float32 inputs give finite float32 outputs equal to the float64 evaluation of the same
+    (float32-rounded) inputs to 1e-6 relative, and float32 gradients reach every input."""
+    step = to_torch(hopper_two_contact_step(), backend)
+    gen = torch.Generator().manual_seed(10)
+    x, u, theta = (t.float().requires_grad_() for t in _inputs(8, gen))
+    y = step(x, u, theta)
+    ref = step(x.detach().double(), u.detach().double(), theta.detach().double())
+    assert y.dtype == torch.float32 and torch.isfinite(y).all()
+    scale = ref.abs().max().item()
+    assert (y.detach().double() - ref).abs().max().item() <= 1e-6 * scale
+    y.square().sum().backward()
+    for t in (x, u, theta):
+        assert t.grad.dtype == torch.float32 and torch.isfinite(t.grad).all()
+        assert t.grad.abs().max() > 0
 
 
 def test_missing_compiler_suggests_torch_backend(monkeypatch):
@@ -134,16 +176,17 @@ def test_unknown_backend():
         to_torch(hopper_toe_step()[0], "cuda")
 
 
-def test_solo12_two_feet_step_matches_casadi():
-    """The free-flyer step (integration on the manifold) through C equals CasADi."""
-    robot = load_robot("solo12")
+def test_free_flyer_step_matches_casadi():
+    """A free-flyer step (integration on the manifold) through C equals CasADi and keeps the
+    quaternion unit. (A floating double pendulum: solo12's step takes 12 s to compile.)"""
+    robot = free_flyer_robot("double_pendulum")
     ps = robot.parameters(masses=True)
-    fn = robot.step(0.005, robot.joint_names[1:], contact=("FL_FOOT", "HR_FOOT"), params=ps)
+    fn = robot.step(0.005, robot.joint_names[1:], params=ps)
     gen = torch.Generator().manual_seed(7)
-    q = torch.randn(4, 19, generator=gen, dtype=torch.float64)
+    q = torch.randn(4, robot.nq, generator=gen, dtype=torch.float64)
     q[:, 3:7] /= q[:, 3:7].norm(dim=1, keepdim=True)
-    x = torch.cat([q, torch.randn(4, 18, generator=gen, dtype=torch.float64)], dim=1)
-    u = torch.randn(4, 12, generator=gen, dtype=torch.float64)
+    x = torch.cat([q, torch.randn(4, robot.nv, generator=gen, dtype=torch.float64)], dim=1)
+    u = torch.randn(4, 2, generator=gen, dtype=torch.float64)
     theta = torch.tensor(ps.theta_nominal)
     got = to_torch(fn, "c")(x, u, theta).numpy()
     ref = _casadi(fn, x.numpy(), u.numpy(), theta.numpy())

@@ -1,38 +1,30 @@
-"""The paper's figures, drawn from the benchmark CSVs alone (matplotlib, written to files).
+"""The paper's supervised figures, drawn from the benchmark CSVs alone (matplotlib, to files).
 
 Every function reads whatever its CSV holds (a partial sweep draws the runs present) and
-returns the PNG path, or None when the CSV is missing or has no usable rows.
+returns the PNG path, or None when the CSV is missing or has no usable rows. File names under a
+results folder: :func:`phase_files` and :data:`EFFECTS_CSV` (gating), ``results.csv`` and
+``data_efficiency.png`` (the sweep).
 """
 
 from __future__ import annotations
 
 import csv
 import math
-from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 
 from graybox.bench.results import ResultsStore
-from graybox.bench.sweep import SYSTEMS
+from graybox.bench.style import model_order, model_style, pyplot, save, system_order
 
-MODEL_STYLE = {"nmoe": ("NMOE", "C3"), "bb": ("BB", "C0"), "mbb": ("MBB", "C1"),
-               "mwb": ("MWB", "C2")}
-# File names under a results folder (see ``graybox.bench.run``).
-DATA_EFFICIENCY = ("data_efficiency", "results.csv", "data_efficiency.png")
-GATING_REACHER = ("gating", "gating_reacher.csv", "gating_reacher.png")
-GATING_CART_PHASE = ("gating", "gating_cart_phase.csv", None)
-GATING_CART_TRAJ = ("gating", "gating_cart_trajectories.csv", "gating_cart.png")
-MBRL = ("mbrl", "results.csv", "mbrl.png")
+EFFECTS_CSV = "gating_effects.csv"  # the "effects" gating study's rows, every system
 
 
-def _pyplot():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
+def phase_files(system: str) -> dict[str, str]:
+    """Return the file names of a system's "phase" gating study."""
+    return {"phase": f"gating_{system}_phase.csv", "trajectories":
+            f"gating_{system}_trajectories.csv", "report": f"gating_{system}_report.json",
+            "png": f"gating_{system}.png"}
 
 
 def _finite(v) -> bool:
@@ -68,27 +60,37 @@ def write_table(path: Path, columns: dict[str, np.ndarray]) -> None:
         w.writerows(zip(*(cells(columns[n]) for n in names)))
 
 
-def data_efficiency(results_csv: Path, png: Path) -> Path | None:
+def current_rows(rows: list[dict], hashes: dict[str, str] | None = None) -> list[dict]:
+    """Return the rows of each system's current spec: the hash in ``hashes``, else the hash
+    of the system's last row (rows of an edited spec are stale)."""
+    latest = dict(hashes or {})
+    for r in rows:
+        if hashes is None or r["system"] not in hashes:
+            latest[r["system"]] = r.get("spec_hash")
+    return [r for r in rows if r.get("spec_hash") == latest.get(r["system"])]
+
+
+def data_efficiency(results_csv: Path, png: Path,
+                    hashes: dict[str, str] | None = None) -> Path | None:
     """Plot median and interquartile range over seeds of test RMSE against training size.
 
-    One log-log panel per system, one line per model (the paper's validation-error figure).
+    One log-log panel per system, one line per model (the paper's validation-error figure),
+    from each system's current rows (:func:`current_rows`).
     """
     results_csv = Path(results_csv)
     if not results_csv.is_file():
         return None
-    rows = [r for r in ResultsStore(results_csv).rows if _finite(r["test_rmse"])]
+    rows = [r for r in current_rows(ResultsStore(results_csv).rows, hashes)
+            if _finite(r["test_rmse"])]
     if not rows:
         return None
-    present = {r["system"] for r in rows}
-    systems = [s for s in SYSTEMS if s in present] + sorted(present - set(SYSTEMS))
-    plt = _pyplot()
+    systems = system_order({r["system"] for r in rows})
+    plt = pyplot()
     fig, axes = plt.subplots(1, len(systems), figsize=(4.2 * len(systems), 3.6), squeeze=False)
     for ax, system in zip(axes[0], systems):
         mine = [r for r in rows if r["system"] == system]
-        models = [m for m in MODEL_STYLE if any(r["model"] == m for r in mine)] + sorted(
-            {r["model"] for r in mine} - set(MODEL_STYLE))
-        for model in models:
-            label, color = MODEL_STYLE.get(model, (model, None))
+        for model in model_order({r["model"] for r in mine}):
+            label, color = model_style(model)
             sizes = sorted({r["n_train"] for r in mine if r["model"] == model})
             q = np.array([np.percentile([r["test_rmse"] for r in mine
                                          if r["model"] == model and r["n_train"] == n],
@@ -103,10 +105,11 @@ def data_efficiency(results_csv: Path, png: Path) -> Path | None:
     seeds = len({r["seed"] for r in rows})
     fig.suptitle(f"median and interquartile range over {seeds} seed(s)", fontsize=9)
     fig.tight_layout()
-    return _save(fig, plt, png)
+    return save(fig, plt, png)
 
 
-def gating_cart(phase_csv: Path, trajectories_csv: Path, png: Path) -> Path | None:
+def gating_phase(phase_csv: Path, trajectories_csv: Path, png: Path,
+                 system: str = "") -> Path | None:
     """Plot h_1 over the phase plane with the zero-input trajectories on it, and h(t).
 
     Left: background h_1(x, xdot, u = 0), trajectory states coloured by h_1 (the paper's
@@ -115,7 +118,7 @@ def gating_cart(phase_csv: Path, trajectories_csv: Path, png: Path) -> Path | No
     phase, traj = read_table(phase_csv), read_table(trajectories_csv)
     if traj is None:
         return None
-    plt = _pyplot()
+    plt = pyplot()
     fig, (ax, ax_t) = plt.subplots(1, 2, figsize=(10, 4))
     style = dict(vmin=0.0, vmax=1.0, cmap="coolwarm")
     if phase is not None:
@@ -132,30 +135,31 @@ def gating_cart(phase_csv: Path, trajectories_csv: Path, png: Path) -> Path | No
         ax_t.plot(traj["step"][sel], traj["h1"][sel], label=f"h_1, trajectory {int(k) + 1}")
         ax_t.plot(traj["step"][sel], traj["h2"][sel], ls="--", color=ax_t.lines[-1].get_color(),
                   label=f"h_2, trajectory {int(k) + 1}")
-    fig.colorbar(points, ax=ax, label="h_1 (wall contact)")
+    fig.colorbar(points, ax=ax, label="h_1 (first mode: contact)")
     ax.axvline(0.0, color="k", lw=0.8, ls=":")
-    ax.set(xlabel="x [m]", ylabel="xdot [m/s]", title="top gate h on zero-input trajectories")
-    ax_t.set(xlabel="step (dt = 0.01 s)", ylabel="responsibility", ylim=(-0.05, 1.05),
-             title="h_1 (wall) and h_2 (free) along the trajectories")
+    ax.set(xlabel="q", ylabel="qdot", title=f"{system}: top gate h on zero-input trajectories")
+    ax_t.set(xlabel="step", ylabel="responsibility", ylim=(-0.05, 1.05),
+             title="h_1 (contact) and h_2 (free) along the trajectories")
     ax_t.legend(fontsize=7)
     fig.tight_layout()
-    return _save(fig, plt, png)
+    return save(fig, plt, png)
 
 
-def gating_reacher(results_csv: Path, png: Path) -> Path | None:
-    """Plot NMOE's mean white-box responsibility E[g_wb] against the joint damping/friction.
+def gating_effects(results_csv: Path, png: Path, system: str) -> Path | None:
+    """Plot NMOE's mean white-box responsibility E[g_wb] against the joint damping/friction
+    of one system.
 
     One bar per level (median over seeds), the seeds as dots (the paper's figure b).
     """
     results_csv = Path(results_csv)
     if not results_csv.is_file():
         return None
-    rows = [r for r in ResultsStore(results_csv).rows
-            if r["model"] == "nmoe" and _finite(r["white_box_share"])]
+    rows = [r for r in current_rows(ResultsStore(results_csv).rows)
+            if r["system"] == system and r["model"] == "nmoe" and _finite(r["white_box_share"])]
     if not rows:
         return None
     levels = sorted({r["effects_scale"] for r in rows})
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     for i, level in enumerate(levels):
         mine = [r for r in rows if r["effects_scale"] == level]
@@ -170,53 +174,4 @@ def gating_reacher(results_csv: Path, png: Path) -> Path | None:
     ax.set(ylim=(0, 1), ylabel="E[g_wb] (white-box responsibility)",
            title=f"{rows[0]['system']}: NMOE's trust in the white box")
     fig.tight_layout()
-    return _save(fig, plt, png)
-
-
-def regenerate(results_dir: Path, out_dir: Path | None = None,
-               log: Callable[[str], None] = lambda s: None) -> dict[str, Path | None]:
-    """Redraw every figure from the CSVs under ``results_dir``; missing CSVs are skipped.
-
-    Args:
-        out_dir: where the PNGs go (None: next to their CSVs).
-        log: receives one line per figure (written or skipped).
-    """
-    results_dir = Path(results_dir)
-
-    def target(folder, name):
-        base = Path(out_dir) if out_dir is not None else results_dir / folder
-        base.mkdir(parents=True, exist_ok=True)
-        return base / name
-
-    def src(folder, name):
-        return results_dir / folder / name
-
-    done = {}
-    folder, csv_name, png = DATA_EFFICIENCY
-    if src(folder, csv_name).is_file():
-        done[png] = data_efficiency(src(folder, csv_name), target(folder, png))
-    folder, csv_name, png = GATING_CART_TRAJ
-    if src(folder, csv_name).is_file():
-        done[png] = gating_cart(src(*GATING_CART_PHASE[:2]), src(folder, csv_name),
-                                target(folder, png))
-    folder, csv_name, png = GATING_REACHER
-    if src(folder, csv_name).is_file():
-        done[png] = gating_reacher(src(folder, csv_name), target(folder, png))
-    folder, csv_name, png = MBRL
-    if src(folder, csv_name).is_file():
-        from graybox.bench import mbrl_figure
-
-        done[png] = mbrl_figure.figure(src(folder, csv_name), target(folder, png))
-    for spec in (DATA_EFFICIENCY, GATING_CART_TRAJ, GATING_REACHER, MBRL):
-        path = done.setdefault(spec[2], None)
-        log(f"{spec[2]}: {path}" if path else
-            f"{spec[2]}: skipped (no rows in {results_dir / spec[0] / spec[1]})")
-    return done
-
-
-def _save(fig, plt, png: Path) -> Path:
-    png = Path(png)
-    png.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
-    return png
+    return save(fig, plt, png)

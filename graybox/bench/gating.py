@@ -1,12 +1,15 @@
 """The paper's gating studies (section 4.3): what the top gate h and the bottom gate g learn.
 
-(a) Cart: NMOE fitted on the cart; three zero-input trajectories from random initial states,
-simulated in MuJoCo, and h on their states and over the (x, xdot) phase plane at u = 0.
-h_1 is the wall-contact mode, h_2 the free mode.
+A spec takes part through ``[study] gating``:
 
-(b) Reacher: NMOE fitted on data simulated with the joint damping and dry friction scaled by
-``REACHER_LEVELS`` (0: the white box's own assumption, none of either); the mean white-box
-responsibility E[g_wb] over the test states per level is the sweep's ``white_box_share``.
+- ``"phase"`` (the paper's cart): NMOE fitted on a one-dof system with two modes; three
+  zero-input trajectories from random initial states, simulated in MuJoCo, and h on their
+  states and over the (q, qdot) phase plane at u = 0. h_1 is the first mode (the cart's wall
+  contact), h_2 the second (free).
+- ``"effects"`` (the paper's reacher): NMOE fitted on data simulated with the joint damping
+  and dry friction scaled by ``[study] gating_levels`` (0: the white box's own assumption,
+  none of either); the mean white-box responsibility E[g_wb] over the test states per level
+  is the sweep's ``white_box_share``.
 
 Pure computation: the runner (``graybox.bench.run``) writes the CSVs and figures.
 """
@@ -22,12 +25,6 @@ from graybox.data.states import StateSampler
 from graybox.sim import Simulator
 from graybox.spec import SystemSpec
 
-CART = "cart_elastic_wall"
-REACHER = "reacher"
-# Factors on the reacher spec's damping (1e-4 N m s/rad) and dry friction (1e-4 N m); the
-# spec's comment measures the white box's RMSE ratio to "no change" at 0.13 for 1x and 1.15
-# for 10x. The armature effect (5e-6 kg m^2) is kept at every level.
-REACHER_LEVELS = (0.0, 1.0, 10.0, 30.0)
 N_TRAJECTORIES = 3
 TRAJECTORY_STEPS = 300  # 3 s at dt = 0.01 s: several wall bounces
 GRID = 60
@@ -78,8 +75,8 @@ def phase_grid(spec: SystemSpec, n: int = GRID, states: np.ndarray | None = None
     return np.stack([qq.ravel(), vv.ravel()], 1)
 
 
-def cart_gating(cell: Cell, spec: SystemSpec, test: Dataset, *, trajectory_seed: int,
-                grid: int = GRID) -> dict:
+def phase_gating(cell: Cell, spec: SystemSpec, test: Dataset, *, trajectory_seed: int,
+                 grid: int = GRID) -> dict:
     """Fit NMOE for ``cell`` and evaluate its top gate on the phase plane and trajectories.
 
     Returns:
@@ -93,7 +90,7 @@ def cart_gating(cell: Cell, spec: SystemSpec, test: Dataset, *, trajectory_seed:
     h_grid = responsibilities_at_zero_input(model, pts, nu)
     n, t, nx = states.shape
     h = responsibilities_at_zero_input(model, states.reshape(-1, nx), nu)
-    entry = {k: v for k, v in result.report["models"]["nmoe"].items() if k != "val_rmse"}
+    entry = {k: v for k, v in result.report.models["nmoe"].to_dict().items() if k != "val_rmse"}
     return {
         "phase": {"x": pts[:, 0], "xdot": pts[:, 1], "h1": h_grid[:, 0]},
         "trajectories": {"trajectory": np.repeat(np.arange(n), t),

@@ -7,7 +7,7 @@ episode, so an interrupted study picks up where it stopped. When a run finishes,
 ``<out>/results.csv`` (the columns of :data:`graybox.control.online.COLUMNS`), rebuilt from
 every run folder's ``episodes.csv``.
 
-:data:`STUDY` holds the reduced per-system settings of the committed study (the paper's
+Each spec's ``[study]`` table holds its reduced settings in the committed study (the paper's
 episode counts and MPPI sizes cost hours per run on two cores): fewer and shorter episodes,
 smaller T and K than ``[mppi]``, and shorter refits. Any of them can be overridden for all
 systems at once.
@@ -27,27 +27,12 @@ from pathlib import Path
 
 from graybox.bench import mbrl_figure
 from graybox.bench.figures import write_table
-from graybox.bench.run import RunSummary
-from graybox.bench.sweep import spec_path
-from graybox.control.online import (
-    CSV,
-    MODEL_CHOICES,
-    OnlineConfig,
-    resume_state,
-    run_online,
-    write_csv,
-)
+from graybox.bench.summary import RunSummary
+from graybox.control.online import OnlineConfig, model_choices
+from graybox.control.run_folder import CSV, resume_state, run_online, write_csv
 from graybox.errors import UsageError
-from graybox.spec import load_spec
+from graybox.spec import SystemSpec, load_spec, spec_path
 
-_COMMON = dict(episodes=6, initial_samples=32, refit_steps=500)
-STUDY = {  # the committed study's settings per system (see the module docstring)
-    "reacher": OnlineConfig(episode_steps=100, horizon=32, samples=64, **_COMMON),
-    "cart_elastic_wall": OnlineConfig(episode_steps=150, horizon=40, samples=32, **_COMMON),
-    "hopper": OnlineConfig(episode_steps=150, horizon=64, samples=64, **_COMMON),
-    "half_cheetah": OnlineConfig(episode_steps=150, horizon=64, samples=64, **_COMMON),
-}
-DEFAULT = OnlineConfig(episode_steps=100, horizon=32, samples=64, **_COMMON)
 OVERRIDABLE = ("episodes", "episode_steps", "horizon", "samples", "refit_steps", "fit_steps",
                "initial_samples")
 
@@ -57,8 +42,9 @@ def run_name(system: str, model: str, seed: int) -> str:
     return f"{system}-{model}-seed{seed}"
 
 
-def study_config(system: str, seed: int, **overrides) -> OnlineConfig:
-    """Return the study's settings for ``system`` and ``seed``; None overrides are ignored."""
+def study_config(spec: SystemSpec, seed: int, **overrides) -> OnlineConfig:
+    """Return the study's settings for ``spec`` (its ``[study]`` table) and ``seed``; None
+    overrides are ignored."""
     given = {k: v for k, v in overrides.items() if v is not None}
     unknown = sorted(set(given) - set(OVERRIDABLE))
     if unknown:
@@ -67,7 +53,11 @@ def study_config(system: str, seed: int, **overrides) -> OnlineConfig:
     bad = {k: v for k, v in given.items() if not (isinstance(v, int) and v >= 1)}
     if bad:
         raise UsageError(f"settings must be integers >= 1, got {bad}")
-    return dataclasses.replace(STUDY.get(system, DEFAULT), seed=seed, **given)
+    st = spec.study
+    config = OnlineConfig(episodes=st.episodes, seed=seed, initial_samples=st.initial_samples,
+                          episode_steps=st.episode_steps, horizon=st.horizon,
+                          samples=st.samples, refit_steps=st.refit_steps)
+    return dataclasses.replace(config, **given)
 
 
 def _task(spec_file: str, model: str, out: str, config: OnlineConfig) -> list[dict]:
@@ -93,17 +83,17 @@ def mbrl_study(out: Path, systems: Sequence[str], models: Sequence[str], seeds: 
 
     out = Path(out).resolve()  # Ray workers may run elsewhere
     systems, models, seeds = (list(dict.fromkeys(v)) for v in (systems, models, seeds))
-    unknown = sorted(set(models) - set(MODEL_CHOICES))
+    unknown = sorted(set(models) - set(model_choices()))
     if unknown or not models:
         raise UsageError(f"unknown model(s) {', '.join(unknown) or '(none)'}; choose from "
-                         f"{', '.join(MODEL_CHOICES)}")
+                         f"{', '.join(model_choices())}")
     if not seeds or not systems:
         raise UsageError("at least one system and one seed are needed")
     specs = {s: load_spec(spec_path(s)) for s in systems}
     calls, skipped = [], 0
     for seed in seeds:  # seed-major: an interrupted study has whole seeds of every system
         for system in systems:
-            config = study_config(system, seed, **overrides)
+            config = study_config(specs[system], seed, **overrides)
             for model in models:
                 folder = out / "runs" / run_name(system, model, seed)
                 # a folder of other settings (an edited spec, other sizes) is an error here,

@@ -16,11 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from graybox.bench.figures import MODEL_STYLE, _pyplot
-from graybox.bench.sweep import SYSTEMS
-
-STYLE = {**MODEL_STYLE, "truth": ("truth (MuJoCo)", "k")}
-ORDER = ("truth", "nmoe", "mwb", "mbb", "bb")
+from graybox.bench.style import model_order, model_style, pyplot, save, system_order
 
 
 def returns(path: Path) -> dict[tuple[str, str], np.ndarray]:
@@ -56,8 +52,10 @@ def summary(path: Path) -> list[dict]:
     the truth's continued at its mean where it ran fewer), and the final return as a fraction
     of the truth's reference (its mean episode return)."""
     table = returns(path)
+    systems = system_order({s for s, _ in table})
+    models = model_order({m for _, m in table})
     rows = []
-    for (system, model), r in sorted(table.items(), key=lambda kv: _key(kv[0])):
+    for (system, model), r in sorted(table.items(), key=lambda kv: _key(kv[0], systems, models)):
         truth = table.get((system, "truth"))
         reference = float(truth.mean()) if truth is not None else float("nan")
         learned = [v.shape[1] for (s, m), v in table.items() if s == system and m != "truth"]
@@ -75,10 +73,9 @@ def summary(path: Path) -> list[dict]:
     return rows
 
 
-def _key(key: tuple[str, str]) -> tuple[int, int]:
+def _key(key: tuple[str, str], systems: list[str], models: list[str]) -> tuple[int, int]:
     system, model = key
-    return (SYSTEMS.index(system) if system in SYSTEMS else 99,
-            ORDER.index(model) if model in ORDER else 99)
+    return systems.index(system), models.index(model)
 
 
 def figure(path: Path, png: Path) -> Path | None:
@@ -86,17 +83,17 @@ def figure(path: Path, png: Path) -> Path | None:
     if not Path(path).is_file():
         return None
     table = returns(path)
-    systems = sorted({s for s, _ in table}, key=lambda s: _key((s, "")))
+    systems = system_order({s for s, _ in table})
     if not systems:
         return None
-    plt = _pyplot()
+    plt = pyplot()
     fig, axes = plt.subplots(2, len(systems), figsize=(4.2 * len(systems), 7), squeeze=False)
     for col, system in enumerate(systems):
         top, bottom = axes[0, col], axes[1, col]
-        models = [m for m in ORDER if (system, m) in table]
+        models = model_order({m for s, m in table if s == system})
         longest = max(table[(system, m)].shape[1] for m in models)
         for i, model in enumerate(models):
-            label, color = STYLE.get(model, (model, None))
+            label, color = model_style(model)
             r = table[(system, model)]
             cum = np.cumsum(r, axis=1)
             ep = np.arange(1, r.shape[1] + 1)
@@ -110,13 +107,11 @@ def figure(path: Path, png: Path) -> Path | None:
             bottom.bar(i, r[:, -1].mean(), yerr=_std(r[:, -1]), color=color, capsize=3)
         top.set(title=system, xlabel="episode", ylabel="cumulative return")
         bottom.set(xticks=range(len(models)), ylabel="final-episode return")
-        bottom.set_xticklabels([STYLE.get(m, (m,))[0].split(" ")[0] for m in models])
+        bottom.set_xticklabels([model_style(m)[0].split(" ")[0] for m in models])
         if col == 0:
             top.legend(fontsize=8)
     n = {r.shape[0] for r in table.values()}
     fig.suptitle(f"MBRL with MPPI, mean ± std (sample) over {'/'.join(map(str, sorted(n)))} "
                  "seeds")
     fig.tight_layout()
-    fig.savefig(png, dpi=120)
-    plt.close(fig)
-    return Path(png)
+    return save(fig, plt, png)

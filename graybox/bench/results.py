@@ -1,7 +1,8 @@
 """The results table of a sweep: one CSV row per run, appended atomically, checked on read.
 
 A run is one model kind fitted on one training set: its key is (system, model, n_train, seed,
-effects_scale). The file is rewritten whole through a temporary file and ``os.replace`` on
+effects_scale, spec_hash), so that rows of an edited spec are never taken for the current
+spec's. The file is rewritten whole through a temporary file and ``os.replace`` on
 every append, so it is always either the old or the new table: a crash loses only the runs
 in flight. A file that does not parse (wrong header, wrong column count, a number that is not
 one) raises :class:`ResultsCorrupted` naming the line; it is never overwritten.
@@ -19,7 +20,8 @@ Columns (empty: not available for that model):
     effects_scale: factor on the spec's joint damping and friction (1: the spec as written);
     damping, frictionloss: the largest simulated joint value [N·m·s/rad or N·s/m; N·m or N];
     epoch_limit: the ``--epochs`` cap, empty for graybox's default budget;
-    graybox_version: str.
+    graybox_version: str; spec_hash: the spec's content hash (empty in files written before
+    the column existed, which are read as such).
 """
 
 from __future__ import annotations
@@ -41,10 +43,11 @@ SCHEMA: dict[str, type] = {
     "fit_seconds": _FLOAT, "epochs": _INT, "stopped_reason": _STR, "n_params": _INT,
     "gate_accuracy": _FLOAT, "white_box_share": _FLOAT, "param_rel_error": _FLOAT,
     "param_rel_error_initial": _FLOAT, "damping": _FLOAT, "frictionloss": _FLOAT,
-    "epoch_limit": _INT, "graybox_version": _STR,
+    "epoch_limit": _INT, "graybox_version": _STR, "spec_hash": _STR,
 }
 COLUMNS = tuple(SCHEMA)
 KEY = ("system", "model", "n_train", "seed", "effects_scale")
+OPTIONAL = ("spec_hash",)  # may be empty; absent from files of older graybox versions
 
 
 class ResultsCorrupted(GrayboxError):
@@ -57,9 +60,10 @@ class ResultsCorrupted(GrayboxError):
 
 
 def run_key(row: Mapping) -> tuple:
-    """Return the key identifying a run: (system, model, n_train, seed, effects_scale)."""
+    """Return the key identifying a run: (system, model, n_train, seed, effects_scale,
+    spec_hash or None)."""
     return (str(row["system"]), str(row["model"]), int(row["n_train"]), int(row["seed"]),
-            float(row["effects_scale"]))
+            float(row["effects_scale"]), row.get("spec_hash") or None)
 
 
 class ResultsStore:
@@ -79,6 +83,8 @@ class ResultsStore:
         if self.path.exists():
             self._text = self.path.read_text()
             self.rows = parse(self._text, self.path)
+            if self._text.split("\n", 1)[0].strip() != ",".join(COLUMNS):
+                self._text = _serialize(self.rows)  # a legacy file: rewritten on append
 
     def keys(self) -> set[tuple]:
         """Return the keys of the runs present."""
@@ -102,6 +108,16 @@ class ResultsStore:
                          for row in rows)
 
 
+def _serialize(rows: Iterable[Mapping]) -> str:
+    """Return the CSV text (header and rows) of typed rows."""
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(COLUMNS)
+    for row in rows:
+        writer.writerow([_format(row.get(c)) for c in COLUMNS])
+    return buf.getvalue()
+
+
 def parse(text: str, path: Path) -> list[dict]:
     """Return the typed rows of a results CSV ``text``; blank lines are skipped.
 
@@ -115,12 +131,16 @@ def parse(text: str, path: Path) -> list[dict]:
         if header is None:
             raise ResultsCorrupted(path, 1, "empty file, expected the header "
                                    f"{','.join(COLUMNS)}")
-        if tuple(header) != COLUMNS:
+        legacy = tuple(c for c in COLUMNS if c not in OPTIONAL)
+        if tuple(header) not in (COLUMNS, legacy):
             raise ResultsCorrupted(path, 1, f"header {','.join(header)!r} is not "
                                    f"{','.join(COLUMNS)!r}")
         rows = []
         for fields in reader:
             if fields:
+                if tuple(header) == legacy:
+                    fields = [*fields, *[""] * len(OPTIONAL)] if len(fields) == len(legacy) \
+                        else fields
                 rows.append(parse_row(fields, path, reader.line_num))
         return rows
     except csv.Error as exc:
@@ -133,7 +153,7 @@ def parse_row(fields: list[str], path: Path, line: int) -> dict:
         raise ResultsCorrupted(path, line, f"{len(fields)} fields, expected {len(COLUMNS)}")
     row = {}
     for (name, kind), value in zip(SCHEMA.items(), fields):
-        if value == "" and name not in KEY:
+        if value == "" and (name not in KEY or name in OPTIONAL):
             row[name] = None
             continue
         try:
@@ -141,7 +161,7 @@ def parse_row(fields: list[str], path: Path, line: int) -> dict:
         except ValueError:
             raise ResultsCorrupted(path, line, f"column {name}: {value!r} is not "
                                    f"{'an integer' if kind is _INT else 'a number'}") from None
-        if kind is _STR and value == "":
+        if kind is _STR and value == "" and name not in OPTIONAL:
             raise ResultsCorrupted(path, line, f"column {name} is empty")
     return row
 

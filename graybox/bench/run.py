@@ -3,25 +3,26 @@
 Layout of an output folder:
 
     <out>/results.csv                 one row per finished run (graybox.bench.results)
-    <out>/test_sets/<name>.npz        the fixed test sets, collected once and reused
+    <out>/test_sets/<name>.npz        the fixed test sets, collected once and reused (keyed by
+                                      the spec's hash, so an edited spec gets a new one)
     <out>/data_efficiency.png         (data-efficiency)
-    <out>/gating_cart_phase.csv, gating_cart_trajectories.csv, gating_cart_report.json,
-    <out>/gating_cart.png, gating_reacher.csv, gating_reacher.png   (gating)
+    <out>/gating_<system>_phase.csv, gating_<system>_trajectories.csv,
+    <out>/gating_<system>_report.json, gating_effects.csv, gating_<system>.png   (gating)
 
-Both runs resume: finished runs (rows present) are skipped.
+Both runs resume: finished runs (rows of the current spec present) are skipped. The systems
+are the bundled specs; the gating studies take the specs whose ``[study] gating`` names them.
 """
 
 from __future__ import annotations
 
-import json
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
 from pathlib import Path
 
 from graybox.bench import figures
-from graybox.bench.gating import CART, REACHER, REACHER_LEVELS, cart_gating
+from graybox.bench.gating import phase_gating
 from graybox.bench.ray_pool import ray_session, run_tasks
 from graybox.bench.results import ResultsStore
+from graybox.bench.summary import RunSummary
 from graybox.bench.sweep import (
     TEST_SEED,
     TEST_SIZE,
@@ -30,24 +31,17 @@ from graybox.bench.sweep import (
     load_system,
     plan,
     run_cell,
-    spec_path,
 )
 from graybox.data.dataset import load_npz, save_npz
 from graybox.errors import DataError, UsageError
-from graybox.sysid.kinds import check_kinds
-from graybox.sysid.report import write_json_atomic
+from graybox.kinds import check_kinds
+from graybox.spec import load_spec, spec_path, system_names
+from graybox.sysid.files import write_json_atomic
+
+GATING_PARTS = ("phase", "effects")
 
 
-@dataclass
-class RunSummary:
-    """What a benchmark run did: runs fitted now, runs found done, figures written."""
-
-    fitted: int = 0
-    skipped: int = 0
-    figures: list[Path] = field(default_factory=list)
-
-
-def data_efficiency(out: Path, systems: Sequence[str], sizes: Sequence[int],
+def data_efficiency(out: Path, systems: Sequence[str] | None, sizes: Sequence[int],
                     seeds: Sequence[int], kinds: Sequence[str], *, address: str | None = None,
                     workers: int | None = None, epochs: int | None = None,
                     n_test: int = TEST_SIZE, progress: bool = True,
@@ -55,7 +49,8 @@ def data_efficiency(out: Path, systems: Sequence[str], sizes: Sequence[int],
     """Fit every (system, kind, size, seed) run not yet in ``out/results.csv``; draw the figure.
 
     One Ray task per (system, size, seed) cell fits all its missing kinds (see
-    ``graybox.bench.sweep``); its rows are appended when it finishes.
+    ``graybox.bench.sweep``); its rows are appended when it finishes. ``systems`` None: every
+    bundled system.
 
     Raises:
         UnknownSystem, GrayboxError (unknown kind), UsageError: bad arguments.
@@ -65,104 +60,130 @@ def data_efficiency(out: Path, systems: Sequence[str], sizes: Sequence[int],
     """
     out = Path(out)
     _check_counts(sizes, seeds, epochs, n_test, workers)
-    for system in systems:
-        spec_path(system)
+    systems = list(systems) if systems is not None else list(system_names())
+    specs = {s: load_system(s) for s in systems}
     kinds = check_kinds(kinds)
     store = ResultsStore(out / "results.csv")
-    cells = plan(systems, sizes, seeds, kinds, store.keys(), epochs=epochs)
+    hashes = {s: spec.hash for s, spec in specs.items()}
+    cells = plan(systems, sizes, seeds, kinds, store.keys(), hashes=hashes, epochs=epochs)
     total = len(systems) * len(sizes) * len(seeds) * len(kinds)
     summary = RunSummary(skipped=total - sum(len(c.kinds) for c in cells))
     if summary.skipped:
         log(f"{summary.skipped} of {total} runs already in {store.path}: skipped")
     if cells:
         with ray_session(address, workers):  # connect first: a bad address fails fast
-            specs = {s: load_system(s) for s in {c.system for c in cells}}
-            tests = {s: _test_set(out, spec, s, 1.0, n_test, log) for s, spec in specs.items()}
+            needed = {c.system for c in cells}
+            tests = {s: _test_set(out, specs[s], s, 1.0, n_test, log) for s in needed}
             summary.fitted = _fit(cells, specs, tests, store, workers, progress,
                                   "data-efficiency")
-    png = figures.data_efficiency(store.path, out / "data_efficiency.png")
+    png = figures.data_efficiency(store.path, out / "data_efficiency.png", hashes)
     summary.figures += [png] if png else []
     return summary
 
 
+def gating_systems(part: str) -> list[str]:
+    """Return the bundled systems whose ``[study] gating`` is ``part``."""
+    return [s for s in system_names() if load_spec(spec_path(s)).study.gating == part]
+
+
 def gating(out: Path, seeds: Sequence[int], *, n_train: int = 1024,
-           levels: Sequence[float] = REACHER_LEVELS, address: str | None = None,
+           levels: Sequence[float] | None = None, address: str | None = None,
            workers: int | None = None, epochs: int | None = None, n_test: int = TEST_SIZE,
-           parts: Sequence[str] = ("cart", "reacher"), progress: bool = True,
+           parts: Sequence[str] = GATING_PARTS, progress: bool = True,
            log: Callable[[str], None] = lambda s: None) -> RunSummary:
     """Run the gating studies not yet done under ``out``; draw their figures.
 
-    The cart study fits NMOE once (the first seed); the reacher study fits NMOE per level and
-    seed. All fits are Ray tasks.
+    A "phase" study fits NMOE once per system (the first seed); an "effects" study fits NMOE
+    per level (``levels``, default the spec's ``[study] gating_levels``) and seed. All fits
+    are Ray tasks.
     """
     out = Path(out)
     _check_counts([n_train], seeds, epochs, n_test, workers)
-    unknown = sorted(set(parts) - {"cart", "reacher"})
+    unknown = sorted(set(parts) - set(GATING_PARTS))
     if unknown or not parts:
         raise UsageError(f"unknown gating part(s) {', '.join(unknown) or '(none)'}; "
-                         "parts: cart, reacher")
-    if any(level < 0 for level in levels):
+                         f"parts: {', '.join(GATING_PARTS)}")
+    if levels is not None and any(level < 0 for level in levels):
         raise UsageError(f"effect levels must be >= 0, got {list(levels)}")
-    store = ResultsStore(out / "gating_reacher.csv")
-    cells = plan([REACHER], [n_train], seeds, ["nmoe"], store.keys(), epochs=epochs,
-                 effects_scales=levels) if "reacher" in parts else []
-    traj_csv = out / figures.GATING_CART_TRAJ[1]
-    cart = "cart" in parts and not traj_csv.is_file()
-    summary = RunSummary(skipped=(len(levels) * len(seeds) if "reacher" in parts else 0)
-                         - len(cells) + ("cart" in parts and not cart))
-    if summary.skipped:
-        log(f"{summary.skipped} gating fits already under {out}: skipped")
-    if cells or cart:
+    store = ResultsStore(out / figures.EFFECTS_CSV)
+    calls, summary = _gating_calls(out, store, seeds, n_train, levels, epochs, parts, log)
+    if calls:
         with ray_session(address, workers):  # connect first: a bad address fails fast
-            import ray
-
-            specs, tests = {}, {}
-            for c in cells:
-                key = (c.system, c.effects_scale)
-                if key not in specs:
-                    specs[key] = load_system(c.system, c.effects_scale)
-                    tests[key] = _test_set(out, specs[key], c.system, c.effects_scale, n_test,
-                                           log)
-            if cart:
-                cart_cell = Cell(CART, n_train, int(seeds[0]), ("nmoe",), epochs)
-                specs["cart"] = load_system(CART)
-                tests["cart"] = _test_set(out, specs["cart"], CART, 1.0, n_test, log)
-            refs = {k: ray.put(t) for k, t in tests.items()}
-            calls = [(run_cell, (c, specs[c.system, c.effects_scale],
-                                 refs[c.system, c.effects_scale])) for c in cells]
-            if cart:
-                calls.append((_cart_task, (cart_cell, specs["cart"], refs["cart"])))
-            bar = _bar(len(calls), "gating", progress)
-
-            def done(i, value):
-                if calls[i][0] is run_cell:
-                    store.append(value)
-                else:
-                    _write_cart(out, value)
-                summary.fitted += 1
-                bar.update()
-
-            try:
-                run_tasks(calls, done, max_in_flight=workers)
-            finally:
-                bar.close()
-    for png in (figures.gating_cart(out / figures.GATING_CART_PHASE[1], traj_csv,
-                                    out / "gating_cart.png"),
-                figures.gating_reacher(store.path, out / "gating_reacher.png")):
-        summary.figures += [png] if png else []
+            tests = [_test_set(out, spec, cell.system, cell.effects_scale, n_test, log)
+                     for _, cell, spec in calls]
+            _run_gating(out, store, calls, tests, summary, workers, progress)
+    summary.figures += _gating_figures(out, store)
     return summary
 
 
-def _cart_task(cell: Cell, spec, test) -> dict:
-    return cart_gating(cell, spec, test, trajectory_seed=cell.seed)
+def _gating_calls(out, store, seeds, n_train, levels, epochs, parts, log):
+    """Return the gating tasks still to run [(kind, cell, spec)] and the summary."""
+    calls, summary = [], RunSummary()
+    for system in gating_systems("phase") if "phase" in parts else []:
+        if (out / figures.phase_files(system)["trajectories"]).is_file():
+            summary.skipped += 1
+            continue
+        spec = load_system(system)
+        cell = Cell(system, n_train, int(seeds[0]), ("nmoe",), epochs)
+        calls.append(("phase", cell, spec))
+    for system in gating_systems("effects") if "effects" in parts else []:
+        spec = load_spec(spec_path(system))
+        scales = list(levels) if levels is not None else list(spec.study.gating_levels)
+        cells = plan([system], [n_train], seeds, ["nmoe"], store.keys(),
+                     hashes={system: spec.hash}, epochs=epochs, effects_scales=scales)
+        summary.skipped += len(scales) * len(seeds) - len(cells)
+        calls += [("effects", c, load_system(system, c.effects_scale)) for c in cells]
+    if summary.skipped:
+        log(f"{summary.skipped} gating fits already under {out}: skipped")
+    return calls, summary
 
 
-def _write_cart(out: Path, value: dict) -> None:
+def _run_gating(out, store, calls, tests, summary, workers, progress) -> None:
+    import ray
+
+    refs = [ray.put(test) for test in tests]
+    tasks = [(run_cell if kind == "effects" else _phase_task, (cell, spec, ref))
+             for (kind, cell, spec), ref in zip(calls, refs)]
+    bar = _bar(len(tasks), "gating", progress)
+
+    def done(i, value):
+        kind, cell = calls[i][:2]
+        if kind == "effects":
+            store.append(value)
+        else:
+            _write_phase(out, cell.system, value)
+        summary.fitted += 1
+        bar.update()
+
+    try:
+        run_tasks(tasks, done, max_in_flight=workers)
+    finally:
+        bar.close()
+
+
+def _gating_figures(out: Path, store: ResultsStore) -> list[Path]:
+    pngs = []
+    for system in sorted({p.name[len("gating_"):-len("_trajectories.csv")]
+                          for p in out.glob("gating_*_trajectories.csv")}):
+        names = figures.phase_files(system)
+        pngs.append(figures.gating_phase(out / names["phase"], out / names["trajectories"],
+                                         out / names["png"], system))
+    for system in sorted({r["system"] for r in store.rows}):
+        pngs.append(figures.gating_effects(store.path, out / f"gating_{system}.png", system))
+    return [p for p in pngs if p]
+
+
+def _phase_task(cell: Cell, spec, test) -> dict:
+    return phase_gating(cell, spec, test, trajectory_seed=cell.seed)
+
+
+def _write_phase(out: Path, system: str, value: dict) -> None:
+    names = figures.phase_files(system)
     out.mkdir(parents=True, exist_ok=True)
-    figures.write_table(out / figures.GATING_CART_PHASE[1], value["phase"])
-    write_json_atomic(out / "gating_cart_report.json", value["report"])
-    # The trajectories last: their file marks the cart study done.
-    figures.write_table(out / figures.GATING_CART_TRAJ[1], value["trajectories"])
+    figures.write_table(out / names["phase"], value["phase"])
+    write_json_atomic(out / names["report"], value["report"])
+    # The trajectories last: their file marks the study done.
+    figures.write_table(out / names["trajectories"], value["trajectories"])
 
 
 def _fit(cells, specs, tests, store, workers, progress, desc) -> int:
@@ -190,8 +211,8 @@ def _fit(cells, specs, tests, store, workers, progress, desc) -> int:
 
 
 def _test_set(out: Path, spec, system: str, scale: float, n: int, log):
-    """Load ``out/test_sets/<system>[-x<scale>]-n<n>.npz``, collecting it the first time."""
-    name = system + (f"-x{scale:g}" if scale != 1.0 else "") + f"-n{n}.npz"
+    """Load ``out/test_sets/<system>-<hash>[-x<scale>]-n<n>.npz``, collecting it once."""
+    name = f"{system}-{spec.hash}" + (f"-x{scale:g}" if scale != 1.0 else "") + f"-n{n}.npz"
     path = out / "test_sets" / name
     if path.is_file():
         test = load_npz(path)
@@ -221,9 +242,3 @@ def _bar(total: int, desc: str, enabled: bool):
     from tqdm import tqdm
 
     return tqdm(total=total, desc=desc, unit="fit", disable=not enabled, mininterval=1.0)
-
-
-def load_cart_report(out: Path) -> dict | None:
-    """Return the cart gating study's NMOE report entry, if it was run."""
-    path = Path(out) / "gating_cart_report.json"
-    return json.loads(path.read_text()) if path.is_file() else None

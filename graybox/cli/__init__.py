@@ -2,13 +2,19 @@
 
 Each subcommand lives in its own module exposing ``register(subparsers)``; the registered
 handler receives the parsed ``argparse.Namespace`` and returns an exit code.
+
+Exit codes: 0 success, 1 internal error (a bug), 2 bad input (a GrayboxError or a usage
+error), 3 ``graybox verify`` found an error above its tolerance, 130 Ctrl-C. Every error is one
+line on stderr; the library's INFO log lines (e.g. "building the extension") go there too.
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
+import logging
 import sys
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
 from graybox._version import __version__
 from graybox.errors import GrayboxError
@@ -16,12 +22,23 @@ from graybox.errors import GrayboxError
 SUBCOMMANDS = ("build-ext", "verify", "collect", "sysid", "bench", "mbrl")
 
 
+class OneLineParser(argparse.ArgumentParser):
+    """An ArgumentParser whose usage errors are one line: ``<prog>: error: <message>``.
+
+    argparse gives subparsers the class of their parent, so every subcommand inherits it.
+    """
+
+    def error(self, message: str):
+        """Print ``<prog>: error: <message>`` (one line) to stderr and exit with code 2."""
+        self.exit(2, f"{self.prog}: error: {' '.join(message.split())}\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """Return the parser with every subcommand registered."""
     import importlib
     import importlib.util
 
-    parser = argparse.ArgumentParser(prog="graybox", description=__doc__.splitlines()[0])
+    parser = OneLineParser(prog="graybox", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"graybox {__version__}")
     parser.add_argument("--debug", action="store_true", help="show tracebacks on errors")
     sub = parser.add_subparsers(dest="command", required=True)
@@ -32,14 +49,40 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 
+@contextlib.contextmanager
+def _log_to_stderr() -> Iterator[None]:
+    """Print the "graybox" logger's INFO records to stderr (as ``graybox: <message>``)."""
+    logger = logging.getLogger("graybox")
+    handler = logging.StreamHandler(sys.stderr)
+    handler.setFormatter(logging.Formatter("graybox: %(message)s"))
+    level = logger.level
+    logger.addHandler(handler)
+    logger.setLevel(logging.INFO)
+    try:
+        yield
+    finally:
+        logger.removeHandler(handler)
+        logger.setLevel(level)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the command line; return the exit code.
 
     0 on success, 1 on an internal error (a bug; ``--debug`` shows its traceback), 2 on bad
-    input (a GrayboxError, or argparse's usage errors), 130 on Ctrl-C.
+    input (a GrayboxError, or argparse's usage errors, printed as one line), 3 when ``graybox
+    verify`` finds an error above its tolerance, 130 on Ctrl-C.
     """
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except SystemExit as exc:  # --help, --version, or a usage error (already printed)
+        return exc.code if isinstance(exc.code, int) else 0 if exc.code is None else 2
+    with _log_to_stderr():
+        return _run(args)
+
+
+def _run(args: argparse.Namespace) -> int:
+    """Call the subcommand's handler; turn exceptions into one line on stderr and a code."""
     try:
         return int(args.handler(args) or 0)
     except GrayboxError as exc:

@@ -19,10 +19,12 @@ def register(sub: argparse._SubParsersAction) -> None:
                            "seed; evaluate on a fixed 2^12-sample test set per system. Writes "
                            "results.csv (one row per run; finished runs are skipped), "
                            "test_sets/ and data_efficiency.png to --out.")
-    d.add_argument("--systems", default="reacher,cart_elastic_wall,hopper,half_cheetah")
+    d.add_argument("--systems", default=None,
+                   help="comma-separated bundled systems (default: every one in models/)")
     d.add_argument("--sizes", default="256,512,1024,2048,4096", help="training sizes")
     d.add_argument("--seeds", type=int, default=5, help="seeds 0..N-1 (5)")
-    d.add_argument("--models", default="nmoe,bb,mbb,mwb", help="comma-separated model kinds")
+    d.add_argument("--models", default=None,
+                   help="comma-separated model kinds (default: the registry's default kinds)")
     d.add_argument("--out", default="results/data_efficiency")
     _common(d)
     d.set_defaults(handler=run_data_efficiency)
@@ -32,12 +34,14 @@ def register(sub: argparse._SubParsersAction) -> None:
                            "trajectories and the phase plane. Reacher: NMOE's mean white-box "
                            "responsibility E[g] against the simulated joint damping and "
                            "friction. Writes CSVs and gating_cart.png, gating_reacher.png.")
-    g.add_argument("--seeds", type=int, default=3, help="seeds 0..N-1 per reacher level (3); "
+    g.add_argument("--seeds", type=int, default=3, help="seeds 0..N-1 per effects level (3); "
                    "the cart uses seed 0")
     g.add_argument("--n-train", type=int, default=1024, help="training samples (1024)")
-    g.add_argument("--levels", default="0,1,10,30",
+    g.add_argument("--levels", default=None,
                    help="factors on the reacher spec's joint damping and friction (0,1,10,30)")
-    g.add_argument("--parts", default="cart,reacher", help="which studies: cart,reacher")
+    g.add_argument("--parts", default="phase,effects",
+                   help="which studies: phase (the cart's h), effects (the reacher's g); the "
+                   "systems are those whose spec's [study] gating names the study")
     g.add_argument("--out", default="results/gating")
     _common(g)
     g.set_defaults(handler=run_gating)
@@ -47,8 +51,10 @@ def register(sub: argparse._SubParsersAction) -> None:
                            "Ray tasks, with the study's reduced per-system settings "
                            "(graybox.bench.mbrl.STUDY). Run folders go to --out/runs/ and "
                            "resume; results.csv, mbrl.png and summary.csv go to --out.")
-    m.add_argument("--systems", default="reacher,cart_elastic_wall,hopper,half_cheetah")
-    m.add_argument("--models", default="nmoe,bb,mbb,mwb,truth", help="comma-separated models")
+    m.add_argument("--systems", default=None,
+                   help="comma-separated bundled systems (default: every one in models/)")
+    m.add_argument("--models", default=None,
+                   help="comma-separated models (default: the default kinds and truth)")
     m.add_argument("--seeds", type=int, default=5, help="seeds 0..N-1 (5)")
     m.add_argument("--out", default="results/mbrl")
     _ray_options(m)
@@ -95,8 +101,12 @@ def run_data_efficiency(args: argparse.Namespace) -> int:
 
     if args.seeds < 1:
         raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
-    s = data_efficiency(args.out, _names(args.systems), _numbers(args.sizes, "--sizes"),
-                        list(range(args.seeds)), _names(args.models), address=args.address,
+    from graybox.kinds import default_kinds
+
+    systems = _names(args.systems) if args.systems else None
+    kinds = _names(args.models) if args.models else list(default_kinds())
+    s = data_efficiency(args.out, systems, _numbers(args.sizes, "--sizes"),
+                        list(range(args.seeds)), kinds, address=args.address,
                         workers=args.workers, epochs=args.epochs, n_test=args.n_test,
                         progress=not args.no_progress, log=_log)
     print(f"data-efficiency: {s.fitted} runs fitted, {s.skipped} skipped; results in "
@@ -110,7 +120,8 @@ def run_gating(args: argparse.Namespace) -> int:
     if args.seeds < 1:
         raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
     s = gating(args.out, list(range(args.seeds)), n_train=args.n_train,
-               levels=_numbers(args.levels, "--levels", float), address=args.address,
+               levels=_numbers(args.levels, "--levels", float) if args.levels else None,
+               address=args.address,
                workers=args.workers, epochs=args.epochs, n_test=args.n_test,
                parts=_names(args.parts), progress=not args.no_progress, log=_log)
     print(f"gating: {s.fitted} fits, {s.skipped} skipped; results in {args.out}"
@@ -125,8 +136,13 @@ def run_mbrl(args: argparse.Namespace) -> int:
         raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers must be >= 1, got {args.workers}")
+    from graybox.kinds import default_kinds
+    from graybox.spec import system_names
+
     overrides = {k: getattr(args, k) for k in OVERRIDABLE}
-    s = mbrl_study(args.out, _names(args.systems), _names(args.models), list(range(args.seeds)),
+    systems = _names(args.systems) if args.systems else list(system_names())
+    models = _names(args.models) if args.models else [*default_kinds(), "truth"]
+    s = mbrl_study(args.out, systems, models, list(range(args.seeds)),
                    address=args.address, workers=args.workers, progress=not args.no_progress,
                    log=_log, **overrides)
     print(f"mbrl: {s.fitted} runs done, {s.skipped} skipped; results in {args.out}/results.csv"

@@ -15,7 +15,8 @@ def register(subparsers) -> None:
         "model (warm start). Writes episodes.csv, learning_curve.png, buffer.npz and "
         "checkpoint.pt to --out; running again on the same --out resumes.")
     p.add_argument("spec", help="system spec, e.g. models/reacher.toml")
-    p.add_argument("--model", required=True, help="nmoe, bb, mbb, mwb or truth (MuJoCo)")
+    p.add_argument("--model", required=True,
+                   help="a model kind (nmoe, bb, mbb, mwb, ...) or truth (MuJoCo)")
     p.add_argument("--episodes", type=int, default=20, help="episodes in total (default 20)")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--out", required=True, help="run folder (resumed if it holds this run)")
@@ -34,13 +35,14 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run or resume the loop; every failure is a GrayboxError (exit code 2)."""
-    from graybox.control.online import MODEL_CHOICES, OnlineConfig, run_online
+    from graybox.control.online import OnlineConfig, model_choices
+    from graybox.control.run_folder import run_online
     from graybox.errors import UsageError
     from graybox.spec import load_spec
 
-    if args.model not in MODEL_CHOICES:
+    if args.model not in model_choices():
         raise UsageError(f"unknown --model {args.model!r}; choose one of "
-                         f"{', '.join(MODEL_CHOICES)}")
+                         f"{', '.join(model_choices())}")
     for name in ("episodes", "initial", "episode_steps", "horizon", "samples", "fit_steps",
                  "refit_steps"):
         value = getattr(args, name)

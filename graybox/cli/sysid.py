@@ -17,7 +17,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--data", help="training transitions (NPZ with x, u, x_next[, mode])")
     p.add_argument("--test", help="test transitions (default: simulated, or 20%% of --data "
                    "without a simulator)")
-    p.add_argument("--models", default="nmoe,bb,mbb,mwb", help="comma-separated model kinds")
+    p.add_argument("--models", default=None, help="comma-separated model kinds (default: "
+                   "every default kind that can model the system; see graybox.kinds)")
     p.add_argument("--n-train", type=int, default=None,
                    help="training samples (default 256 when simulating; all of --data)")
     p.add_argument("--n-test", type=int, default=4096, help="simulated test samples (4096)")

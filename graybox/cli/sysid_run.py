@@ -1,4 +1,8 @@
-"""The work behind `graybox sysid` (argument handling is in graybox.cli.sysid)."""
+"""The work behind `graybox sysid` (argument handling is in graybox.cli.sysid).
+
+Order of work: every input is checked (arguments, spec, data files, a resumed folder's
+settings) before anything is created or deleted, so a rejected run leaves ``--out`` as it was.
+"""
 
 from __future__ import annotations
 
@@ -7,10 +11,15 @@ import shutil
 import sys
 from pathlib import Path
 
+from graybox.cli.run_settings import check_resume, file_digest, write_settings
 from graybox.errors import GrayboxError
 
 # What a sysid run folder holds; --overwrite deletes only folders that hold one of these.
-RUN_MARKERS = ("report.json", "checkpoints", "models", "data")
+RUN_MARKERS = ("report.json", "checkpoints", "models", "data", "run.json")
+
+
+def _say(line: str) -> None:
+    print(line, file=sys.stderr)
 
 
 def _spec(args):
@@ -34,7 +43,8 @@ def _spec(args):
     return spec_from_urdf(args.urdf, contacts, actuated, float(dt)), False
 
 
-def _out_dir(args, spec) -> Path:
+def _check_out(args, spec) -> Path:
+    """Return --out after checking it can be used; nothing is created or deleted here."""
     out = Path(args.out or f"runs/{spec.name}-seed{args.seed}")
     if args.resume and args.overwrite:
         raise GrayboxError("--resume continues --out; --overwrite replaces it: choose one")
@@ -46,108 +56,149 @@ def _out_dir(args, spec) -> Path:
         if not any((out / name).exists() for name in RUN_MARKERS):
             raise GrayboxError(f"--out {out} is not a graybox run folder (none of "
                                f"{', '.join(RUN_MARKERS)}): refusing to delete it")
+    return out
+
+
+def _prepare_out(args, out: Path) -> None:
+    """Replace (--overwrite) or create --out, once every input has been checked."""
+    if out.exists() and args.overwrite and any(out.iterdir()):
         shutil.rmtree(out)
     try:
         (out / "models").mkdir(parents=True, exist_ok=True)
         (out / "data").mkdir(exist_ok=True)
     except OSError as exc:
         raise GrayboxError(f"cannot create --out {out}: {exc.strerror}") from None
-    return out
 
 
-def _datasets(args, spec, simulated: bool, out: Path, say):
-    from graybox.data import collect
-    from graybox.data.dataset import load_npz, save_npz
-    from graybox.sysid import data as D
+def _load_files(args, spec, out: Path):
+    """Return (train, test, dropped) from --data/--test or a resumed run's data (None where
+    it will be simulated), checked against the spec."""
+    from graybox.data import ops as D
+    from graybox.data.dataset import load_npz
 
-    progress = not args.no_progress
+    train = test = None
+    dropped = 0
     if args.data:
-        train = load_npz(args.data)
-        train, dropped = D.finite(train, args.data, args.drop_nonfinite)
-        train = D.take(train, args.n_train, args.seed)
+        train, dropped = D.finite(load_npz(args.data), args.data, args.drop_nonfinite)
+        train = D.align_modes(train, spec, args.data)
+        train = D.take(train, args.n_train, args.seed, log=_say)
     elif args.resume and (out / "data" / "train.npz").is_file():
-        train, dropped = load_npz(out / "data" / "train.npz"), 0
-        say(f"resuming with the run's {len(train)} training transitions")
-    else:
-        if not simulated:
-            raise GrayboxError("no --data and no simulator")
-        n = args.n_train if args.n_train is not None else 256
-        if n < 1:
-            raise GrayboxError(f"--n-train must be positive, got {n}")
-        say(f"simulating {n} training transitions of {spec.name} ({args.sampler} sampler)")
-        train = collect(spec, n, seed=args.seed, sampler=args.sampler, progress=progress)
-        save_npz(out / "data" / "train.npz", train)
-        dropped = 0
+        train = load_npz(out / "data" / "train.npz")
+        _say(f"resuming with the run's {len(train)} training transitions")
     if args.test:
-        test = load_npz(args.test)
-        test, dropped_test = D.finite(test, args.test, args.drop_nonfinite)
-        dropped += dropped_test
+        test, more = D.finite(load_npz(args.test), args.test, args.drop_nonfinite)
+        test, dropped = D.align_modes(test, spec, args.test), dropped + more
     elif args.resume and (out / "data" / "test.npz").is_file():
         test = load_npz(out / "data" / "test.npz")
-    elif simulated:
-        if args.n_test < 1:
-            raise GrayboxError(f"--n-test must be positive, got {args.n_test}")
-        say(f"simulating {args.n_test} test transitions")
+    return train, test, dropped
+
+
+def _simulate(args, spec, simulated: bool, out: Path, train, test):
+    """Return (train, test), simulating (and saving) what is missing."""
+    from graybox.data import collect
+    from graybox.data import ops as D
+    from graybox.data.dataset import save_npz
+
+    progress = not args.no_progress
+    if train is None:
+        n = args.n_train if args.n_train is not None else 256
+        _say(f"simulating {n} training transitions of {spec.name} ({args.sampler} sampler)")
+        train = collect(spec, n, seed=args.seed, sampler=args.sampler, progress=progress)
+        save_npz(out / "data" / "train.npz", train)
+    if test is None and simulated:
+        _say(f"simulating {args.n_test} test transitions")
         test = collect(spec, args.n_test, seed=args.seed + 1_000_003, sampler="uniform",
                        progress=progress)
         save_npz(out / "data" / "test.npz", test)
-    else:
+    elif test is None:
         train, test = D.split(train, 0.2, args.seed)
-    if dropped:
-        say(f"dropped {dropped} row(s) holding NaN or inf")
-    return train, test, dropped
+    return train, test
+
+
+def _check_args(args, simulated: bool) -> None:
+    if args.epochs is not None and args.epochs < 1:
+        raise GrayboxError(f"--epochs must be positive, got {args.epochs}")
+    if args.n_train is not None and args.n_train < 1:
+        raise GrayboxError(f"--n-train must be positive, got {args.n_train}")
+    if args.n_test < 1:
+        raise GrayboxError(f"--n-test must be positive, got {args.n_test}")
+    if not simulated and not args.data:
+        raise GrayboxError("no --data and no simulator")
+
+
+def _settings(args, spec, kinds) -> dict:
+    """Return what identifies a sysid run: a resume must have the same."""
+    return {"system": spec.name, "spec_hash": spec.hash, "models": list(kinds),
+            "seed": args.seed, "n_train": args.n_train, "n_test": args.n_test,
+            "sampler": args.sampler, "backend": args.backend,
+            "label_weight": args.label_weight, "epochs": args.epochs,
+            "data": file_digest(args.data), "test": file_digest(args.test)}
 
 
 def execute(args, out=sys.stdout) -> int:
     """Run `graybox sysid`; return the exit code (130 if a fit was interrupted)."""
-    from graybox.sysid import plots
-    from graybox.sysid.kinds import check_kinds
-    from graybox.sysid.load import recipe
-    from graybox.sysid.pipeline import default_fit_config, identify
-    from graybox.sysid.report import (
-        format_table,
-        save_model,
-        write_identified_urdf,
-        write_json_atomic,
-    )
+    from graybox import kinds as K
+    from graybox.fit import default_fit_config
+    from graybox.sysid.pipeline import identify
 
-    def say(line: str) -> None:
-        print(line, file=sys.stderr)
-
-    kinds = check_kinds([k.strip() for k in args.models.split(",") if k.strip()])
-    if args.epochs is not None and args.epochs < 1:
-        raise GrayboxError(f"--epochs must be positive, got {args.epochs}")
     spec, simulated = _spec(args)
-    out_dir = _out_dir(args, spec)
-    train, test, dropped = _datasets(args, spec, simulated, out_dir, say)
-    config = default_fit_config(len(train), args.seed)
-    config = dataclasses.replace(config, label_weight=args.label_weight,
+    names = [k.strip() for k in args.models.split(",") if k.strip()] if args.models else None
+    kinds = K.check_kinds(names if names is not None else K.default_kinds(spec), spec)
+    _check_args(args, simulated)
+    out_dir = _check_out(args, spec)
+    settings = _settings(args, spec, kinds)
+    if args.resume:
+        check_resume(out_dir / "run.json", settings)
+    train, test, dropped = _load_files(args, spec, out_dir)
+    _prepare_out(args, out_dir)
+    write_settings(out_dir / "run.json", settings)
+    train, test = _simulate(args, spec, simulated, out_dir, train, test)
+    if dropped:
+        _say(f"dropped {dropped} row(s) holding NaN or inf")
+    config = dataclasses.replace(default_fit_config(len(train), args.seed),
+                                 label_weight=args.label_weight,
                                  **({"epochs": args.epochs} if args.epochs else {}))
     result = identify(spec, train, test, kinds, seed=args.seed, config=config,
                       backend=args.backend, true_values=simulated, out=out_dir,
-                      progress=not args.no_progress, log=say, resume=args.resume)
-    report = result.report
-    report["dropped_nonfinite"] = dropped
-    report["label_weight"] = args.label_weight
-    for kind, model in result.models.items():
-        save_model(out_dir / "models" / f"{kind}.pt", kind, model, recipe(spec))
-    if result.white is not None:
-        wb_kind = next((k for k in ("nmoe", "mwb") if k in result.models), None)
-        if wb_kind is not None:
-            table = report["models"][wb_kind]["parameters"]
-            values = [table[n]["identified"] for n in result.white.params.names]
-            write_identified_urdf(spec.urdf, out_dir / "identified.urdf", result.white.params,
-                                  values)
-    write_json_atomic(out_dir / "report.json", report)
-    if not args.no_plots and report["models"]:
-        plots.learning_curves(report, out_dir / "learning_curves.png")
-        plots.parameter_trajectories(result.fits, report, out_dir / "parameters.png")
-        if len(spec.modes) > 1 and len(spec.sampling.q) == 1 and "nmoe" in result.models:
-            plots.gate_phase_plot(result.models["nmoe"], spec, out_dir / "gating_phase.png")
-    print(format_table(report), file=out)
-    print(f"wrote {out_dir}/report.json", file=out)
+                      progress=not args.no_progress, log=_say, resume=args.resume)
+    result.report.dropped_nonfinite = dropped
+    result.report.label_weight = args.label_weight
+    written = _write_outputs(args, spec, result, out_dir)
+    from graybox.sysid.report import format_table
+
+    print(format_table(result.report), file=out)
+    print(f"wrote {out_dir}: " + ", ".join(written), file=out)
     if result.interrupted:
-        say(f"interrupted during {report['interrupted']}: kept its best checkpoint; the report "
-            "holds the models that finished")
+        _say(f"interrupted during {result.report.interrupted}: kept its best checkpoint; the "
+             "report holds the models that finished")
         return 130
     return 0
+
+
+def _write_outputs(args, spec, result, out_dir: Path) -> list[str]:
+    """Write report.json, models, identified.urdf and plots; return what was written."""
+    from graybox.sysid import plots
+    from graybox.sysid.files import save_model, write_identified_urdf, write_json_atomic
+    from graybox.sysid.load import recipe
+
+    report = result.report
+    for kind, model in result.models.items():
+        save_model(out_dir / "models" / f"{kind}.pt", kind, model, recipe(spec))
+    written = ["report.json", f"models/ ({', '.join(result.models) or 'none'})"]
+    wb_kind = next((k for k, e in report.models.items() if e.parameters), None)
+    if wb_kind is not None:
+        params = result.assembly.white.params
+        table = report.models[wb_kind].parameters
+        write_identified_urdf(spec.urdf, out_dir / "identified.urdf", params,
+                              [table[n].identified for n in params.names])
+        written.append(f"identified.urdf (from {wb_kind})")
+    write_json_atomic(out_dir / "report.json", report.to_dict())
+    if not args.no_plots and report.models:
+        plots.learning_curves(report, out_dir / "learning_curves.png")
+        written.append("learning_curves.png")
+        if plots.parameter_trajectories(result.fits, report, out_dir / "parameters.png"):
+            written.append("parameters.png")
+        if len(spec.modes) > 1 and len(spec.sampling.q) == 1 and "nmoe" in result.models:
+            plots.gate_phase_plot(result.models["nmoe"], spec, out_dir / "gating_phase.png")
+            written.append("gating_phase.png")
+    return written

@@ -4,13 +4,15 @@ from __future__ import annotations
 
 import argparse
 
+TOLERANCE_EXCEEDED = 3  # the exit code when a check fails (1 is reserved for internal errors)
+
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("verify", help="check a robot's symbolic dynamics against Pinocchio",
                        description="Check a robot's symbolic dynamics (mass matrix, nonlinear "
                        "effects, ABA, frame Jacobians, Jdot v, contact-projected ddq per mode) "
-                       "against Pinocchio's numeric algorithms at random states. Exits 1 if any "
-                       "error exceeds its tolerance.")
+                       "against Pinocchio's numeric algorithms at random states. Exit code 3 if "
+                       "any error exceeds its tolerance (0 if none; 2 bad input; 1 a bug).")
     p.add_argument("urdf", help="URDF file or example-robot-data name (e.g. solo12)")
     p.add_argument("--root-joint", choices=["fixed", "free_flyer", "auto"], default="auto",
                    help="root joint (default: fixed for files, natural for named robots)")
@@ -21,6 +23,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    """Verify and print the table; return 0, or TOLERANCE_EXCEEDED if any check fails."""
     from graybox.errors import GrayboxError
     from graybox.robot import Robot
     from graybox.verify import format_checks, verify_robot
@@ -35,4 +38,4 @@ def run(args: argparse.Namespace) -> int:
     print(format_checks(checks))
     bad = [c for c in checks if not c.ok]
     print("all within tolerance" if not bad else f"{len(bad)} check(s) exceed tolerance")
-    return 1 if bad else 0
+    return TOLERANCE_EXCEEDED if bad else 0

@@ -1,9 +1,10 @@
 """MPPI (Williams et al. 2017, ``pytorch_mppi.MPPI``) on any graybox dynamics model.
 
 Dynamics: a callable ``(x (K, nx), u (K, nu)) -> x_next (K, nx)`` on tensors: an ``Expert``
-module, a :class:`~graybox.sysid.load.FittedModel`, or :class:`TruthDynamics` (MuJoCo itself,
-the K rows in one ``mujoco.rollout``). Running cost: minus the spec's reward of the next state
-(:class:`graybox.envs.rewards.Reward`), plus graybox's speed and fall terms
+module (planned through its :meth:`~graybox.nn.expert.Expert.planner`, a fused snapshot for
+an NMOE), a :class:`~graybox.sysid.load.FittedModel`, or :class:`TruthDynamics` (MuJoCo
+itself, the K rows in one ``mujoco.rollout``). Running cost: minus the spec's reward of the
+next state (:class:`graybox.envs.rewards.Reward`), plus graybox's speed and fall terms
 (:func:`running_cost`).
 
 Settings come from ``spec.mppi`` (the paper's table 2): horizon T, samples K, temperature λ and
@@ -27,11 +28,11 @@ import torch
 from mujoco import rollout
 from pytorch_mppi import MPPI
 
-from graybox.control.fused import FusedNMOE
 from graybox.envs.rewards import Reward
 from graybox.envs.system_env import Limit, fall_limits, velocity_span
 from graybox.errors import GrayboxError
-from graybox.nn import CompetitiveMixture
+from graybox.nn.expert import Expert
+from graybox.robot import Robot
 from graybox.sim import Simulator
 from graybox.spec.schema import SystemSpec
 
@@ -81,11 +82,12 @@ class TruthDynamics:
         return states[:, -1, 1:1 + nq + nv]
 
 
-def model_dynamics(model) -> Dynamics:
-    """Return ``model`` (an Expert module or a FittedModel) as a batched tensor callable."""
-    if isinstance(model, torch.nn.Module):
-        model.eval()
-    return lambda x, u: model(x, u)
+def model_dynamics(model, fuse: bool = True) -> Dynamics:
+    """Return ``model`` as a batched tensor callable for planning: an Expert's ``planner()``
+    (``fuse=False``: the module itself, in eval mode), or any other callable as it is."""
+    if isinstance(model, Expert):
+        return model.planner() if fuse else Expert.planner(model)
+    return model
 
 
 class Controller:
@@ -189,9 +191,9 @@ def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
         device: where MPPI's tensors live (the model must be there too).
         seed: seed of MPPI's noise.
         horizon, samples: override T and K (tests, quick runs).
-        fuse: plan with a :class:`~graybox.control.fused.FusedNMOE` snapshot when ``dynamics``
-            is an NMOE module (the same function, about twice as fast; rebuild the controller
-            after a refit).
+        fuse: plan with the model's own ``planner()`` (an NMOE's is a fused snapshot, the same
+            function about twice as fast: rebuild the controller after a refit); False plans
+            with the module itself.
 
     Raises:
         GrayboxError: the spec has no usable MPPI settings.
@@ -204,22 +206,13 @@ def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
     sim = Simulator(spec, effects=False)
     state_names = sim.state_names
     if reward is None:
-        from graybox.sysid.whitebox import spec_robot
-
-        reward = Reward(spec, state_names, spec_robot(spec).model)
+        reward = Reward(spec, state_names, Robot.from_urdf(spec.urdf).model)
     limit = m.input_scale * np.array([a.limit for a in spec.actuators])
     nu = len(limit)
     device = torch.device(device)
     dtype = torch.float64
     scale = torch.tensor(limit, dtype=dtype, device=device)
-    fn = dynamics
-    if isinstance(dynamics, torch.nn.Module):
-        fn = model_dynamics(dynamics)
-        if fuse and isinstance(dynamics, CompetitiveMixture):
-            try:
-                fn = FusedNMOE(dynamics)
-            except GrayboxError:  # another mixture (MBB, MWB): plan with the module
-                pass
+    fn = model_dynamics(dynamics, fuse)
     T = int(horizon or m.horizon)
     K = int(samples or m.samples)
     sigma = m.noise * torch.eye(nu, dtype=dtype)

@@ -87,6 +87,7 @@ def collect(
         "state_names": list(sim.state_names),
         "input_names": list(sim.input_names),
         "mode_names": list(spec.mode_names),
+        "mode_contacts": [list(m.contacts) for m in spec.modes],
         "spec_hash": spec.hash,
         "seed": int(seed),
         "sampler": sampler,

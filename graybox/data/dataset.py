@@ -8,8 +8,8 @@ the contact mode of each. File format (NumPy ``.npz``, no pickles):
 - ``x_next``: states one ``dt`` later, shape (N, nx), float64;
 - ``mode``: int64 index into the spec's mode list, -1 where no mode matches, shape (N,)
   (optional: a user's file may hold only x, u, x_next);
-- ``meta``: a JSON string (system, dt, state_names, input_names, mode_names, spec_hash,
-  seed, sampler, graybox_version) (optional).
+- ``meta``: a JSON string (system, dt, state_names, input_names, mode_names, mode_contacts
+  (each mode's contact frames), spec_hash, seed, sampler, graybox_version) (optional).
 """
 
 from __future__ import annotations

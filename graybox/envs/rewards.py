@@ -7,9 +7,9 @@ interval's indicator. A spec's ``[reward]`` table lists the terms; the reward is
 Signals a term may name:
 
 - ``q:<joint>``, ``v:<joint>``: a coordinate of the state ``x = [q; v]``;
-- ``fingertip_target_distance_sq``: squared distance [m²] in the horizontal plane between the
-  ``fingertip`` frame and the target ``reward.target = [x, y]`` [m] (the Reacher). The spec
-  may omit the target; then :data:`DEFAULT_REACHER_TARGET` is used.
+- ``xy_distance_sq:<frame>``: squared distance [m²] in the horizontal plane between a frame
+  and the target ``reward.target = [x, y]`` [m] (the Reacher's fingertip), for a frame on a
+  planar chain of z-axis revolute joints (:class:`PlanarChain`).
 
 Every reward exists twice, with the same signals: numpy for the environments
 (:meth:`Reward.__call__`) and torch, batched, for the MPPI running cost (:meth:`Reward.torch`).
@@ -28,14 +28,7 @@ import torch
 from graybox.errors import GrayboxError, SpecError
 from graybox.spec.schema import SystemSpec
 
-FINGERTIP_FRAME = "fingertip"
-FINGERTIP_SIGNAL = "fingertip_target_distance_sq"
-# Reacher target [m] when the spec has none. The paper's region (squared distance <= 0.03 m²,
-# i.e. within 0.173 m) is large for this 0.21 m arm: a target near the base would reward just
-# folding the arm. At 0.2 m from the base it is reachable, and neither the folded arm (the
-# fingertip stays >= 0.018 m from the base, |q1| <= 3: squared distance >= 0.033 m²) nor the
-# nominal start (stretched along +x: 0.084 m²) earns reward.
-DEFAULT_REACHER_TARGET = (0.0, 0.2)
+XY_DISTANCE = "xy_distance_sq:"
 
 
 def tolerance(s: np.ndarray, bounds: tuple[float, float], margin: float) -> np.ndarray:
@@ -144,21 +137,23 @@ class Reward:
             if term.signal in state_names:
                 index = state_names.index(term.signal)
                 signals.append(lambda x, xp, k=index: x[..., k])
-            elif term.signal == FINGERTIP_SIGNAL:
+            elif term.signal.startswith(XY_DISTANCE):
                 if model is None:
-                    raise GrayboxError(f"{FINGERTIP_SIGNAL} needs the robot's model")
-                target = spec.reward.target or DEFAULT_REACHER_TARGET
+                    raise GrayboxError(f"{term.signal} needs the robot's model")
+                target = spec.reward.target
                 if len(target) != 2:
-                    raise SpecError(spec.path, "reward.target", "expected [x, y] [m]")
+                    raise SpecError(spec.path, "reward.target", f"{term.signal} needs the "
+                                    "target [x, y] [m]")
                 self.target = tuple(float(t) for t in target)
-                signals.append(self._fingertip_signal(PlanarChain(model, FINGERTIP_FRAME)))
+                frame = term.signal[len(XY_DISTANCE):]
+                signals.append(self._distance_signal(PlanarChain(model, frame)))
             else:
                 raise SpecError(spec.path, f"reward.terms[{i}].signal",
                                 f"unknown signal {term.signal!r}; use one of "
-                                f"{', '.join(state_names)} or {FINGERTIP_SIGNAL}")
+                                f"{', '.join(state_names)} or {XY_DISTANCE}<frame>")
         self._signals = tuple(signals)
 
-    def _fingertip_signal(self, chain: PlanarChain) -> Callable:
+    def _distance_signal(self, chain: PlanarChain) -> Callable:
         tx, ty = self.target
 
         def signal(x, xp):

@@ -5,22 +5,18 @@ float32's largest value, i.e. "any finite state" (Gymnasium's checker warns on i
 Action: the input ``u`` [N·m or N] in the actuator limits ``[-limit, limit]`` (clipped there).
 Reward: the spec's ``[reward]`` (:class:`graybox.envs.rewards.Reward`) of the next state.
 
-Start states: a nominal state plus uniform noise of ``±init_noise`` on every coordinate
-(positions [rad or m] and velocities), drawn with the env's ``np_random``:
-
-- Reacher: the arm stretched along +x at rest (q = 0);
-- cart: at rest 0.3 m up the rail (:data:`START`; slider = 0 touches the wall), so that it
-  falls onto the wall and can pump energy from its bounce (from rest on the wall, with its
-  3 N below gravity's 4.9 N, even the truth model's MPPI found no way up in 300 steps);
-- Hopper, HalfCheetah: joints at 0, at rest, the height joint solved after the noise so that
-  the lowest contact point (frame minus its collision sphere) touches the floor.
+Start states: the spec's ``[env] start`` joint positions (0 for the others), at rest, plus
+uniform noise of ``±[env] init_noise`` on every coordinate (positions [rad or m] and
+velocities), drawn with the env's ``np_random``; for a ground-placed system
+(``sampling.placement = "ground"``) the height joint is then solved so that the lowest contact
+point (frame minus its collision sphere) touches the floor.
 
 Termination: a non-finite state, a velocity beyond ten times its sampling range (a blown-up
 simulation, as in ``graybox.data.collect``'s rollouts), or, for systems with
 ``sampling.min_base_height``, the base height below it (fallen: only the contact frames collide,
 so a fallen body would sink through the floor), and for those with ``reward.max_base_pitch``
 the pitch beyond it (:meth:`SystemEnv.fallen`). Truncation: after ``max_episode_steps``
-(:data:`EPISODE_STEPS` by default: 2 s for the Reacher, 3 s for the others).
+(``[env] episode_steps`` by default).
 """
 
 from __future__ import annotations
@@ -31,17 +27,10 @@ import gymnasium as gym
 import numpy as np
 
 from graybox.envs.rewards import Reward
-from graybox.errors import GrayboxError
+from graybox.errors import GrayboxError, SpecError
+from graybox.robot import Robot
 from graybox.sim import Simulator
-from graybox.spec import SystemSpec, load_spec
-
-MODELS = Path(__file__).resolve().parents[2] / "models"
-EPISODE_STEPS = {"reacher": 200, "cart_elastic_wall": 300, "hopper": 300, "half_cheetah": 300}
-DEFAULT_EPISODE_STEPS = 200
-INIT_NOISE = {"reacher": 0.1, "cart_elastic_wall": 0.01, "hopper": 0.005, "half_cheetah": 0.005}
-DEFAULT_INIT_NOISE = 0.01
-START = {"cart_elastic_wall": {"slider": 0.3}}  # nominal joint positions other than 0
-
+from graybox.spec import SystemSpec, resolve_spec
 
 Limit = tuple[int, float] | None
 
@@ -64,23 +53,13 @@ def fall_limits(spec: SystemSpec, joint_names) -> tuple[Limit, Limit]:
     return height, pitch
 
 
-def resolve_spec(spec: SystemSpec | str | Path) -> SystemSpec:
-    """Return a spec given itself, a TOML path, or a name under the repo's ``models/``."""
-    if isinstance(spec, SystemSpec):
-        return spec
-    path = Path(spec)
-    if not path.suffix and not path.exists():
-        path = MODELS / f"{path.name}.toml"
-    return load_spec(str(path))
-
-
 class SystemEnv(gym.Env):
     """The MBRL task of one system (see the module docstring).
 
     Args:
-        spec: a SystemSpec, a spec TOML path, or a spec name in ``models/``.
-        max_episode_steps: steps before truncation (default :data:`EPISODE_STEPS`).
-        init_noise: half-width of the uniform start-state noise (default :data:`INIT_NOISE`).
+        spec: a SystemSpec, a spec TOML path, or the name of a bundled system.
+        max_episode_steps: steps before truncation (default: ``[env] episode_steps``).
+        init_noise: half-width of the uniform start-state noise (default ``[env] init_noise``).
         render_mode: unsupported; must be None.
     """
 
@@ -91,15 +70,12 @@ class SystemEnv(gym.Env):
         if render_mode is not None:
             raise GrayboxError(f"render_mode {render_mode!r} is not supported")
         self.system = resolve_spec(spec)
-        name = self.system.name
+        env = self.system.env
         self.sim = Simulator(self.system)
-        from graybox.sysid.whitebox import spec_robot
-
-        self.reward_fn = Reward(self.system, self.sim.state_names, spec_robot(self.system).model)
-        self.max_episode_steps = int(max_episode_steps or EPISODE_STEPS.get(
-            name, DEFAULT_EPISODE_STEPS))
-        self.init_noise = float(INIT_NOISE.get(name, DEFAULT_INIT_NOISE)
-                                if init_noise is None else init_noise)
+        self.reward_fn = Reward(self.system, self.sim.state_names,
+                                Robot.from_urdf(self.system.urdf).model)
+        self.max_episode_steps = int(max_episode_steps or env.episode_steps)
+        self.init_noise = float(env.init_noise if init_noise is None else init_noise)
         self.u_limit = np.array([a.limit for a in self.system.actuators])
         self.action_space = gym.spaces.Box(-self.u_limit, self.u_limit, dtype=np.float64)
         big = float(np.finfo(np.float32).max)
@@ -116,7 +92,10 @@ class SystemEnv(gym.Env):
                 m.geom_bodyid == m.body(frame).id)).size else 0.0
             for frame in self.system.contact_frames])
         self._start = np.zeros(self.sim.nx)
-        for joint, value in START.get(name, {}).items():
+        for joint, value in env.start.items():
+            if joint not in joints:
+                raise SpecError(self.system.path, f"env.start.{joint}", "not a joint of the "
+                                f"URDF (joints: {', '.join(joints)})")
             self._start[joints.index(joint)] = value
         self._steps = 0
 

@@ -6,8 +6,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-STOP_REASONS = ("converged", "max_epochs", "nan", "interrupted")
-
 
 @dataclass(frozen=True)
 class Plateau:
@@ -57,24 +55,44 @@ class FitConfig:
     seed: int = 0
 
 
+@dataclass(frozen=True)
+class EpochRecord:
+    """One completed epoch of a fit.
+
+    Attributes:
+        epoch: its number (from 1).
+        train_loss: mean training loss over its minibatches.
+        val_loss: the monitored (validation) loss after it.
+        val_rmse: the monitored next-state RMSE after it, physical units.
+        lr: the learning rate it ran with.
+        time: its wall time [s].
+    """
+
+    epoch: int
+    train_loss: float
+    val_loss: float
+    val_rmse: float
+    lr: float
+    time: float
+
+
 @dataclass
 class FitResult:
     """What :func:`graybox.fit.fit` returns.
 
     Attributes:
-        history: one dict per epoch: epoch, train_loss, val_loss, val_rmse (physical units),
-            lr, time [s] (that epoch's wall time).
+        history: one EpochRecord per epoch.
         best_epoch: epoch whose weights the model holds on return (0: the initial weights).
         best_val_loss: its monitored loss.
         initial_val_loss: the monitored loss before training.
         stopped_reason: "converged" | "max_epochs" | "nan" | "interrupted".
-        seconds: wall time of this call [s].
+        seconds: wall time of the fit [s], over all its calls when it was resumed.
         theta_trajectory: per WhiteBoxExpert (module path), physical parameter values before
             training and after each epoch, shape (epochs + 1, n_theta).
         message: a human-readable line on how the fit ended.
     """
 
-    history: list[dict]
+    history: list[EpochRecord]
     best_epoch: int
     best_val_loss: float
     initial_val_loss: float
@@ -82,3 +100,22 @@ class FitResult:
     seconds: float
     theta_trajectory: dict[str, np.ndarray]
     message: str = ""
+
+
+def default_fit_config(n_train: int, seed: int, max_steps: int | None = None) -> FitConfig:
+    """Return graybox's default fit settings for ``n_train`` samples.
+
+    Budgets are set in optimizer steps, not epochs, so that small datasets (a few minibatches
+    per epoch) still train: at most ~20k steps, early stopping after ~1500 steps without
+    validation improvement (at least 30 epochs), and the learning rate halved after a third of
+    that. A 20 % validation split is held out. ``max_steps`` caps the budget (online refits).
+    """
+    batch = 64
+    steps_per_epoch = max(1, -(-int(0.8 * n_train) // batch))
+    patience = max(30, 1500 // steps_per_epoch)
+    epochs = int(np.clip(20_000 // steps_per_epoch, 200, 2000))
+    if max_steps is not None:
+        epochs = max(1, max_steps // steps_per_epoch)
+    return FitConfig(epochs=epochs, batch_size=batch, lr=3e-3, theta_lr=1e-2, patience=patience,
+                     lr_schedule=Plateau(0.5, max(10, patience // 3), 1e-5), grad_clip=10.0,
+                     checkpoint_seconds=2.0, seed=seed)

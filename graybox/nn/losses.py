@@ -1,5 +1,7 @@
 """Training objectives, separate from the networks: competitive loss, MSE, gate supervision.
 
+The models' ``loss`` methods (:meth:`graybox.nn.expert.Expert.loss`) call these functions.
+
 Errors are measured in normalised units: each state dimension's error is divided by the
 standard deviation of its one-step change dx (the model's Normalizer), so that positions and
 velocities weigh alike. ``||.||^2`` is the squared norm over the nx dimensions (summed, as in
@@ -8,13 +10,17 @@ the paper, not averaged); losses are averaged over the batch.
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import torch
 import torch.nn.functional as F
 
 from graybox.errors import ShapeError
-from graybox.nn.expert import Expert
-from graybox.nn.mixtures import CompetitiveMixture
 from graybox.nn.normalizer import Normalizer
+
+if TYPE_CHECKING:  # the models call these functions from their ``loss`` methods
+    from graybox.nn.expert import Expert
+    from graybox.nn.mixtures import CompetitiveMixture
 
 
 def target_scale(model: Expert) -> torch.Tensor | None:
@@ -71,23 +77,3 @@ def gate_label_loss(h: torch.Tensor, mode: torch.Tensor) -> torch.Tensor:
         return h.new_zeros(())
     log_h = h[known].clamp_min(torch.finfo(h.dtype).tiny).log()
     return F.nll_loss(log_h, mode[known].long())
-
-
-def loss(model: Expert, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tensor,
-         mode: torch.Tensor | None = None, label_weight: float = 0.0,
-         scale: torch.Tensor | None = None) -> torch.Tensor:
-    """Return the training objective of ``model``: competitive for a CompetitiveMixture, else MSE.
-
-    Args:
-        x, u, x_next: a batch, shapes (B, nx), (B, nu), (B, nx).
-        mode: contact-mode labels (B,), -1 for unknown; used only if label_weight > 0.
-        label_weight: weight of the supervision of h by the labels (off by default).
-        scale: per-dimension error divisor (nx,); defaults to the model's dx_std.
-    """
-    if not isinstance(model, CompetitiveMixture):
-        return mse_loss(model, x, u, x_next, scale)
-    h = model.responsibilities(x, u)
-    value = competitive_loss(model, x, u, x_next, scale, h=h)
-    if label_weight > 0 and mode is not None:
-        value = value + label_weight * gate_label_loss(h, mode)
-    return value

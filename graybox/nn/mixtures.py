@@ -1,9 +1,11 @@
 """Mixtures of experts, each itself an Expert: cooperative (paper eq. 1), competitive (eq. 2).
 
 Both compute the same prediction ``sum_k w_k(x, u) f_k(x, u)``; they differ in how they are
-trained (``graybox.nn.losses``): a cooperative mixture is fitted on the mixed output, so its
-experts correct each other's residuals; a competitive one on the responsibility-weighted
-errors of each expert, so each expert produces the whole output for its share of the data.
+trained, which is their :meth:`~graybox.nn.expert.Expert.loss`: a cooperative mixture is
+fitted on the mixed output (the default objective), so its experts correct each other's
+residuals; a competitive one on the responsibility-weighted errors of each expert, so each
+expert produces the whole output for its share of the data. :class:`Mixture` is abstract;
+the two mixtures are final.
 """
 
 from __future__ import annotations
@@ -14,8 +16,10 @@ import torch
 from torch import nn
 
 from graybox.errors import GrayboxError
-from graybox.nn.expert import Expert
+from graybox.nn.expert import Dynamics, Expert
+from graybox.nn.fused import FusedNMOE, FusionParts
 from graybox.nn.gate import Gate
+from graybox.nn.losses import competitive_loss, gate_label_loss
 
 
 class Mixture(Expert):
@@ -60,11 +64,26 @@ class Mixture(Expert):
 
 
 class CooperativeMixture(Mixture):
-    """o(x) = sum_j g_j(x) f_j(x) (paper eq. 1), trained on o's error.
+    """o(x) = sum_j g_j(x) f_j(x) (paper eq. 1), trained on o's error (the default objective).
 
     In an NMOE the experts are [black-box MLP, white-box] in that order: g_1 is the
     black-box share, g_2 the white-box share.
     """
+
+    def fusion_parts(self) -> FusionParts | None:
+        """Return [MLP, white box] and the gate's network for a fused planner, else None."""
+        if len(self.experts) != 2:
+            return None
+        black, white = (e.fusion_parts() for e in self.experts)
+        if black is None or white is None or black.mlp is None or white.white is None:
+            return None
+        return FusionParts(normalizer=black.normalizer, mlp=black.mlp, gate=self.gate,
+                           white=white.white)
+
+    def white_box_share(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor | None:
+        """Return the summed responsibility of the white-box experts (B,), None if it has none."""
+        idx = [j for j, e in enumerate(self.experts) if e.is_white_box()]
+        return self.responsibilities(x, u)[:, idx].sum(1) if idx else None
 
 
 class CompetitiveMixture(Mixture):
@@ -72,3 +91,30 @@ class CompetitiveMixture(Mixture):
 
     Each o_i is tied to one contact mode (through its white-box); with one mode, h == 1.
     """
+
+    def mode_responsibilities(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
+        """Return h (B, M): expert i is contact mode i's."""
+        return self.responsibilities(x, u)
+
+    def loss(self, x, u, x_next, mode=None, label_weight=0.0, scale=None) -> torch.Tensor:
+        """Return the paper's competitive loss, plus ``label_weight`` times the cross-entropy
+        of h against the contact labels (off by default, as in the paper)."""
+        h = self.responsibilities(x, u)
+        value = competitive_loss(self, x, u, x_next, scale, h=h)
+        if label_weight > 0 and mode is not None:
+            value = value + label_weight * gate_label_loss(h, mode)
+        return value
+
+    def planner(self) -> Dynamics:
+        """Return a :class:`~graybox.nn.fused.FusedNMOE` snapshot when every expert is a
+        cooperative [MLP, white box] mixture over one shared Normalizer (an NMOE); otherwise
+        the module itself (the default)."""
+        parts = [e.fusion_parts() for e in self.experts]
+        if all(p is not None and p.complete for p in parts):
+            try:
+                fused = FusedNMOE(parts, self.gate, self.nx, self.nu)
+            except GrayboxError:  # e.g. experts over different normalizers
+                return super().planner()
+            self.eval()
+            return fused
+        return super().planner()

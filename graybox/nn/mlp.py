@@ -9,6 +9,7 @@ from torch import nn
 
 from graybox.errors import ShapeError
 from graybox.nn.expert import Expert
+from graybox.nn.fused import FusionParts
 from graybox.nn.normalizer import Normalizer
 
 
@@ -24,7 +25,7 @@ def perceptron(n_in: int, n_out: int, hidden: Sequence[int],
 
 
 class MLPExpert(Expert):
-    """Black-box expert, the paper's FC(32, elu) -> FC(nx, ·).
+    """Black-box expert (final), the paper's FC(32, elu) -> FC(nx, ·).
 
     It predicts the state *change* in normalised units::
 
@@ -57,3 +58,7 @@ class MLPExpert(Expert):
         """Return x_next, shape (B, nx)."""
         self.check_inputs(x, u)
         return self.normalizer.step_from_unit(x, self.mlp(self.normalizer.inputs(x, u)))
+
+    def fusion_parts(self) -> FusionParts:
+        """Return its perceptron and Normalizer for a fused planner."""
+        return FusionParts(normalizer=self.normalizer, mlp=self.mlp)

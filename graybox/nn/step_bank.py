@@ -54,7 +54,3 @@ class StepBank:
             self._out = out.reshape(*out.shape[:-1], self.n_modes, self.nx)
             self._inputs = key
         return self._out
-
-    def clear(self) -> None:
-        """Drop the cached inputs and result (and the autograd graph they hold)."""
-        self._inputs, self._out = None, None

@@ -10,11 +10,12 @@ from torch import nn
 
 from graybox.errors import GrayboxError, ShapeError
 from graybox.nn.expert import Expert
+from graybox.nn.fused import FusionParts, WhiteStep
 from graybox.robot.parameters import ParameterSet
 
 
 class WhiteBoxExpert(Expert):
-    """First-principles expert ``x_next = step(x, u, theta)`` with ``theta`` trainable.
+    """First-principles expert (final) ``x_next = step(x, u, theta)`` with ``theta`` trainable.
 
     Args:
         op: a torch op of ``step(x, u, theta) -> x_next`` (``graybox.torchop.to_torch``).
@@ -67,6 +68,14 @@ class WhiteBoxExpert(Expert):
         if self.bank is not None:
             return self.bank(x, u, self.theta)[..., self.index, :]
         return self.op(x, u.to(x.dtype), self.theta.to(x.dtype))
+
+    def fusion_parts(self) -> FusionParts:
+        """Return its step (op, theta and shared bank) for a fused planner."""
+        return FusionParts(white=WhiteStep(self.op, self.theta, self.bank))
+
+    def is_white_box(self) -> bool:
+        """Return True: this expert is the robot's rigid-body physics."""
+        return True
 
     def physical(self) -> np.ndarray:
         """Return the current physical parameter values (theta itself without a ParameterSet)."""

@@ -14,7 +14,12 @@ from graybox.robot.parameters import ParameterSet, build_parameter_set
 from graybox.robot.sources import resolve
 from graybox.symbolic import extension
 from graybox.symbolic.contact import DEFAULT_DAMPING, CompliantContact
-from graybox.symbolic.dynamics import forward_dynamics_expr, selection_matrix, step_function
+from graybox.symbolic.dynamics import (
+    forward_dynamics_expr,
+    frames_of,
+    selection_matrix,
+    step_function,
+)
 from graybox.symbolic.modes import check_mode
 
 ROOT_JOINTS = {None: None, "fixed": None, "free_flyer": pin.JointModelFreeFlyer}
@@ -46,19 +51,20 @@ class Robot:
                 free-flyers), fixed for a file.
 
         Raises:
-            URDFError: the file does not exist or does not parse.
+            URDFError: the file does not exist or does not parse (one line, with urdfdom's
+                reason; urdfdom's own stderr output is captured, see ``parse_urdf``).
         """
+        from graybox.robot.sources import parse_urdf
+
         path, natural = resolve(source)
         if root_joint == "auto":
             root_joint = natural
         if root_joint not in ROOT_JOINTS:
             raise GrayboxError(f"root_joint must be None or 'free_flyer', got {root_joint!r}")
-        try:
-            joint = ROOT_JOINTS[root_joint]
-            model = (pin.buildModelFromUrdf(str(path), joint()) if joint
-                     else pin.buildModelFromUrdf(str(path)))
-        except (RuntimeError, ValueError) as exc:
-            raise URDFError(str(path), str(exc).strip().splitlines()[0]) from None
+        joint = ROOT_JOINTS[root_joint]
+        model, reason = parse_urdf(path, joint() if joint else None)
+        if model is None:
+            raise URDFError(str(path), reason)
         return cls(model, path)
 
     @property
@@ -196,10 +202,16 @@ class Robot:
         params = params if params is not None else self.parameters(masses=False)
         rows = tuple(rows) if rows is not None else self.contact_rows(mode)
         ids = [self.frame_id(n) for n in mode]
-        surfaces = [(self.frame_id(c.frame), c) for c in compliant]
+
+        def value(entry, theta):
+            return params.value_expr(theta, entry) if isinstance(entry, str) else float(entry)
 
         def ddq_of(q, v, tau, theta):
-            return forward_dynamics_expr(self.rigid_body, q, v, tau, theta, params, ids, rows,
+            surfaces = [(self.frame_id(c.frame), c, value(c.stiffness, theta),
+                         value(c.damping, theta)) for c in compliant]
+            frame_ids = frames_of(ids, surfaces)
+            p = params.full_vector(theta, frame_ids)
+            return forward_dynamics_expr(self.rigid_body(frame_ids), q, v, tau, p, ids, rows,
                                          surfaces, damping)
 
         return ddq_of

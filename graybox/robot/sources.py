@@ -1,12 +1,22 @@
-"""Resolve a robot source (a URDF path or an example-robot-data name) to a URDF file."""
+"""Resolve a robot source (a URDF path or an example-robot-data name) to a URDF file; parse it."""
 
 from __future__ import annotations
 
+import contextlib
+import logging
+import os
+import sys
 import sysconfig
+import tempfile
+from collections.abc import Iterator
 from dataclasses import dataclass
 from pathlib import Path
 
+import pinocchio as pin
+
 from graybox.errors import URDFError
+
+_log = logging.getLogger(__name__)
 
 
 @dataclass(frozen=True)
@@ -52,3 +62,57 @@ def resolve(source: str | Path) -> tuple[Path, str | None]:
         names = ", ".join(sorted(EXAMPLE_ROBOTS))
         raise URDFError(text, f"no such file (nor an example-robot-data name: {names})")
     return path.resolve(), None
+
+
+def parse_urdf(path: Path, root_joint: pin.JointModel | None = None
+               ) -> tuple[pin.Model | None, str]:
+    """Parse a URDF file with Pinocchio (urdfdom); return (model, "") or (None, the reason).
+
+    urdfdom's C++ parser writes its diagnostics straight to file descriptor 2, bypassing
+    Python (and breaking graybox's one-line errors). They are captured: on failure the first
+    one is the returned one-line reason (else Pinocchio's message); on success they are logged
+    as warnings on the "graybox" logger.
+    """
+    with _captured_fd2() as captured:
+        try:
+            model = (pin.buildModelFromUrdf(str(path), root_joint) if root_joint is not None
+                     else pin.buildModelFromUrdf(str(path)))
+        except (RuntimeError, ValueError) as exc:
+            model, error = None, (str(exc).strip().splitlines() or ["not a valid URDF"])[0]
+    messages = _diagnostics("".join(captured))
+    if model is None:
+        return None, f"not a valid URDF model (urdfdom: {messages[0]})" if messages else error
+    for line in messages:
+        _log.warning("%s: %s", path, line)
+    return model, ""
+
+
+@contextlib.contextmanager
+def _captured_fd2() -> Iterator[list[str]]:
+    """Redirect file descriptor 2 into a temporary file; the yielded list gets its text at exit.
+
+    The redirection is process-wide while it lasts (other threads' stderr lands there too).
+    """
+    captured: list[str] = []
+    try:
+        sys.stderr.flush()
+        saved = os.dup(2)
+    except (OSError, ValueError, AttributeError):  # no stderr to keep clean (a daemon)
+        yield captured
+        return
+    with tempfile.TemporaryFile() as sink:
+        os.dup2(sink.fileno(), 2)
+        try:
+            yield captured
+        finally:
+            os.dup2(saved, 2)
+            os.close(saved)
+            sink.seek(0)
+            captured.append(sink.read().decode(errors="replace"))
+
+
+def _diagnostics(text: str) -> list[str]:
+    """Return urdfdom's messages in captured text, without their "at line N in file.cpp" lines."""
+    lines = [line.strip() for line in text.splitlines()]
+    return [line.removeprefix("Error:").strip() for line in lines
+            if line and not line.startswith("at line ")]

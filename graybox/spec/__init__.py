@@ -1,9 +1,11 @@
 """System specs: ``models/<system>.toml`` parsed into typed frozen dataclasses."""
 
+from graybox.spec.catalog import UnknownSystem, resolve_spec, spec_path, system_names
 from graybox.spec.loader import load_spec
 from graybox.spec.schema import (
     ActuatorSpec,
     EffectsSpec,
+    EnvSpec,
     ModeSpec,
     MPPISpec,
     NetworkSpec,
@@ -12,6 +14,7 @@ from graybox.spec.schema import (
     RewardTermSpec,
     SamplingSpec,
     SimulationSpec,
+    StudySpec,
     SystemSpec,
     WallSpec,
 )
@@ -19,6 +22,7 @@ from graybox.spec.schema import (
 __all__ = [
     "ActuatorSpec",
     "EffectsSpec",
+    "EnvSpec",
     "MPPISpec",
     "ModeSpec",
     "NetworkSpec",
@@ -27,7 +31,12 @@ __all__ = [
     "RewardTermSpec",
     "SamplingSpec",
     "SimulationSpec",
+    "StudySpec",
     "SystemSpec",
+    "UnknownSystem",
     "WallSpec",
     "load_spec",
+    "resolve_spec",
+    "spec_path",
+    "system_names",
 ]

@@ -7,8 +7,8 @@ TOML; this builds the equivalent :class:`SystemSpec` with these defaults:
   paper's Hopper;
 - trainable parameters: every link's mass (dummy links excluded), starting *at the URDF's
   values* (initial_error 0: the URDF is the user's best guess, not a perturbed truth);
-- networks: the paper's Hopper/HalfCheetah sizes (NMOE MLP [32], gates [16], BB [256, 256],
-  MBB [128]);
+- networks: gates [16] and every model kind's own default sizes (``graybox.kinds``: the
+  paper's Hopper/HalfCheetah sizes, NMOE MLP [32], BB [256, 256], MBB [128]);
 - no simulator: effects, sampling, MPPI and reward are empty placeholders.
 """
 
@@ -37,6 +37,29 @@ from graybox.symbolic.modes import enumerate_modes
 _EMPTY = MappingProxyType({})
 
 
+def check_names(urdf: Path, contacts: Sequence[str], actuated: Sequence[str]) -> None:
+    """Raise GrayboxError unless the actuated joints and contact frames exist in the URDF,
+    each named once, with at least one actuated joint of one degree of freedom."""
+    from graybox.robot import Robot
+
+    if not actuated:
+        raise GrayboxError("--actuated: name at least one actuated joint")
+    robot = Robot.from_urdf(urdf)
+    for what, names, known in (("--actuated", actuated, robot.joint_names),
+                               ("--contacts", contacts, robot.frame_names)):
+        twice = sorted({n for n in names if list(names).count(n) > 1})
+        if twice:
+            raise GrayboxError(f"{what}: {', '.join(twice)} named twice")
+        unknown = [n for n in names if n not in known]
+        if unknown:
+            raise GrayboxError(f"{what}: unknown {', '.join(unknown)}; the robot has: "
+                               f"{', '.join(known)}")
+    model = robot.model
+    for joint in actuated:
+        if model.joints[model.getJointId(joint)].nv != 1:
+            raise GrayboxError(f"--actuated: joint {joint!r} must have one degree of freedom")
+
+
 def spec_from_urdf(
     urdf: str | Path,
     contacts: Sequence[str],
@@ -50,8 +73,7 @@ def spec_from_urdf(
         raise GrayboxError(f"no such URDF: {urdf}")
     if dt <= 0:
         raise GrayboxError(f"dt must be positive, got {dt}")
-    if not actuated:
-        raise GrayboxError("--actuated: name at least one actuated joint")
+    check_names(path, contacts, actuated)
     modes = tuple(
         ModeSpec("+".join(m) if m else "free", tuple(m)) for m in enumerate_modes(tuple(contacts))
     )
@@ -75,7 +97,7 @@ def spec_from_urdf(
             _EMPTY, _EMPTY, _EMPTY, "none", None, None, (0.0, 0.0), (0.0, 0.0), 1, None
         ),
         parameters=ParametersSpec(True, (), 0.0, False, False, False),
-        networks=NetworkSpec("elu", (32,), (16,), (256, 256), (128,)),
+        networks=NetworkSpec("elu", (16,), _EMPTY),
         mppi=MPPISpec(64, 64, 0.01, 0.1),
         reward=RewardSpec((), ()),
     )

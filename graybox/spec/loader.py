@@ -2,24 +2,25 @@
 
 Every key is checked: an unknown key, a missing required key or a value of the wrong type
 raises :class:`graybox.errors.SpecError` naming the file, the dotted key and the expected
-type. This module is the file edge of the spec package; the dataclasses stay pure.
+type. This module is the file edge of the spec package; the dataclasses stay pure. Each
+table has its own parser below; :func:`load_spec` reads the file and assembles them.
 """
 
 from __future__ import annotations
 
 import hashlib
-import math
 import os
-from collections.abc import Callable
 from types import MappingProxyType
 from typing import Any
 
 import tomllib
 
 from graybox.errors import SpecError
+from graybox.spec import toml_table as T
 from graybox.spec.schema import (
     ActuatorSpec,
     EffectsSpec,
+    EnvSpec,
     ModeSpec,
     MPPISpec,
     NetworkSpec,
@@ -28,149 +29,13 @@ from graybox.spec.schema import (
     RewardTermSpec,
     SamplingSpec,
     SimulationSpec,
+    StudySpec,
     SystemSpec,
     WallSpec,
 )
+from graybox.spec.toml_table import Table
 
-_MISSING = object()
-
-
-class _Table:
-    """A TOML table being read: typed getters, then :meth:`done` rejects leftover keys."""
-
-    def __init__(self, path: str, data: Any, prefix: str):
-        self.path, self.prefix = path, prefix
-        if not isinstance(data, dict):
-            self.fail("", f"expected a table, got {type(data).__name__}")
-        self.data, self.seen = data, set()
-
-    def key(self, name: str) -> str:
-        return f"{self.prefix}.{name}" if self.prefix else name
-
-    def fail(self, name: str, message: str):
-        raise SpecError(self.path, self.key(name) if name else self.prefix or "<root>", message)
-
-    def raw(self, name: str, default: Any = _MISSING) -> Any:
-        self.seen.add(name)
-        if name not in self.data:
-            if default is _MISSING:
-                self.fail(name, "required key is missing")
-            return default
-        return self.data[name]
-
-    def get(self, name: str, conv: Callable[[Any], Any], expected: str, default=_MISSING):
-        value = self.raw(name, default)
-        if value is default and default is not _MISSING:
-            return default
-        try:
-            return conv(value)
-        except (TypeError, ValueError) as exc:
-            detail = f" ({exc})" if str(exc) else ""
-            self.fail(name, f"expected {expected}, got {value!r}{detail}")
-
-    def table(self, name: str, required: bool = False) -> _Table:
-        value = self.raw(name, _MISSING if required else {})
-        return _Table(self.path, value, self.key(name))
-
-    def done(self):
-        extra = sorted(set(self.data) - self.seen)
-        if extra:
-            self.fail(extra[0], f"unknown key (known: {', '.join(sorted(self.seen))})")
-
-
-def _num(v: Any) -> float:
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        raise TypeError
-    return float(v)
-
-
-def _pos(v: Any) -> float:
-    f = _num(v)
-    if not f > 0:
-        raise ValueError("must be > 0")
-    return f
-
-
-def _fraction(v: Any) -> float:
-    f = _num(v)
-    if not 0 < f <= 1:
-        raise ValueError("must be in (0, 1]")
-    return f
-
-
-def _nonneg(v: Any) -> float:
-    f = _num(v)
-    if not f >= 0:
-        raise ValueError("must be >= 0")
-    return f
-
-
-def _int(v: Any, low: int = 1) -> int:
-    if isinstance(v, bool) or not isinstance(v, int):
-        raise TypeError
-    if v < low:
-        raise ValueError(f"must be >= {low}")
-    return v
-
-
-def _bool(v: Any) -> bool:
-    if not isinstance(v, bool):
-        raise TypeError
-    return v
-
-
-def _str(v: Any) -> str:
-    if not isinstance(v, str) or not v:
-        raise TypeError
-    return v
-
-
-def _list(conv: Callable[[Any], Any], length: int | None = None):
-    def parse(v: Any) -> tuple:
-        if not isinstance(v, list) or (length is not None and len(v) != length):
-            raise TypeError
-        return tuple(conv(x) for x in v)
-
-    return parse
-
-
-def _range(v: Any) -> tuple[float, float]:
-    lo, hi = _list(_num, 2)(v)
-    if math.isnan(lo) or math.isnan(hi) or lo > hi:
-        raise ValueError("need low <= high")
-    return lo, hi
-
-
-def _ranges(v: Any) -> MappingProxyType:
-    if not isinstance(v, dict):
-        raise TypeError
-    return MappingProxyType({_str(k): _range(r) for k, r in v.items()})
-
-
-def _per_joint(joints: tuple[str, ...]):
-    """A scalar (same value on every actuated joint) or a table joint -> value."""
-
-    def parse(v: Any) -> MappingProxyType:
-        if isinstance(v, dict):
-            unknown = sorted(set(v) - set(joints))
-            if unknown:
-                raise ValueError(f"not an actuated joint: {unknown[0]}")
-            return MappingProxyType({k: _nonneg(x) for k, x in v.items()})
-        return MappingProxyType(dict.fromkeys(joints, _nonneg(v)))
-
-    return parse
-
-
-def _masses(v: Any) -> tuple[str, ...] | bool:
-    return _bool(v) if isinstance(v, bool) else _list(_str)(v)
-
-
-def _unit3(v: Any) -> tuple[float, float, float]:
-    n = _list(_num, 3)(v)
-    norm = math.sqrt(sum(x * x for x in n))
-    if abs(norm - 1.0) > 1e-9:
-        raise ValueError(f"must be a unit vector (norm {norm:.6g})")
-    return n
+GATING_STUDIES = ("phase", "effects")
 
 
 def load_spec(path: str | os.PathLike) -> SystemSpec:
@@ -187,60 +52,101 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
         SpecError: unreadable file, bad TOML, unknown key, missing key or wrong type.
     """
     path = os.path.abspath(os.fspath(path))
-    try:
-        with open(path, "rb") as fh:
-            raw_bytes = fh.read()
-        data = tomllib.loads(raw_bytes.decode("utf-8"))
-    except OSError as exc:
-        raise SpecError(path, "<file>", f"cannot read: {exc.strerror}") from exc
-    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
-        raise SpecError(path, "<file>", f"not valid TOML: {exc}") from exc
-    root = _Table(path, data, "")
-    urdf = os.path.normpath(os.path.join(os.path.dirname(path), root.get("urdf", _str, "a string")))
+    raw_bytes, data = _read(path)
+    root = Table(path, data, "")
+    urdf = os.path.normpath(os.path.join(os.path.dirname(path),
+                                         root.get("urdf", T.str_, "a string")))
     if not os.path.isfile(urdf):
         root.fail("urdf", f"no such file: {urdf}")
     with open(urdf, "rb") as fh:
         digest = hashlib.sha256(raw_bytes + b"\0" + fh.read()).hexdigest()[:16]
-    description = root.get("description", _str, "a string", "")
+    actuators = _actuators(root)
+    joints = tuple(a.joint for a in actuators)
+    frames, modes = _contacts(root)
+    sampling = _sampling(root.table("sampling", required=True), actuators)
+    reward_table = root.table("reward", required=True)
+    reward = _reward(reward_table)
+    if reward.max_base_pitch is not None and sampling.placement != "ground":
+        reward_table.fail("max_base_pitch", 'needs sampling.placement = "ground" (its '
+                          "pitch_joint is the base's pitch)")
+    spec = SystemSpec(
+        name=os.path.splitext(os.path.basename(path))[0],
+        path=path,
+        hash=digest,
+        urdf=urdf,
+        description=root.get("description", T.str_, "a string", ""),
+        simulation=_simulation(root.table("simulation", required=True)),
+        actuators=actuators,
+        contact_frames=frames,
+        modes=modes,
+        effects=_effects(root.table("effects"), joints),
+        wall=_wall(root.table("wall"), frames) if "wall" in data else None,
+        sampling=sampling,
+        parameters=_parameters(root.table("parameters")),
+        networks=_networks(root.table("networks", required=True)),
+        mppi=_mppi(root.table("mppi", required=True)),
+        reward=reward,
+        env=_env(root.table("env")),
+        study=_study(root.table("study")),
+    )
+    root.done()
+    return spec
 
-    t = root.table("simulation", required=True)
-    simulation = SimulationSpec(
-        dt=t.get("dt", _pos, "a number > 0"),
-        substeps=t.get("substeps", _int, "an integer >= 1"),
-        floor=t.get("floor", _bool, "a boolean"),
-        contact_force_threshold=t.get("contact_force_threshold", _pos, "a number > 0 [N]", 1.0),
+
+def _read(path: str) -> tuple[bytes, dict]:
+    try:
+        with open(path, "rb") as fh:
+            raw_bytes = fh.read()
+        return raw_bytes, tomllib.loads(raw_bytes.decode("utf-8"))
+    except OSError as exc:
+        raise SpecError(path, "<file>", f"cannot read: {exc.strerror}") from exc
+    except (tomllib.TOMLDecodeError, UnicodeDecodeError) as exc:
+        raise SpecError(path, "<file>", f"not valid TOML: {exc}") from exc
+
+
+def _simulation(t: Table) -> SimulationSpec:
+    spec = SimulationSpec(
+        dt=t.get("dt", T.pos, "a number > 0"),
+        substeps=t.get("substeps", T.int_, "an integer >= 1"),
+        floor=t.get("floor", T.bool_, "a boolean"),
+        contact_force_threshold=t.get("contact_force_threshold", T.pos, "a number > 0 [N]", 1.0),
     )
     t.done()
+    return spec
 
+
+def _actuators(root: Table) -> tuple[ActuatorSpec, ...]:
     acts = root.raw("actuators")
     if not isinstance(acts, list) or not acts:
         root.fail("actuators", "expected a non-empty array of tables [[actuators]]")
     actuators = []
     for i, item in enumerate(acts):
-        a = _Table(path, item, f"actuators[{i}]")
-        actuators.append(
-            ActuatorSpec(
-                joint=a.get("joint", _str, "a joint name"),
-                limit=a.get("limit", _pos, "a number > 0"),
-                gear=a.get("gear", _pos, "a number > 0"),
-                armature=a.get("armature", _nonneg, "a number >= 0 [kg m^2]", 0.0),
-            )
-        )
+        a = Table(root.path, item, f"actuators[{i}]")
+        actuators.append(ActuatorSpec(
+            joint=a.get("joint", T.str_, "a joint name"),
+            limit=a.get("limit", T.pos, "a number > 0"),
+            gear=a.get("gear", T.pos, "a number > 0"),
+            armature=a.get("armature", T.nonneg, "a number >= 0 [kg m^2]", 0.0),
+        ))
         a.done()
-    joints = tuple(a.joint for a in actuators)
+    joints = [a.joint for a in actuators]
     if len(set(joints)) != len(joints):
         root.fail("actuators", "a joint is actuated twice")
+    return tuple(actuators)
 
+
+def _contacts(root: Table) -> tuple[tuple[str, ...], tuple[ModeSpec, ...]]:
     t = root.table("contacts")
-    frames = t.get("frames", _list(_str), "an array of frame names", ())
+    frames = t.get("frames", T.list_(T.str_), "an array of frame names", ())
     t.done()
-    mode_items = root.raw("modes")
-    if not isinstance(mode_items, list) or not mode_items:
+    items = root.raw("modes")
+    if not isinstance(items, list) or not items:
         root.fail("modes", "expected a non-empty array of tables [[modes]]")
     modes = []
-    for i, item in enumerate(mode_items):
-        m = _Table(path, item, f"modes[{i}]")
-        mode = ModeSpec(m.get("name", _str, "a string"), m.get("contacts", _list(_str), "frames"))
+    for i, item in enumerate(items):
+        m = Table(root.path, item, f"modes[{i}]")
+        mode = ModeSpec(m.get("name", T.str_, "a string"),
+                        m.get("contacts", T.list_(T.str_), "frames"))
         for f in mode.contacts:
             if f not in frames:
                 m.fail("contacts", f"{f!r} is not in contacts.frames {list(frames)}")
@@ -250,110 +156,142 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
         root.fail("modes", "mode names must be unique")
     if len({frozenset(m.contacts) for m in modes}) != len(modes):
         root.fail("modes", "two modes hold the same contact set")
+    return frames, tuple(modes)
 
-    t = root.table("effects")
-    per_joint = _per_joint(joints)
+
+def _effects(t: Table, joints: tuple[str, ...]) -> EffectsSpec:
+    per_joint = T.per_joint(joints)
     zero = MappingProxyType(dict.fromkeys(joints, 0.0))
     effects = EffectsSpec(
         damping=t.get("damping", per_joint, "a number >= 0 or a table joint -> number", zero),
         frictionloss=t.get("frictionloss", per_joint, "a number >= 0 or a table", zero),
         armature=t.get("armature", per_joint, "a number >= 0 or a table", zero),
-        contact_solref=t.get("contact_solref", _list(_num, 2), "2 numbers", (0.02, 1.0)),
+        contact_solref=t.get("contact_solref", T.list_(T.num, 2), "2 numbers", (0.02, 1.0)),
         contact_solimp=t.get(
-            "contact_solimp", _list(_num, 5), "5 numbers", (0.9, 0.95, 0.001, 0.5, 2.0)
+            "contact_solimp", T.list_(T.num, 5), "5 numbers", (0.9, 0.95, 0.001, 0.5, 2.0)
         ),
-        contact_friction=t.get("contact_friction", _nonneg, "a number >= 0", 1.0),
-        actuator_gain=t.get("actuator_gain", _pos, "a number > 0", 1.0),
+        contact_friction=t.get("contact_friction", T.nonneg, "a number >= 0", 1.0),
+        actuator_gain=t.get("actuator_gain", T.pos, "a number > 0", 1.0),
     )
     t.done()
+    return effects
 
-    wall = None
-    if "wall" in data:
-        t = root.table("wall")
-        wall = WallSpec(
-            frame=t.get("frame", _str, "a frame name"),
-            normal=t.get("normal", _unit3, "a unit 3-vector"),
-            offset=t.get("offset", _num, "a number [m]"),
-            stiffness=t.get("stiffness", _nonneg, "a number >= 0 [N/m]"),
-            damping=t.get("damping", _nonneg, "a number >= 0 [N s/m]"),
-        )
-        if wall.frame not in frames:
-            t.fail("frame", f"{wall.frame!r} is not in contacts.frames {list(frames)}")
-        t.done()
 
-    sampling = _sampling(root.table("sampling", required=True), actuators)
-    t = root.table("parameters")
-    parameters = ParametersSpec(
-        masses=t.get("masses", _masses, "true/false or an array of link names", True),
-        lengths=t.get("lengths", _list(_str), "an array of link names", ()),
-        initial_error=t.get("initial_error", _nonneg, "a number >= 0", 0.5),
-        wall_stiffness=t.get("wall_stiffness", _bool, "a boolean", False),
-        wall_damping=t.get("wall_damping", _bool, "a boolean", False),
-        rail_angle=t.get("rail_angle", _bool, "a boolean", False),
+def _wall(t: Table, frames: tuple[str, ...]) -> WallSpec:
+    wall = WallSpec(
+        frame=t.get("frame", T.str_, "a frame name"),
+        normal=t.get("normal", T.unit3, "a unit 3-vector"),
+        offset=t.get("offset", T.num, "a number [m]"),
+        stiffness=t.get("stiffness", T.nonneg, "a number >= 0 [N/m]"),
+        damping=t.get("damping", T.nonneg, "a number >= 0 [N s/m]"),
+    )
+    if wall.frame not in frames:
+        t.fail("frame", f"{wall.frame!r} is not in contacts.frames {list(frames)}")
+    t.done()
+    return wall
+
+
+def _parameters(t: Table) -> ParametersSpec:
+    spec = ParametersSpec(
+        masses=t.get("masses", T.masses, "true/false or an array of link names", True),
+        lengths=t.get("lengths", T.list_(T.str_), "an array of link names", ()),
+        initial_error=t.get("initial_error", T.nonneg, "a number >= 0", 0.5),
+        wall_stiffness=t.get("wall_stiffness", T.bool_, "a boolean", False),
+        wall_damping=t.get("wall_damping", T.bool_, "a boolean", False),
+        rail_angle=t.get("rail_angle", T.bool_, "a boolean", False),
     )
     t.done()
-    t = root.table("networks", required=True)
-    widths = _list(lambda v: _int(v, 1))
-    networks = NetworkSpec(
-        activation=t.get("activation", _str, "a string", "elu"),
-        nmoe_hidden=t.get("nmoe_hidden", widths, "an array of layer widths"),
-        gate_hidden=t.get("gate_hidden", widths, "an array of layer widths"),
-        bb_hidden=t.get("bb_hidden", widths, "an array of layer widths"),
-        mbb_hidden=t.get("mbb_hidden", widths, "an array of layer widths"),
-    )
-    t.done()
-    t = root.table("mppi", required=True)
-    mppi = MPPISpec(
-        horizon=t.get("horizon", _int, "an integer >= 1"),
-        samples=t.get("samples", _int, "an integer >= 1"),
-        temperature=t.get("temperature", _pos, "a number > 0"),
-        noise=t.get("noise", _pos, "a number > 0"),
-        speed_bound=t.get("speed_bound", _pos, "a number > 0 (inf: no bound)", 2.0),
-        input_scale=t.get("input_scale", _fraction, "a number in (0, 1]", 1.0),
-    )
-    t.done()
-    reward_table = root.table("reward", required=True)
-    reward = _reward(reward_table)
-    if reward.max_base_pitch is not None and sampling.placement != "ground":
-        reward_table.fail("max_base_pitch", 'needs sampling.placement = "ground" (its '
-                          "pitch_joint is the base's pitch)")
-    root.done()
-    return SystemSpec(
-        name=os.path.splitext(os.path.basename(path))[0],
-        path=path,
-        hash=digest,
-        urdf=urdf,
-        description=description,
-        simulation=simulation,
-        actuators=tuple(actuators),
-        contact_frames=frames,
-        modes=tuple(modes),
-        effects=effects,
-        wall=wall,
-        sampling=sampling,
-        parameters=parameters,
-        networks=networks,
-        mppi=mppi,
-        reward=reward,
-    )
+    return spec
 
 
-def _sampling(t: _Table, actuators: list[ActuatorSpec]) -> SamplingSpec:
+def _networks(t: Table) -> NetworkSpec:
+    widths = T.list_(lambda v: T.int_(v, 1))
+    activation = t.get("activation", T.str_, "a string", "elu")
+    gate_hidden = t.get("gate_hidden", widths, "an array of layer widths", (16,))
+    kinds = {}
+    for name in sorted(set(t.data) - {"activation", "gate_hidden"}):
+        table = t.table(name)  # [networks.<kind>]: options the kind itself checks
+        kinds[name] = MappingProxyType({k: _plain(v) for k, v in table.data.items()})
+    t.done()
+    return NetworkSpec(activation, gate_hidden, MappingProxyType(kinds))
+
+
+def _plain(value: Any) -> Any:
+    """TOML arrays as tuples (hashable, immutable), nested tables as read-only mappings."""
+    if isinstance(value, list):
+        return tuple(_plain(v) for v in value)
+    if isinstance(value, dict):
+        return MappingProxyType({k: _plain(v) for k, v in value.items()})
+    return value
+
+
+def _mppi(t: Table) -> MPPISpec:
+    spec = MPPISpec(
+        horizon=t.get("horizon", T.int_, "an integer >= 1"),
+        samples=t.get("samples", T.int_, "an integer >= 1"),
+        temperature=t.get("temperature", T.pos, "a number > 0"),
+        noise=t.get("noise", T.pos, "a number > 0"),
+        speed_bound=t.get("speed_bound", T.pos, "a number > 0 (inf: no bound)", 2.0),
+        input_scale=t.get("input_scale", T.fraction, "a number in (0, 1]", 1.0),
+    )
+    t.done()
+    return spec
+
+
+def _env(t: Table) -> EnvSpec:
+    start = t.get("start", _joint_values, "a table joint -> position", MappingProxyType({}))
+    spec = EnvSpec(
+        id=t.get("id", T.str_, "a Gymnasium id string", None),
+        episode_steps=t.get("episode_steps", T.int_, "an integer >= 1", EnvSpec().episode_steps),
+        init_noise=t.get("init_noise", T.nonneg, "a number >= 0", EnvSpec().init_noise),
+        start=start,
+    )
+    t.done()
+    return spec
+
+
+def _joint_values(v: Any) -> MappingProxyType:
+    if not isinstance(v, dict):
+        raise TypeError
+    return MappingProxyType({T.str_(k): T.num(x) for k, x in v.items()})
+
+
+def _study(t: Table) -> StudySpec:
+    d = StudySpec()
+    gating = t.get("gating", T.str_, f"one of {', '.join(GATING_STUDIES)}", None)
+    if gating is not None and gating not in GATING_STUDIES:
+        t.fail("gating", f"expected one of {', '.join(GATING_STUDIES)}, got {gating!r}")
+    spec = StudySpec(
+        episodes=t.get("episodes", T.int_, "an integer >= 1", d.episodes),
+        episode_steps=t.get("episode_steps", T.int_, "an integer >= 1", d.episode_steps),
+        horizon=t.get("horizon", T.int_, "an integer >= 1", None),
+        samples=t.get("samples", T.int_, "an integer >= 1", None),
+        initial_samples=t.get("initial_samples", T.int_, "an integer >= 1", d.initial_samples),
+        refit_steps=t.get("refit_steps", T.int_, "an integer >= 1", d.refit_steps),
+        gating=gating,
+        gating_levels=t.get("gating_levels", T.list_(T.nonneg), "an array of numbers >= 0",
+                            d.gating_levels),
+    )
+    t.done()
+    return spec
+
+
+def _sampling(t: Table, actuators: tuple[ActuatorSpec, ...]) -> SamplingSpec:
     default_u = MappingProxyType({a.joint: (-a.limit, a.limit) for a in actuators})
-    placement = t.get("placement", _str, '"none" or "ground"', "none")
+    placement = t.get("placement", T.str_, '"none" or "ground"', "none")
     if placement not in ("none", "ground"):
         t.fail("placement", f'expected "none" or "ground", got {placement!r}')
     spec = SamplingSpec(
-        q=t.get("q", _ranges, "a table joint -> [low, high]"),
-        v=t.get("v", _ranges, "a table joint -> [low, high]"),
-        u=t.get("u", _ranges, "a table joint -> [low, high]", default_u),
+        q=t.get("q", T.ranges, "a table joint -> [low, high]"),
+        v=t.get("v", T.ranges, "a table joint -> [low, high]"),
+        u=t.get("u", T.ranges, "a table joint -> [low, high]", default_u),
         placement=placement,
-        height_joint=t.get("height_joint", _str, "a joint name", None),
-        pitch_joint=t.get("pitch_joint", _str, "a joint name", None),
-        clearance=t.get("clearance", _range, "[low, high] [m]", (0.0, 0.2)),
-        penetration=t.get("penetration", _range, "[low, high] [m]", (0.0, 0.003)),
-        rollout_length=t.get("rollout_length", _int, "an integer >= 1", 50),
-        min_base_height=t.get("min_base_height", _num, "a number [m]", None),
+        height_joint=t.get("height_joint", T.str_, "a joint name", None),
+        pitch_joint=t.get("pitch_joint", T.str_, "a joint name", None),
+        clearance=t.get("clearance", T.range_, "[low, high] [m]", (0.0, 0.2)),
+        penetration=t.get("penetration", T.range_, "[low, high] [m]", (0.0, 0.003)),
+        rollout_length=t.get("rollout_length", T.int_, "an integer >= 1", 50),
+        min_base_height=t.get("min_base_height", T.num, "a number [m]", None),
     )
     if set(spec.u) != {a.joint for a in actuators}:
         t.fail("u", "needs exactly one range per actuated joint")
@@ -363,22 +301,20 @@ def _sampling(t: _Table, actuators: list[ActuatorSpec]) -> SamplingSpec:
     return spec
 
 
-def _reward(t: _Table) -> RewardSpec:
+def _reward(t: Table) -> RewardSpec:
     items = t.raw("terms")
     if not isinstance(items, list):
         t.fail("terms", "expected an array of tables")
     terms = []
     for i, item in enumerate(items):
-        r = _Table(t.path, item, t.key(f"terms[{i}]"))
-        terms.append(
-            RewardTermSpec(
-                signal=r.get("signal", _str, "a string"),
-                bounds=r.get("bounds", _range, "[low, high]"),
-                margin=r.get("margin", _nonneg, "a number >= 0"),
-            )
-        )
+        r = Table(t.path, item, t.key(f"terms[{i}]"))
+        terms.append(RewardTermSpec(
+            signal=r.get("signal", T.str_, "a string"),
+            bounds=r.get("bounds", T.range_, "[low, high]"),
+            margin=r.get("margin", T.nonneg, "a number >= 0"),
+        ))
         r.done()
-    target = t.get("target", _list(_num), "an array of numbers", ())
-    max_pitch = t.get("max_base_pitch", _pos, "a number > 0 [rad]", None)
+    target = t.get("target", T.list_(T.num), "an array of numbers", ())
+    max_pitch = t.get("max_base_pitch", T.pos, "a number > 0 [rad]", None)
     t.done()
     return RewardSpec(tuple(terms), target, max_pitch)

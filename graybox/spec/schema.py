@@ -9,7 +9,9 @@ settings. Parsing and validation live in :mod:`graybox.spec.loader`; nothing her
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
+from types import MappingProxyType
+from typing import Any
 
 Range = tuple[float, float]
 
@@ -164,13 +166,61 @@ class ParametersSpec:
 
 @dataclass(frozen=True)
 class NetworkSpec:
-    """Hidden-layer widths (paper, appendix A.1); the output layer is linear."""
+    """Network settings (paper, appendix A.1); the output layers are linear.
+
+    Attributes:
+        activation: hidden activation of every network ("elu", the paper's).
+        gate_hidden: hidden widths of every gate (one layer: the paper's FC(16, softmax)).
+        kinds: per model kind, its own option table (``[networks.<kind>]``), e.g.
+            ``{"nmoe": {"hidden": (32,)}}``; each kind validates and defaults its options
+            (:mod:`graybox.kinds`), so a new kind needs no change here.
+    """
 
     activation: str
-    nmoe_hidden: tuple[int, ...]
     gate_hidden: tuple[int, ...]
-    bb_hidden: tuple[int, ...]
-    mbb_hidden: tuple[int, ...]
+    kinds: Mapping[str, Mapping[str, Any]]
+
+
+@dataclass(frozen=True)
+class EnvSpec:
+    """The system's control task as a Gymnasium environment (``graybox.envs``).
+
+    Attributes:
+        id: the registered Gymnasium id (e.g. ``"graybox/Hopper-v0"``), or None.
+        episode_steps: steps before truncation.
+        init_noise: half-width of the uniform noise on every start-state coordinate.
+        start: nominal start joint positions other than 0 [rad or m].
+    """
+
+    id: str | None = None
+    episode_steps: int = 200
+    init_noise: float = 0.01
+    start: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
+
+
+@dataclass(frozen=True)
+class StudySpec:
+    """The system's settings in the benchmark studies (``graybox bench``).
+
+    MBRL (``graybox bench mbrl``, reduced from the paper's to fit two cores): ``episodes`` of
+    ``episode_steps`` steps after ``initial_samples`` random-input transitions, MPPI with
+    ``horizon`` and ``samples`` (None: the ``[mppi]`` table's), ``refit_steps`` Adam steps
+    after each episode.
+
+    Gating (``graybox bench gating``): ``gating = "phase"`` draws the top gate h over the
+    phase plane of a one-dof system (the paper's cart figure); ``gating = "effects"`` fits
+    NMOE with the simulated joint damping and friction scaled by ``gating_levels`` (the
+    paper's reacher figure); None takes no part.
+    """
+
+    episodes: int = 6
+    episode_steps: int = 100
+    horizon: int | None = None
+    samples: int | None = None
+    initial_samples: int = 32
+    refit_steps: int = 500
+    gating: str | None = None
+    gating_levels: tuple[float, ...] = (0.0, 1.0, 10.0, 30.0)
 
 
 @dataclass(frozen=True)
@@ -234,6 +284,8 @@ class SystemSpec:
     networks: NetworkSpec
     mppi: MPPISpec
     reward: RewardSpec
+    env: EnvSpec = field(default_factory=EnvSpec)
+    study: StudySpec = field(default_factory=StudySpec)
 
     @property
     def mode_names(self) -> tuple[str, ...]:

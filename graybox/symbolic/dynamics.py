@@ -1,7 +1,8 @@
-"""Per-mode symbolic dynamics: forward dynamics ddq(q, v, tau, theta) and the discrete step.
+"""Per-mode symbolic dynamics: forward dynamics ddq(q, v, tau, p) and the discrete step.
 
-Everything here is pure: casadi expressions from the extension's ``rigid_body`` Function, a
-:class:`~graybox.robot.parameters.ParameterSet` and the contact choice.
+Everything here is pure: casadi expressions from the extension's ``rigid_body`` Function, its
+physical parameter vector ``p`` (an expression of the trainable theta, which the caller,
+:class:`graybox.robot.Robot`, builds) and the contact choice.
 """
 
 from __future__ import annotations
@@ -12,7 +13,6 @@ import casadi as cs
 import numpy as np
 import pinocchio as pin
 
-from graybox.robot.parameters import ParameterSet
 from graybox.symbolic.contact import (
     DEFAULT_DAMPING,
     CompliantContact,
@@ -20,47 +20,48 @@ from graybox.symbolic.contact import (
     projected_acceleration,
 )
 
-RigidBodyFactory = Callable[[Sequence[int]], cs.Function]
+# (frame id, surface, stiffness k, damping b): k and b numbers or expressions of theta
+Surface = tuple[int, CompliantContact, object, object]
+
+
+def frames_of(contact_ids: Sequence[int], compliant: Sequence[Surface]) -> list[int]:
+    """Return the frames a mode's rigid_body Function needs: contacts, then surfaces."""
+    return list(dict.fromkeys([*contact_ids, *(s[0] for s in compliant)]))
 
 
 def forward_dynamics_expr(
-    rigid_body: RigidBodyFactory,
-    q, v, tau, theta,
-    params: ParameterSet,
+    rigid_body: cs.Function,
+    q, v, tau, p,
     contact_ids: Sequence[int],
     rows: Sequence[int],
-    compliant: Sequence[tuple[int, CompliantContact]] = (),
+    compliant: Sequence[Surface] = (),
     damping: float = DEFAULT_DAMPING,
 ):
     """Return ddq (nv, 1) as an SX expression.
 
     Args:
+        rigid_body: the extension's Function for the frames ``frames_of(contact_ids,
+            compliant)``, in that order.
+        p: its physical parameter vector (an expression of theta).
         contact_ids: frame ids held in (rigid) contact.
         rows: rows of each contact frame's 6-row LOCAL_WORLD_ALIGNED Jacobian to constrain.
-        compliant: (frame id, surface) pairs whose spring-damper force acts in this mode.
+        compliant: surfaces whose spring-damper force acts in this mode.
     """
-    frame_ids = list(dict.fromkeys([*contact_ids, *(f for f, _ in compliant)]))
-    fn = rigid_body(frame_ids)
-    p = params.full_vector(theta, frame_ids)
-    out = dict(zip(fn.name_out(), fn(q, v, tau, p)))
+    frame_ids = frames_of(contact_ids, compliant)
+    out = dict(zip(rigid_body.name_out(), rigid_body(q, v, tau, p)))
     jac, minv_jt = out["J"], out["Minv_Jt"]
     # A^-1 (tau - b - g) by Pinocchio's sparse Cholesky: the same value as ABA in fewer ops.
     ddq_free = out["ddq_chol"]
-    for fid, surface in compliant:
+    for fid, surface, k, b in compliant:
         lin = slice(6 * frame_ids.index(fid), 6 * frame_ids.index(fid) + 3)
         ddq_free = ddq_free + compliant_acceleration(
             jac[lin, :], minv_jt[:, lin], out["frame_pos"][3 * frame_ids.index(fid) :][:3], v,
-            surface.normal, surface.offset, _value(params, theta, surface.stiffness),
-            _value(params, theta, surface.damping))
+            surface.normal, surface.offset, k, b)
     sel = [6 * frame_ids.index(f) + r for f in contact_ids for r in rows]
     if not sel:
         return ddq_free
     return projected_acceleration(ddq_free, minv_jt[:, sel], jac[sel, :], out["Jdot_v"][sel],
                                   damping)
-
-
-def _value(params: ParameterSet, theta, entry: str | float):
-    return params.value_expr(theta, entry) if isinstance(entry, str) else float(entry)
 
 
 def selection_matrix(model: pin.Model, actuated: Sequence[str]) -> np.ndarray:

@@ -5,26 +5,45 @@ from __future__ import annotations
 import ctypes
 from collections.abc import Sequence
 from functools import lru_cache
+from pathlib import Path
 
 import casadi as cs
 import pinocchio as pin
 
-from graybox.errors import GrayboxError
-from graybox.symbolic.native_build import library_path
-
-ABI = b"graybox-rigid-body/2"
+from graybox.errors import CompilerError, GrayboxError
+from graybox.symbolic.native_build import ABI, library_path
 
 
 @lru_cache(maxsize=1)
 def _lib() -> ctypes.CDLL:
-    lib = ctypes.CDLL(str(library_path(verbose=True)))
-    ptr = ctypes.POINTER(ctypes.c_void_p)
-    lib.gb_rigid_body.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_int), ctypes.c_int, ptr]
-    lib.gb_integrate.argtypes = [ctypes.c_char_p, ptr]
-    lib.gb_free.argtypes = [ctypes.c_void_p]
-    lib.gb_abi.restype = ctypes.c_char_p
-    if lib.gb_abi() != ABI:
-        raise GrayboxError(f"extension ABI {lib.gb_abi()!r} does not match {ABI!r}")
+    return load_library(library_path())
+
+
+def load_library(path: Path) -> ctypes.CDLL:
+    """Load the extension at ``path`` and check its ABI string.
+
+    ``path`` must come from :func:`library_path`, which checked it against its manifest: a
+    damaged library is never mapped into this process.
+
+    Raises:
+        CompilerError: it does not load, lacks the extension's functions, or reports another
+            ABI string than :data:`ABI`.
+    """
+    try:
+        lib = ctypes.CDLL(str(path))
+        lib.gb_abi.restype = ctypes.c_char_p
+        abi = lib.gb_abi()
+        ptr = ctypes.POINTER(ctypes.c_void_p)
+        lib.gb_rigid_body.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_int), ctypes.c_int,
+                                      ptr]
+        lib.gb_integrate.argtypes = [ctypes.c_char_p, ptr]
+        lib.gb_free.argtypes = [ctypes.c_void_p]
+    except (OSError, AttributeError) as exc:
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        raise CompilerError(f"cannot load the extension {path}: {first}") from None
+    if abi != ABI:
+        raise CompilerError(f"the extension {path} has ABI {abi!r}, expected {ABI!r}; "
+                            "rerun graybox build-ext")
     return lib
 
 

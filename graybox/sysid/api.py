@@ -1,24 +1,25 @@
-"""Model kinds as objects: ``graybox.NMOE.from_spec(spec, train, seed=0)`` and friends."""
+"""Model kinds as objects: ``graybox.NMOE.from_spec(spec, train, seed=0)`` and friends.
+
+Every registered kind (``graybox.kinds.names()``) has one, by its label in upper case
+(``graybox.NMOE``, ``graybox.BB``, ...) or through :func:`kind`.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
 
-import torch
-
+from graybox import kinds as K
+from graybox.data import ops as D
 from graybox.data.dataset import Dataset
-from graybox.nn import Expert, Normalizer, perturbed_theta
-from graybox.spec import load_spec
+from graybox.nn import Expert, Normalizer
+from graybox.spec import resolve_spec
 from graybox.spec.schema import SystemSpec
-from graybox.sysid import data as D
-from graybox.sysid.kinds import WHITE_BOX_KINDS, build_model, white_box_ops
-from graybox.sysid.whitebox import build_white_box
 
 
 @dataclass(frozen=True)
-class ModelKind:
-    """One of the paper's model kinds ("nmoe", "bb", "mbb", "mwb")."""
+class KindAPI:
+    """A registered model kind, for building models from a spec."""
 
     kind: str
 
@@ -27,22 +28,29 @@ class ModelKind:
         """Return an untrained model of this kind for ``spec``, normalized on ``train``.
 
         Args:
-            spec: a SystemSpec or the path of its TOML.
+            spec: a SystemSpec, the path of its TOML, or a bundled system's name.
             train: the training data (its statistics normalize inputs and outputs).
             seed: weight initialisation and the initial parameter draw.
             backend: white-box op backend ("c" CPU, "torch" any device).
             initial_error: relative error of the initial physical parameters (default: the
                 spec's ``parameters.initial_error``; 0 starts at the URDF's values).
         """
-        spec = spec if isinstance(spec, SystemSpec) else load_spec(spec)
+        spec = resolve_spec(spec)
+        K.check_kinds([self.kind], spec)
         normalizer = Normalizer.fit(*D.tensors(train)[:3])
-        if self.kind not in WHITE_BOX_KINDS:
-            return build_model(self.kind, spec, normalizer, seed=seed)
-        white = build_white_box(spec)
-        error = spec.parameters.initial_error if initial_error is None else initial_error
-        theta = perturbed_theta(white.params, error, torch.Generator().manual_seed(seed))
-        return build_model(self.kind, spec, normalizer, ops=white_box_ops(white.steps, backend),
-                           params=white.params, theta_init=theta, seed=seed)
+        return K.assemble(spec, backend, seed, initial_error=initial_error).build(
+            self.kind, normalizer)
 
 
-NMOE, BB, MBB, MWB = ModelKind("nmoe"), ModelKind("bb"), ModelKind("mbb"), ModelKind("mwb")
+def kind(name: str) -> KindAPI:
+    """Return the API object of a registered kind (an unknown name lists the kinds)."""
+    K.get(name)
+    return KindAPI(name)
+
+
+def by_label(label: str) -> KindAPI | None:
+    """Return the kind whose label is ``label`` in upper case (``"NMOE"``), else None."""
+    for name in K.names():
+        if K.get(name).label.upper() == label:
+            return KindAPI(name)
+    return None

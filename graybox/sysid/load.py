@@ -7,13 +7,12 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from graybox import kinds as K
 from graybox.errors import GrayboxError
 from graybox.nn import Expert, Normalizer
 from graybox.spec import load_spec
 from graybox.spec.from_urdf import spec_from_urdf
 from graybox.spec.schema import SystemSpec
-from graybox.sysid.kinds import WHITE_BOX_KINDS, build_model, white_box_ops
-from graybox.sysid.whitebox import build_white_box
 
 
 def recipe(spec: SystemSpec) -> dict:
@@ -63,11 +62,8 @@ class FittedModel:
 
     def parameters(self) -> dict[str, float]:
         """Return the identified physical parameters by name (empty without a white box)."""
-        from graybox.nn import WhiteBoxExpert
-
-        for m in self.module.modules():
-            if isinstance(m, WhiteBoxExpert):
-                return dict(zip(m.param_names, m.physical().tolist()))
+        for m in self.module.white_boxes().values():
+            return dict(zip(m.param_names, m.physical().tolist()))
         return {}
 
 
@@ -91,13 +87,9 @@ def load(run: str | Path, kind: str = "nmoe", device: str | torch.device = "cpu"
     spec = spec_of(state["recipe"])
     device = torch.device(device)
     backend = backend or ("c" if device.type == "cpu" else "torch")
-    ops, params, theta = [], None, None
-    if state["kind"] in WHITE_BOX_KINDS:
-        white = build_white_box(spec)
-        ops, params = white_box_ops(white.steps, backend), white.params
-        theta = torch.zeros(params.size, dtype=torch.float64)
-    module = build_model(state["kind"], spec, Normalizer(state["nx"], state["nu"]), ops=ops,
-                         params=params, theta_init=theta)
+    # theta and the weights come from the file: start at the URDF's values, seed 0
+    assembly = K.assemble(spec, backend, 0, initial_error=0.0)
+    module = assembly.build(state["kind"], Normalizer(state["nx"], state["nu"]))
     try:
         module.load_state_dict(state["state_dict"])
     except RuntimeError as exc:

@@ -17,39 +17,45 @@ def _pyplot():
     return plt
 
 
-def learning_curves(report: dict, path: Path) -> None:
-    """Plot each model's validation RMSE against the epoch (log scale)."""
+def learning_curves(report, path: Path) -> None:
+    """Plot each model's validation RMSE against the epoch (log scale); a dot marks the best
+    epoch, whose weights the model keeps and the report evaluates."""
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(6, 4))
-    for kind, e in report["models"].items():
-        ax.plot(np.arange(1, len(e["val_rmse"]) + 1), e["val_rmse"], label=kind)
-    ax.set(xlabel="epoch", ylabel="validation RMSE (next state)", yscale="log",
-           title=f"{report['system']}, {report['n_train']} training samples")
+    for kind, e in report.models.items():
+        line, = ax.plot(np.arange(1, len(e.val_rmse) + 1), e.val_rmse, label=kind)
+        if 1 <= e.best_epoch <= len(e.val_rmse):
+            ax.plot(e.best_epoch, e.val_rmse[e.best_epoch - 1], "o", color=line.get_color(),
+                    ms=6, mfc="none")
+    ax.set(xlabel="epoch (o: best, the one kept)", ylabel="validation RMSE (next state)",
+           yscale="log", title=f"{report.system}, {report.n_train} training samples")
     ax.legend()
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
 
 
-def parameter_trajectories(fits: dict, report: dict, path: Path) -> bool:
-    """Plot identified/true of each white-box parameter against the epoch; False if none."""
+def parameter_trajectories(fits: dict, report, path: Path) -> bool:
+    """Plot identified/true of each white-box parameter against the epoch (a dotted line at
+    the best epoch, whose values are reported); False if there are none."""
     plt = _pyplot()
     series = []
     for kind, fitted in fits.items():
-        entry = report["models"][kind].get("parameters")
+        entry = report.models[kind].parameters
         if not entry or not fitted.theta_trajectory:
             continue
         traj = next(iter(fitted.theta_trajectory.values()))
-        series.append((kind, list(entry), np.asarray(traj), entry))
+        series.append((kind, list(entry), np.asarray(traj), entry, fitted.best_epoch))
     if not series:
         return False
     fig, axes = plt.subplots(1, len(series), figsize=(6 * len(series), 4), squeeze=False)
-    for ax, (kind, names, traj, entry) in zip(axes[0], series):
+    for ax, (kind, names, traj, entry, best) in zip(axes[0], series):
         for i, name in enumerate(names):
-            true = entry[name]["true"]
-            ref = true if true not in (None, 0) else entry[name]["nominal"] or 1.0
+            true = entry[name].true
+            ref = true if true not in (None, 0) else entry[name].nominal or 1.0
             ax.plot(traj[:, i] / ref, label=name)
         ax.axhline(1.0, color="k", lw=0.8, ls="--")
+        ax.axvline(best, color="k", lw=0.8, ls=":", label=f"best epoch ({best})")
         ax.set(xlabel="epoch", ylabel="value / true", title=f"{kind}: parameters")
         ax.legend(fontsize=7)
     fig.tight_layout()

@@ -21,7 +21,13 @@ def to_torch(fn: cs.Function, backend: str = "c") -> COp | TorchOp:
             (translated torch ops; any device, no compiler needed).
 
     The callable takes one tensor per input, each (B, n_i) or (n_i,) (shared by the batch),
-    and returns one tensor per output, (B, m_j) (or (m_j,) when no input is batched).
+    and returns one tensor per output, (B, m_j) (or (m_j,) when no input is batched). Both
+    backends compute in float64 and cast the outputs back to the inputs' dtype (float32 in,
+    float32 out, accurate to float32's precision).
+
+    Raises:
+        GrayboxError: an unknown backend, or a Function the backend cannot translate.
+        CompilerError: backend "c" without a working C compiler.
     """
     if backend not in BACKENDS:
         raise GrayboxError(f"unknown backend {backend!r}; choose from {', '.join(BACKENDS)}")

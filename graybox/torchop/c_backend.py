@@ -2,8 +2,9 @@
 
 The forward Function and its VJP ``(inputs, output cotangents) -> input cotangents`` are
 generated into one C file with a small batch-loop wrapper, compiled with the system C compiler
-into graybox's cache (keyed by a hash of the source and flags), and called through ctypes on
-the tensors' raw buffers. Inputs are validated before any C code runs; float32 tensors are
+into graybox's cache (keyed by a hash of the source and flags; a cached library is checked
+against its manifest before it is loaded, see :mod:`graybox.cache`), and called through ctypes
+on the tensors' raw buffers. Inputs are validated before any C code runs; float32 tensors are
 evaluated in float64 and cast back.
 """
 
@@ -19,8 +20,8 @@ import casadi as cs
 import torch
 from filelock import FileLock
 
-from graybox.cache import cache_dir, content_hash
-from graybox.errors import CompilerError
+from graybox.cache import cache_dir, cached_library, content_hash, install_library
+from graybox.errors import CompilerError, DeviceError
 from graybox.torchop.signature import Signature
 
 CFLAGS = ("-O2", "-fPIC", "-shared", "-fno-math-errno")
@@ -113,34 +114,47 @@ def _compiler() -> str:
 
 
 def compile_library(source: str) -> tuple[Path, str]:
-    """Compile ``source`` into graybox's cache; return (library path, key). Reuses a valid entry."""
+    """Compile ``source`` into graybox's cache; return (library path, key).
+
+    Reuses a cached library only if its manifest checks out (size and sha256, read before the
+    library is loaded); a damaged or foreign one is rebuilt under a new, content-addressed name
+    (``op-<sha16>.so``, see :mod:`graybox.cache`).
+    """
     cc = _compiler()
     key = content_hash(source, *CFLAGS, cc)
     folder = cache_dir("ops", key)
-    lib = folder / "op.so"
     with FileLock(str(folder / "build.lock")):
-        if lib.is_file() and _valid(lib, key):
-            return lib, key
-        src = folder / "op.c"
-        src.write_text(source.replace('"KEY"', f'"{key}"'))
-        tmp = folder / f"op.so.tmp{os.getpid()}"
-        res = subprocess.run([cc, *CFLAGS, str(src), "-o", str(tmp), "-lm"], capture_output=True,
-                             text=True)
-        if res.returncode != 0:
-            raise CompilerError(f"compiling {src} failed:\n{res.stderr[-3000:]}\n"
-                                'backend="torch" needs no compiler')
-        os.replace(tmp, lib)
+        lib = cached_library(folder, key)
+        if lib is None:
+            lib = install_library(folder, _compile(folder, source, key, cc), "op", key)
     return lib, key
 
 
-def _valid(lib: Path, key: str) -> bool:
-    """Return whether a cached library loads and carries its key (a corrupt one is rebuilt)."""
-    try:
-        handle = ctypes.CDLL(str(lib))
-        handle.gb_key.restype = ctypes.c_char_p
-        return handle.gb_key().decode() == key
-    except (OSError, AttributeError):
-        return False
+def _compile(folder: Path, source: str, key: str, cc: str) -> Path:
+    """Compile ``source`` into a temporary library in ``folder``; return its path."""
+    src = folder / "op.c"
+    src.write_text(source.replace('"KEY"', f'"{key}"'))
+    tmp = folder / f"op.tmp{os.getpid()}"
+    res = subprocess.run([cc, *CFLAGS, str(src), "-o", str(tmp), "-lm"], capture_output=True,
+                         text=True)
+    if res.returncode != 0:
+        tmp.unlink(missing_ok=True)
+        raise CompilerError(f"compiling {src} failed:\n{res.stderr[-3000:]}\n"
+                            'backend="torch" needs no compiler')
+    return tmp
+
+
+def _load(lib_path: Path, key: str) -> ctypes.CDLL:
+    """Load a library that :func:`compile_library` returned and check that it carries ``key``."""
+    lib = ctypes.CDLL(str(lib_path))
+    lib.gb_key.restype = ctypes.c_char_p
+    if lib.gb_key().decode() != key:
+        raise CompilerError(f"{lib_path} carries key {lib.gb_key().decode()!r}, expected "
+                            f"{key!r}; delete the folder and retry")
+    pp = ctypes.POINTER(ctypes.c_void_p)
+    lib.gb_forward.argtypes = [ctypes.c_longlong, pp, ctypes.POINTER(ctypes.c_longlong), pp]
+    lib.gb_backward.argtypes = [ctypes.c_longlong, pp, ctypes.POINTER(ctypes.c_longlong), pp, pp]
+    return lib
 
 
 class COp:
@@ -152,19 +166,15 @@ class COp:
         self.signature = Signature.of(fn)
         self.fn = fn  # the casadi Function this op evaluates
         self.library, self.key = compile_library(generate_source(fn))
-        lib = ctypes.CDLL(str(self.library))
-        pp = ctypes.POINTER(ctypes.c_void_p)
-        lib.gb_forward.argtypes = [ctypes.c_longlong, pp, ctypes.POINTER(ctypes.c_longlong), pp]
-        lib.gb_backward.argtypes = [ctypes.c_longlong, pp, ctypes.POINTER(ctypes.c_longlong), pp,
-                                    pp]
-        self._lib = lib
+        self._lib = _load(self.library, self.key)
 
     def __call__(self, *inputs: torch.Tensor):
         """Evaluate on (B, n) or (n,) CPU tensors; return one tensor per output."""
         batch, dtype, device = self.signature.check(inputs)
         if device.type != "cpu":
-            raise CompilerError(f'backend "c" runs on the CPU; got tensors on {device}. '
-                                'Use backend="torch" for other devices')
+            raise DeviceError(f"{self.signature.name}: input device",
+                              'the CPU (backend "c"; backend="torch" runs on any device)',
+                              str(device))
         if torch.is_grad_enabled() and any(t.requires_grad for t in inputs):
             outs = _CFunction.apply(self, batch, *inputs)
         else:  # no graph to record (e.g. planning under no_grad): skip autograd's bookkeeping

@@ -8,7 +8,7 @@ from dataclasses import dataclass
 import casadi as cs
 import torch
 
-from graybox.errors import GrayboxError, ShapeError
+from graybox.errors import DeviceError, GrayboxError, ShapeError
 
 DTYPES = (torch.float32, torch.float64)
 
@@ -52,6 +52,7 @@ class Signature:
 
         Raises:
             ShapeError: naming the input, the expected and the actual shape or dtype.
+            DeviceError: (a ShapeError) inputs on different devices, naming both.
         """
         if len(inputs) != len(self.in_dims):
             raise ShapeError(
@@ -70,7 +71,8 @@ class Signature:
             if dtype is not None and t.dtype != dtype:
                 raise ShapeError(f"{self.name}: input {name!r} dtype", str(dtype), str(t.dtype))
             if device is not None and t.device != device:
-                raise ShapeError(f"{self.name}: input {name!r} device", str(device), str(t.device))
+                raise DeviceError(f"{self.name}: input {name!r} device", str(device),
+                                  str(t.device))
             dtype, device = t.dtype, t.device
             if t.ndim == 1 and t.shape[0] == dim:
                 continue

@@ -2,7 +2,8 @@
 
 Each SX instruction becomes one elementwise torch operation over the batch, so the op runs on
 any device torch supports and autograd differentiates it like any other torch code. The
-translation is Python source compiled once per Function.
+translation is Python source compiled once per Function. Like the "c" backend it computes in
+float64 and casts the outputs back to the inputs' dtype.
 """
 
 from __future__ import annotations
@@ -178,10 +179,17 @@ class TorchOp:
         self._run = namespace["run"]
 
     def __call__(self, *inputs: torch.Tensor):
-        """Evaluate on (B, n) or (n,) tensors; return one tensor per output, (B, m) or (m,)."""
+        """Evaluate on (B, n) or (n,) tensors; return one tensor per output, (B, m) or (m,).
+
+        The instructions run in float64 (where the device has it) and the outputs are cast
+        back to the inputs' dtype: rigid-body dynamics in float32 loses whole digits (the
+        contact-space inertia of two contacts on one foot is nearly singular) or gives NaN.
+        The casts are differentiable, so gradients reach float32 inputs as float32.
+        """
         batch, dtype, device = self.signature.check(inputs)
+        work = compute_dtype(device)
         rows = 1 if batch is None else batch
-        cols = [t.reshape(1, -1) if t.ndim == 1 else t for t in inputs]
+        cols = [(t.reshape(1, -1) if t.ndim == 1 else t).to(work) for t in inputs]
         results = []
         for columns, dim in zip(self._run(cols), self.signature.out_dims):
             full = [
@@ -191,13 +199,21 @@ class TorchOp:
             full = [
                 c
                 if isinstance(c, torch.Tensor)
-                else torch.full((rows,), c, dtype=dtype, device=device)
+                else torch.full((rows,), c, dtype=work, device=device)
                 for c in full
             ]
             out = (
                 torch.stack(full, dim=1)
                 if dim
-                else torch.zeros(rows, 0, dtype=dtype, device=device)
-            )
+                else torch.zeros(rows, 0, dtype=work, device=device)
+            ).to(dtype)
             results.append(out if batch is not None else out[0])
         return results[0] if len(results) == 1 else tuple(results)
+
+
+def compute_dtype(device: torch.device) -> torch.dtype:
+    """Return the dtype the torch backend computes in on ``device``: float64 where supported.
+
+    Apple's MPS has no float64; there the backend computes in float32.
+    """
+    return torch.float32 if device.type == "mps" else torch.float64

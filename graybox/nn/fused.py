@@ -9,19 +9,53 @@ matrix products over the modes (``torch.baddbmm``), and the white boxes and the 
 they are.
 
 It is a snapshot for inference: weights and theta are copied when it is built (after a refit,
-build it again), and it computes no gradients.
+build it again), and it computes no gradients. Models build it themselves
+(:meth:`graybox.nn.mixtures.CompetitiveMixture.planner`) from the :class:`FusionParts` their
+experts report, so nothing here inspects model types.
 """
 
 from __future__ import annotations
 
 import copy
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
 
 import torch
 from torch import nn
 
 from graybox.errors import GrayboxError
-from graybox.nn import CompetitiveMixture, CooperativeMixture, Expert, WhiteBoxExpert
-from graybox.nn.mlp import MLPExpert
+
+
+@dataclass(frozen=True)
+class WhiteStep:
+    """A white box's step: its op, its theta, and the bank evaluating all modes at once."""
+
+    op: Any
+    theta: torch.Tensor
+    bank: Any = None
+
+
+@dataclass(frozen=True)
+class FusionParts:
+    """What an expert offers a fused planner (None where it has no such part).
+
+    Attributes:
+        normalizer: the Normalizer its networks read [x; u] through.
+        mlp: a black-box network (Linear/ELU layers) predicting the normalized step.
+        gate: a cooperative gate over [black box, white box].
+        white: a white-box step.
+    """
+
+    normalizer: nn.Module | None = None
+    mlp: nn.Sequential | None = None
+    gate: nn.Module | None = None
+    white: WhiteStep | None = None
+
+    @property
+    def complete(self) -> bool:
+        """Whether these are a whole cooperative mode expert: [MLP, white box] and a gate."""
+        return None not in (self.normalizer, self.mlp, self.gate, self.white)
 
 
 def _stacked_layers(nets: list[nn.Sequential]) -> list[tuple[torch.Tensor, torch.Tensor, bool]]:
@@ -56,33 +90,26 @@ class FusedNMOE:
     """``model(x, u)`` of an NMOE, faster at inference (see the module docstring).
 
     Args:
-        model: a CompetitiveMixture of CooperativeMixture([MLPExpert, WhiteBoxExpert]) whose
-            MLPs and gates share one Normalizer (what ``graybox.nn.builders.nmoe`` builds).
+        modes: one complete FusionParts per mode (mlp, gate, white), sharing one normalizer.
+        top: the top gate h (copied).
+        nx, nu: state and input sizes.
 
     Raises:
-        GrayboxError: ``model`` has another structure (use it unfused).
+        GrayboxError: the parts cannot be fused (use the model unfused).
     """
 
-    def __init__(self, model: Expert):
-        if not isinstance(model, CompetitiveMixture) or not all(
-                isinstance(e, CooperativeMixture) and len(e.experts) == 2
-                and isinstance(e.experts[0], MLPExpert)
-                and isinstance(e.experts[1], WhiteBoxExpert) for e in model.experts):
-            raise GrayboxError(f"not an NMOE: {type(model).__name__}")
-        modes = list(model.experts)
-        norm = modes[0].experts[0].normalizer
-        if any(m.experts[0].normalizer is not norm or m.gate.normalizer is not norm
-               for m in modes):
+    def __init__(self, modes: Sequence[FusionParts], top: nn.Module, nx: int, nu: int):
+        norm = modes[0].normalizer
+        if any(m.normalizer is not norm or m.gate.normalizer is not norm for m in modes):
             raise GrayboxError("cannot fuse an NMOE whose experts use different normalizers")
-        self.nx, self.nu = model.nx, model.nu
+        self.nx, self.nu = nx, nu
         self.normalizer = copy.deepcopy(norm)
-        self.mlp = _stacked_layers([m.experts[0].mlp for m in modes])
+        self.mlp = _stacked_layers([m.mlp for m in modes])
         self.gates = _stacked_layers([m.gate.net for m in modes])
-        self.white = [(m.experts[1].op, m.experts[1].theta.detach().clone()) for m in modes]
-        bank = getattr(modes[0].experts[1], "bank", None)
-        shared = all(getattr(m.experts[1], "bank", None) is bank for m in modes)
-        self.bank = bank if shared else None
-        self.top = copy.deepcopy(model.gate)  # a snapshot, like the weights above
+        self.white = [(m.white.op, m.white.theta.detach().clone()) for m in modes]
+        bank = modes[0].white.bank
+        self.bank = bank if all(m.white.bank is bank for m in modes) else None
+        self.top = copy.deepcopy(top)  # a snapshot, like the weights above
         self.n_modes = len(modes)
 
     @torch.no_grad()

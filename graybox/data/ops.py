@@ -1,8 +1,9 @@
-"""Preparing datasets for identification: checks, non-finite rows, training subsets."""
+"""Operations on datasets: checks against a spec, non-finite rows, subsets, splits, tensors."""
 
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 
 import numpy as np
 import torch
@@ -26,10 +27,37 @@ def check_widths(data: Dataset, spec: SystemSpec, robot_nx: int, what: str) -> N
     if dt is not None and not math.isclose(float(dt), spec.simulation.dt, rel_tol=1e-9):
         raise DataError(f"{what}: the data's dt is {dt} s but {spec.name}'s is "
                         f"{spec.simulation.dt} s")
+
+
+def align_modes(data: Dataset, spec: SystemSpec, what: str) -> Dataset:
+    """Return ``data`` with its mode labels as indices into ``spec.modes``, matched by contact
+    set (not by name): graybox's own data names its modes as its spec does (``heel_toe``),
+    a URDF-only spec names them by frames (``toe+heel``).
+
+    The data's ``meta["mode_contacts"]`` gives each label's contact frames; a label whose set
+    is none of the spec's becomes -1 (unknown). Without ``mode_contacts``, the data's mode
+    names must be the spec's.
+
+    Raises:
+        DataError: labels outside the data's own modes, or names that cannot be matched.
+    """
+    if data.mode is None:
+        return data
+    contacts = data.meta.get("mode_contacts")
     names = data.meta.get("mode_names")
-    if names is not None and data.mode is not None and list(names) != list(spec.mode_names):
-        raise DataError(f"{what}: the data's modes {list(names)} are not {spec.name}'s "
-                        f"{list(spec.mode_names)}")
+    if contacts is None:
+        if names is not None and list(names) != list(spec.mode_names):
+            raise DataError(f"{what}: the data's modes {list(names)} are not {spec.name}'s "
+                            f"{list(spec.mode_names)}, and the data does not say which "
+                            "contact frames each holds (meta mode_contacts)")
+        return data
+    if ((data.mode < -1) | (data.mode >= len(contacts))).any():
+        raise DataError(f"{what}: mode labels must lie in [-1, {len(contacts) - 1}] (the "
+                        f"data's {len(contacts)} modes)")
+    index = np.array([spec.mode_index(set(c)) for c in contacts] + [-1], dtype=np.int64)
+    meta = dict(data.meta, mode_names=list(spec.mode_names),
+                mode_contacts=[list(m.contacts) for m in spec.modes])
+    return Dataset(data.x, data.u, data.x_next, index[data.mode], meta)
 
 
 def nonfinite_rows(data: Dataset) -> np.ndarray:
@@ -55,18 +83,30 @@ def finite(data: Dataset, what: str, drop: bool) -> tuple[Dataset, int]:
     return subset(data, np.setdiff1d(np.arange(len(data)), bad)), int(bad.size)
 
 
+def concat(a: Dataset, b: Dataset) -> Dataset:
+    """Return the transitions of ``a`` followed by those of ``b`` (``a``'s meta)."""
+    mode = (np.concatenate([a.mode, b.mode]) if a.mode is not None and b.mode is not None
+            else None)
+    return Dataset(np.concatenate([a.x, b.x]), np.concatenate([a.u, b.u]),
+                   np.concatenate([a.x_next, b.x_next]), mode, a.meta)
+
+
 def subset(data: Dataset, idx: np.ndarray) -> Dataset:
     """Return the rows ``idx`` of ``data``."""
     mode = data.mode[idx] if data.mode is not None else None
     return Dataset(data.x[idx], data.u[idx], data.x_next[idx], mode, data.meta)
 
 
-def take(data: Dataset, n: int | None, seed: int) -> Dataset:
-    """Return ``n`` rows drawn without replacement with ``seed`` (all rows if n is None)."""
+def take(data: Dataset, n: int | None, seed: int,
+         log: Callable[[str], None] = lambda s: None) -> Dataset:
+    """Return ``n`` rows drawn without replacement with ``seed`` (all rows if n is None);
+    ``log`` is told when the data hold fewer than ``n`` rows (all are then used)."""
+    if n is not None and n < 1:
+        raise DataError(f"--n-train must be positive, got {n}")
+    if n is not None and n > len(data):
+        log(f"--n-train {n}: the data hold only {len(data)} transitions; using all of them")
     if n is None or n >= len(data):
         return data
-    if n < 1:
-        raise DataError(f"--n-train must be positive, got {n}")
     idx = np.sort(np.random.default_rng(seed).choice(len(data), size=n, replace=False))
     return subset(data, idx)
 

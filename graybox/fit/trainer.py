@@ -1,0 +1,209 @@
+"""The trainer: one epoch of Adam on minibatches, validation, best-weights bookkeeping, and the
+checkpoint of its typed state.
+
+:class:`Trainer` holds what does not change during a fit (the model, the data split, the
+optimizer, the schedule, the RNG); :class:`TrainState` holds what does (epoch, history, best
+weights, early-stopping counter, parameter trajectories) and is what a checkpoint stores.
+The loop that drives it (progress, throttled checkpoints, Ctrl-C) is :func:`graybox.fit.fit`.
+
+Determinism: given ``FitConfig.seed`` the validation split and every minibatch order come
+from one torch.Generator (its state is checkpointed, so a resumed run replays the same
+batches).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from graybox.errors import DataError
+from graybox.fit.checkpoint import load, save_atomic
+from graybox.fit.config import EpochRecord, FitConfig
+from graybox.fit.evaluate import model_device, model_dtype, predict
+from graybox.nn.expert import Expert
+
+CHECKPOINT_FORMAT = 1
+
+
+@dataclass
+class TrainState:
+    """The changing state of a fit (what ``last.pt`` stores besides the optimizer's).
+
+    Attributes:
+        epoch: completed epochs.
+        history: one record per completed epoch.
+        best_val: the lowest monitored loss so far (the initial loss before any epoch).
+        best_epoch: the epoch that reached it (0: the initial weights).
+        bad_epochs: epochs since the last improvement (early stopping).
+        initial_val: the monitored loss before training.
+        trajectory: per white-box module path, its physical parameters before training and
+            after each epoch.
+        best_weights: the model state_dict of ``best_epoch``.
+        seconds: wall time spent in earlier calls of a resumed fit [s].
+    """
+
+    best_val: float
+    initial_val: float
+    trajectory: dict[str, list[list[float]]]
+    best_weights: dict[str, torch.Tensor]
+    epoch: int = 0
+    history: list[EpochRecord] = field(default_factory=list)
+    best_epoch: int = 0
+    bad_epochs: int = 0
+    seconds: float = 0.0
+
+
+def _snapshot(model: Expert) -> dict[str, torch.Tensor]:
+    return {k: v.detach().clone() for k, v in model.state_dict().items()}
+
+
+def _optimizer(model: Expert, config: FitConfig) -> torch.optim.Adam:
+    """Adam with the white boxes' theta in its own group (own lr, never weight-decayed)."""
+    thetas = {id(m.theta) for m in model.white_boxes().values()}
+    params = [p for p in model.parameters() if p.requires_grad]
+    groups = [
+        {"params": [p for p in params if id(p) not in thetas], "weight_decay": config.weight_decay},
+        {"params": [p for p in params if id(p) in thetas], "weight_decay": 0.0,
+         "lr": config.theta_lr if config.theta_lr is not None else config.lr},
+    ]
+    return torch.optim.Adam([g for g in groups if g["params"]], lr=config.lr)
+
+
+class Trainer:
+    """Trains ``model`` in place on (x, u, x_next[, mode]) tensors, one epoch at a time.
+
+    Args:
+        model: any Expert; its objective is its own ``loss`` method.
+        tensors: checked (x, u, x_next[, mode]) (see ``graybox.fit.dataset_tensors``); moved
+            to the model's device and dtype.
+        config: the fit settings.
+    """
+
+    def __init__(self, model: Expert, tensors: tuple[torch.Tensor, ...], config: FitConfig):
+        self.model, self.config = model, config
+        dtype, device = model_dtype(model), model_device(model)
+        self.x, self.u, self.x_next = (t.to(device, dtype) for t in tensors[:3])
+        self.mode = tensors[3].to(device).long() if len(tensors) == 4 else None
+        n = self.x.shape[0]
+        self.generator = torch.Generator().manual_seed(config.seed)
+        perm = torch.randperm(n, generator=self.generator)
+        n_val = int(round(config.val_fraction * n)) if config.val_fraction > 0 else 0
+        if n - n_val < 1 or (config.val_fraction > 0 and n_val < 1):
+            raise DataError(f"{n} samples cannot be split with val_fraction={config.val_fraction}")
+        self.train_idx = perm[n_val:].to(device)
+        self.monitor_idx = perm[:n_val].to(device) if n_val else self.train_idx
+        self.optimizer = _optimizer(model, config)
+        plateau = config.lr_schedule
+        self.scheduler = (torch.optim.lr_scheduler.ReduceLROnPlateau(
+            self.optimizer, factor=plateau.factor, patience=plateau.patience,
+            min_lr=plateau.min_lr) if plateau is not None else None)
+        self.white_boxes = model.white_boxes()
+
+    def _batch(self, idx: torch.Tensor) -> tuple:
+        mode = self.mode[idx] if self.mode is not None else None
+        return self.x[idx], self.u[idx], self.x_next[idx], mode
+
+    @torch.no_grad()
+    def monitor(self) -> tuple[float, float]:
+        """Return (loss, RMSE in physical units) on the monitored split, in eval mode."""
+        model, idx = self.model, self.monitor_idx
+        model.eval()
+        value = 0.0
+        for chunk in idx.split(4096):
+            value += float(model.loss(*self._batch(chunk), self.config.label_weight)) * len(chunk)
+        x, u, x_next, _ = self._batch(idx)
+        rmse = float((predict(model, x, u) - x_next).pow(2).mean().sqrt())
+        return value / len(idx), rmse
+
+    def start(self) -> TrainState:
+        """Return the state before any epoch (the initial monitored loss and weights)."""
+        initial, _ = self.monitor()
+        return TrainState(best_val=initial, initial_val=initial,
+                          trajectory={k: [wb.physical().tolist()]
+                                      for k, wb in self.white_boxes.items()},
+                          best_weights=_snapshot(self.model))
+
+    def train_epoch(self) -> float | None:
+        """Run one pass of minibatch updates; return the mean training loss, None if a loss or
+        gradient was not finite (the epoch then stops where it was)."""
+        self.model.train()
+        order = self.train_idx[torch.randperm(len(self.train_idx), generator=self.generator)
+                               .to(self.train_idx.device)]
+        total = 0.0
+        for idx in order.split(self.config.batch_size):
+            self.optimizer.zero_grad(set_to_none=True)
+            value = self.model.loss(*self._batch(idx), self.config.label_weight)
+            if not torch.isfinite(value):
+                return None
+            value.backward()
+            if self.config.grad_clip is not None:
+                norm = torch.nn.utils.clip_grad_norm_(self.model.parameters(),
+                                                      self.config.grad_clip)
+                if not torch.isfinite(norm):
+                    return None
+            self.optimizer.step()
+            total += float(value.detach()) * len(idx)
+        return total / len(self.train_idx)
+
+    def epoch(self, state: TrainState) -> EpochRecord | None:
+        """Train one epoch, monitor it and update ``state``; None (state unchanged) if it was
+        not finite."""
+        t0 = time.perf_counter()
+        train_loss = self.train_epoch()
+        val_loss, val_rmse = self.monitor() if train_loss is not None else (np.nan, np.nan)
+        if not np.isfinite(val_loss):
+            return None
+        state.epoch += 1
+        record = EpochRecord(state.epoch, train_loss, val_loss, val_rmse,
+                             self.optimizer.param_groups[0]["lr"], time.perf_counter() - t0)
+        state.history.append(record)
+        for k, wb in self.white_boxes.items():
+            state.trajectory[k].append(wb.physical().tolist())
+        if val_loss < state.best_val:
+            state.best_val, state.best_epoch, state.bad_epochs = val_loss, state.epoch, 0
+            state.best_weights = _snapshot(self.model)
+        else:
+            state.bad_epochs += 1
+        if self.scheduler is not None:
+            self.scheduler.step(val_loss)
+        return record
+
+    def converged(self, state: TrainState) -> bool:
+        """Return whether early stopping ends the fit (``patience`` epochs without progress)."""
+        return self.config.patience is not None and state.bad_epochs >= self.config.patience
+
+    def save(self, state: TrainState, path: Path, seconds: float) -> None:
+        """Write the resume point (model, optimizer, schedule, RNG and ``state``) atomically;
+        ``seconds`` is the fit's wall time so far, all calls included."""
+        payload = {
+            "format": CHECKPOINT_FORMAT, "model": self.model.state_dict(),
+            "optimizer": self.optimizer.state_dict(),
+            "scheduler": self.scheduler.state_dict() if self.scheduler is not None else None,
+            "generator": self.generator.get_state(), "config": dataclasses.asdict(self.config),
+            "epoch": state.epoch, "history": [dataclasses.asdict(r) for r in state.history],
+            "trajectory": state.trajectory, "best_val": state.best_val,
+            "best_epoch": state.best_epoch, "bad_epochs": state.bad_epochs,
+            "initial_val": state.initial_val, "best_state": state.best_weights,
+            "seconds": seconds,
+        }
+        save_atomic(payload, path)
+
+    def restore(self, path: Path) -> TrainState:
+        """Load a resume point written by :meth:`save`; return its state."""
+        saved = load(path)
+        self.model.load_state_dict(saved["model"])
+        self.optimizer.load_state_dict(saved["optimizer"])
+        if self.scheduler is not None and saved["scheduler"] is not None:
+            self.scheduler.load_state_dict(saved["scheduler"])
+        self.generator.set_state(saved["generator"])
+        return TrainState(
+            best_val=saved["best_val"], initial_val=saved["initial_val"],
+            trajectory=saved["trajectory"], best_weights=saved["best_state"],
+            epoch=saved["epoch"], history=[EpochRecord(**r) for r in saved["history"]],
+            best_epoch=saved["best_epoch"], bad_epochs=saved["bad_epochs"],
+            seconds=float(saved.get("seconds", 0.0)))

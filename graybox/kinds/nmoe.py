@@ -1,0 +1,49 @@
+"""NMOE, the paper's model: a competitive mixture over the contact modes of cooperative
+mixtures [MLP, white box] (paper, section 3)."""
+
+from __future__ import annotations
+
+import torch
+
+from graybox.kinds.context import BuildContext, WarmStart
+from graybox.kinds.registry import ModelKind, register
+from graybox.nn import builders
+from graybox.nn.expert import Expert
+
+# NMOE's cooperative gates start trusting the white box (g_wb ~ 0.9): early in training the
+# experts then differ by their physics, which is what lets h find the contact modes before
+# the MLPs can absorb the difference. None gives the plain initialisation.
+WHITE_BOX_PRIOR: float | None = 0.9
+
+
+def build(ctx: BuildContext) -> Expert:
+    """Return an untrained NMOE over the spec's modes."""
+    return builders.nmoe(ctx.white.experts(), ctx.nx, ctx.nu, ctx.normalizer,
+                         ctx.options["hidden"], ctx.gate_hidden, seed=ctx.seed,
+                         white_box_prior=WHITE_BOX_PRIOR).double()
+
+
+def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
+    """Start NMOE from a fitted MWB: its top gate h and its physical parameters theta.
+
+    Trained from scratch, NMOE's top gate tends to collapse onto one expert: a cooperative
+    expert's MLP can absorb another mode's physics, so nothing makes h split the modes. MWB's
+    experts cannot, and its h does find the contact modes (measured: cart, 98 %). NMOE then
+    trains everything, h included, from there. The MWB of the same run is reused when there
+    is one (its fit time is returned, to be counted into NMOE's); otherwise one is fitted.
+    """
+    mwb, seconds = ws.fitted.get("mwb"), ws.fit_seconds.get("mwb", 0.0)
+    if mwb is None:
+        mwb, seconds = ws.build("mwb"), 0.0
+        ws.fit(mwb, desc="fit mwb (nmoe's warm start)")
+    model.gate.load_state_dict(mwb.gate.state_dict())
+    theta = next(iter(mwb.white_boxes().values())).theta
+    with torch.no_grad():
+        for wb in model.white_boxes().values():
+            wb.theta.copy_(theta)
+    return seconds
+
+
+KIND = register(ModelKind(
+    name="nmoe", label="NMOE", uses_white_box=True, build=build, options={"hidden": (32,)},
+    warm_start=warm_start_from_mwb, reuses=("mwb",), color="C3"))

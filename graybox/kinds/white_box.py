@@ -1,0 +1,124 @@
+"""From a system spec to its white box: the robot, the trainable parameters, one step per mode,
+their torch ops, and the white-box experts built on them.
+
+A mode whose frames are the wall's frame is the compliant wall contact (the paper's cart); any
+other mode holds its frames in rigid point contact (the paper's appendix B).
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import casadi as cs
+import torch
+
+from graybox.nn import WhiteBoxExpert
+from graybox.nn.step_bank import StepBank, combined_step
+from graybox.robot import ParameterSet, Robot
+from graybox.spec.schema import SystemSpec
+from graybox.symbolic.contact import CompliantContact
+from graybox.torchop import to_torch
+
+WALL_STIFFNESS, WALL_DAMPING, RAIL_ANGLE = "wall_stiffness", "wall_damping", "gravity:pitch"
+
+
+def spec_robot(spec: SystemSpec) -> Robot:
+    """Return the spec's robot: its URDF plus the drives' known armature."""
+    model = Robot.from_urdf(spec.urdf).model
+    for act in spec.actuators:
+        if act.armature:
+            joint = model.joints[model.getJointId(act.joint)]
+            model.armature[joint.idx_v] = act.armature
+    return Robot(model, Path(spec.urdf))
+
+
+def spec_parameters(spec: SystemSpec, robot: Robot) -> ParameterSet:
+    """Return the ParameterSet the spec's ``[parameters]`` table asks for.
+
+    The cart's rail angle is identified as a tilt of gravity about world y (the rail lies in
+    the x-z plane): a tilt delta makes the rail's effective incline theta_nominal + delta.
+    """
+    p = spec.parameters
+    extra = {}
+    if spec.wall is not None and p.wall_stiffness:
+        extra[WALL_STIFFNESS] = spec.wall.stiffness
+    if spec.wall is not None and p.wall_damping:
+        extra[WALL_DAMPING] = spec.wall.damping
+    gravity = ("pitch",) if p.rail_angle else ()
+    return robot.parameters(masses=p.masses, lengths=p.lengths, gravity=gravity, extra=extra)
+
+
+def _wall(spec: SystemSpec, params: ParameterSet) -> CompliantContact:
+    wall = spec.wall
+    return CompliantContact(
+        wall.frame, tuple(wall.normal), wall.offset,
+        WALL_STIFFNESS if WALL_STIFFNESS in params.names else wall.stiffness,
+        WALL_DAMPING if WALL_DAMPING in params.names else wall.damping)
+
+
+def mode_steps(spec: SystemSpec, robot: Robot, params: ParameterSet) -> tuple[cs.Function, ...]:
+    """Return one casadi step ``(x, u, theta) -> x_next`` per spec mode, in spec order."""
+    steps = []
+    for mode in spec.modes:
+        if spec.wall is not None and tuple(mode.contacts) == (spec.wall.frame,):
+            kwargs = {"contact": (), "compliant": [_wall(spec, params)]}
+        else:
+            kwargs = {"contact": tuple(mode.contacts)}
+        steps.append(robot.step(spec.simulation.dt, spec.actuated_joints, params=params,
+                                name=_identifier(f"{spec.name}_{mode.name}"), **kwargs))
+    return tuple(steps)
+
+
+@dataclass
+class WhiteBox:
+    """A spec's white-box side, compiled.
+
+    Attributes:
+        robot: the nominal robot.
+        params: the trainable parameters (theta's meaning).
+        steps: one casadi step per spec mode.
+        ops: their torch ops (compiled once; shared by every model built on them).
+        theta0: the initial theta of every model built on them, shape (n_theta,).
+    """
+
+    robot: Robot
+    params: ParameterSet
+    steps: tuple[cs.Function, ...]
+    ops: list
+    theta0: torch.Tensor
+    _combined: object = field(default=None, repr=False)
+
+    @classmethod
+    def build(cls, spec: SystemSpec, robot: Robot, backend: str,
+              theta0: torch.Tensor | None = None) -> WhiteBox:
+        """Return the spec's white box with ops of ``backend``; theta0 defaults to nominal."""
+        params = spec_parameters(spec, robot)
+        steps = mode_steps(spec, robot, params)
+        theta = theta0 if theta0 is not None else torch.as_tensor(params.theta_nominal)
+        return cls(robot, params, steps, [to_torch(s, backend) for s in steps], theta)
+
+    def combined_op(self):
+        """Return the torch op of all modes' steps in one function (built once)."""
+        if self._combined is None:
+            self._combined = to_torch(combined_step(self.steps), self.ops[0].backend)
+        return self._combined
+
+    def experts(self) -> list[WhiteBoxExpert]:
+        """Return one WhiteBoxExpert per mode, sharing one theta (one robot) and, with several
+        modes, one StepBank (all modes' steps evaluated at once)."""
+        experts = [WhiteBoxExpert(op, self.theta0, params=self.params) for op in self.ops]
+        for wb in experts[1:]:
+            wb.theta = experts[0].theta  # one robot, one set of physical parameters
+        if len(self.ops) > 1:
+            bank = StepBank(self.combined_op(), len(self.ops))
+            for i, wb in enumerate(experts):
+                wb.share(bank, i)
+        return experts
+
+
+def _identifier(text: str) -> str:
+    """Return ``text`` as a valid casadi Function name (letters, digits, underscores)."""
+    out = re.sub(r"\W", "_", text)
+    return out if out[:1].isalpha() else f"f_{out}"
