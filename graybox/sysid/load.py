@@ -44,7 +44,10 @@ class FittedModel:
 
     @property
     def device(self) -> torch.device:
-        return next(iter(self.module.buffers())).device
+        """Where the model computes (that of its first parameter or buffer)."""
+        from graybox.fit import model_device
+
+        return model_device(self.module)
 
     def __call__(self, x, u):
         is_numpy = not isinstance(x, torch.Tensor)
