@@ -4,7 +4,7 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.graybox-installed
 DEMO_OUT ?= runs/demo
 
-.PHONY: venv test demo lint bench clean
+.PHONY: venv test demo lint format bench wheel-check clean
 
 venv: $(STAMP)
 
@@ -28,7 +28,25 @@ demo: venv
 	$(VENV)/bin/graybox sysid models/hopper.toml --n-train 256 --seed 0 --out $(DEMO_OUT) --overwrite
 
 lint: venv
-	$(VENV)/bin/ruff check graybox tests benchmarks
+	$(VENV)/bin/ruff check graybox tests benchmarks notebooks
+	$(VENV)/bin/ruff format --check graybox tests benchmarks notebooks
+
+format: venv
+	$(VENV)/bin/ruff format graybox tests benchmarks notebooks
+
+# A non-editable install in a fresh virtual environment outside the checkout: the wheel must
+# carry the extension's sources, the bundled specs and URDFs (CI runs this).
+wheel-check: venv
+	@set -e; tmp=$$(mktemp -d); trap 'rm -rf "$$tmp"' EXIT; \
+	$(PY) -m pip wheel --no-deps -q . -w "$$tmp/dist"; \
+	python3 -m venv "$$tmp/venv"; \
+	"$$tmp/venv/bin/pip" install -q torch==2.13.0; \
+	"$$tmp/venv/bin/pip" install -q "$$tmp"/dist/graybox-*.whl; \
+	cd "$$tmp"; \
+	venv/bin/graybox verify hopper --contacts toe,heel --n 3; \
+	venv/bin/graybox sysid hopper --models bb,mwb --n-train 32 --n-test 32 --epochs 2 \
+	  --no-progress --no-plots --out run; \
+	test -f run/report.json && test -f run/identified.urdf && echo "wheel-check: ok"
 
 bench: venv
 	$(PY) benchmarks/whitebox.py

@@ -37,18 +37,24 @@ def main() -> None:
     t0 = time.perf_counter()
     train = collect(spec, args.n_train, seed=args.seed)
     test = collect(spec, args.n_test, seed=args.seed + 1_000_003)
-    print(f"hopper: collected {args.n_train} + {args.n_test} transitions in "
-          f"{time.perf_counter() - t0:.1f} s; torch threads {torch.get_num_threads()}")
+    print(
+        f"hopper: collected {args.n_train} + {args.n_test} transitions in "
+        f"{time.perf_counter() - t0:.1f} s; torch threads {torch.get_num_threads()}"
+    )
 
     kinds = tuple(k for k in args.models.split(",") if k)
     report = identify(spec, train, test, kinds, seed=args.seed, progress=False).report
     rows = report.to_dict()["models"]
-    print(f"{'model':<6} {'fit [s]':>8} {'epochs':>6} {'best':>5} {'stopped':>10} "
-          f"{'s/epoch':>8} {'test RMSE':>10} {'params':>7}")
+    print(
+        f"{'model':<6} {'fit [s]':>8} {'epochs':>6} {'best':>5} {'stopped':>10} "
+        f"{'s/epoch':>8} {'test RMSE':>10} {'params':>7}"
+    )
     for kind, e in rows.items():
-        print(f"{kind:<6} {e['fit_seconds']:>8.1f} {e['epochs']:>6} {e['best_epoch']:>5} "
-              f"{e['stopped_reason']:>10} {e['fit_seconds'] / max(e['epochs'], 1):>8.3f} "
-              f"{e['test_rmse']:>10.4g} {e['n_params']:>7}")
+        print(
+            f"{kind:<6} {e['fit_seconds']:>8.1f} {e['epochs']:>6} {e['best_epoch']:>5} "
+            f"{e['stopped_reason']:>10} {e['fit_seconds'] / max(e['epochs'], 1):>8.3f} "
+            f"{e['test_rmse']:>10.4g} {e['n_params']:>7}"
+        )
     if "nmoe" in rows and "bb" in rows:
         nmoe, bb = rows["nmoe"]["fit_seconds"], rows["bb"]["fit_seconds"]
         print(f"goal nmoe <= 120 s: {'met' if nmoe <= 120 else 'NOT met'} ({nmoe:.1f} s)")

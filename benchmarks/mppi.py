@@ -54,8 +54,9 @@ def main() -> None:
     results = {}
     for kind in args.models.split(","):
         model = dynamics_of(kind.removesuffix("-module"), spec, normalizer)
-        controller = make_controller(spec, model, reward=env.reward_fn, seed=0,
-                                     fuse=not kind.endswith("-module"))
+        controller = make_controller(
+            spec, model, reward=env.reward_fn, seed=0, fuse=not kind.endswith("-module")
+        )
         controller.act(x)  # warm-up
         n = args.truth_steps if kind == "truth" else args.steps
         wall, cpu = [], []
@@ -65,9 +66,11 @@ def main() -> None:
             wall.append(time.perf_counter() - t0)
             cpu.append(time.process_time() - c0)
         results[kind] = 1e3 * float(np.median(wall))
-        print(f"{kind:12s} {results[kind]:9.1f} ms per control step, CPU time "
-              f"{1e3 * float(np.median(cpu)):7.1f} ms (median of {n}; input finite: "
-              f"{bool(np.all(np.isfinite(u)))})")
+        print(
+            f"{kind:12s} {results[kind]:9.1f} ms per control step, CPU time "
+            f"{1e3 * float(np.median(cpu)):7.1f} ms (median of {n}; input finite: "
+            f"{bool(np.all(np.isfinite(u)))})"
+        )
     if "nmoe" in results:
         print(f"nmoe {results['nmoe']:.1f} ms per control step (goal <= 100 ms)")
     if "nmoe" in results and "nmoe-module" in results:

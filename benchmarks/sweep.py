@@ -41,32 +41,51 @@ def main(argv=None) -> None:
     try:
         tests = root / "test_sets"
         tests.mkdir()
-        save_npz(tests / f"{args.system}-n{args.n_test}.npz",
-                 fixed_test_set(load_system(args.system), args.n_test))
+        save_npz(
+            tests / f"{args.system}-n{args.n_test}.npz",
+            fixed_test_set(load_system(args.system), args.n_test),
+        )
         runs = len(sizes) * args.seeds * len(models)
-        print(f"sub-sweep: {args.system}, sizes {sizes}, {args.seeds} seeds, models {models}, "
-              f"epochs {args.epochs}, n_test {args.n_test}: {runs} fits on {os.cpu_count()} "
-              f"cores (load average before: {os.getloadavg()[0]:.2f})")
-        print(f"{'workers':>7} {'wall [s]':>9} {'fits/hour':>10} {'sum fit [s]':>12} "
-              f"{'ratio':>6}  load")
+        print(
+            f"sub-sweep: {args.system}, sizes {sizes}, {args.seeds} seeds, models {models}, "
+            f"epochs {args.epochs}, n_test {args.n_test}: {runs} fits on {os.cpu_count()} "
+            f"cores (load average before: {os.getloadavg()[0]:.2f})"
+        )
+        print(
+            f"{'workers':>7} {'wall [s]':>9} {'fits/hour':>10} {'sum fit [s]':>12} "
+            f"{'ratio':>6}  load"
+        )
         first = first_fit = None
         for workers in map(int, args.workers.split(",")):
             out = root / f"w{workers}"
             shutil.copytree(tests, out / "test_sets")
             t0 = time.perf_counter()
-            summary = run.data_efficiency(out, [args.system], sizes, list(range(args.seeds)),
-                                          models, workers=workers, epochs=args.epochs,
-                                          n_test=args.n_test, progress=False)
+            summary = run.data_efficiency(
+                out,
+                [args.system],
+                sizes,
+                list(range(args.seeds)),
+                models,
+                workers=workers,
+                epochs=args.epochs,
+                n_test=args.n_test,
+                progress=False,
+            )
             wall = time.perf_counter() - t0
             assert summary.fitted == runs, summary
             fit_sum = sum(r["fit_seconds"] for r in ResultsStore(out / "results.csv").rows)
             rate = runs / wall * 3600
             first, first_fit = first or rate, first_fit or fit_sum
-            print(f"{workers:>7} {wall:>9.1f} {rate:>10.0f} {fit_sum:>12.1f} "
-                  f"{rate / first:>6.2f}  {os.getloadavg()[0]:.2f}", flush=True)
-        print(f"a fit took {fit_sum / first_fit:.2f}x as long with {workers} workers as with "
-              "the first count: above 1, the workers shared cores with each other or with "
-              "other processes")
+            print(
+                f"{workers:>7} {wall:>9.1f} {rate:>10.0f} {fit_sum:>12.1f} "
+                f"{rate / first:>6.2f}  {os.getloadavg()[0]:.2f}",
+                flush=True,
+            )
+        print(
+            f"a fit took {fit_sum / first_fit:.2f}x as long with {workers} workers as with "
+            "the first count: above 1, the workers shared cores with each other or with "
+            "other processes"
+        )
     finally:
         shutil.rmtree(root, ignore_errors=True)
 

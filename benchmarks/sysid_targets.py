@@ -27,8 +27,9 @@ from graybox.sysid.pipeline import identify
 REPO = Path(__file__).resolve().parents[1]
 
 
-def run_one(system: str, n_train: int, n_test: int, seed: int, models, out: Path,
-            label_weight: float = 0.0) -> dict:
+def run_one(
+    system: str, n_train: int, n_test: int, seed: int, models, out: Path, label_weight: float = 0.0
+) -> dict:
     path = out / f"{system}-n{n_train}-seed{seed}.json"
     if path.is_file():
         return json.loads(path.read_text())
@@ -65,8 +66,10 @@ def summarize(reports: list[dict]) -> list[str]:
                 ini = [row["relative_error_initial"] for row in rows]
                 fin = [row["relative_error_identified"] for row in rows]
                 closer = sum(f < i for f, i in zip(fin, ini))
-                lines.append(f"{'':<18}   nmoe {name:<20} rel. error median {np.median(ini):.1%} "
-                             f"-> {np.median(fin):.1%} (closer in {closer}/{len(rows)} seeds)")
+                lines.append(
+                    f"{'':<18}   nmoe {name:<20} rel. error median {np.median(ini):.1%} "
+                    f"-> {np.median(fin):.1%} (closer in {closer}/{len(rows)} seeds)"
+                )
     return lines
 
 
@@ -78,8 +81,12 @@ def main(argv=None) -> None:
     parser.add_argument("--n-test", type=int, default=4096)
     parser.add_argument("--models", default="nmoe,bb,mbb,mwb")
     parser.add_argument("--out", default=str(REPO / "results" / "sysid_targets"))
-    parser.add_argument("--label-weight", type=float, default=0.0,
-                        help="supervise h with contact labels (0: off, the paper's setting)")
+    parser.add_argument(
+        "--label-weight",
+        type=float,
+        default=0.0,
+        help="supervise h with contact labels (0: off, the paper's setting)",
+    )
     parser.add_argument("--summary-only", action="store_true")
     args = parser.parse_args(argv)
     out = Path(args.out)
@@ -87,10 +94,22 @@ def main(argv=None) -> None:
     if not args.summary_only:
         for system in args.systems.split(","):
             for seed in map(int, args.seeds.split(",")):
-                r = run_one(system, args.n_train, args.n_test, seed, args.models.split(","), out,
-                            args.label_weight)
-                print(system, args.n_train, seed,
-                      {k: round(e["test_rmse"], 5) for k, e in r["models"].items()}, flush=True)
+                r = run_one(
+                    system,
+                    args.n_train,
+                    args.n_test,
+                    seed,
+                    args.models.split(","),
+                    out,
+                    args.label_weight,
+                )
+                print(
+                    system,
+                    args.n_train,
+                    seed,
+                    {k: round(e["test_rmse"], 5) for k, e in r["models"].items()},
+                    flush=True,
+                )
     reports = [json.loads(p.read_text()) for p in sorted(out.glob(f"*-n{args.n_train}-*.json"))]
     print("\n".join(summarize(reports)))
 

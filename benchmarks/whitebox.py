@@ -90,8 +90,10 @@ def main(argv=None) -> None:
             else:
                 os.environ["GRAYBOX_CACHE"] = old
         t_op = to_torch(step, "torch")
-        print(f"{name}: contact {contact}, {step.n_instructions()} SX instructions; symbolic "
-              f"generation {t_gen:.2f} s, C compile {t_compile:.1f} s, cache hit {t_hit:.3f} s")
+        print(
+            f"{name}: contact {contact}, {step.n_instructions()} SX instructions; symbolic "
+            f"generation {t_gen:.2f} s, C compile {t_compile:.1f} s, cache hit {t_hit:.3f} s"
+        )
         model, data = robot.model, robot.model.createData()
         for batch in batches:
             xs = states(robot, batch, rng)
@@ -125,11 +127,15 @@ def main(argv=None) -> None:
             rows.append((name, batch, a, b, c, d1, d2))
         ratios.append((name, rows[-1][3] / rows[-1][6]))
     print()
-    print(f"{'robot':<8} {'batch':>6} {'(a) c fwd':>10} {'(b) c fwd+vjp':>14} "
-          f"{'(c) torch fwd+vjp':>18} {'(d) pin.aba':>12} {'(d) pin.dABA':>13}   [us/sample]")
+    print(
+        f"{'robot':<8} {'batch':>6} {'(a) c fwd':>10} {'(b) c fwd+vjp':>14} "
+        f"{'(c) torch fwd+vjp':>18} {'(d) pin.aba':>12} {'(d) pin.dABA':>13}   [us/sample]"
+    )
     for name, batch, a, b, c, d1, d2 in rows:
-        print(f"{name:<8} {batch:>6} {a * 1e6:>10.2f} {b * 1e6:>14.2f} {c * 1e6:>18.2f} "
-              f"{d1 * 1e6:>12.2f} {d2 * 1e6:>13.2f}")
+        print(
+            f"{name:<8} {batch:>6} {a * 1e6:>10.2f} {b * 1e6:>14.2f} {c * 1e6:>18.2f} "
+            f"{d1 * 1e6:>12.2f} {d2 * 1e6:>13.2f}"
+        )
     print()
     for name, ratio in ratios:
         print(f"ratio {name} {ratio:.3f}")

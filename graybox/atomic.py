@@ -21,8 +21,9 @@ def _umask() -> int:
     return mask
 
 
-def atomic_write(path: str | os.PathLike, write: Callable[[IO], None], *,
-                 text: bool = False) -> Path:
+def atomic_write(
+    path: str | os.PathLike, write: Callable[[IO], None], *, text: bool = False
+) -> Path:
     """Write ``path`` atomically with ``write(file)``; return the path.
 
     Args:

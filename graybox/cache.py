@@ -77,8 +77,9 @@ def cached_library(folder: Path, key: str) -> Path | None:
     return lib
 
 
-def install_library(folder: Path, built: Path, stem: str, key: str,
-                    check: Callable[[Path], None] | None = None) -> Path:
+def install_library(
+    folder: Path, built: Path, stem: str, key: str, check: Callable[[Path], None] | None = None
+) -> Path:
     """Move a freshly built library to its content-addressed name and record it; return it.
 
     Args:
@@ -102,8 +103,10 @@ def install_library(folder: Path, built: Path, stem: str, key: str,
         with open(built, "rb") as fh:
             head = fh.read(len(_ELF_MAGIC))
         if head != _ELF_MAGIC:
-            raise CompilerError(f"building {stem} produced no shared library ({built.name} "
-                                f"starts with {head!r}); nothing was cached")
+            raise CompilerError(
+                f"building {stem} produced no shared library ({built.name} "
+                f"starts with {head!r}); nothing was cached"
+            )
         if check is not None:
             check(built)
     except BaseException:

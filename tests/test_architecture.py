@@ -38,8 +38,7 @@ def _imports(tree: ast.Module) -> set[str]:
             continue
         if isinstance(node, ast.Import):
             found.update(a.name for a in node.names if a.name.startswith("graybox"))
-        elif isinstance(node, ast.ImportFrom) and node.module and node.module.startswith(
-                "graybox"):
+        elif isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("graybox"):
             found.add(node.module)
             found.update(f"{node.module}.{a.name}" for a in node.names)
     return found
@@ -78,7 +77,7 @@ def _assert_acyclic(edges: dict[str, set[str]]) -> None:
         state[node] = 1
         for nxt in sorted(edges.get(node, ())):
             if state.get(nxt) == 1:
-                cycle = path[path.index(nxt):] + [nxt] if nxt in path else [node, nxt]
+                cycle = path[path.index(nxt) :] + [nxt] if nxt in path else [node, nxt]
                 pytest.fail("import cycle: " + " -> ".join(cycle))
             if nxt not in state:
                 visit(nxt, [*path, nxt])
@@ -105,8 +104,10 @@ def test_library_code_names_no_bundled_system():
     """No string literal in graybox/ is the name of a bundled system: systems come from their
     specs, so a new system needs no code."""
     systems = {p.stem for p in (PACKAGE.parent / "models").glob("*.toml")}
-    hits = [f"{name}:{node.lineno}: {node.value!r}" for name, tree in _modules().items()
-            for node in ast.walk(tree)
-            if isinstance(node, ast.Constant) and isinstance(node.value, str)
-            and node.value in systems]
+    hits = [
+        f"{name}:{node.lineno}: {node.value!r}"
+        for name, tree in _modules().items()
+        for node in ast.walk(tree)
+        if isinstance(node, ast.Constant) and isinstance(node.value, str) and node.value in systems
+    ]
     assert not hits, hits

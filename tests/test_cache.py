@@ -192,15 +192,15 @@ def test_build_ext_verifies_the_library_it_leaves(fake_extension, monkeypatch, c
     assert "does not match its manifest" in _error_line(capsys)
 
 
-def test_build_progress_goes_through_logging_and_the_cli_prints_it(fake_extension, capsys,
-                                                                   caplog):
+def test_build_progress_goes_through_logging_and_the_cli_prints_it(fake_extension, capsys, caplog):
     """The build announces itself on the "graybox" logger and prints nothing itself; the CLI
     prints those records to stderr."""
     caplog.set_level(logging.INFO, logger="graybox")
     native_build.library_path()
     assert capsys.readouterr().err == ""
-    assert any("building the Pinocchio-on-CasADi extension" in r.getMessage()
-               for r in caplog.records)
+    assert any(
+        "building the Pinocchio-on-CasADi extension" in r.getMessage() for r in caplog.records
+    )
     (fake_extension[0] / MANIFEST).unlink()  # force a second build, through the CLI
     assert main(["build-ext"]) == 0
     out, err = capsys.readouterr()

@@ -18,10 +18,17 @@ def _terms(robot, frames, rows, q, v):
     pin.forwardKinematics(model, data, q, v, np.zeros(model.nv))
     pin.updateFramePlacements(model, data)
     ids = [robot.frame_id(f) for f in frames]
-    jac = np.vstack([pin.getFrameJacobian(model, data, i, pin.LOCAL_WORLD_ALIGNED)[list(rows)]
-                     for i in ids])
-    jdv = np.concatenate([pin.getFrameClassicalAcceleration(
-        model, data, i, pin.LOCAL_WORLD_ALIGNED).vector[list(rows)] for i in ids])
+    jac = np.vstack(
+        [pin.getFrameJacobian(model, data, i, pin.LOCAL_WORLD_ALIGNED)[list(rows)] for i in ids]
+    )
+    jdv = np.concatenate(
+        [
+            pin.getFrameClassicalAcceleration(model, data, i, pin.LOCAL_WORLD_ALIGNED).vector[
+                list(rows)
+            ]
+            for i in ids
+        ]
+    )
     a = pin.crba(model, data, q)
     a = np.triu(a) + np.triu(a, 1).T
     return model, data, a, pin.nonLinearEffects(model, data, q, v), jac, jdv
@@ -73,8 +80,16 @@ def test_rank_deficient_toe_and_heel_is_finite_and_consistent(rng):
         residual = jc @ ddq + jdv
         assert np.abs(residual).max() <= 1e-6 * max(1.0, np.abs(ddq).max())
         model, data = robot.model, robot.model.createData()
-        ref = kkt_reference(model, data, q, v, tau, [robot.frame_id("toe"), robot.frame_id("heel")],
-                            (0, 2), DEFAULT_DAMPING)
+        ref = kkt_reference(
+            model,
+            data,
+            q,
+            v,
+            tau,
+            [robot.frame_id("toe"), robot.frame_id("heel")],
+            (0, 2),
+            DEFAULT_DAMPING,
+        )
         np.testing.assert_allclose(ddq, ref, atol=1e-6 * max(1.0, np.abs(ref).max()))
 
 
@@ -91,8 +106,9 @@ def test_compliant_wall_adds_its_spring_damper_force(rng):
         fid = robot.frame_id("toe")
         jac = pin.computeFrameJacobian(model, data, q, fid, pin.LOCAL_WORLD_ALIGNED)[:3]
         n = np.array(wall.normal)
-        force = wall.stiffness * (wall.offset - n @ data.oMf[fid].translation) \
-            - wall.damping * (n @ jac @ v)
+        force = wall.stiffness * (wall.offset - n @ data.oMf[fid].translation) - wall.damping * (
+            n @ jac @ v
+        )
         expected = np.array(free(q, v, tau + jac.T @ n * force, np.zeros(0))).ravel()
         got = np.array(walled(q, v, tau, np.zeros(0))).ravel()
         np.testing.assert_allclose(got, expected, rtol=1e-9, atol=1e-9)

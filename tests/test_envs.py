@@ -45,8 +45,7 @@ def test_tolerance_decays_linearly_over_the_margin():
 def test_tolerance_is_zero_far_away_and_an_indicator_without_margin():
     """tolerance is 0 beyond the margin, 0 outside the bounds when margin = 0, and 0 for NaN."""
     assert np.all(tolerance(np.array([-1.0, -100.0]), (2.0, np.inf), 2.0) == 0.0)
-    np.testing.assert_array_equal(tolerance(np.array([0.029, 0.031]), (0.0, 0.03), 0.0),
-                                  [1.0, 0.0])
+    np.testing.assert_array_equal(tolerance(np.array([0.029, 0.031]), (0.0, 0.03), 0.0), [1.0, 0.0])
     assert tolerance(np.array([np.nan]), (0.0, 1.0), 1.0)[0] == 0.0
 
 
@@ -54,11 +53,22 @@ def test_tolerance_torch_equals_numpy(rng):
     """The torch tolerance equals the numpy one (to rounding), for every kind of bounds and
     margin, NaN included."""
     s = np.concatenate([rng.uniform(-5, 15, 200), [np.nan, 2.0, 0.35, -0.35, 1.0]])
-    for bounds, margin in [((2.0, np.inf), 2.0), ((-0.35, 0.35), 0.0), ((-np.inf, 1.0), 0.5),
-                           ((-0.35, 0.35), 0.7), ((2.0, np.inf), 0.0), ((-np.inf, 1.0), 0.0),
-                           ((-np.inf, np.inf), 0.0), ((-np.inf, np.inf), 1.0)]:
-        np.testing.assert_allclose(tolerance_torch(torch.tensor(s), bounds, margin).numpy(),
-                                   tolerance(s, bounds, margin), rtol=0, atol=1e-12)
+    for bounds, margin in [
+        ((2.0, np.inf), 2.0),
+        ((-0.35, 0.35), 0.0),
+        ((-np.inf, 1.0), 0.5),
+        ((-0.35, 0.35), 0.7),
+        ((2.0, np.inf), 0.0),
+        ((-np.inf, 1.0), 0.0),
+        ((-np.inf, np.inf), 0.0),
+        ((-np.inf, np.inf), 1.0),
+    ]:
+        np.testing.assert_allclose(
+            tolerance_torch(torch.tensor(s), bounds, margin).numpy(),
+            tolerance(s, bounds, margin),
+            rtol=0,
+            atol=1e-12,
+        )
 
 
 @pytest.mark.parametrize("env_id", list(ENV_IDS))
@@ -66,11 +76,12 @@ def test_torch_reward_equals_numpy_reward(envs, env_id, rng):
     """The batched torch reward (MPPI's running cost) equals the environment's numpy reward."""
     env = envs[env_id]
     x = np.stack([env.nominal_state()] * 64) + rng.normal(0.0, 0.5, (64, env.sim.nx))
-    x[:, env.sim.nq:] *= 10.0  # velocities reaching the velocity terms' margins
+    x[:, env.sim.nq :] *= 10.0  # velocities reaching the velocity terms' margins
     u = rng.uniform(-1, 1, (64, env.sim.nu))
     r = env.reward_fn(x, u)
-    np.testing.assert_allclose(env.reward_fn.torch(torch.tensor(x), torch.tensor(u)).numpy(), r,
-                               atol=1e-12)
+    np.testing.assert_allclose(
+        env.reward_fn.torch(torch.tensor(x), torch.tensor(u)).numpy(), r, atol=1e-12
+    )
     assert np.all((r >= 0) & (r <= 1))
 
 
@@ -94,8 +105,12 @@ def test_reacher_reward_is_one_at_the_target(envs):
     shoulder = np.arctan2(ty, tx) - np.arctan2(l1 * np.sin(elbow), l0 + l1 * np.cos(elbow))
     assert env.reward_fn(np.array([shoulder, elbow, 0.0, 0.0])) == 1.0
     assert env.reward_fn(env.nominal_state()) == 0.0
-    assert env.reward_fn(np.array([[a, b, 0.0, 0.0] for a in np.linspace(-3, 3, 13)
-                                   for b in (-3.0, 3.0)])).max() == 0.0
+    assert (
+        env.reward_fn(
+            np.array([[a, b, 0.0, 0.0] for a in np.linspace(-3, 3, 13) for b in (-3.0, 3.0)])
+        ).max()
+        == 0.0
+    )
 
 
 @pytest.mark.parametrize("env_id", ["graybox/Hopper-v0", "graybox/HalfCheetah-v0"])

@@ -62,6 +62,7 @@ def test_black_box_gate_accuracy_is_reported_up_to_permutation():
     assert report.gate.accuracy == 0.0
     assert report.gate.accuracy_permuted == 1.0
     assert report.gate.assignment == {0: 1, 1: 0}
-    tied = evaluate(CompetitiveMixture([Shift(0.0), Shift(1.0)], sign_gate(flip=True)),
-                    x, u, x + 1.0, mode=mode)
+    tied = evaluate(
+        CompetitiveMixture([Shift(0.0), Shift(1.0)], sign_gate(flip=True)), x, u, x + 1.0, mode=mode
+    )
     assert tied.gate.accuracy == 1.0

@@ -60,8 +60,7 @@ def test_nmoe_learns_and_moves_masses_towards_truth(oracle):
     theta0 = perturbed_theta(ps, 0.5, torch.Generator().manual_seed(1))
     wb = WhiteBoxExpert(op, theta0, params=ps)
     model = nmoe([wb], 4, 2, Normalizer.fit(*data), seed=0)
-    result = fit(model, data, FitConfig(epochs=20, batch_size=64, lr=1e-2, seed=0),
-                 progress=False)
+    result = fit(model, data, FitConfig(epochs=20, batch_size=64, lr=1e-2, seed=0), progress=False)
     assert result.best_val_loss < 0.05 * result.initial_val_loss
     assert np.all(relative_error(ps, wb.physical()) < relative_error(ps, ps.physical(theta0)))
     report = evaluate(model, *data, mode=torch.zeros(len(data[0]), dtype=torch.long))

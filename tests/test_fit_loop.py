@@ -73,7 +73,8 @@ def test_nan_stops_and_restores_best_weights():
     poisoned = Poisoned(model(data), after=4 * 5 + 2)  # 5 batches/epoch: NaN in epoch 5
     saved = {}
     fit_cb = lambda epoch, record: saved.__setitem__(  # noqa: E731
-        epoch, {k: v.clone() for k, v in poisoned.state_dict().items()})
+        epoch, {k: v.clone() for k, v in poisoned.state_dict().items()}
+    )
     with pytest.warns(FitWarning, match="non-finite"):
         result = fit(poisoned, data, CONFIG, progress=False, callback=fit_cb)
     assert result.stopped_reason == "nan" and len(result.history) == 4

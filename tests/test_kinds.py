@@ -39,8 +39,14 @@ def build_drift(ctx: BuildContext) -> Expert:
     return Drift(ctx.nx, ctx.nu, ctx.options["scale"])
 
 
-DRIFT = ModelKind(name="drift", label="Drift", uses_white_box=False, build=build_drift,
-                  options={"scale": 1.0}, default=False)
+DRIFT = ModelKind(
+    name="drift",
+    label="Drift",
+    uses_white_box=False,
+    build=build_drift,
+    options={"scale": 1.0},
+    default=False,
+)
 
 
 def test_a_registered_kind_runs_through_sysid_and_load(tmp_path, capsys):
@@ -49,8 +55,24 @@ def test_a_registered_kind_runs_through_sysid_and_load(tmp_path, capsys):
 
     out = tmp_path / "run"
     with registered(DRIFT):
-        code = main(["sysid", CART, "--models", "drift,bb", "--n-train", "64", "--n-test",
-                     "64", "--epochs", "3", "--no-progress", "--no-plots", "--out", str(out)])
+        code = main(
+            [
+                "sysid",
+                CART,
+                "--models",
+                "drift,bb",
+                "--n-train",
+                "64",
+                "--n-test",
+                "64",
+                "--epochs",
+                "3",
+                "--no-progress",
+                "--no-plots",
+                "--out",
+                str(out),
+            ]
+        )
         assert code == 0, capsys.readouterr().err
         report = json.loads((out / "report.json").read_text())
         assert list(report["models"]) == ["drift", "bb"]
@@ -83,8 +105,13 @@ def test_default_and_applicable_kinds():
     """A non-default kind is not fitted unless named; a kind that cannot model a spec is an
     error naming the reason when it is named."""
     spec = load_spec(CART)
-    refusing = ModelKind(name="fixedbase", label="FB", uses_white_box=False, build=build_drift,
-                         applies=lambda s: "needs no contact modes" if len(s.modes) > 1 else None)
+    refusing = ModelKind(
+        name="fixedbase",
+        label="FB",
+        uses_white_box=False,
+        build=build_drift,
+        applies=lambda s: "needs no contact modes" if len(s.modes) > 1 else None,
+    )
     with registered(DRIFT), registered(refusing):
         assert "drift" not in kinds.default_kinds(spec)
         assert "fixedbase" not in kinds.default_kinds(spec)

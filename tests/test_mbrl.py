@@ -19,8 +19,23 @@ from graybox.spec import load_spec
 
 REPO = Path(__file__).resolve().parents[1]
 REACHER = str(REPO / "models" / "reacher.toml")
-TINY = ["--episodes", "2", "--episode-steps", "8", "--horizon", "4", "--samples", "8",
-        "--initial", "32", "--fit-steps", "8", "--refit-steps", "4", "--no-progress"]
+TINY = [
+    "--episodes",
+    "2",
+    "--episode-steps",
+    "8",
+    "--horizon",
+    "4",
+    "--samples",
+    "8",
+    "--initial",
+    "32",
+    "--fit-steps",
+    "8",
+    "--refit-steps",
+    "4",
+    "--no-progress",
+]
 
 
 def read_rows(path: Path) -> list[dict]:
@@ -45,7 +60,9 @@ def test_mbrl_cli_writes_episodes_and_resumes(tmp_path):
     rows = read_rows(out / "episodes.csv")
     assert tuple(rows[0]) == COLUMNS
     assert [(r["system"], r["model"], r["seed"], r["episode"]) for r in rows] == [
-        ("reacher", "bb", "0", "0"), ("reacher", "bb", "0", "1")]
+        ("reacher", "bb", "0", "0"),
+        ("reacher", "bb", "0", "1"),
+    ]
     assert all(r["steps"] == "8" and r["failed"] == "0" for r in rows)
     for name in ("buffer.npz", "checkpoint.pt", "learning_curve.png"):
         assert (out / name).is_file()
@@ -59,8 +76,15 @@ def test_mbrl_cli_writes_episodes_and_resumes(tmp_path):
 def test_nmoe_run_refits_a_white_box_model(tmp_path):
     """A tiny NMOE run (first fit via MWB, warm-started refits) finishes with finite errors."""
     spec = load_spec(REACHER)
-    config = OnlineConfig(episodes=1, initial_samples=32, episode_steps=5, horizon=3, samples=4,
-                          fit_steps=4, refit_steps=2)
+    config = OnlineConfig(
+        episodes=1,
+        initial_samples=32,
+        episode_steps=5,
+        horizon=3,
+        samples=4,
+        fit_steps=4,
+        refit_steps=2,
+    )
     rows = run_online(spec, "nmoe", tmp_path, config, progress=False)
     assert len(rows) == 1 and np.isfinite(rows[0]["model_rmse"])
 
@@ -76,8 +100,9 @@ def test_run_goes_on_after_a_failed_episode(tmp_path, monkeypatch):
     """Failed episodes are recorded as failed and the loop runs the next episode."""
     monkeypatch.setattr(online, "make_controller", lambda *a, **k: NaNController())
     spec = load_spec(REACHER)
-    config = OnlineConfig(episodes=2, initial_samples=16, episode_steps=5, fit_steps=2,
-                          refit_steps=1)
+    config = OnlineConfig(
+        episodes=2, initial_samples=16, episode_steps=5, fit_steps=2, refit_steps=1
+    )
     rows = run_online(spec, "bb", tmp_path, config, progress=False)
     assert [r["failed"] for r in rows] == [1, 1]
     assert np.isnan(rows[0]["model_rmse"])
@@ -141,7 +166,6 @@ def test_dynamics_see_physical_inputs_within_the_scaled_limits():
     assert np.all(peak <= bound * (1 + 1e-12)) and np.all(peak > 0.5 * bound)
 
 
-
 def test_fall_cost_is_added_below_the_height_and_beyond_the_pitch():
     """The running cost adds FALL_COST for a planned state the environment ends as fallen."""
     from graybox.control.mppi import FALL_COST, running_cost
@@ -172,7 +196,7 @@ def test_spec_without_mppi_exits_2(tmp_path, capsys):
     text = Path(REACHER).read_text().replace('"../urdf/', f'"{REPO}/urdf/')
     head, tail = text.split("[mppi]")
     spec = tmp_path / "no_mppi.toml"
-    spec.write_text(head + tail[tail.index("[reward]"):])
+    spec.write_text(head + tail[tail.index("[reward]") :])
     assert main(["mbrl", str(spec), "--model", "bb", "--out", str(tmp_path / "run"), *TINY]) == 2
     assert "mppi" in capsys.readouterr().err
 
@@ -186,8 +210,9 @@ def test_running_cost_penalizes_speeds_beyond_the_bound_and_nonfinite_states():
     v_max = speed_limits(spec, Simulator(spec, effects=False).joint_names)
     np.testing.assert_allclose(v_max, [10.0, 10.0])  # 2 x the sampling range of +-5 rad/s
     cost = running_cost(env.reward_fn, v_max)
-    x = torch.tensor([[0.3, 0.2, 1.0, -9.9], [0.3, 0.2, 20.0, 0.0], [0.3, 0.2, np.nan, 0.0]],
-                     dtype=torch.float64)
+    x = torch.tensor(
+        [[0.3, 0.2, 1.0, -9.9], [0.3, 0.2, 20.0, 0.0], [0.3, 0.2, np.nan, 0.0]], dtype=torch.float64
+    )
     c = cost(x, torch.zeros(3, 2, dtype=torch.float64))
     reward = env.reward_fn.torch(x[:2])
     assert c[0] == pytest.approx(-float(reward[0]))  # inside the bound: the reward alone

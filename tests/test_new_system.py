@@ -22,7 +22,8 @@ def write_system(folder: Path) -> Path:
     (folder / "urdf").mkdir()
     (folder / "models").mkdir()
     (folder / "urdf" / "sled.urdf").write_text(
-        (REPO / "urdf" / "cart_elastic_wall.urdf").read_text())
+        (REPO / "urdf" / "cart_elastic_wall.urdf").read_text()
+    )
     text = text.replace('"../urdf/cart_elastic_wall.urdf"', '"../urdf/sled.urdf"')
     text = text.replace("episode_steps = 300", "episode_steps = 7")
     text = text.replace("start = { slider = 0.3 }", "start = { slider = 0.45 }")
@@ -40,15 +41,57 @@ def test_a_copied_spec_runs_collect_sysid_and_mbrl_with_its_own_settings(tmp_pat
     assert main(["collect", spec, "--n", "48", "--seed", "1", "--out", str(data)]) == 0
     assert load_npz(data).meta["system"] == "sled"
     run = tmp_path / "run"
-    assert main(["sysid", spec, "--models", "bb", "--data", str(data), "--n-test", "32",
-                 "--epochs", "2", "--no-progress", "--no-plots", "--out", str(run)]) == 0
+    assert (
+        main(
+            [
+                "sysid",
+                spec,
+                "--models",
+                "bb",
+                "--data",
+                str(data),
+                "--n-test",
+                "32",
+                "--epochs",
+                "2",
+                "--no-progress",
+                "--no-plots",
+                "--out",
+                str(run),
+            ]
+        )
+        == 0
+    )
     report = json.loads((run / "report.json").read_text())
     assert report["system"] == "sled"
     assert report["models"]["bb"]["n_params"] == (3 * 5 + 5) + (5 * 2 + 2)  # hidden = [5]
     mbrl = tmp_path / "mbrl"
-    assert main(["mbrl", spec, "--model", "bb", "--episodes", "1", "--initial", "16",
-                 "--horizon", "3", "--samples", "4", "--fit-steps", "4", "--refit-steps", "2",
-                 "--no-progress", "--out", str(mbrl)]) == 0, capsys.readouterr().err
+    assert (
+        main(
+            [
+                "mbrl",
+                spec,
+                "--model",
+                "bb",
+                "--episodes",
+                "1",
+                "--initial",
+                "16",
+                "--horizon",
+                "3",
+                "--samples",
+                "4",
+                "--fit-steps",
+                "4",
+                "--refit-steps",
+                "2",
+                "--no-progress",
+                "--out",
+                str(mbrl),
+            ]
+        )
+        == 0
+    ), capsys.readouterr().err
     with open(mbrl / "episodes.csv") as fh:
         (row,) = list(csv.DictReader(fh))
     assert row["system"] == "sled" and row["steps"] == "7"  # [env] episode_steps

@@ -42,8 +42,9 @@ def tiny():
     x = torch.zeros(2, 2, dtype=torch.float64)
     u = torch.zeros(2, 1, dtype=torch.float64)
     y = torch.tensor([[1.0, 2.0], [0.0, 4.0]], dtype=torch.float64)
-    model = CompetitiveMixture([Constant([1.0, 0.0]), Constant([0.0, 2.0])],
-                               FixedGate([[0.25, 0.75], [0.5, 0.5]]))
+    model = CompetitiveMixture(
+        [Constant([1.0, 0.0]), Constant([0.0, 2.0])], FixedGate([[0.25, 0.75], [0.5, 0.5]])
+    )
     return model, x, u, y
 
 

@@ -50,10 +50,13 @@ def test_mixture_nests_as_expert():
     """A mixture of mixtures runs with the Expert interface and keeps (B, nx) shapes."""
     torch.manual_seed(0)
     norm = normalizer()
-    inner = CooperativeMixture([MLPExpert(NX, NU, normalizer=norm), LinearExpert(0.1)],
-                               Gate(NX + NU, 2, normalizer=norm))
-    outer = CompetitiveMixture([inner, LinearExpert(-0.2), MLPExpert(NX, NU, (8, 8))],
-                               Gate(NX + NU, 3, hidden=0, normalizer=norm)).double()
+    inner = CooperativeMixture(
+        [MLPExpert(NX, NU, normalizer=norm), LinearExpert(0.1)], Gate(NX + NU, 2, normalizer=norm)
+    )
+    outer = CompetitiveMixture(
+        [inner, LinearExpert(-0.2), MLPExpert(NX, NU, (8, 8))],
+        Gate(NX + NU, 3, hidden=0, normalizer=norm),
+    ).double()
     x, u, _ = batch()
     assert isinstance(outer, Expert)
     assert outer(x, u).shape == (7, NX)
@@ -98,8 +101,7 @@ def test_builders_match_the_papers_structures():
     for mode, wb in zip(model.experts, (0.1, 0.2), strict=True):
         assert isinstance(mode, CooperativeMixture)
         assert isinstance(mode.experts[0], MLPExpert) and mode.experts[1].a == wb
-        assert [type(m) for m in mode.gate.net] == [torch.nn.Linear, torch.nn.ELU,
-                                                     torch.nn.Linear]
+        assert [type(m) for m in mode.gate.net] == [torch.nn.Linear, torch.nn.ELU, torch.nn.Linear]
         assert mode.gate.net[0].out_features == 16 and mode.experts[0].mlp[0].out_features == 32
     baseline = mbb(3, NX, NU, norm, hidden=(8,), seed=0)
     assert [type(e) for e in baseline.experts] == [MLPExpert] * 3

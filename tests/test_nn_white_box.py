@@ -57,8 +57,9 @@ def test_white_box_rejects_wrong_theta_size(pendulum):
 def test_perturbed_theta_stays_within_margin_and_is_seeded(pendulum):
     """Physical values lie within ±initial_error of nominal; the same generator seed repeats."""
     ps, _ = pendulum
-    draws = [ps.physical(perturbed_theta(ps, 0.5, torch.Generator().manual_seed(s)))
-             for s in range(20)]
+    draws = [
+        ps.physical(perturbed_theta(ps, 0.5, torch.Generator().manual_seed(s))) for s in range(20)
+    ]
     rel = np.abs(np.array(draws) / ps.nominal - 1)
     assert rel.max() <= 0.5 and rel.max() > 0.2
     again = perturbed_theta(ps, 0.5, torch.Generator().manual_seed(3))

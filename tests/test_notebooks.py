@@ -8,8 +8,12 @@ import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 NOTEBOOKS = sorted((REPO / "notebooks").glob("*.ipynb"))
-SMALL = {"GRAYBOX_NB_N_TRAIN": "64", "GRAYBOX_NB_N_TEST": "128", "GRAYBOX_NB_EPOCHS": "3",
-         "GRAYBOX_RESULTS": str(REPO / "tests" / "data" / "bench_demo")}  # paper_figures
+SMALL = {
+    "GRAYBOX_NB_N_TRAIN": "64",
+    "GRAYBOX_NB_N_TEST": "128",
+    "GRAYBOX_NB_EPOCHS": "3",
+    "GRAYBOX_RESULTS": str(REPO / "tests" / "data" / "bench_demo"),
+}  # paper_figures
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
@@ -17,15 +21,27 @@ def test_notebook_runs(path, tmp_path, monkeypatch):
     """The notebook executes without error in a python3 kernel, from its own folder."""
     nbclient = pytest.importorskip("nbclient")
     nbformat = pytest.importorskip("nbformat")
-    for name, value in {**SMALL, "GRAYBOX_REPO": str(REPO),
-                        "GRAYBOX_NB_OUT": str(tmp_path / "out")}.items():
+    for name, value in {
+        **SMALL,
+        "GRAYBOX_REPO": str(REPO),
+        "GRAYBOX_NB_OUT": str(tmp_path / "out"),
+    }.items():
         monkeypatch.setenv(name, value)  # the kernel inherits this environment
     notebook = nbformat.read(path, as_version=4)
-    client = nbclient.NotebookClient(notebook, timeout=300, kernel_name="python3",
-                                     resources={"metadata": {"path": str(path.parent)}})
+    client = nbclient.NotebookClient(
+        notebook,
+        timeout=300,
+        kernel_name="python3",
+        resources={"metadata": {"path": str(path.parent)}},
+    )
     client.execute()
-    errors = [out for cell in notebook.cells if cell.cell_type == "code"
-              for out in cell.get("outputs", []) if out.get("output_type") == "error"]
+    errors = [
+        out
+        for cell in notebook.cells
+        if cell.cell_type == "code"
+        for out in cell.get("outputs", [])
+        if out.get("output_type") == "error"
+    ]
     assert not errors
 
 

@@ -39,8 +39,7 @@ def test_resuming_a_converged_fit_trains_no_more(tmp_path):
     config = FitConfig(epochs=400, patience=3, seed=0, lr=1e-2)
     first = fit(model, (x, u, x_next), config, progress=False, checkpoint_dir=tmp_path)
     assert first.stopped_reason == "converged"
-    again = fit(model, (x, u, x_next), config, progress=False, checkpoint_dir=tmp_path,
-                resume=True)
+    again = fit(model, (x, u, x_next), config, progress=False, checkpoint_dir=tmp_path, resume=True)
     assert again.stopped_reason == "converged"
     assert len(again.history) == len(first.history)
 
@@ -78,8 +77,21 @@ def test_out_of_range_mode_labels_are_refused(tmp_path, capsys):
     data = collect(load_spec(CART), 16, seed=0)
     path = tmp_path / "d.npz"
     np.savez(path, x=data.x, u=data.u, x_next=data.x_next, mode=np.full(16, 5))
-    code = main(["sysid", CART, "--data", str(path), "--test", str(path), "--out",
-                 str(tmp_path / "o"), "--no-progress", "--models", "bb"])
+    code = main(
+        [
+            "sysid",
+            CART,
+            "--data",
+            str(path),
+            "--test",
+            str(path),
+            "--out",
+            str(tmp_path / "o"),
+            "--no-progress",
+            "--models",
+            "bb",
+        ]
+    )
     assert code == 2
     assert "mode labels" in capsys.readouterr().err
 

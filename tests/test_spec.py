@@ -65,16 +65,29 @@ def test_network_sizes_follow_the_appendix():
         spec = load_spec(REPO / "models" / f"{name}.toml")
         assert kind_options(spec, "nmoe")["hidden"] == (32,)
         assert (kind_options(spec, "bb")["hidden"], kind_options(spec, "mbb")["hidden"]) == (
-            bb, mbb)
+            bb,
+            mbb,
+        )
 
 
-@pytest.mark.parametrize("old,new,key,fragment", [
-    ("nmoe = { hidden = [32] }", "nmoe = { hidden = [32], depth = 2 }", "networks.nmoe.depth",
-     "unknown option"),
-    ("nmoe = { hidden = [32] }", "nmoe = { hidden = [0] }", "networks.nmoe.hidden",
-     "layer widths"),
-    ("nmoe = { hidden = [32] }", "gp = { hidden = [32] }", "networks.gp", "not a model kind"),
-])
+@pytest.mark.parametrize(
+    "old,new,key,fragment",
+    [
+        (
+            "nmoe = { hidden = [32] }",
+            "nmoe = { hidden = [32], depth = 2 }",
+            "networks.nmoe.depth",
+            "unknown option",
+        ),
+        (
+            "nmoe = { hidden = [32] }",
+            "nmoe = { hidden = [0] }",
+            "networks.nmoe.hidden",
+            "layer widths",
+        ),
+        ("nmoe = { hidden = [32] }", "gp = { hidden = [32] }", "networks.gp", "not a model kind"),
+    ],
+)
 def test_bad_kind_options_name_the_key(tmp_path, old, new, key, fragment):
     """An unknown option, a bad width or a table of an unknown kind names its dotted key."""
     spec = load_spec(spec_text("hopper", tmp_path, old, new))
@@ -151,12 +164,15 @@ def test_effects_scalar_or_per_joint():
     assert ch.damping["bthigh"] == 0.06 and ch.damping["ffoot"] == 0.015
 
 
-@pytest.mark.parametrize("old,new,key", [
-    ("input_scale = 0.2", "input_scale = 1.5", "mppi.input_scale"),
-    ("input_scale = 0.2", "input_scale = 0", "mppi.input_scale"),
-    ("input_scale = 0.2", "speed_bound = -1.0", "mppi.speed_bound"),
-    ("max_base_pitch = 0.4", "max_base_pitch = -0.4", "reward.max_base_pitch"),
-])
+@pytest.mark.parametrize(
+    "old,new,key",
+    [
+        ("input_scale = 0.2", "input_scale = 1.5", "mppi.input_scale"),
+        ("input_scale = 0.2", "input_scale = 0", "mppi.input_scale"),
+        ("input_scale = 0.2", "speed_bound = -1.0", "mppi.speed_bound"),
+        ("max_base_pitch = 0.4", "max_base_pitch = -0.4", "reward.max_base_pitch"),
+    ],
+)
 def test_mbrl_settings_out_of_range_name_the_key(tmp_path, old, new, key):
     """[mppi] input_scale outside (0, 1], a speed_bound or max_base_pitch <= 0 are errors."""
     with pytest.raises(SpecError) as err:

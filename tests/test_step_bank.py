@@ -53,8 +53,9 @@ def test_bank_in_a_model_matches_separate_ops_and_follows_theta():
     assert all(e.bank is experts[0].bank for e in experts)
     for _ in range(2):
         for i, expert in enumerate(experts):
-            torch.testing.assert_close(expert(x, u), ops[i](x, u, expert.theta.detach()),
-                                       rtol=1e-12, atol=1e-12)
+            torch.testing.assert_close(
+                expert(x, u), ops[i](x, u, expert.theta.detach()), rtol=1e-12, atol=1e-12
+            )
         with torch.no_grad():
             experts[0].theta.add_(0.1)  # in place: the cache must notice
 

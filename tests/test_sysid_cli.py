@@ -48,8 +48,9 @@ def cart_run(tmp_path_factory):
 def hopper_run(tmp_path_factory):
     """A tiny nmoe + mwb run on the hopper: (run folder, exit code, stdout)."""
     out = tmp_path_factory.mktemp("hopper") / "run"
-    code, stdout, _ = run_cli(["sysid", HOPPER, "--out", str(out), *TINY, "--epochs", "3",
-                               "--models", "nmoe,mwb"])
+    code, stdout, _ = run_cli(
+        ["sysid", HOPPER, "--out", str(out), *TINY, "--epochs", "3", "--models", "nmoe,mwb"]
+    )
     return out, code, stdout
 
 
@@ -76,8 +77,11 @@ def check_identified_masses(run: Path, report: dict) -> None:
     import pinocchio as pin
 
     model = pin.buildModelFromUrdf(str(run / "identified.urdf"))
-    masses = {name: row["identified"] for name, row in
-              report["models"]["nmoe"]["parameters"].items() if name.startswith("mass:")}
+    masses = {
+        name: row["identified"]
+        for name, row in report["models"]["nmoe"]["parameters"].items()
+        if name.startswith("mass:")
+    }
     assert masses
     for name, identified in masses.items():
         frame = model.frames[model.getFrameId(name.split(":", 1)[1])]
@@ -144,8 +148,9 @@ def assert_usage_error(code: int, stderr: str, *fragments: str) -> None:
         assert fragment in lines[0]
 
 
-def save_cart_npz(path: Path, n: int, seed: int, *, x_width: int | None = None,
-                  nan_rows: tuple[int, ...] = ()) -> None:
+def save_cart_npz(
+    path: Path, n: int, seed: int, *, x_width: int | None = None, nan_rows: tuple[int, ...] = ()
+) -> None:
     """Save n cart transitions to path, optionally widening x or setting rows of x to NaN."""
     data = collect(load_spec(CART), n, seed=seed)
     x, x_next = data.x.copy(), data.x_next.copy()
@@ -173,8 +178,22 @@ def test_nonfinite_rows_rejected_then_dropped(tmp_path):
     """NaN rows in --data exit 2 naming count and first rows; --drop-nonfinite drops them."""
     data = tmp_path / "nan.npz"
     save_cart_npz(data, 48, seed=3, nan_rows=(3, 7, 11))
-    argv = ["sysid", CART, "--data", str(data), "--out", str(tmp_path / "o"), "--models", "bb",
-            "--n-test", "32", "--epochs", "2", "--no-progress", "--no-plots"]
+    argv = [
+        "sysid",
+        CART,
+        "--data",
+        str(data),
+        "--out",
+        str(tmp_path / "o"),
+        "--models",
+        "bb",
+        "--n-test",
+        "32",
+        "--epochs",
+        "2",
+        "--no-progress",
+        "--no-plots",
+    ]
     code, _, err = run_cli(argv)
     assert_usage_error(code, err, "3 row(s)", "3, 7, 11", "--drop-nonfinite")
     code, _, err = run_cli([*argv, "--drop-nonfinite", "--overwrite"])
@@ -187,8 +206,19 @@ def test_data_widths_must_match_spec(tmp_path):
     """x wider than the spec's state exits 2 naming the data's and the spec's widths."""
     data = tmp_path / "wide.npz"
     save_cart_npz(data, 32, seed=4, x_width=3)
-    code, _, err = run_cli(["sysid", CART, "--data", str(data), "--test", str(data),
-                            "--out", str(tmp_path / "o"), "--no-progress"])
+    code, _, err = run_cli(
+        [
+            "sysid",
+            CART,
+            "--data",
+            str(data),
+            "--test",
+            str(data),
+            "--out",
+            str(tmp_path / "o"),
+            "--no-progress",
+        ]
+    )
     assert_usage_error(code, err, "x has width 3", "nx = 2", "nu = 1")
 
 
@@ -196,16 +226,40 @@ def test_data_widths_checked_for_black_box_only(tmp_path):
     """A black-box-only run also rejects x wider than the spec's state."""
     data = tmp_path / "wide.npz"
     save_cart_npz(data, 32, seed=4, x_width=3)
-    code, _, err = run_cli(["sysid", CART, "--data", str(data), "--test", str(data),
-                            "--models", "bb", "--epochs", "1", "--out", str(tmp_path / "o"),
-                            "--no-progress", "--no-plots"])
+    code, _, err = run_cli(
+        [
+            "sysid",
+            CART,
+            "--data",
+            str(data),
+            "--test",
+            str(data),
+            "--models",
+            "bb",
+            "--epochs",
+            "1",
+            "--out",
+            str(tmp_path / "o"),
+            "--no-progress",
+            "--no-plots",
+        ]
+    )
     assert_usage_error(code, err, "x has width 3", "nx = 2")
 
 
 def test_urdf_without_data(tmp_path):
     """--urdf without --data exits 2: there is nothing to simulate."""
-    code, _, err = run_cli(["sysid", "--urdf", str(REPO / "urdf" / "hopper.urdf"),
-                            "--actuated", "thigh_joint", "--out", str(tmp_path / "o")])
+    code, _, err = run_cli(
+        [
+            "sysid",
+            "--urdf",
+            str(REPO / "urdf" / "hopper.urdf"),
+            "--actuated",
+            "thigh_joint",
+            "--out",
+            str(tmp_path / "o"),
+        ]
+    )
     assert_usage_error(code, err, "--data")
 
 
@@ -224,11 +278,28 @@ def test_own_robot_from_urdf_and_bare_npz(tmp_path, contacts):
     path = tmp_path / "logs.npz"
     np.savez(path, x=data.x, u=data.u, x_next=data.x_next)
     out = tmp_path / "o"
-    code, stdout, err = run_cli([
-        "sysid", "--urdf", str(REPO / "urdf" / "hopper.urdf"), "--contacts", contacts,
-        "--actuated", "thigh_joint,leg_joint,foot_joint", "--dt", str(spec.simulation.dt),
-        "--data", str(path), "--models", "nmoe", "--epochs", "3", "--out", str(out),
-        "--no-progress"])
+    code, stdout, err = run_cli(
+        [
+            "sysid",
+            "--urdf",
+            str(REPO / "urdf" / "hopper.urdf"),
+            "--contacts",
+            contacts,
+            "--actuated",
+            "thigh_joint,leg_joint,foot_joint",
+            "--dt",
+            str(spec.simulation.dt),
+            "--data",
+            str(path),
+            "--models",
+            "nmoe",
+            "--epochs",
+            "3",
+            "--out",
+            str(out),
+            "--no-progress",
+        ]
+    )
     assert code == 0, err
     report = json.loads((out / "report.json").read_text())
     assert report["n_train"] == 64 and report["n_test"] == 16  # 20 % held out
@@ -259,8 +330,9 @@ def test_ctrl_c_keeps_report_and_checkpoint(tmp_path, monkeypatch):
 
     monkeypatch.setattr(fitting, "fit", fit_until_ctrl_c)
     out = tmp_path / "o"
-    code, _, err = run_cli(["sysid", CART, "--out", str(out), *TINY, "--epochs", "5",
-                            "--models", "nmoe,bb"])
+    code, _, err = run_cli(
+        ["sysid", CART, "--out", str(out), *TINY, "--epochs", "5", "--models", "nmoe,bb"]
+    )
     assert code == 130
     assert "interrupted during nmoe" in err
     report = json.loads((out / "report.json").read_text())
@@ -279,10 +351,11 @@ def test_identified_urdf_scales_fused_body_mass(tmp_path):
     from graybox.sysid.files import write_identified_urdf
 
     text = (REPO / "urdf" / "hopper.urdf").read_text()
-    heavy_toe = text.replace('<link name="toe">\n    <inertial>\n      <origin xyz="0 0 0"/>\n'
-                             '      <mass value="1e-6"/>',
-                             '<link name="toe">\n    <inertial>\n      <origin xyz="0 0 0"/>\n'
-                             '      <mass value="1.0"/>')
+    heavy_toe = text.replace(
+        '<link name="toe">\n    <inertial>\n      <origin xyz="0 0 0"/>\n'
+        '      <mass value="1e-6"/>',
+        '<link name="toe">\n    <inertial>\n      <origin xyz="0 0 0"/>\n      <mass value="1.0"/>',
+    )
     assert heavy_toe != text
     src = tmp_path / "heavy_toe.urdf"
     src.write_text(heavy_toe)
@@ -304,9 +377,11 @@ def test_resume_continues_an_interrupted_run(tmp_path, monkeypatch):
     def interrupt_once(model, train, config=None, **kwargs):
         calls.append(kwargs.get("resume", False))
         if kwargs.get("checkpoint_dir") is not None and len(calls) == 1:
+
             def stop(epoch, record):
                 if epoch == 2:
                     raise KeyboardInterrupt
+
             return real_fit(model, train, config, callback=stop, **kwargs)
         return real_fit(model, train, config, **kwargs)
 
@@ -327,8 +402,21 @@ def test_torch_backend_run_matches_the_c_backend(tmp_path):
     results = {}
     for backend in ("c", "torch"):
         out = tmp_path / backend
-        code, _, err = run_cli(["sysid", CART, "--out", str(out), *TINY, "--epochs", "3",
-                                "--models", "mwb", "--backend", backend])
+        code, _, err = run_cli(
+            [
+                "sysid",
+                CART,
+                "--out",
+                str(out),
+                *TINY,
+                "--epochs",
+                "3",
+                "--models",
+                "mwb",
+                "--backend",
+                backend,
+            ]
+        )
         assert code == 0, err
         results[backend] = json.loads((out / "report.json").read_text())["models"]["mwb"]
     assert results["torch"]["test_rmse"] == pytest.approx(results["c"]["test_rmse"], rel=1e-9)

@@ -212,10 +212,30 @@ def test_torch_backend_covers_casadi_operations():
 
     x = cs.SX.sym("x", 2)
     a, b = x[0], x[1]
-    exprs = [cs.fmin(a, b), cs.fmax(a, 2.0), cs.atan2(a, b), a**b, cs.hypot(a, b),
-             cs.fmod(a, 0.3), cs.sqrt(a), cs.exp(-a), cs.log(b), cs.tanh(a), cs.fabs(a - b),
-             cs.sign(a - b), cs.if_else(a < b, a, b), cs.floor(3 * a), cs.erf(a), 1 / a,
-             cs.asin(a / 2), cs.acos(b / 2), cs.atan(a), cs.sinh(a), cs.cosh(b), a >= b]
+    exprs = [
+        cs.fmin(a, b),
+        cs.fmax(a, 2.0),
+        cs.atan2(a, b),
+        a**b,
+        cs.hypot(a, b),
+        cs.fmod(a, 0.3),
+        cs.sqrt(a),
+        cs.exp(-a),
+        cs.log(b),
+        cs.tanh(a),
+        cs.fabs(a - b),
+        cs.sign(a - b),
+        cs.if_else(a < b, a, b),
+        cs.floor(3 * a),
+        cs.erf(a),
+        1 / a,
+        cs.asin(a / 2),
+        cs.acos(b / 2),
+        cs.atan(a),
+        cs.sinh(a),
+        cs.cosh(b),
+        a >= b,
+    ]
     fn = cs.Function("ops", [x], [cs.vertcat(*exprs)])
     t = torch.rand(7, 2, generator=torch.Generator().manual_seed(9), dtype=torch.float64) + 0.1
     ref = np.stack([np.array(fn(row)).ravel() for row in t.numpy()])

@@ -10,5 +10,15 @@ from graybox.bench.results import COLUMNS, ResultsCorrupted, ResultsStore
 from graybox.bench.summary import RunSummary
 from graybox.bench.sweep import SIZES, TEST_SEED, TEST_SIZE, Cell, plan, run_cell
 
-__all__ = ["COLUMNS", "SIZES", "TEST_SEED", "TEST_SIZE", "Cell", "ResultsCorrupted",
-           "ResultsStore", "RunSummary", "plan", "run_cell"]
+__all__ = [
+    "COLUMNS",
+    "SIZES",
+    "TEST_SEED",
+    "TEST_SIZE",
+    "Cell",
+    "ResultsCorrupted",
+    "ResultsStore",
+    "RunSummary",
+    "plan",
+    "run_cell",
+]

@@ -22,9 +22,12 @@ EFFECTS_CSV = "gating_effects.csv"  # the "effects" gating study's rows, every s
 
 def phase_files(system: str) -> dict[str, str]:
     """Return the file names of a system's "phase" gating study."""
-    return {"phase": f"gating_{system}_phase.csv", "trajectories":
-            f"gating_{system}_trajectories.csv", "report": f"gating_{system}_report.json",
-            "png": f"gating_{system}.png"}
+    return {
+        "phase": f"gating_{system}_phase.csv",
+        "trajectories": f"gating_{system}_trajectories.csv",
+        "report": f"gating_{system}_report.json",
+        "png": f"gating_{system}.png",
+    }
 
 
 def _finite(v) -> bool:
@@ -40,8 +43,10 @@ def read_table(path: Path) -> dict[str, np.ndarray] | None:
         rows = list(csv.DictReader(fh))
     if not rows:
         return None
-    return {k: np.array([float(r[k]) if r[k] not in ("", None) else np.nan for r in rows])
-            for k in rows[0]}
+    return {
+        k: np.array([float(r[k]) if r[k] not in ("", None) else np.nan for r in rows])
+        for k in rows[0]
+    }
 
 
 def write_table(path: Path, columns: dict[str, np.ndarray]) -> None:
@@ -70,8 +75,9 @@ def current_rows(rows: list[dict], hashes: dict[str, str] | None = None) -> list
     return [r for r in rows if r.get("spec_hash") == latest.get(r["system"])]
 
 
-def data_efficiency(results_csv: Path, png: Path,
-                    hashes: dict[str, str] | None = None) -> Path | None:
+def data_efficiency(
+    results_csv: Path, png: Path, hashes: dict[str, str] | None = None
+) -> Path | None:
     """Plot median and interquartile range over seeds of test RMSE against training size.
 
     One log-log panel per system, one line per model (the paper's validation-error figure),
@@ -80,8 +86,9 @@ def data_efficiency(results_csv: Path, png: Path,
     results_csv = Path(results_csv)
     if not results_csv.is_file():
         return None
-    rows = [r for r in current_rows(ResultsStore(results_csv).rows, hashes)
-            if _finite(r["test_rmse"])]
+    rows = [
+        r for r in current_rows(ResultsStore(results_csv).rows, hashes) if _finite(r["test_rmse"])
+    ]
     if not rows:
         return None
     systems = system_order({r["system"] for r in rows})
@@ -92,9 +99,15 @@ def data_efficiency(results_csv: Path, png: Path,
         for model in model_order({r["model"] for r in mine}):
             label, color = model_style(model)
             sizes = sorted({r["n_train"] for r in mine if r["model"] == model})
-            q = np.array([np.percentile([r["test_rmse"] for r in mine
-                                         if r["model"] == model and r["n_train"] == n],
-                                        [25, 50, 75]) for n in sizes])
+            q = np.array(
+                [
+                    np.percentile(
+                        [r["test_rmse"] for r in mine if r["model"] == model and r["n_train"] == n],
+                        [25, 50, 75],
+                    )
+                    for n in sizes
+                ]
+            )
             ax.plot(sizes, q[:, 1], "o-", color=color, label=label, ms=4)
             ax.fill_between(sizes, q[:, 0], q[:, 2], color=color, alpha=0.2, lw=0)
         ax.set(xscale="log", yscale="log", title=system, xlabel="training samples")
@@ -108,8 +121,9 @@ def data_efficiency(results_csv: Path, png: Path,
     return save(fig, plt, png)
 
 
-def gating_phase(phase_csv: Path, trajectories_csv: Path, png: Path,
-                 system: str = "") -> Path | None:
+def gating_phase(
+    phase_csv: Path, trajectories_csv: Path, png: Path, system: str = ""
+) -> Path | None:
     """Plot h_1 over the phase plane with the zero-input trajectories on it, and h(t).
 
     Left: background h_1(x, xdot, u = 0), trajectory states coloured by h_1 (the paper's
@@ -124,22 +138,44 @@ def gating_phase(phase_csv: Path, trajectories_csv: Path, png: Path,
     if phase is not None:
         n = int(round(np.sqrt(len(phase["x"]))))
         if n * n == len(phase["x"]):
-            ax.pcolormesh(phase["x"].reshape(n, n), phase["xdot"].reshape(n, n),
-                          phase["h1"].reshape(n, n), shading="auto", alpha=0.6, **style)
+            ax.pcolormesh(
+                phase["x"].reshape(n, n),
+                phase["xdot"].reshape(n, n),
+                phase["h1"].reshape(n, n),
+                shading="auto",
+                alpha=0.6,
+                **style,
+            )
     ids = np.unique(traj["trajectory"])
     for k in ids:
         sel = traj["trajectory"] == k
         ax.plot(traj["x"][sel], traj["xdot"][sel], color="k", lw=0.5, alpha=0.6)
-        points = ax.scatter(traj["x"][sel], traj["xdot"][sel], c=traj["h1"][sel], s=9,
-                            edgecolors="k", linewidths=0.2, **style)
+        points = ax.scatter(
+            traj["x"][sel],
+            traj["xdot"][sel],
+            c=traj["h1"][sel],
+            s=9,
+            edgecolors="k",
+            linewidths=0.2,
+            **style,
+        )
         ax_t.plot(traj["step"][sel], traj["h1"][sel], label=f"h_1, trajectory {int(k) + 1}")
-        ax_t.plot(traj["step"][sel], traj["h2"][sel], ls="--", color=ax_t.lines[-1].get_color(),
-                  label=f"h_2, trajectory {int(k) + 1}")
+        ax_t.plot(
+            traj["step"][sel],
+            traj["h2"][sel],
+            ls="--",
+            color=ax_t.lines[-1].get_color(),
+            label=f"h_2, trajectory {int(k) + 1}",
+        )
     fig.colorbar(points, ax=ax, label="h_1 (first mode: contact)")
     ax.axvline(0.0, color="k", lw=0.8, ls=":")
     ax.set(xlabel="q", ylabel="qdot", title=f"{system}: top gate h on zero-input trajectories")
-    ax_t.set(xlabel="step", ylabel="responsibility", ylim=(-0.05, 1.05),
-             title="h_1 (contact) and h_2 (free) along the trajectories")
+    ax_t.set(
+        xlabel="step",
+        ylabel="responsibility",
+        ylim=(-0.05, 1.05),
+        title="h_1 (contact) and h_2 (free) along the trajectories",
+    )
     ax_t.legend(fontsize=7)
     fig.tight_layout()
     return save(fig, plt, png)
@@ -154,8 +190,11 @@ def gating_effects(results_csv: Path, png: Path, system: str) -> Path | None:
     results_csv = Path(results_csv)
     if not results_csv.is_file():
         return None
-    rows = [r for r in current_rows(ResultsStore(results_csv).rows)
-            if r["system"] == system and r["model"] == "nmoe" and _finite(r["white_box_share"])]
+    rows = [
+        r
+        for r in current_rows(ResultsStore(results_csv).rows)
+        if r["system"] == system and r["model"] == "nmoe" and _finite(r["white_box_share"])
+    ]
     if not rows:
         return None
     levels = sorted({r["effects_scale"] for r in rows})
@@ -171,7 +210,10 @@ def gating_effects(results_csv: Path, png: Path, system: str) -> Path | None:
         r = next(r for r in rows if r["effects_scale"] == level)
         labels.append(f"x{level:g}\nb={r['damping']:.2g}\nmu={r['frictionloss']:.2g}")
     ax.set_xticks(range(len(levels)), labels, fontsize=8)
-    ax.set(ylim=(0, 1), ylabel="E[g_wb] (white-box responsibility)",
-           title=f"{rows[0]['system']}: NMOE's trust in the white box")
+    ax.set(
+        ylim=(0, 1),
+        ylabel="E[g_wb] (white-box responsibility)",
+        title=f"{rows[0]['system']}: NMOE's trust in the white box",
+    )
     fig.tight_layout()
     return save(fig, plt, png)

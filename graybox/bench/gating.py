@@ -30,8 +30,9 @@ TRAJECTORY_STEPS = 300  # 3 s at dt = 0.01 s: several wall bounces
 GRID = 60
 
 
-def zero_input_trajectories(spec: SystemSpec, *, seed: int, n: int = N_TRAJECTORIES,
-                            steps: int = TRAJECTORY_STEPS) -> tuple[np.ndarray, np.ndarray]:
+def zero_input_trajectories(
+    spec: SystemSpec, *, seed: int, n: int = N_TRAJECTORIES, steps: int = TRAJECTORY_STEPS
+) -> tuple[np.ndarray, np.ndarray]:
     """Simulate ``n`` trajectories with u = 0 from uniformly drawn initial states.
 
     Returns:
@@ -75,8 +76,9 @@ def phase_grid(spec: SystemSpec, n: int = GRID, states: np.ndarray | None = None
     return np.stack([qq.ravel(), vv.ravel()], 1)
 
 
-def phase_gating(cell: Cell, spec: SystemSpec, test: Dataset, *, trajectory_seed: int,
-                 grid: int = GRID) -> dict:
+def phase_gating(
+    cell: Cell, spec: SystemSpec, test: Dataset, *, trajectory_seed: int, grid: int = GRID
+) -> dict:
     """Fit NMOE for ``cell`` and evaluate its top gate on the phase plane and trajectories.
 
     Returns:
@@ -93,9 +95,14 @@ def phase_gating(cell: Cell, spec: SystemSpec, test: Dataset, *, trajectory_seed
     entry = {k: v for k, v in result.report.models["nmoe"].to_dict().items() if k != "val_rmse"}
     return {
         "phase": {"x": pts[:, 0], "xdot": pts[:, 1], "h1": h_grid[:, 0]},
-        "trajectories": {"trajectory": np.repeat(np.arange(n), t),
-                         "step": np.tile(np.arange(t), n), "x": states[..., 0].ravel(),
-                         "xdot": states[..., 1].ravel(), "h1": h[:, 0], "h2": h[:, 1],
-                         "mode": modes.ravel()},
+        "trajectories": {
+            "trajectory": np.repeat(np.arange(n), t),
+            "step": np.tile(np.arange(t), n),
+            "x": states[..., 0].ravel(),
+            "xdot": states[..., 1].ravel(),
+            "h1": h[:, 0],
+            "h2": h[:, 1],
+            "mode": modes.ravel(),
+        },
         "report": entry,
     }

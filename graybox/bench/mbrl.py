@@ -33,8 +33,15 @@ from graybox.control.run_folder import CSV, resume_state, run_online, write_csv
 from graybox.errors import UsageError
 from graybox.spec import SystemSpec, load_spec, spec_path
 
-OVERRIDABLE = ("episodes", "episode_steps", "horizon", "samples", "refit_steps", "fit_steps",
-               "initial_samples")
+OVERRIDABLE = (
+    "episodes",
+    "episode_steps",
+    "horizon",
+    "samples",
+    "refit_steps",
+    "fit_steps",
+    "initial_samples",
+)
 
 
 def run_name(system: str, model: str, seed: int) -> str:
@@ -48,15 +55,22 @@ def study_config(spec: SystemSpec, seed: int, **overrides) -> OnlineConfig:
     given = {k: v for k, v in overrides.items() if v is not None}
     unknown = sorted(set(given) - set(OVERRIDABLE))
     if unknown:
-        raise UsageError(f"cannot override {', '.join(unknown)}; overridable: "
-                         f"{', '.join(OVERRIDABLE)}")
+        raise UsageError(
+            f"cannot override {', '.join(unknown)}; overridable: {', '.join(OVERRIDABLE)}"
+        )
     bad = {k: v for k, v in given.items() if not (isinstance(v, int) and v >= 1)}
     if bad:
         raise UsageError(f"settings must be integers >= 1, got {bad}")
     st = spec.study
-    config = OnlineConfig(episodes=st.episodes, seed=seed, initial_samples=st.initial_samples,
-                          episode_steps=st.episode_steps, horizon=st.horizon,
-                          samples=st.samples, refit_steps=st.refit_steps)
+    config = OnlineConfig(
+        episodes=st.episodes,
+        seed=seed,
+        initial_samples=st.initial_samples,
+        episode_steps=st.episode_steps,
+        horizon=st.horizon,
+        samples=st.samples,
+        refit_steps=st.refit_steps,
+    )
     return dataclasses.replace(config, **given)
 
 
@@ -65,10 +79,18 @@ def _task(spec_file: str, model: str, out: str, config: OnlineConfig) -> list[di
     return run_online(load_spec(spec_file), model, out, config, progress=False)
 
 
-def mbrl_study(out: Path, systems: Sequence[str], models: Sequence[str], seeds: Sequence[int],
-               *, address: str | None = None, workers: int | None = None,
-               progress: bool = True, log: Callable[[str], None] = lambda s: None,
-               **overrides) -> RunSummary:
+def mbrl_study(
+    out: Path,
+    systems: Sequence[str],
+    models: Sequence[str],
+    seeds: Sequence[int],
+    *,
+    address: str | None = None,
+    workers: int | None = None,
+    progress: bool = True,
+    log: Callable[[str], None] = lambda s: None,
+    **overrides,
+) -> RunSummary:
     """Run every (system, model, seed) not finished under ``out``; write results.csv, the
     figure ``mbrl.png`` and ``summary.csv`` (:mod:`graybox.bench.mbrl_figure`).
 
@@ -85,8 +107,10 @@ def mbrl_study(out: Path, systems: Sequence[str], models: Sequence[str], seeds: 
     systems, models, seeds = (list(dict.fromkeys(v)) for v in (systems, models, seeds))
     unknown = sorted(set(models) - set(model_choices()))
     if unknown or not models:
-        raise UsageError(f"unknown model(s) {', '.join(unknown) or '(none)'}; choose from "
-                         f"{', '.join(model_choices())}")
+        raise UsageError(
+            f"unknown model(s) {', '.join(unknown) or '(none)'}; choose from "
+            f"{', '.join(model_choices())}"
+        )
     if not seeds or not systems:
         raise UsageError("at least one system and one seed are needed")
     specs = {s: load_spec(spec_path(s)) for s in systems}
@@ -139,8 +163,9 @@ def read_rows(path: Path) -> list[dict]:
 
 def gather(out: Path) -> Path:
     """Rebuild ``<out>/results.csv`` from every ``<out>/runs/*/episodes.csv``; return its path."""
-    rows = [row for folder in sorted((Path(out) / "runs").glob("*"))
-            for row in read_rows(folder / CSV)]
+    rows = [
+        row for folder in sorted((Path(out) / "runs").glob("*")) for row in read_rows(folder / CSV)
+    ]
     path = Path(out) / "results.csv"
     Path(out).mkdir(parents=True, exist_ok=True)
     write_csv(path, rows)

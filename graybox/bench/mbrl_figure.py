@@ -26,8 +26,9 @@ def returns(path: Path) -> dict[tuple[str, str], np.ndarray]:
         rows = list(csv.DictReader(fh))
     runs: dict[tuple[str, str, int], dict[int, float]] = {}
     for r in rows:
-        runs.setdefault((r["system"], r["model"], int(r["seed"])), {})[int(r["episode"])] = \
-            float(r["return"])
+        runs.setdefault((r["system"], r["model"], int(r["seed"])), {})[int(r["episode"])] = float(
+            r["return"]
+        )
     out: dict[tuple[str, str], list] = {}
     for (system, model, _), by_episode in sorted(runs.items()):
         out.setdefault((system, model), []).append(by_episode)
@@ -62,14 +63,25 @@ def summary(path: Path) -> list[dict]:
         common = min(learned) if learned else r.shape[1]
         final = r[:, -1]
         common_total = r[:, :common].sum(1).mean() + (
-            max(0, common - r.shape[1]) * float(r.mean()) if model == "truth" else 0.0)
-        rows.append({"system": system, "model": model, "seeds": r.shape[0],
-                     "episodes": r.shape[1], "final_mean": float(final.mean()),
-                     "final_std": float(_std(final)), "total_mean": float(r.sum(1).mean()),
-                     "total_std": float(_std(r.sum(1))), "common_episodes": common,
-                     "common_total_mean": float(common_total),
-                     "final_vs_truth": float(final.mean() / reference)
-                     if reference > 0 else float("nan")})
+            max(0, common - r.shape[1]) * float(r.mean()) if model == "truth" else 0.0
+        )
+        rows.append(
+            {
+                "system": system,
+                "model": model,
+                "seeds": r.shape[0],
+                "episodes": r.shape[1],
+                "final_mean": float(final.mean()),
+                "final_std": float(_std(final)),
+                "total_mean": float(r.sum(1).mean()),
+                "total_std": float(_std(r.sum(1))),
+                "common_episodes": common,
+                "common_total_mean": float(common_total),
+                "final_vs_truth": float(final.mean() / reference)
+                if reference > 0
+                else float("nan"),
+            }
+        )
     return rows
 
 
@@ -98,12 +110,14 @@ def figure(path: Path, png: Path) -> Path | None:
             cum = np.cumsum(r, axis=1)
             ep = np.arange(1, r.shape[1] + 1)
             top.plot(ep, cum.mean(0), "o-", color=color, label=label, ms=3)
-            top.fill_between(ep, cum.mean(0) - _std(cum), cum.mean(0) + _std(cum),
-                             color=color, alpha=0.15)
+            top.fill_between(
+                ep, cum.mean(0) - _std(cum), cum.mean(0) + _std(cum), color=color, alpha=0.15
+            )
             if model == "truth" and r.shape[1] < longest:  # continued at its mean return
                 more = np.arange(r.shape[1], longest + 1)
-                top.plot(more, cum.mean(0)[-1] + r.mean() * (more - r.shape[1]), "--",
-                         color=color, lw=1)
+                top.plot(
+                    more, cum.mean(0)[-1] + r.mean() * (more - r.shape[1]), "--", color=color, lw=1
+                )
             bottom.bar(i, r[:, -1].mean(), yerr=_std(r[:, -1]), color=color, capsize=3)
         top.set(title=system, xlabel="episode", ylabel="cumulative return")
         bottom.set(xticks=range(len(models)), ylabel="final-episode return")
@@ -111,7 +125,6 @@ def figure(path: Path, png: Path) -> Path | None:
         if col == 0:
             top.legend(fontsize=8)
     n = {r.shape[0] for r in table.values()}
-    fig.suptitle(f"MBRL with MPPI, mean ± std (sample) over {'/'.join(map(str, sorted(n)))} "
-                 "seeds")
+    fig.suptitle(f"MBRL with MPPI, mean ± std (sample) over {'/'.join(map(str, sorted(n)))} seeds")
     fig.tight_layout()
     return save(fig, plt, png)

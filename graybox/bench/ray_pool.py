@@ -31,8 +31,7 @@ class TasksFailed(GrayboxError):
     def __init__(self, failures: Sequence[tuple[object, str]], total: int):
         self.failures = list(failures)
         what, message = self.failures[0]
-        super().__init__(f"{len(self.failures)} of {total} tasks failed; first: {what}: "
-                         f"{message}")
+        super().__init__(f"{len(self.failures)} of {total} tasks failed; first: {what}: {message}")
 
 
 @contextlib.contextmanager
@@ -86,8 +85,12 @@ def _call(fn, *args):
     return fn(*args)
 
 
-def run_tasks(calls: Sequence[tuple[Callable, tuple]], on_result: Callable[[int, object], None],
-              *, max_in_flight: int | None = None) -> None:
+def run_tasks(
+    calls: Sequence[tuple[Callable, tuple]],
+    on_result: Callable[[int, object], None],
+    *,
+    max_in_flight: int | None = None,
+) -> None:
     """Run each ``fn(*args)`` of ``calls`` as a Ray task; ``on_result(i, value)`` as they finish.
 
     Needs a Ray session (:func:`ray_session`). Tasks that raise are collected and reported

@@ -14,8 +14,9 @@ from graybox.bench import figures, mbrl_figure
 from graybox.bench.results import ResultsStore
 
 
-def regenerate(results_dir: Path, out_dir: Path | None = None,
-               log: Callable[[str], None] = lambda s: None) -> dict[str, Path | None]:
+def regenerate(
+    results_dir: Path, out_dir: Path | None = None, log: Callable[[str], None] = lambda s: None
+) -> dict[str, Path | None]:
     """Redraw every figure from the CSVs under ``results_dir``; return {png name: path}.
 
     Args:
@@ -31,13 +32,15 @@ def regenerate(results_dir: Path, out_dir: Path | None = None,
     done: dict[str, Path | None] = {}
     de = results_dir / "data_efficiency" / "results.csv"
     done["data_efficiency.png"] = figures.data_efficiency(
-        de, target("data_efficiency", "data_efficiency.png"))
+        de, target("data_efficiency", "data_efficiency.png")
+    )
     gating = results_dir / "gating"
     for traj in sorted(gating.glob("gating_*_trajectories.csv")):
-        system = traj.name[len("gating_"):-len("_trajectories.csv")]
+        system = traj.name[len("gating_") : -len("_trajectories.csv")]
         names = figures.phase_files(system)
-        done[names["png"]] = figures.gating_phase(gating / names["phase"], traj,
-                                                  target("gating", names["png"]), system)
+        done[names["png"]] = figures.gating_phase(
+            gating / names["phase"], traj, target("gating", names["png"]), system
+        )
     effects = gating / figures.EFFECTS_CSV
     if effects.is_file():
         for system in sorted({r["system"] for r in ResultsStore(effects).rows}):

@@ -38,12 +38,27 @@ from graybox.errors import GrayboxError
 
 _STR, _INT, _FLOAT = str, int, float
 SCHEMA: dict[str, type] = {
-    "system": _STR, "model": _STR, "n_train": _INT, "seed": _INT, "effects_scale": _FLOAT,
-    "n_test": _INT, "test_rmse": _FLOAT, "test_rmse_normalized": _FLOAT,
-    "fit_seconds": _FLOAT, "epochs": _INT, "stopped_reason": _STR, "n_params": _INT,
-    "gate_accuracy": _FLOAT, "white_box_share": _FLOAT, "param_rel_error": _FLOAT,
-    "param_rel_error_initial": _FLOAT, "damping": _FLOAT, "frictionloss": _FLOAT,
-    "epoch_limit": _INT, "graybox_version": _STR, "spec_hash": _STR,
+    "system": _STR,
+    "model": _STR,
+    "n_train": _INT,
+    "seed": _INT,
+    "effects_scale": _FLOAT,
+    "n_test": _INT,
+    "test_rmse": _FLOAT,
+    "test_rmse_normalized": _FLOAT,
+    "fit_seconds": _FLOAT,
+    "epochs": _INT,
+    "stopped_reason": _STR,
+    "n_params": _INT,
+    "gate_accuracy": _FLOAT,
+    "white_box_share": _FLOAT,
+    "param_rel_error": _FLOAT,
+    "param_rel_error_initial": _FLOAT,
+    "damping": _FLOAT,
+    "frictionloss": _FLOAT,
+    "epoch_limit": _INT,
+    "graybox_version": _STR,
+    "spec_hash": _STR,
 }
 COLUMNS = tuple(SCHEMA)
 KEY = ("system", "model", "n_train", "seed", "effects_scale")
@@ -55,15 +70,23 @@ class ResultsCorrupted(GrayboxError):
 
     def __init__(self, path: Path, line: int, message: str):
         self.path, self.line = Path(path), line
-        super().__init__(f"{path}: line {line}: {message}; the file is left as it is "
-                         "(fix or move it, then rerun)")
+        super().__init__(
+            f"{path}: line {line}: {message}; the file is left as it is "
+            "(fix or move it, then rerun)"
+        )
 
 
 def run_key(row: Mapping) -> tuple:
     """Return the key identifying a run: (system, model, n_train, seed, effects_scale,
     spec_hash or None)."""
-    return (str(row["system"]), str(row["model"]), int(row["n_train"]), int(row["seed"]),
-            float(row["effects_scale"]), row.get("spec_hash") or None)
+    return (
+        str(row["system"]),
+        str(row["model"]),
+        int(row["n_train"]),
+        int(row["seed"]),
+        float(row["effects_scale"]),
+        row.get("spec_hash") or None,
+    )
 
 
 class ResultsStore:
@@ -104,8 +127,9 @@ class ResultsStore:
         text = self._text + buf.getvalue()
         _write_atomic(self.path, text)
         self._text = text
-        self.rows.extend(parse_row([_format(row[c]) for c in COLUMNS], self.path, 0)
-                         for row in rows)
+        self.rows.extend(
+            parse_row([_format(row[c]) for c in COLUMNS], self.path, 0) for row in rows
+        )
 
 
 def _serialize(rows: Iterable[Mapping]) -> str:
@@ -129,18 +153,19 @@ def parse(text: str, path: Path) -> list[dict]:
     try:
         header = next(reader, None)
         if header is None:
-            raise ResultsCorrupted(path, 1, "empty file, expected the header "
-                                   f"{','.join(COLUMNS)}")
+            raise ResultsCorrupted(path, 1, f"empty file, expected the header {','.join(COLUMNS)}")
         legacy = tuple(c for c in COLUMNS if c not in OPTIONAL)
         if tuple(header) not in (COLUMNS, legacy):
-            raise ResultsCorrupted(path, 1, f"header {','.join(header)!r} is not "
-                                   f"{','.join(COLUMNS)!r}")
+            raise ResultsCorrupted(
+                path, 1, f"header {','.join(header)!r} is not {','.join(COLUMNS)!r}"
+            )
         rows = []
         for fields in reader:
             if fields:
                 if tuple(header) == legacy:
-                    fields = [*fields, *[""] * len(OPTIONAL)] if len(fields) == len(legacy) \
-                        else fields
+                    fields = (
+                        [*fields, *[""] * len(OPTIONAL)] if len(fields) == len(legacy) else fields
+                    )
                 rows.append(parse_row(fields, path, reader.line_num))
         return rows
     except csv.Error as exc:
@@ -159,8 +184,11 @@ def parse_row(fields: list[str], path: Path, line: int) -> dict:
         try:
             row[name] = kind(value) if kind is not _STR else value
         except ValueError:
-            raise ResultsCorrupted(path, line, f"column {name}: {value!r} is not "
-                                   f"{'an integer' if kind is _INT else 'a number'}") from None
+            raise ResultsCorrupted(
+                path,
+                line,
+                f"column {name}: {value!r} is not {'an integer' if kind is _INT else 'a number'}",
+            ) from None
         if kind is _STR and value == "" and name not in OPTIONAL:
             raise ResultsCorrupted(path, line, f"column {name} is empty")
     return row

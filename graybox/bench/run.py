@@ -41,11 +41,20 @@ from graybox.sysid.files import write_json_atomic
 GATING_PARTS = ("phase", "effects")
 
 
-def data_efficiency(out: Path, systems: Sequence[str] | None, sizes: Sequence[int],
-                    seeds: Sequence[int], kinds: Sequence[str], *, address: str | None = None,
-                    workers: int | None = None, epochs: int | None = None,
-                    n_test: int = TEST_SIZE, progress: bool = True,
-                    log: Callable[[str], None] = lambda s: None) -> RunSummary:
+def data_efficiency(
+    out: Path,
+    systems: Sequence[str] | None,
+    sizes: Sequence[int],
+    seeds: Sequence[int],
+    kinds: Sequence[str],
+    *,
+    address: str | None = None,
+    workers: int | None = None,
+    epochs: int | None = None,
+    n_test: int = TEST_SIZE,
+    progress: bool = True,
+    log: Callable[[str], None] = lambda s: None,
+) -> RunSummary:
     """Fit every (system, kind, size, seed) run not yet in ``out/results.csv``; draw the figure.
 
     One Ray task per (system, size, seed) cell fits all its missing kinds (see
@@ -74,8 +83,7 @@ def data_efficiency(out: Path, systems: Sequence[str] | None, sizes: Sequence[in
         with ray_session(address, workers):  # connect first: a bad address fails fast
             needed = {c.system for c in cells}
             tests = {s: _test_set(out, specs[s], s, 1.0, n_test, log) for s in needed}
-            summary.fitted = _fit(cells, specs, tests, store, workers, progress,
-                                  "data-efficiency")
+            summary.fitted = _fit(cells, specs, tests, store, workers, progress, "data-efficiency")
     png = figures.data_efficiency(store.path, out / "data_efficiency.png", hashes)
     summary.figures += [png] if png else []
     return summary
@@ -86,11 +94,20 @@ def gating_systems(part: str) -> list[str]:
     return [s for s in system_names() if load_spec(spec_path(s)).study.gating == part]
 
 
-def gating(out: Path, seeds: Sequence[int], *, n_train: int = 1024,
-           levels: Sequence[float] | None = None, address: str | None = None,
-           workers: int | None = None, epochs: int | None = None, n_test: int = TEST_SIZE,
-           parts: Sequence[str] = GATING_PARTS, progress: bool = True,
-           log: Callable[[str], None] = lambda s: None) -> RunSummary:
+def gating(
+    out: Path,
+    seeds: Sequence[int],
+    *,
+    n_train: int = 1024,
+    levels: Sequence[float] | None = None,
+    address: str | None = None,
+    workers: int | None = None,
+    epochs: int | None = None,
+    n_test: int = TEST_SIZE,
+    parts: Sequence[str] = GATING_PARTS,
+    progress: bool = True,
+    log: Callable[[str], None] = lambda s: None,
+) -> RunSummary:
     """Run the gating studies not yet done under ``out``; draw their figures.
 
     A "phase" study fits NMOE once per system (the first seed); an "effects" study fits NMOE
@@ -101,16 +118,20 @@ def gating(out: Path, seeds: Sequence[int], *, n_train: int = 1024,
     _check_counts([n_train], seeds, epochs, n_test, workers)
     unknown = sorted(set(parts) - set(GATING_PARTS))
     if unknown or not parts:
-        raise UsageError(f"unknown gating part(s) {', '.join(unknown) or '(none)'}; "
-                         f"parts: {', '.join(GATING_PARTS)}")
+        raise UsageError(
+            f"unknown gating part(s) {', '.join(unknown) or '(none)'}; "
+            f"parts: {', '.join(GATING_PARTS)}"
+        )
     if levels is not None and any(level < 0 for level in levels):
         raise UsageError(f"effect levels must be >= 0, got {list(levels)}")
     store = ResultsStore(out / figures.EFFECTS_CSV)
     calls, summary = _gating_calls(out, store, seeds, n_train, levels, epochs, parts, log)
     if calls:
         with ray_session(address, workers):  # connect first: a bad address fails fast
-            tests = [_test_set(out, spec, cell.system, cell.effects_scale, n_test, log)
-                     for _, cell, spec in calls]
+            tests = [
+                _test_set(out, spec, cell.system, cell.effects_scale, n_test, log)
+                for _, cell, spec in calls
+            ]
             _run_gating(out, store, calls, tests, summary, workers, progress)
     summary.figures += _gating_figures(out, store)
     return summary
@@ -129,8 +150,16 @@ def _gating_calls(out, store, seeds, n_train, levels, epochs, parts, log):
     for system in gating_systems("effects") if "effects" in parts else []:
         spec = load_spec(spec_path(system))
         scales = list(levels) if levels is not None else list(spec.study.gating_levels)
-        cells = plan([system], [n_train], seeds, ["nmoe"], store.keys(),
-                     hashes={system: spec.hash}, epochs=epochs, effects_scales=scales)
+        cells = plan(
+            [system],
+            [n_train],
+            seeds,
+            ["nmoe"],
+            store.keys(),
+            hashes={system: spec.hash},
+            epochs=epochs,
+            effects_scales=scales,
+        )
         summary.skipped += len(scales) * len(seeds) - len(cells)
         calls += [("effects", c, load_system(system, c.effects_scale)) for c in cells]
     if summary.skipped:
@@ -142,8 +171,10 @@ def _run_gating(out, store, calls, tests, summary, workers, progress) -> None:
     import ray
 
     refs = [ray.put(test) for test in tests]
-    tasks = [(run_cell if kind == "effects" else _phase_task, (cell, spec, ref))
-             for (kind, cell, spec), ref in zip(calls, refs)]
+    tasks = [
+        (run_cell if kind == "effects" else _phase_task, (cell, spec, ref))
+        for (kind, cell, spec), ref in zip(calls, refs)
+    ]
     bar = _bar(len(tasks), "gating", progress)
 
     def done(i, value):
@@ -163,11 +194,18 @@ def _run_gating(out, store, calls, tests, summary, workers, progress) -> None:
 
 def _gating_figures(out: Path, store: ResultsStore) -> list[Path]:
     pngs = []
-    for system in sorted({p.name[len("gating_"):-len("_trajectories.csv")]
-                          for p in out.glob("gating_*_trajectories.csv")}):
+    for system in sorted(
+        {
+            p.name[len("gating_") : -len("_trajectories.csv")]
+            for p in out.glob("gating_*_trajectories.csv")
+        }
+    ):
         names = figures.phase_files(system)
-        pngs.append(figures.gating_phase(out / names["phase"], out / names["trajectories"],
-                                         out / names["png"], system))
+        pngs.append(
+            figures.gating_phase(
+                out / names["phase"], out / names["trajectories"], out / names["png"], system
+            )
+        )
     for system in sorted({r["system"] for r in store.rows}):
         pngs.append(figures.gating_effects(store.path, out / f"gating_{system}.png", system))
     return [p for p in pngs if p]
@@ -217,8 +255,10 @@ def _test_set(out: Path, spec, system: str, scale: float, n: int, log):
     if path.is_file():
         test = load_npz(path)
         if len(test) != n or test.meta.get("seed") != TEST_SEED:
-            raise DataError(f"{path}: not the fixed test set ({len(test)} samples, seed "
-                            f"{test.meta.get('seed')}; expected {n}, seed {TEST_SEED})")
+            raise DataError(
+                f"{path}: not the fixed test set ({len(test)} samples, seed "
+                f"{test.meta.get('seed')}; expected {n}, seed {TEST_SEED})"
+            )
         return test
     log(f"collecting the {system} test set ({n} samples, seed {TEST_SEED}) -> {path}")
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -69,14 +69,24 @@ def scaled_effects(spec: SystemSpec, factor: float) -> SystemSpec:
         raise UsageError(f"an effects scale must be >= 0, got {factor}")
     e = spec.effects
     effects = dataclasses.replace(
-        e, damping={j: factor * v for j, v in e.damping.items()},
-        frictionloss={j: factor * v for j, v in e.frictionloss.items()})
+        e,
+        damping={j: factor * v for j, v in e.damping.items()},
+        frictionloss={j: factor * v for j, v in e.frictionloss.items()},
+    )
     return dataclasses.replace(spec, effects=effects)
 
 
-def plan(systems: Sequence[str], sizes: Sequence[int], seeds: Sequence[int],
-         kinds: Sequence[str], done: set[tuple], *, hashes: Mapping[str, str] | None = None,
-         epochs: int | None = None, effects_scales: Sequence[float] = (1.0,)) -> list[Cell]:
+def plan(
+    systems: Sequence[str],
+    sizes: Sequence[int],
+    seeds: Sequence[int],
+    kinds: Sequence[str],
+    done: set[tuple],
+    *,
+    hashes: Mapping[str, str] | None = None,
+    epochs: int | None = None,
+    effects_scales: Sequence[float] = (1.0,),
+) -> list[Cell]:
     """Return the cells with runs still missing; each fits only its missing kinds.
 
     Args:
@@ -90,8 +100,11 @@ def plan(systems: Sequence[str], sizes: Sequence[int], seeds: Sequence[int],
         for scale in effects_scales:
             for n in sizes:
                 for seed in seeds:
-                    todo = tuple(k for k in kinds if (system, k, int(n), int(seed), float(scale),
-                                                      spec_hash) not in done)
+                    todo = tuple(
+                        k
+                        for k in kinds
+                        if (system, k, int(n), int(seed), float(scale), spec_hash) not in done
+                    )
                     if todo:
                         cells.append(Cell(system, int(n), int(seed), todo, epochs, float(scale)))
     return cells
@@ -109,8 +122,9 @@ def fit_cell(cell: Cell, spec: SystemSpec, test: Dataset) -> SysidResult:
     config = default_fit_config(cell.n_train, cell.seed)
     if cell.epochs is not None:
         config = dataclasses.replace(config, epochs=cell.epochs)
-    return identify(spec, train, test, cell.kinds, seed=cell.seed, config=config,
-                    progress=False, threads=1)
+    return identify(
+        spec, train, test, cell.kinds, seed=cell.seed, config=config, progress=False, threads=1
+    )
 
 
 def run_cell(cell: Cell, spec: SystemSpec, test: Dataset) -> list[dict]:
@@ -123,23 +137,35 @@ def rows_from_report(report: SysidReport, cell: Cell, spec: SystemSpec) -> list[
     rows = []
     for kind, e in report.models.items():
         params = (e.parameters or {}).values()
-        rel = [p.relative_error_identified for p in params
-               if p.relative_error_identified is not None]
+        rel = [
+            p.relative_error_identified for p in params if p.relative_error_identified is not None
+        ]
         rel0 = [p.relative_error_initial for p in params if p.relative_error_initial is not None]
-        rows.append({
-            "system": cell.system, "model": kind, "n_train": cell.n_train, "seed": cell.seed,
-            "effects_scale": cell.effects_scale, "n_test": report.n_test,
-            "test_rmse": float(e.test_rmse), "test_rmse_normalized": float(e.test_rmse_normalized),
-            "fit_seconds": float(e.fit_seconds), "epochs": int(e.epochs),
-            "stopped_reason": e.stopped_reason, "n_params": int(e.n_params),
-            "gate_accuracy": e.gate_accuracy,
-            "white_box_share": (float(np.mean(list(e.white_box_share.values())))
-                                if e.white_box_share else None),
-            "param_rel_error": float(np.median(rel)) if rel else None,
-            "param_rel_error_initial": float(np.median(rel0)) if rel0 else None,
-            "damping": max(spec.effects.damping.values(), default=0.0),
-            "frictionloss": max(spec.effects.frictionloss.values(), default=0.0),
-            "epoch_limit": cell.epochs, "graybox_version": __version__,
-            "spec_hash": spec.hash,
-        })
+        rows.append(
+            {
+                "system": cell.system,
+                "model": kind,
+                "n_train": cell.n_train,
+                "seed": cell.seed,
+                "effects_scale": cell.effects_scale,
+                "n_test": report.n_test,
+                "test_rmse": float(e.test_rmse),
+                "test_rmse_normalized": float(e.test_rmse_normalized),
+                "fit_seconds": float(e.fit_seconds),
+                "epochs": int(e.epochs),
+                "stopped_reason": e.stopped_reason,
+                "n_params": int(e.n_params),
+                "gate_accuracy": e.gate_accuracy,
+                "white_box_share": (
+                    float(np.mean(list(e.white_box_share.values()))) if e.white_box_share else None
+                ),
+                "param_rel_error": float(np.median(rel)) if rel else None,
+                "param_rel_error_initial": float(np.median(rel0)) if rel0 else None,
+                "damping": max(spec.effects.damping.values(), default=0.0),
+                "frictionloss": max(spec.effects.frictionloss.values(), default=0.0),
+                "epoch_limit": cell.epochs,
+                "graybox_version": __version__,
+                "spec_hash": spec.hash,
+            }
+        )
     return rows

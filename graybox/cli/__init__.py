@@ -48,7 +48,6 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-
 @contextlib.contextmanager
 def _log_to_stderr() -> Iterator[None]:
     """Print the "graybox" logger's INFO records to stderr (as ``graybox: <message>``)."""
@@ -97,8 +96,11 @@ def _run(args: argparse.Namespace) -> int:
         if args.debug:
             raise
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else ""
-        print(f"graybox {args.command}: internal error: {type(exc).__name__}: {first} "
-              "(rerun with --debug for the traceback)", file=sys.stderr)
+        print(
+            f"graybox {args.command}: internal error: {type(exc).__name__}: {first} "
+            "(rerun with --debug for the traceback)",
+            file=sys.stderr,
+        )
         return 1
 
 

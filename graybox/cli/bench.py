@@ -9,75 +9,137 @@ from graybox.errors import UsageError
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("bench", help="the paper's data-efficiency sweep and gating studies (Ray)",
-                       description="Reproduce the paper's supervised experiments. Fits run as "
-                       "Ray tasks (one CPU each) on a local Ray or a cluster; results resume.")
+    p = sub.add_parser(
+        "bench",
+        help="the paper's data-efficiency sweep and gating studies (Ray)",
+        description="Reproduce the paper's supervised experiments. Fits run as "
+        "Ray tasks (one CPU each) on a local Ray or a cluster; results resume.",
+    )
     studies = p.add_subparsers(dest="study", required=True)
+    _register_data_efficiency(studies)
+    _register_gating(studies)
+    _register_mbrl(studies)
 
-    d = studies.add_parser("data-efficiency", help="test RMSE against training size",
-                           description="Fit each model kind for each system, training size and "
-                           "seed; evaluate on a fixed 2^12-sample test set per system. Writes "
-                           "results.csv (one row per run; finished runs are skipped), "
-                           "test_sets/ and data_efficiency.png to --out.")
-    d.add_argument("--systems", default=None,
-                   help="comma-separated bundled systems (default: every one in models/)")
+
+def _systems_option(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--systems",
+        default=None,
+        help="comma-separated bundled systems (default: every one in models/)",
+    )
+
+
+def _register_data_efficiency(studies) -> None:
+    d = studies.add_parser(
+        "data-efficiency",
+        help="test RMSE against training size",
+        description="Fit each model kind for each system, training size and "
+        "seed; evaluate on a fixed 2^12-sample test set per system. Writes "
+        "results.csv (one row per run; finished runs are skipped), "
+        "test_sets/ and data_efficiency.png to --out.",
+    )
+    _systems_option(d)
     d.add_argument("--sizes", default="256,512,1024,2048,4096", help="training sizes")
     d.add_argument("--seeds", type=int, default=5, help="seeds 0..N-1 (5)")
-    d.add_argument("--models", default=None,
-                   help="comma-separated model kinds (default: the registry's default kinds)")
+    d.add_argument(
+        "--models",
+        default=None,
+        help="comma-separated model kinds (default: the registry's default kinds)",
+    )
     d.add_argument("--out", default="results/data_efficiency")
     _common(d)
     d.set_defaults(handler=run_data_efficiency)
 
-    g = studies.add_parser("gating", help="what the gates h (cart) and g (reacher) learn",
-                           description="Cart: NMOE's top gate h on three zero-input simulated "
-                           "trajectories and the phase plane. Reacher: NMOE's mean white-box "
-                           "responsibility E[g] against the simulated joint damping and "
-                           "friction. Writes CSVs and gating_cart.png, gating_reacher.png.")
-    g.add_argument("--seeds", type=int, default=3, help="seeds 0..N-1 per effects level (3); "
-                   "the cart uses seed 0")
+
+def _register_gating(studies) -> None:
+    g = studies.add_parser(
+        "gating",
+        help="what the gates h (cart) and g (reacher) learn",
+        description='phase (specs with [study] gating = "phase", the cart): NMOE\'s top '
+        "gate h on three zero-input simulated trajectories and the phase plane. effects "
+        '(gating = "effects", the reacher): NMOE\'s mean white-box responsibility E[g] '
+        "against the simulated joint damping and friction. Writes CSVs and "
+        "gating_<system>.png.",
+    )
+    g.add_argument(
+        "--seeds",
+        type=int,
+        default=3,
+        help="seeds 0..N-1 per effects level (3); the phase study uses seed 0",
+    )
     g.add_argument("--n-train", type=int, default=1024, help="training samples (1024)")
-    g.add_argument("--levels", default=None,
-                   help="factors on the reacher spec's joint damping and friction (0,1,10,30)")
-    g.add_argument("--parts", default="phase,effects",
-                   help="which studies: phase (the cart's h), effects (the reacher's g); the "
-                   "systems are those whose spec's [study] gating names the study")
+    g.add_argument(
+        "--levels",
+        default=None,
+        help="factors on the spec's joint damping and friction (default: the spec's "
+        "[study] gating_levels)",
+    )
+    g.add_argument(
+        "--parts",
+        default="phase,effects",
+        help="which studies: phase (the cart's h), effects (the reacher's g); the "
+        "systems are those whose spec's [study] gating names the study",
+    )
     g.add_argument("--out", default="results/gating")
     _common(g)
     g.set_defaults(handler=run_gating)
 
-    m = studies.add_parser("mbrl", help="MPPI on online-refitted models (paper, figure 5)",
-                           description="Run `graybox mbrl` for each system, model and seed as "
-                           "Ray tasks, with the study's reduced per-system settings "
-                           "(graybox.bench.mbrl.STUDY). Run folders go to --out/runs/ and "
-                           "resume; results.csv, mbrl.png and summary.csv go to --out.")
-    m.add_argument("--systems", default=None,
-                   help="comma-separated bundled systems (default: every one in models/)")
-    m.add_argument("--models", default=None,
-                   help="comma-separated models (default: the default kinds and truth)")
+
+def _register_mbrl(studies) -> None:
+    m = studies.add_parser(
+        "mbrl",
+        help="MPPI on online-refitted models (paper, figure 5)",
+        description="Run `graybox mbrl` for each system, model and seed as "
+        "Ray tasks, with each spec's reduced [study] settings. Run folders go to "
+        "--out/runs/ and resume; results.csv, mbrl.png and summary.csv go to --out.",
+    )
+    _systems_option(m)
+    m.add_argument(
+        "--models",
+        default=None,
+        help="comma-separated models (default: the default kinds and truth)",
+    )
     m.add_argument("--seeds", type=int, default=5, help="seeds 0..N-1 (5)")
     m.add_argument("--out", default="results/mbrl")
     _ray_options(m)
     small = m.add_argument_group("overrides of the study's settings, for every system")
-    for name in ("episodes", "episode-steps", "horizon", "samples", "refit-steps",
-                 "fit-steps", "initial-samples"):
+    for name in (
+        "episodes",
+        "episode-steps",
+        "horizon",
+        "samples",
+        "refit-steps",
+        "fit-steps",
+        "initial-samples",
+    ):
         small.add_argument(f"--{name}", type=int, default=None)
     m.set_defaults(handler=run_mbrl)
 
 
 def _ray_options(p: argparse.ArgumentParser) -> None:
-    p.add_argument("--address", default=None,
-                   help="Ray cluster address (host:port, ray://host:port or auto; default: a "
-                   "local Ray on this machine's cores)")
-    p.add_argument("--workers", type=int, default=None,
-                   help="at most N tasks at once (a local Ray gets N CPUs; default: all cores)")
+    p.add_argument(
+        "--address",
+        default=None,
+        help="Ray cluster address (host:port, ray://host:port or auto; default: a "
+        "local Ray on this machine's cores)",
+    )
+    p.add_argument(
+        "--workers",
+        type=int,
+        default=None,
+        help="at most N tasks at once (a local Ray gets N CPUs; default: all cores)",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
 
 
 def _common(p: argparse.ArgumentParser) -> None:
     _ray_options(p)
-    p.add_argument("--epochs", type=int, default=None,
-                   help="cap on the epochs (default: graybox's budget by size; for tests)")
+    p.add_argument(
+        "--epochs",
+        type=int,
+        default=None,
+        help="cap on the epochs (default: graybox's budget by size; for tests)",
+    )
     p.add_argument("--n-test", type=int, default=4096, help="test samples (4096, the paper's)")
 
 
@@ -105,12 +167,23 @@ def run_data_efficiency(args: argparse.Namespace) -> int:
 
     systems = _names(args.systems) if args.systems else None
     kinds = _names(args.models) if args.models else list(default_kinds())
-    s = data_efficiency(args.out, systems, _numbers(args.sizes, "--sizes"),
-                        list(range(args.seeds)), kinds, address=args.address,
-                        workers=args.workers, epochs=args.epochs, n_test=args.n_test,
-                        progress=not args.no_progress, log=_log)
-    print(f"data-efficiency: {s.fitted} runs fitted, {s.skipped} skipped; results in "
-          f"{args.out}/results.csv" + "".join(f"; figure {p}" for p in s.figures))
+    s = data_efficiency(
+        args.out,
+        systems,
+        _numbers(args.sizes, "--sizes"),
+        list(range(args.seeds)),
+        kinds,
+        address=args.address,
+        workers=args.workers,
+        epochs=args.epochs,
+        n_test=args.n_test,
+        progress=not args.no_progress,
+        log=_log,
+    )
+    print(
+        f"data-efficiency: {s.fitted} runs fitted, {s.skipped} skipped; results in "
+        f"{args.out}/results.csv" + "".join(f"; figure {p}" for p in s.figures)
+    )
     return 0
 
 
@@ -119,13 +192,23 @@ def run_gating(args: argparse.Namespace) -> int:
 
     if args.seeds < 1:
         raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
-    s = gating(args.out, list(range(args.seeds)), n_train=args.n_train,
-               levels=_numbers(args.levels, "--levels", float) if args.levels else None,
-               address=args.address,
-               workers=args.workers, epochs=args.epochs, n_test=args.n_test,
-               parts=_names(args.parts), progress=not args.no_progress, log=_log)
-    print(f"gating: {s.fitted} fits, {s.skipped} skipped; results in {args.out}"
-          + "".join(f"; figure {p}" for p in s.figures))
+    s = gating(
+        args.out,
+        list(range(args.seeds)),
+        n_train=args.n_train,
+        levels=_numbers(args.levels, "--levels", float) if args.levels else None,
+        address=args.address,
+        workers=args.workers,
+        epochs=args.epochs,
+        n_test=args.n_test,
+        parts=_names(args.parts),
+        progress=not args.no_progress,
+        log=_log,
+    )
+    print(
+        f"gating: {s.fitted} fits, {s.skipped} skipped; results in {args.out}"
+        + "".join(f"; figure {p}" for p in s.figures)
+    )
     return 0
 
 
@@ -142,9 +225,19 @@ def run_mbrl(args: argparse.Namespace) -> int:
     overrides = {k: getattr(args, k) for k in OVERRIDABLE}
     systems = _names(args.systems) if args.systems else list(system_names())
     models = _names(args.models) if args.models else [*default_kinds(), "truth"]
-    s = mbrl_study(args.out, systems, models, list(range(args.seeds)),
-                   address=args.address, workers=args.workers, progress=not args.no_progress,
-                   log=_log, **overrides)
-    print(f"mbrl: {s.fitted} runs done, {s.skipped} skipped; results in {args.out}/results.csv"
-          + "".join(f"; figure {p}" for p in s.figures))
+    s = mbrl_study(
+        args.out,
+        systems,
+        models,
+        list(range(args.seeds)),
+        address=args.address,
+        workers=args.workers,
+        progress=not args.no_progress,
+        log=_log,
+        **overrides,
+    )
+    print(
+        f"mbrl: {s.fitted} runs done, {s.skipped} skipped; results in {args.out}/results.csv"
+        + "".join(f"; figure {p}" for p in s.figures)
+    )
     return 0

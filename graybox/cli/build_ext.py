@@ -6,12 +6,15 @@ import argparse
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("build-ext", help="build the Pinocchio-on-CasADi extension into the cache",
-                       description="Compile graybox's Pinocchio-on-casadi::SX extension against "
-                       "the installed pin and casadi wheels (about 2 minutes, once per version "
-                       "pair); later calls are cache hits. A damaged cached build is rebuilt. "
-                       "Exits 2 if the library it leaves does not match its checksum, does not "
-                       "load, or reports the wrong ABI.")
+    p = sub.add_parser(
+        "build-ext",
+        help="build the Pinocchio-on-CasADi extension into the cache",
+        description="Compile graybox's Pinocchio-on-casadi::SX extension against "
+        "the installed pin and casadi wheels (about 2 minutes, once per version "
+        "pair); later calls are cache hits. A damaged cached build is rebuilt. "
+        "Exits 2 if the library it leaves does not match its checksum, does not "
+        "load, or reports the wrong ABI.",
+    )
     p.set_defaults(handler=run)
 
 

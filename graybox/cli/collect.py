@@ -21,28 +21,36 @@ def register(subparsers) -> None:
         description="Simulate N transitions of the system described by SPEC (MuJoCo ground "
         "truth) and write x, u, x_next, mode and meta to an NPZ file.",
     )
-    p.add_argument("spec", help="system spec, e.g. models/hopper.toml")
+    p.add_argument(
+        "spec",
+        help="system spec: a TOML file (models/hopper.toml) or a bundled system's name (hopper)",
+    )
     p.add_argument("--n", type=int, required=True, help=f"number of transitions (1 to {MAX_N})")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
-    p.add_argument("--out", required=True, help="output .npz file (an existing graybox dataset "
-                   "is replaced; any other existing file needs --overwrite)")
+    p.add_argument(
+        "--out",
+        required=True,
+        help="output .npz file (an existing graybox dataset "
+        "is replaced; any other existing file needs --overwrite)",
+    )
     p.add_argument("--sampler", default="uniform", help="uniform (paper; default) or rollout")
-    p.add_argument("--overwrite", action="store_true",
-                   help="replace --out even if it is not a graybox dataset")
+    p.add_argument(
+        "--overwrite", action="store_true", help="replace --out even if it is not a graybox dataset"
+    )
     p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:
     """Collect and save; every failure is a GrayboxError (exit code 2)."""
     from graybox.data import SAMPLERS, collect, save_npz
-    from graybox.spec import load_spec
+    from graybox.spec import resolve_spec
 
     if not 1 <= args.n <= MAX_N:
         raise UsageError(f"--n must be between 1 and {MAX_N}, got {args.n}")
     if args.sampler not in SAMPLERS:
         raise UsageError(f"unknown --sampler {args.sampler!r}; choose {' or '.join(SAMPLERS)}")
     out = check_out(args.out, overwrite=args.overwrite)
-    spec = load_spec(args.spec)
+    spec = resolve_spec(args.spec)
     check_fits_in_memory(args.n, len(spec.actuated_joints))
     dataset = collect(spec, args.n, seed=args.seed, sampler=args.sampler, progress=args.n >= 5000)
     save_npz(out, dataset)
@@ -64,13 +72,16 @@ def check_out(path: str, *, overwrite: bool) -> str:
     out = os.path.abspath(path)
     folder = os.path.dirname(out)
     if os.path.isdir(out):
-        raise DataError(f"--out {path!r} is a directory; give a file name such as "
-                        f"{os.path.join(path, 'data.npz')!r}")
+        raise DataError(
+            f"--out {path!r} is a directory; give a file name such as "
+            f"{os.path.join(path, 'data.npz')!r}"
+        )
     if not os.path.isdir(folder) or not os.access(folder, os.W_OK):
         raise DataError(f"cannot write --out {path!r}: {folder!r} is not a writable folder")
     if os.path.exists(out) and not overwrite and not is_graybox_dataset(out):
-        raise DataError(f"--out {path!r} exists and is not a graybox dataset; pass --overwrite "
-                        "to replace it")
+        raise DataError(
+            f"--out {path!r} exists and is not a graybox dataset; pass --overwrite to replace it"
+        )
     return out
 
 
@@ -81,8 +92,7 @@ def is_graybox_dataset(path: str) -> bool:
     try:
         with open(path, "rb") as fh, np.load(fh, allow_pickle=False) as npz:
             meta = json.loads(str(npz["meta"][()]))
-    except (OSError, ValueError, KeyError, EOFError, AttributeError, TypeError,
-            zipfile.BadZipFile):
+    except (OSError, ValueError, KeyError, EOFError, AttributeError, TypeError, zipfile.BadZipFile):
         return False  # not an NPZ (np.load of a .npy has no context manager), or no meta
     return isinstance(meta, dict) and "graybox_version" in meta
 
@@ -99,8 +109,10 @@ def check_fits_in_memory(n: int, n_inputs: int) -> None:
     need = n * 8 * (5 * n_inputs + 1)
     have = physical_memory()
     if have is not None and need > have:
-        raise UsageError(f"--n {n} needs at least {need / 2**30:.1f} GiB for its arrays; this "
-                         f"machine has {have / 2**30:.1f} GiB of memory")
+        raise UsageError(
+            f"--n {n} needs at least {need / 2**30:.1f} GiB for its arrays; this "
+            f"machine has {have / 2**30:.1f} GiB of memory"
+        )
 
 
 def physical_memory() -> int | None:

@@ -9,26 +9,37 @@ import sys
 def register(subparsers) -> None:
     """Add the ``mbrl`` subcommand."""
     p = subparsers.add_parser(
-        "mbrl", help="online model-based RL: MPPI on a model refitted after every episode",
+        "mbrl",
+        help="online model-based RL: MPPI on a model refitted after every episode",
         description="Start from a small random-input dataset, then per episode: control the "
         "system with MPPI on the current model, add the episode to the buffer and refit the "
         "model (warm start). Writes episodes.csv, learning_curve.png, buffer.npz and "
-        "checkpoint.pt to --out; running again on the same --out resumes.")
-    p.add_argument("spec", help="system spec, e.g. models/reacher.toml")
-    p.add_argument("--model", required=True,
-                   help="a model kind (nmoe, bb, mbb, mwb, ...) or truth (MuJoCo)")
+        "checkpoint.pt to --out; running again on the same --out resumes.",
+    )
+    p.add_argument(
+        "spec",
+        help="system spec: a TOML file (models/reacher.toml) or a bundled system's name (reacher)",
+    )
+    p.add_argument(
+        "--model", required=True, help="a model kind (nmoe, bb, mbb, mwb, ...) or truth (MuJoCo)"
+    )
     p.add_argument("--episodes", type=int, default=20, help="episodes in total (default 20)")
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--out", required=True, help="run folder (resumed if it holds this run)")
-    p.add_argument("--initial", type=int, default=256,
-                   help="random-input transitions before the first episode (default 256)")
+    p.add_argument(
+        "--initial",
+        type=int,
+        default=256,
+        help="random-input transitions before the first episode (default 256)",
+    )
     small = p.add_argument_group("overrides (quick runs, tests)")
     small.add_argument("--episode-steps", type=int, default=None, help="episode length")
     small.add_argument("--horizon", type=int, default=None, help="MPPI horizon T")
     small.add_argument("--samples", type=int, default=None, help="MPPI samples K")
     small.add_argument("--fit-steps", type=int, default=None, help="first-fit step budget")
-    small.add_argument("--refit-steps", type=int, default=2000,
-                       help="optimizer steps per refit (default 2000)")
+    small.add_argument(
+        "--refit-steps", type=int, default=2000, help="optimizer steps per refit (default 2000)"
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(handler=run)
 
@@ -38,25 +49,48 @@ def run(args: argparse.Namespace) -> int:
     from graybox.control.online import OnlineConfig, model_choices
     from graybox.control.run_folder import run_online
     from graybox.errors import UsageError
-    from graybox.spec import load_spec
+    from graybox.spec import resolve_spec
 
     if args.model not in model_choices():
-        raise UsageError(f"unknown --model {args.model!r}; choose one of "
-                         f"{', '.join(model_choices())}")
-    for name in ("episodes", "initial", "episode_steps", "horizon", "samples", "fit_steps",
-                 "refit_steps"):
+        raise UsageError(
+            f"unknown --model {args.model!r}; choose one of {', '.join(model_choices())}"
+        )
+    for name in (
+        "episodes",
+        "initial",
+        "episode_steps",
+        "horizon",
+        "samples",
+        "fit_steps",
+        "refit_steps",
+    ):
         value = getattr(args, name)
         if value is not None and value < 1:
             raise UsageError(f"--{name.replace('_', '-')} must be >= 1, got {value}")
-    spec = load_spec(args.spec)
-    config = OnlineConfig(episodes=args.episodes, seed=args.seed, initial_samples=args.initial,
-                          episode_steps=args.episode_steps, horizon=args.horizon,
-                          samples=args.samples, fit_steps=args.fit_steps,
-                          refit_steps=args.refit_steps)
-    rows = run_online(spec, args.model, args.out, config, progress=not args.no_progress,
-                      log=lambda line: print(line, file=sys.stderr))
+    spec = resolve_spec(args.spec)
+    config = OnlineConfig(
+        episodes=args.episodes,
+        seed=args.seed,
+        initial_samples=args.initial,
+        episode_steps=args.episode_steps,
+        horizon=args.horizon,
+        samples=args.samples,
+        fit_steps=args.fit_steps,
+        refit_steps=args.refit_steps,
+    )
+    rows = run_online(
+        spec,
+        args.model,
+        args.out,
+        config,
+        progress=not args.no_progress,
+        log=lambda line: print(line, file=sys.stderr),
+    )
     last = rows[-1] if rows else None
     if last is not None:
-        print(f"{spec.name} {args.model}: {len(rows)} episodes, last return "
-              f"{last['return']:.3g}; wrote {args.out}/episodes.csv", file=sys.stderr)
+        print(
+            f"{spec.name} {args.model}: {len(rows)} episodes, last return "
+            f"{last['return']:.3g}; wrote {args.out}/episodes.csv",
+            file=sys.stderr,
+        )
     return 0

@@ -37,8 +37,10 @@ def check_resume(path: Path, settings: dict) -> None:
     folder = path.parent
     if not path.is_file():
         if folder.is_dir() and any(folder.iterdir()):
-            raise GrayboxError(f"--resume: {folder} holds no {path.name} (a run of an older "
-                               "graybox, or not a run): cannot check its settings; start anew")
+            raise GrayboxError(
+                f"--resume: {folder} holds no {path.name} (a run of an older "
+                "graybox, or not a run): cannot check its settings; start anew"
+            )
         return
     try:
         old = json.loads(path.read_text())
@@ -47,5 +49,7 @@ def check_resume(path: Path, settings: dict) -> None:
     diff = sorted(k for k in set(settings) | set(old) if old.get(k) != settings.get(k))
     if diff:
         detail = "; ".join(f"{k}: {old.get(k)!r} there, {settings.get(k)!r} now" for k in diff)
-        raise GrayboxError(f"--resume: {folder} holds a run of other settings ({detail}); use "
-                           "the same settings, a new --out, or --overwrite")
+        raise GrayboxError(
+            f"--resume: {folder} holds a run of other settings ({detail}); use "
+            "the same settings, a new --out, or --overwrite"
+        )

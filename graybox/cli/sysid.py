@@ -8,30 +8,51 @@ import sys
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
-        "sysid", help="fit NMOE and the BB/MBB/MWB baselines, report and save them",
+        "sysid",
+        help="fit NMOE and the BB/MBB/MWB baselines, report and save them",
         description="Fit the Nested Mixture of Experts and its baselines on transition data and "
         "evaluate them on a test set. Without --data, training and test data are simulated with "
         "the spec's MuJoCo model. Writes report.json, models/, checkpoints/, identified.urdf "
-        "and plots to --out.")
-    p.add_argument("spec", nargs="?", help="system spec (models/<system>.toml)")
+        "and plots to --out.",
+    )
+    p.add_argument(
+        "spec", nargs="?", help="system spec: a TOML file or a bundled system's name (hopper, ...)"
+    )
     p.add_argument("--data", help="training transitions (NPZ with x, u, x_next[, mode])")
-    p.add_argument("--test", help="test transitions (default: simulated, or 20%% of --data "
-                   "without a simulator)")
-    p.add_argument("--models", default=None, help="comma-separated model kinds (default: "
-                   "every default kind that can model the system; see graybox.kinds)")
-    p.add_argument("--n-train", type=int, default=None,
-                   help="training samples (default 256 when simulating; all of --data)")
+    p.add_argument(
+        "--test",
+        help="test transitions (default: simulated, or 20%% of --data without a simulator)",
+    )
+    p.add_argument(
+        "--models",
+        default=None,
+        help="comma-separated model kinds (default: "
+        "every default kind that can model the system; see graybox.kinds)",
+    )
+    p.add_argument(
+        "--n-train",
+        type=int,
+        default=None,
+        help="training samples (default 256 when simulating; all of --data)",
+    )
     p.add_argument("--n-test", type=int, default=4096, help="simulated test samples (4096)")
     p.add_argument("--sampler", default="uniform", help="simulation sampler: uniform|rollout")
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", help="output folder (default runs/<system>-seed<seed>)")
     p.add_argument("--overwrite", action="store_true", help="allow an existing --out")
-    p.add_argument("--resume", action="store_true",
-                   help="continue an interrupted run in --out from its checkpoints and data")
+    p.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue an interrupted run in --out from its checkpoints and data",
+    )
     p.add_argument("--drop-nonfinite", action="store_true", help="drop rows with NaN/inf")
     p.add_argument("--backend", choices=["c", "torch"], default="c", help="white-box backend")
-    p.add_argument("--label-weight", type=float, default=0.0,
-                   help="supervise the top gate h with contact labels (0: off, as the paper)")
+    p.add_argument(
+        "--label-weight",
+        type=float,
+        default=0.0,
+        help="supervise the top gate h with contact labels (0: off, as the paper)",
+    )
     p.add_argument("--epochs", type=int, default=None, help="maximum epochs (default: by size)")
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.add_argument("--no-plots", action="store_true", help="skip the figures")
@@ -39,8 +60,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     own.add_argument("--urdf", help="URDF of the robot (instead of SPEC)")
     own.add_argument("--contacts", default="", help="comma-separated contact frames")
     own.add_argument("--actuated", default="", help="comma-separated actuated joints (input order)")
-    own.add_argument("--dt", type=float, default=None, help="sample interval [s] (default: "
-                     "the data's meta)")
+    own.add_argument(
+        "--dt", type=float, default=None, help="sample interval [s] (default: the data's meta)"
+    )
     p.set_defaults(handler=run)
 
 

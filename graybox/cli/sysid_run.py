@@ -24,13 +24,13 @@ def _say(line: str) -> None:
 
 def _spec(args):
     from graybox.data.dataset import load_npz
-    from graybox.spec import load_spec
+    from graybox.spec import resolve_spec
     from graybox.spec.from_urdf import spec_from_urdf
 
     if args.spec and args.urdf:
         raise GrayboxError("give either SPEC or --urdf, not both")
     if args.spec:
-        return load_spec(args.spec), True
+        return resolve_spec(args.spec), True
     if not args.urdf:
         raise GrayboxError("give a SPEC file, or --urdf with --contacts/--actuated/--data")
     if not args.data:
@@ -54,8 +54,10 @@ def _check_out(args, spec) -> Path:
         if not args.overwrite:
             raise GrayboxError(f"--out {out} exists and is not empty; pass --overwrite to replace")
         if not any((out / name).exists() for name in RUN_MARKERS):
-            raise GrayboxError(f"--out {out} is not a graybox run folder (none of "
-                               f"{', '.join(RUN_MARKERS)}): refusing to delete it")
+            raise GrayboxError(
+                f"--out {out} is not a graybox run folder (none of "
+                f"{', '.join(RUN_MARKERS)}): refusing to delete it"
+            )
     return out
 
 
@@ -107,8 +109,9 @@ def _simulate(args, spec, simulated: bool, out: Path, train, test):
         save_npz(out / "data" / "train.npz", train)
     if test is None and simulated:
         _say(f"simulating {args.n_test} test transitions")
-        test = collect(spec, args.n_test, seed=args.seed + 1_000_003, sampler="uniform",
-                       progress=progress)
+        test = collect(
+            spec, args.n_test, seed=args.seed + 1_000_003, sampler="uniform", progress=progress
+        )
         save_npz(out / "data" / "test.npz", test)
     elif test is None:
         train, test = D.split(train, 0.2, args.seed)
@@ -128,11 +131,20 @@ def _check_args(args, simulated: bool) -> None:
 
 def _settings(args, spec, kinds) -> dict:
     """Return what identifies a sysid run: a resume must have the same."""
-    return {"system": spec.name, "spec_hash": spec.hash, "models": list(kinds),
-            "seed": args.seed, "n_train": args.n_train, "n_test": args.n_test,
-            "sampler": args.sampler, "backend": args.backend,
-            "label_weight": args.label_weight, "epochs": args.epochs,
-            "data": file_digest(args.data), "test": file_digest(args.test)}
+    return {
+        "system": spec.name,
+        "spec_hash": spec.hash,
+        "models": list(kinds),
+        "seed": args.seed,
+        "n_train": args.n_train,
+        "n_test": args.n_test,
+        "sampler": args.sampler,
+        "backend": args.backend,
+        "label_weight": args.label_weight,
+        "epochs": args.epochs,
+        "data": file_digest(args.data),
+        "test": file_digest(args.test),
+    }
 
 
 def execute(args, out=sys.stdout) -> int:
@@ -155,12 +167,25 @@ def execute(args, out=sys.stdout) -> int:
     train, test = _simulate(args, spec, simulated, out_dir, train, test)
     if dropped:
         _say(f"dropped {dropped} row(s) holding NaN or inf")
-    config = dataclasses.replace(default_fit_config(len(train), args.seed),
-                                 label_weight=args.label_weight,
-                                 **({"epochs": args.epochs} if args.epochs else {}))
-    result = identify(spec, train, test, kinds, seed=args.seed, config=config,
-                      backend=args.backend, true_values=simulated, out=out_dir,
-                      progress=not args.no_progress, log=_say, resume=args.resume)
+    config = dataclasses.replace(
+        default_fit_config(len(train), args.seed),
+        label_weight=args.label_weight,
+        **({"epochs": args.epochs} if args.epochs else {}),
+    )
+    result = identify(
+        spec,
+        train,
+        test,
+        kinds,
+        seed=args.seed,
+        config=config,
+        backend=args.backend,
+        true_values=simulated,
+        out=out_dir,
+        progress=not args.no_progress,
+        log=_say,
+        resume=args.resume,
+    )
     result.report.dropped_nonfinite = dropped
     result.report.label_weight = args.label_weight
     written = _write_outputs(args, spec, result, out_dir)
@@ -169,8 +194,10 @@ def execute(args, out=sys.stdout) -> int:
     print(format_table(result.report), file=out)
     print(f"wrote {out_dir}: " + ", ".join(written), file=out)
     if result.interrupted:
-        _say(f"interrupted during {result.report.interrupted}: kept its best checkpoint; the "
-             "report holds the models that finished")
+        _say(
+            f"interrupted during {result.report.interrupted}: kept its best checkpoint; the "
+            "report holds the models that finished"
+        )
         return 130
     return 0
 
@@ -189,8 +216,12 @@ def _write_outputs(args, spec, result, out_dir: Path) -> list[str]:
     if wb_kind is not None:
         params = result.assembly.white.params
         table = report.models[wb_kind].parameters
-        write_identified_urdf(spec.urdf, out_dir / "identified.urdf", params,
-                              [table[n].identified for n in params.names])
+        write_identified_urdf(
+            spec.urdf,
+            out_dir / "identified.urdf",
+            params,
+            [table[n].identified for n in params.names],
+        )
         written.append(f"identified.urdf (from {wb_kind})")
     write_json_atomic(out_dir / "report.json", report.to_dict())
     if not args.no_plots and report.models:

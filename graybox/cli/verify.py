@@ -8,14 +8,21 @@ TOLERANCE_EXCEEDED = 3  # the exit code when a check fails (1 is reserved for in
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("verify", help="check a robot's symbolic dynamics against Pinocchio",
-                       description="Check a robot's symbolic dynamics (mass matrix, nonlinear "
-                       "effects, ABA, frame Jacobians, Jdot v, contact-projected ddq per mode) "
-                       "against Pinocchio's numeric algorithms at random states. Exit code 3 if "
-                       "any error exceeds its tolerance (0 if none; 2 bad input; 1 a bug).")
+    p = sub.add_parser(
+        "verify",
+        help="check a robot's symbolic dynamics against Pinocchio",
+        description="Check a robot's symbolic dynamics (mass matrix, nonlinear "
+        "effects, ABA, frame Jacobians, Jdot v, contact-projected ddq per mode) "
+        "against Pinocchio's numeric algorithms at random states. Exit code 3 if "
+        "any error exceeds its tolerance (0 if none; 2 bad input; 1 a bug).",
+    )
     p.add_argument("urdf", help="URDF file or example-robot-data name (e.g. solo12)")
-    p.add_argument("--root-joint", choices=["fixed", "free_flyer", "auto"], default="auto",
-                   help="root joint (default: fixed for files, natural for named robots)")
+    p.add_argument(
+        "--root-joint",
+        choices=["fixed", "free_flyer", "auto"],
+        default="auto",
+        help="root joint (default: fixed for files, natural for named robots)",
+    )
     p.add_argument("--contacts", default="", help="comma-separated contact frames")
     p.add_argument("--n", type=int, default=20, help="number of random states (default 20)")
     p.add_argument("--seed", type=int, default=0)

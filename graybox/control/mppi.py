@@ -74,12 +74,17 @@ class TruthDynamics:
         m, nq, nv = sim.model, sim.nq, sim.nv
         spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
         state0 = np.zeros((len(xs), mujoco.mj_stateSize(m, spec)))
-        state0[:, 1:1 + nq + nv] = xs  # [time, qpos, qvel, act, ...]; time 0, no act
+        state0[:, 1 : 1 + nq + nv] = xs  # [time, qpos, qvel, act, ...]; time 0, no act
         ctrl = np.repeat((us / sim._gear)[:, None, :], sim.spec.simulation.substeps, axis=1)
-        states, _ = rollout.rollout(m, sim.data, state0, ctrl,
-                                    nstep=sim.spec.simulation.substeps,
-                                    initial_warmstart=np.zeros((len(xs), nv)))
-        return states[:, -1, 1:1 + nq + nv]
+        states, _ = rollout.rollout(
+            m,
+            sim.data,
+            state0,
+            ctrl,
+            nstep=sim.spec.simulation.substeps,
+            initial_warmstart=np.zeros((len(xs), nv)),
+        )
+        return states[:, -1, 1 : 1 + nq + nv]
 
 
 def model_dynamics(model, fuse: bool = True) -> Dynamics:
@@ -132,9 +137,9 @@ def speed_limits(spec: SystemSpec, joint_names) -> np.ndarray:
     return np.where(span > 0, spec.mppi.speed_bound * span, np.inf)
 
 
-def running_cost(reward: Reward, v_max: np.ndarray | None = None,
-                 fall: tuple[Limit, Limit] = (None, None)
-                 ) -> Callable[[torch.Tensor, torch.Tensor], torch.Tensor]:
+def running_cost(
+    reward: Reward, v_max: np.ndarray | None = None, fall: tuple[Limit, Limit] = (None, None)
+) -> Callable[[torch.Tensor, torch.Tensor], torch.Tensor]:
     """Return MPPI's running cost of a planned state ``x`` (the state after the step).
 
     The cost is ``-reward(x) + SPEED_PENALTY · Σ_j relu(|v_j| / v_max_j - 1)²`` over the
@@ -178,10 +183,17 @@ def running_cost(reward: Reward, v_max: np.ndarray | None = None,
     return cost
 
 
-def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
-                    device: str | torch.device = "cpu", seed: int = 0,
-                    horizon: int | None = None, samples: int | None = None,
-                    fuse: bool = True) -> Controller:
+def make_controller(
+    spec: SystemSpec,
+    dynamics,
+    *,
+    reward: Reward | None = None,
+    device: str | torch.device = "cpu",
+    seed: int = 0,
+    horizon: int | None = None,
+    samples: int | None = None,
+    fuse: bool = True,
+) -> Controller:
     """Return an MPPI controller of ``spec`` planning with ``dynamics``.
 
     Args:
@@ -199,10 +211,11 @@ def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
         GrayboxError: the spec has no usable MPPI settings.
     """
     m = spec.mppi
-    if m is None or not (m.horizon >= 1 and m.samples >= 1 and m.temperature > 0
-                         and m.noise > 0):
-        raise GrayboxError(f"{spec.name}: the spec has no usable [mppi] settings (horizon, "
-                           "samples, temperature, noise)")
+    if m is None or not (m.horizon >= 1 and m.samples >= 1 and m.temperature > 0 and m.noise > 0):
+        raise GrayboxError(
+            f"{spec.name}: the spec has no usable [mppi] settings (horizon, "
+            "samples, temperature, noise)"
+        )
     sim = Simulator(spec, effects=False)
     state_names = sim.state_names
     if reward is None:
@@ -217,9 +230,18 @@ def make_controller(spec: SystemSpec, dynamics, *, reward: Reward | None = None,
     K = int(samples or m.samples)
     sigma = m.noise * torch.eye(nu, dtype=dtype)
     fall = fall_limits(spec, sim.joint_names)
-    mppi = MPPI(fn, running_cost(reward, speed_limits(spec, sim.joint_names), fall),
-                len(state_names), noise_sigma=sigma, num_samples=K,
-                horizon=T, device=device, lambda_=m.temperature,
-                u_min=-torch.ones(nu, dtype=dtype), u_max=torch.ones(nu, dtype=dtype),
-                u_scale=scale, U_init=torch.zeros(T, nu, dtype=dtype, device=device))
+    mppi = MPPI(
+        fn,
+        running_cost(reward, speed_limits(spec, sim.joint_names), fall),
+        len(state_names),
+        noise_sigma=sigma,
+        num_samples=K,
+        horizon=T,
+        device=device,
+        lambda_=m.temperature,
+        u_min=-torch.ones(nu, dtype=dtype),
+        u_max=torch.ones(nu, dtype=dtype),
+        u_scale=scale,
+        U_init=torch.zeros(T, nu, dtype=dtype, device=device),
+    )
     return Controller(mppi, limit, seed=seed)

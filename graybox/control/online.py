@@ -42,8 +42,21 @@ from graybox.nn import Normalizer
 from graybox.spec.schema import SystemSpec
 
 TRUTH = "truth"
-COLUMNS = ("system", "model", "seed", "episode", "return", "steps", "failed", "terminated",
-           "model_rmse", "episode_seconds", "fit_seconds", "seconds", "n_buffer")
+COLUMNS = (
+    "system",
+    "model",
+    "seed",
+    "episode",
+    "return",
+    "steps",
+    "failed",
+    "terminated",
+    "model_rmse",
+    "episode_seconds",
+    "fit_seconds",
+    "seconds",
+    "n_buffer",
+)
 
 
 def model_choices() -> tuple[str, ...]:
@@ -100,9 +113,14 @@ class RunStore(Protocol):
 def run_settings(spec: SystemSpec, kind: str, config: OnlineConfig) -> dict:
     """Return what identifies a run: all but ``episodes`` must match for a resume."""
     steps = config.episode_steps or spec.env.episode_steps
-    return {"system": spec.name, "model": kind, "seed": config.seed, "spec_hash": spec.hash,
-            "env_steps": int(steps),
-            **{k: v for k, v in dataclasses.asdict(config).items() if k != "episodes"}}
+    return {
+        "system": spec.name,
+        "model": kind,
+        "seed": config.seed,
+        "spec_hash": spec.hash,
+        "env_steps": int(steps),
+        **{k: v for k, v in dataclasses.asdict(config).items() if k != "episodes"},
+    }
 
 
 def episode_seed(seed: int, episode: int) -> int:
@@ -110,8 +128,13 @@ def episode_seed(seed: int, episode: int) -> int:
     return int(np.random.SeedSequence([seed, episode]).generate_state(1)[0])
 
 
-def run_episode(env: SystemEnv, controller: Controller, *, seed: int,
-                log: Callable[[str], None] = lambda s: None) -> dict:
+def run_episode(
+    env: SystemEnv,
+    controller: Controller,
+    *,
+    seed: int,
+    log: Callable[[str], None] = lambda s: None,
+) -> dict:
     """Run one episode; return its transitions, return, steps, and whether MPPI failed or the
     environment terminated it (e.g. a fallen Hopper).
 
@@ -125,8 +148,10 @@ def run_episode(env: SystemEnv, controller: Controller, *, seed: int,
         u = controller.act(x)
         if not np.all(np.isfinite(u)):
             failed = True
-            log(f"MPPI returned a non-finite input at step {len(xs)}, state "
-                f"{np.array2string(x, precision=4)}; episode marked failed")
+            log(
+                f"MPPI returned a non-finite input at step {len(xs)}, state "
+                f"{np.array2string(x, precision=4)}; episode marked failed"
+            )
             break
         x1, r, terminated, truncated, info = env.step(u)
         if np.all(np.isfinite(x1)):
@@ -139,10 +164,19 @@ def run_episode(env: SystemEnv, controller: Controller, *, seed: int,
         if terminated or truncated:
             break
     nx, nu = env.sim.nx, env.sim.nu
-    data = Dataset(np.reshape(xs, (-1, nx)), np.reshape(us, (-1, nu)), np.reshape(xn, (-1, nx)),
-                   np.array(modes, dtype=np.int64))
-    return {"data": data, "return": total, "steps": len(xs), "failed": failed,
-            "terminated": terminated}
+    data = Dataset(
+        np.reshape(xs, (-1, nx)),
+        np.reshape(us, (-1, nu)),
+        np.reshape(xn, (-1, nx)),
+        np.array(modes, dtype=np.int64),
+    )
+    return {
+        "data": data,
+        "return": total,
+        "steps": len(xs),
+        "failed": failed,
+        "terminated": terminated,
+    }
 
 
 def one_step_rmse(dynamics, data: Dataset) -> float:
@@ -157,8 +191,7 @@ def one_step_rmse(dynamics, data: Dataset) -> float:
 class Learner:
     """The model of one kind, its first fit and its refits."""
 
-    def __init__(self, spec: SystemSpec, kind: str, config: OnlineConfig,
-                 normalizer: Normalizer):
+    def __init__(self, spec: SystemSpec, kind: str, config: OnlineConfig, normalizer: Normalizer):
         self.kind, self.config, self.normalizer = kind, config, normalizer
         self.assembly = K.assemble(spec, config.backend, config.seed)
         self.model = self.assembly.build(kind, normalizer)
@@ -175,10 +208,12 @@ class Learner:
 
     def refit(self, data: Dataset, episode: int) -> None:
         """Refit the current weights on ``data`` (a fresh Adam, ``refit_steps`` at most)."""
-        config = default_fit_config(len(data), self.config.seed + episode + 1,
-                                    self.config.refit_steps)
-        _stop_if_interrupted(fit(self.model, D.tensors(data), config, progress=False,
-                                 desc=f"refit {self.kind}"))
+        config = default_fit_config(
+            len(data), self.config.seed + episode + 1, self.config.refit_steps
+        )
+        _stop_if_interrupted(
+            fit(self.model, D.tensors(data), config, progress=False, desc=f"refit {self.kind}")
+        )
 
 
 def _stop_if_interrupted(result) -> None:
@@ -199,9 +234,16 @@ def check_run(spec: SystemSpec, kind: str, config: OnlineConfig) -> None:
         raise GrayboxError(f"{spec.name}: the spec has no [reward] terms to control for")
 
 
-def run_loop(spec: SystemSpec, kind: str, config: OnlineConfig, store: RunStore, *,
-             progress: bool = True, log: Callable[[str], None] = lambda s: None,
-             threads: int | None = 1) -> list[dict]:
+def run_loop(
+    spec: SystemSpec,
+    kind: str,
+    config: OnlineConfig,
+    store: RunStore,
+    *,
+    progress: bool = True,
+    log: Callable[[str], None] = lambda s: None,
+    threads: int | None = 1,
+) -> list[dict]:
     """Run (or resume from ``store``) the online MBRL loop; return one row per episode.
 
     Args:
@@ -252,8 +294,13 @@ def _run(spec, kind, config: OnlineConfig, store: RunStore, progress, log) -> li
     state, learner = _start(spec, kind, config, store, env, log)
     dynamics = TruthDynamics(spec) if learner is None else learner.model
     identity = {k: state.settings[k] for k in ("system", "model", "seed")}
-    bar = tqdm(total=config.episodes, initial=min(len(state.rows), config.episodes),
-               disable=not progress, desc=f"mbrl {spec.name} {kind}", unit="episode")
+    bar = tqdm(
+        total=config.episodes,
+        initial=min(len(state.rows), config.episodes),
+        disable=not progress,
+        desc=f"mbrl {spec.name} {kind}",
+        unit="episode",
+    )
     try:
         for episode in range(len(state.rows), config.episodes):
             row = _episode(spec, env, dynamics, learner, state, config, episode, log)
@@ -272,8 +319,14 @@ def _episode(spec, env, dynamics, learner, state: OnlineState, config, episode, 
     """Run one episode, add it to the buffer, refit; return its row (without the identity)."""
     t0 = time.perf_counter()
     seed = episode_seed(config.seed, episode)
-    controller = make_controller(spec, dynamics, reward=env.reward_fn, seed=seed,
-                                 horizon=config.horizon, samples=config.samples)
+    controller = make_controller(
+        spec,
+        dynamics,
+        reward=env.reward_fn,
+        seed=seed,
+        horizon=config.horizon,
+        samples=config.samples,
+    )
     result = run_episode(env, controller, seed=seed, log=log)
     t_episode = time.perf_counter() - t0
     data = result["data"]
@@ -283,8 +336,15 @@ def _episode(spec, env, dynamics, learner, state: OnlineState, config, episode, 
     if learner is not None:
         learner.refit(state.buffer, episode)
         learner.model.eval()
-    return {"episode": episode, "return": result["return"], "steps": result["steps"],
-            "failed": int(result["failed"]), "terminated": int(result["terminated"]),
-            "model_rmse": rmse, "episode_seconds": t_episode,
-            "fit_seconds": time.perf_counter() - t1, "seconds": time.perf_counter() - t0,
-            "n_buffer": len(state.buffer)}
+    return {
+        "episode": episode,
+        "return": result["return"],
+        "steps": result["steps"],
+        "failed": int(result["failed"]),
+        "terminated": int(result["terminated"]),
+        "model_rmse": rmse,
+        "episode_seconds": t_episode,
+        "fit_seconds": time.perf_counter() - t1,
+        "seconds": time.perf_counter() - t0,
+        "n_buffer": len(state.buffer),
+    }

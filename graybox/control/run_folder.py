@@ -63,9 +63,11 @@ class RunFolder:
         if not isinstance(saved, dict) or saved.get("settings") != settings:
             old = saved.get("settings") or {} if isinstance(saved, dict) else {}
             diff = sorted(k for k in settings if old.get(k) != settings[k])
-            raise GrayboxError(f"{self.out} holds another run (it differs in "
-                               f"{', '.join(diff)}); use a new --out, or delete the folder to "
-                               "start over")
+            raise GrayboxError(
+                f"{self.out} holds another run (it differs in "
+                f"{', '.join(diff)}); use a new --out, or delete the folder to "
+                "start over"
+            )
         buffer = None
         if saved["n_buffer"]:
             buffer = D.subset(load_npz(self.out / BUFFER), np.arange(saved["n_buffer"]))
@@ -76,9 +78,16 @@ class RunFolder:
         self.out.mkdir(parents=True, exist_ok=True)
         if state.buffer is not None:
             save_npz(self.out / BUFFER, state.buffer)
-        save_atomic({"format": FORMAT, "settings": state.settings, "rows": state.rows,
-                     "n_buffer": len(state.buffer) if state.buffer is not None else 0,
-                     "model": state.model}, self.out / CHECKPOINT)
+        save_atomic(
+            {
+                "format": FORMAT,
+                "settings": state.settings,
+                "rows": state.rows,
+                "n_buffer": len(state.buffer) if state.buffer is not None else 0,
+                "model": state.model,
+            },
+            self.out / CHECKPOINT,
+        )
         write_csv(self.out / CSV, state.rows)
         if state.rows:
             plot_learning_curve(state.rows, self.out / PLOT)
@@ -96,9 +105,16 @@ def resume_state(out: Path, spec: SystemSpec, kind: str, config: OnlineConfig) -
     return folder.checkpoint()
 
 
-def run_online(spec: SystemSpec, kind: str, out: str | Path, config: OnlineConfig, *,
-               progress: bool = True, log: Callable[[str], None] = lambda s: None,
-               threads: int | None = 1) -> list[dict]:
+def run_online(
+    spec: SystemSpec,
+    kind: str,
+    out: str | Path,
+    config: OnlineConfig,
+    *,
+    progress: bool = True,
+    log: Callable[[str], None] = lambda s: None,
+    threads: int | None = 1,
+) -> list[dict]:
     """Run (or resume) the online MBRL loop in the folder ``out``; return the episode rows.
 
     See :func:`graybox.control.online.run_loop` for the arguments.
@@ -107,12 +123,12 @@ def run_online(spec: SystemSpec, kind: str, out: str | Path, config: OnlineConfi
         UsageError: an unknown kind or a count below 1.
         GrayboxError: a spec without reward terms, or ``out`` holding another run.
     """
-    return run_loop(spec, kind, config, RunFolder(out), progress=progress, log=log,
-                    threads=threads)
+    return run_loop(spec, kind, config, RunFolder(out), progress=progress, log=log, threads=threads)
 
 
 def write_csv(path: Path, rows: list[dict]) -> None:
     """Write the episode rows (:data:`COLUMNS`) to ``path`` atomically."""
+
     def write(fh) -> None:
         writer = csv.DictWriter(fh, fieldnames=COLUMNS)
         writer.writeheader()

@@ -17,16 +17,21 @@ def check_widths(data: Dataset, spec: SystemSpec, robot_nx: int, what: str) -> N
     """Raise DataError unless x/x_next have the robot's nx and u the spec's nu."""
     nu = len(spec.actuators)
     if data.x.shape[1] != robot_nx or data.u.shape[1] != nu:
-        raise DataError(f"{what}: x has width {data.x.shape[1]} and u {data.u.shape[1]}, but "
-                        f"{spec.name} has nx = {robot_nx} ([q; v]) and nu = {nu} "
-                        f"({', '.join(spec.actuated_joints)})")
+        raise DataError(
+            f"{what}: x has width {data.x.shape[1]} and u {data.u.shape[1]}, but "
+            f"{spec.name} has nx = {robot_nx} ([q; v]) and nu = {nu} "
+            f"({', '.join(spec.actuated_joints)})"
+        )
     if data.mode is not None and ((data.mode < -1) | (data.mode >= len(spec.modes))).any():
-        raise DataError(f"{what}: mode labels must lie in [-1, {len(spec.modes) - 1}] "
-                        f"({', '.join(spec.mode_names)}); got {sorted(set(data.mode.tolist()))}")
+        raise DataError(
+            f"{what}: mode labels must lie in [-1, {len(spec.modes) - 1}] "
+            f"({', '.join(spec.mode_names)}); got {sorted(set(data.mode.tolist()))}"
+        )
     dt = data.meta.get("dt")
     if dt is not None and not math.isclose(float(dt), spec.simulation.dt, rel_tol=1e-9):
-        raise DataError(f"{what}: the data's dt is {dt} s but {spec.name}'s is "
-                        f"{spec.simulation.dt} s")
+        raise DataError(
+            f"{what}: the data's dt is {dt} s but {spec.name}'s is {spec.simulation.dt} s"
+        )
 
 
 def align_modes(data: Dataset, spec: SystemSpec, what: str) -> Dataset:
@@ -47,23 +52,31 @@ def align_modes(data: Dataset, spec: SystemSpec, what: str) -> Dataset:
     names = data.meta.get("mode_names")
     if contacts is None:
         if names is not None and list(names) != list(spec.mode_names):
-            raise DataError(f"{what}: the data's modes {list(names)} are not {spec.name}'s "
-                            f"{list(spec.mode_names)}, and the data does not say which "
-                            "contact frames each holds (meta mode_contacts)")
+            raise DataError(
+                f"{what}: the data's modes {list(names)} are not {spec.name}'s "
+                f"{list(spec.mode_names)}, and the data does not say which "
+                "contact frames each holds (meta mode_contacts)"
+            )
         return data
     if ((data.mode < -1) | (data.mode >= len(contacts))).any():
-        raise DataError(f"{what}: mode labels must lie in [-1, {len(contacts) - 1}] (the "
-                        f"data's {len(contacts)} modes)")
+        raise DataError(
+            f"{what}: mode labels must lie in [-1, {len(contacts) - 1}] (the "
+            f"data's {len(contacts)} modes)"
+        )
     index = np.array([spec.mode_index(set(c)) for c in contacts] + [-1], dtype=np.int64)
-    meta = dict(data.meta, mode_names=list(spec.mode_names),
-                mode_contacts=[list(m.contacts) for m in spec.modes])
+    meta = dict(
+        data.meta,
+        mode_names=list(spec.mode_names),
+        mode_contacts=[list(m.contacts) for m in spec.modes],
+    )
     return Dataset(data.x, data.u, data.x_next, index[data.mode], meta)
 
 
 def nonfinite_rows(data: Dataset) -> np.ndarray:
     """Return the indices of rows with NaN or inf in x, u or x_next."""
-    bad = ~(np.isfinite(data.x).all(1) & np.isfinite(data.u).all(1)
-            & np.isfinite(data.x_next).all(1))
+    bad = ~(
+        np.isfinite(data.x).all(1) & np.isfinite(data.u).all(1) & np.isfinite(data.x_next).all(1)
+    )
     return np.flatnonzero(bad)
 
 
@@ -78,17 +91,23 @@ def finite(data: Dataset, what: str, drop: bool) -> tuple[Dataset, int]:
         return data, 0
     if not drop:
         first = ", ".join(map(str, bad[:5]))
-        raise DataError(f"{what}: {bad.size} row(s) hold NaN or inf (first: {first}); "
-                        "pass --drop-nonfinite to drop them")
+        raise DataError(
+            f"{what}: {bad.size} row(s) hold NaN or inf (first: {first}); "
+            "pass --drop-nonfinite to drop them"
+        )
     return subset(data, np.setdiff1d(np.arange(len(data)), bad)), int(bad.size)
 
 
 def concat(a: Dataset, b: Dataset) -> Dataset:
     """Return the transitions of ``a`` followed by those of ``b`` (``a``'s meta)."""
-    mode = (np.concatenate([a.mode, b.mode]) if a.mode is not None and b.mode is not None
-            else None)
-    return Dataset(np.concatenate([a.x, b.x]), np.concatenate([a.u, b.u]),
-                   np.concatenate([a.x_next, b.x_next]), mode, a.meta)
+    mode = np.concatenate([a.mode, b.mode]) if a.mode is not None and b.mode is not None else None
+    return Dataset(
+        np.concatenate([a.x, b.x]),
+        np.concatenate([a.u, b.u]),
+        np.concatenate([a.x_next, b.x_next]),
+        mode,
+        a.meta,
+    )
 
 
 def subset(data: Dataset, idx: np.ndarray) -> Dataset:
@@ -97,8 +116,9 @@ def subset(data: Dataset, idx: np.ndarray) -> Dataset:
     return Dataset(data.x[idx], data.u[idx], data.x_next[idx], mode, data.meta)
 
 
-def take(data: Dataset, n: int | None, seed: int,
-         log: Callable[[str], None] = lambda s: None) -> Dataset:
+def take(
+    data: Dataset, n: int | None, seed: int, log: Callable[[str], None] = lambda s: None
+) -> Dataset:
     """Return ``n`` rows drawn without replacement with ``seed`` (all rows if n is None);
     ``log`` is told when the data hold fewer than ``n`` rows (all are then used)."""
     if n is not None and n < 1:

@@ -104,8 +104,7 @@ class PlanarChain:
         if any(not np.allclose(p.rotation, np.eye(3)) for p in placements):
             raise GrayboxError(f"{frame!r}: a placement on its chain is rotated")
         self.q_index = tuple(model.joints[j].idx_q for j in chain)
-        self.offsets = tuple((float(p.translation[0]), float(p.translation[1]))
-                             for p in placements)
+        self.offsets = tuple((float(p.translation[0]), float(p.translation[1])) for p in placements)
 
     def position(self, q, xp=np):
         """Return the frame's (x, y) [m] for joint positions q (..., nq), numpy or torch."""
@@ -127,8 +126,9 @@ class Reward:
         model: the nominal pinocchio.Model (needed by the fingertip signal).
     """
 
-    def __init__(self, spec: SystemSpec, state_names: tuple[str, ...],
-                 model: pin.Model | None = None):
+    def __init__(
+        self, spec: SystemSpec, state_names: tuple[str, ...], model: pin.Model | None = None
+    ):
         self.terms = spec.reward.terms
         self.nq = len(state_names) // 2
         self.target = None
@@ -142,15 +142,19 @@ class Reward:
                     raise GrayboxError(f"{term.signal} needs the robot's model")
                 target = spec.reward.target
                 if len(target) != 2:
-                    raise SpecError(spec.path, "reward.target", f"{term.signal} needs the "
-                                    "target [x, y] [m]")
+                    raise SpecError(
+                        spec.path, "reward.target", f"{term.signal} needs the target [x, y] [m]"
+                    )
                 self.target = tuple(float(t) for t in target)
-                frame = term.signal[len(XY_DISTANCE):]
+                frame = term.signal[len(XY_DISTANCE) :]
                 signals.append(self._distance_signal(PlanarChain(model, frame)))
             else:
-                raise SpecError(spec.path, f"reward.terms[{i}].signal",
-                                f"unknown signal {term.signal!r}; use one of "
-                                f"{', '.join(state_names)} or {XY_DISTANCE}<frame>")
+                raise SpecError(
+                    spec.path,
+                    f"reward.terms[{i}].signal",
+                    f"unknown signal {term.signal!r}; use one of "
+                    f"{', '.join(state_names)} or {XY_DISTANCE}<frame>",
+                )
         self._signals = tuple(signals)
 
     def _distance_signal(self, chain: PlanarChain) -> Callable:

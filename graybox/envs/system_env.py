@@ -37,17 +37,20 @@ Limit = tuple[int, float] | None
 
 def velocity_span(spec: SystemSpec, joint_names) -> np.ndarray:
     """Return the largest |v| of each joint's sampling velocity range (0 where it has none)."""
-    return np.array([max(map(abs, spec.sampling.v.get(j, (0.0, 0.0)))) for j in joint_names],
-                    dtype=float)
+    return np.array(
+        [max(map(abs, spec.sampling.v.get(j, (0.0, 0.0)))) for j in joint_names], dtype=float
+    )
 
 
 def fall_limits(spec: SystemSpec, joint_names) -> tuple[Limit, Limit]:
     """Return the fallen-state limits: ((height index, min height) or None, (pitch index,
     max |pitch|) or None), indices into the state ``x = [q; v]``."""
     s, names = spec.sampling, list(joint_names)
-    height = ((names.index(s.height_joint), s.min_base_height)
-              if s.placement == "ground" and s.height_joint in names
-              and s.min_base_height is not None else None)
+    height = (
+        (names.index(s.height_joint), s.min_base_height)
+        if s.placement == "ground" and s.height_joint in names and s.min_base_height is not None
+        else None
+    )
     p = spec.reward.max_base_pitch
     pitch = (names.index(s.pitch_joint), p) if p is not None and s.pitch_joint in names else None
     return height, pitch
@@ -65,15 +68,22 @@ class SystemEnv(gym.Env):
 
     metadata = {"render_modes": []}
 
-    def __init__(self, spec: SystemSpec | str | Path, *, max_episode_steps: int | None = None,
-                 init_noise: float | None = None, render_mode: str | None = None):
+    def __init__(
+        self,
+        spec: SystemSpec | str | Path,
+        *,
+        max_episode_steps: int | None = None,
+        init_noise: float | None = None,
+        render_mode: str | None = None,
+    ):
         if render_mode is not None:
             raise GrayboxError(f"render_mode {render_mode!r} is not supported")
         self.system = resolve_spec(spec)
         env = self.system.env
         self.sim = Simulator(self.system)
-        self.reward_fn = Reward(self.system, self.sim.state_names,
-                                Robot.from_urdf(self.system.urdf).model)
+        self.reward_fn = Reward(
+            self.system, self.sim.state_names, Robot.from_urdf(self.system.urdf).model
+        )
         self.max_episode_steps = int(max_episode_steps or env.episode_steps)
         self.init_noise = float(env.init_noise if init_noise is None else init_noise)
         self.u_limit = np.array([a.limit for a in self.system.actuators])
@@ -83,19 +93,29 @@ class SystemEnv(gym.Env):
         s = self.system.sampling
         joints = self.sim.joint_names
         self._v_bound = 10.0 * velocity_span(self.system, joints) + 1e-9
-        self._height = (joints.index(s.height_joint)
-                        if s.placement == "ground" and s.height_joint in joints else None)
+        self._height = (
+            joints.index(s.height_joint)
+            if s.placement == "ground" and s.height_joint in joints
+            else None
+        )
         self._fall = fall_limits(self.system, joints)
         m = self.sim.model
-        self._radius = np.array([
-            float(m.geom_size[g, 0].max()) if (g := np.flatnonzero(
-                m.geom_bodyid == m.body(frame).id)).size else 0.0
-            for frame in self.system.contact_frames])
+        self._radius = np.array(
+            [
+                float(m.geom_size[g, 0].max())
+                if (g := np.flatnonzero(m.geom_bodyid == m.body(frame).id)).size
+                else 0.0
+                for frame in self.system.contact_frames
+            ]
+        )
         self._start = np.zeros(self.sim.nx)
         for joint, value in env.start.items():
             if joint not in joints:
-                raise SpecError(self.system.path, f"env.start.{joint}", "not a joint of the "
-                                f"URDF (joints: {', '.join(joints)})")
+                raise SpecError(
+                    self.system.path,
+                    f"env.start.{joint}",
+                    f"not a joint of the URDF (joints: {', '.join(joints)})",
+                )
             self._start[joints.index(joint)] = value
         self._steps = 0
 
@@ -122,8 +142,10 @@ class SystemEnv(gym.Env):
     def fallen(self, x: np.ndarray) -> bool:
         """Return whether the state x is a fallen one (base too low or pitched too far)."""
         height, pitch = self._fall
-        return bool((height is not None and x[height[0]] < height[1])
-                    or (pitch is not None and abs(x[pitch[0]]) > pitch[1]))
+        return bool(
+            (height is not None and x[height[0]] < height[1])
+            or (pitch is not None and abs(x[pitch[0]]) > pitch[1])
+        )
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):
         """Start an episode; ``options={"state": x}`` starts from a given state instead."""
@@ -143,7 +165,7 @@ class SystemEnv(gym.Env):
         x = self.sim.step(u)
         self._steps += 1
         finite = bool(np.all(np.isfinite(x)))
-        terminated = not finite or bool(np.any(np.abs(x[self.sim.nq:]) > self._v_bound))
+        terminated = not finite or bool(np.any(np.abs(x[self.sim.nq :]) > self._v_bound))
         terminated = terminated or (finite and self.fallen(x))
         reward = float(self.reward_fn(x, u)) if finite else 0.0
         truncated = self._steps >= self.max_episode_steps and not terminated

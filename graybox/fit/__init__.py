@@ -18,10 +18,27 @@ from graybox.fit.evaluate import (
 from graybox.fit.loop import FitWarning, dataset_tensors, fit
 from graybox.fit.trainer import Trainer, TrainState
 
-__all__ = ["fit", "FitConfig", "FitResult", "EpochRecord", "Plateau", "default_fit_config",
-           "FitWarning", "Trainer", "TrainState", "evaluate", "Metrics", "GateMetrics",
-           "ParameterEstimate", "predict",
-           "model_dtype", "model_device", "dataset_tensors", "save_atomic", "load_checkpoint"]
+__all__ = [
+    "fit",
+    "FitConfig",
+    "FitResult",
+    "EpochRecord",
+    "Plateau",
+    "default_fit_config",
+    "FitWarning",
+    "Trainer",
+    "TrainState",
+    "evaluate",
+    "Metrics",
+    "GateMetrics",
+    "ParameterEstimate",
+    "predict",
+    "model_dtype",
+    "model_device",
+    "dataset_tensors",
+    "save_atomic",
+    "load_checkpoint",
+]
 
 
 class _CallableModule(_types.ModuleType):

@@ -116,6 +116,14 @@ def default_fit_config(n_train: int, seed: int, max_steps: int | None = None) ->
     epochs = int(np.clip(20_000 // steps_per_epoch, 200, 2000))
     if max_steps is not None:
         epochs = max(1, max_steps // steps_per_epoch)
-    return FitConfig(epochs=epochs, batch_size=batch, lr=3e-3, theta_lr=1e-2, patience=patience,
-                     lr_schedule=Plateau(0.5, max(10, patience // 3), 1e-5), grad_clip=10.0,
-                     checkpoint_seconds=2.0, seed=seed)
+    return FitConfig(
+        epochs=epochs,
+        batch_size=batch,
+        lr=3e-3,
+        theta_lr=1e-2,
+        patience=patience,
+        lr_schedule=Plateau(0.5, max(10, patience // 3), 1e-5),
+        grad_clip=10.0,
+        checkpoint_seconds=2.0,
+        seed=seed,
+    )

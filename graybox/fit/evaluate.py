@@ -100,8 +100,12 @@ def predict(model: Expert, x: torch.Tensor, u: torch.Tensor, batch_size: int = 4
     dtype, device = model_dtype(model), model_device(model)
     x, u = x.to(device, dtype), u.to(device, dtype)
     try:
-        return torch.cat([model(x[i:i + batch_size], u[i:i + batch_size])
-                          for i in range(0, x.shape[0], batch_size)])
+        return torch.cat(
+            [
+                model(x[i : i + batch_size], u[i : i + batch_size])
+                for i in range(0, x.shape[0], batch_size)
+            ]
+        )
     finally:
         model.train(was_training)
 
@@ -111,9 +115,14 @@ def _rmse(err: torch.Tensor) -> float:
 
 
 @torch.no_grad()
-def evaluate(model: Expert, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tensor,
-             mode: torch.Tensor | None = None,
-             true_params: Mapping[str, float] | None = None) -> Metrics:
+def evaluate(
+    model: Expert,
+    x: torch.Tensor,
+    u: torch.Tensor,
+    x_next: torch.Tensor,
+    mode: torch.Tensor | None = None,
+    true_params: Mapping[str, float] | None = None,
+) -> Metrics:
     """Return the test metrics of ``model`` on (x, u, x_next[, mode]).
 
     Args:
@@ -137,11 +146,15 @@ def evaluate(model: Expert, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tens
     if labels is not None:
         for m in sorted(int(m) for m in labels.unique() if m >= 0):
             per_mode[m], counts[m] = _rmse(err[labels == m]), int((labels == m).sum())
-    return Metrics(rmse=_rmse(err), rmse_normalized=_rmse(unit),
-                   rmse_per_dim=tuple(err.pow(2).mean(0).sqrt().tolist()),
-                   rmse_per_mode=per_mode, count_per_mode=counts,
-                   gate=gate_metrics(model, x, u, labels),
-                   parameters=_parameters(model, true_params))
+    return Metrics(
+        rmse=_rmse(err),
+        rmse_normalized=_rmse(unit),
+        rmse_per_dim=tuple(err.pow(2).mean(0).sqrt().tolist()),
+        rmse_per_mode=per_mode,
+        count_per_mode=counts,
+        gate=gate_metrics(model, x, u, labels),
+        parameters=_parameters(model, true_params),
+    )
 
 
 def gate_metrics(model: Expert, x, u, labels) -> GateMetrics | None:
@@ -167,8 +180,9 @@ def gate_metrics(model: Expert, x, u, labels) -> GateMetrics | None:
             shares[i] = float(g_wb.mean())
             if known is not None and bool((labels == i).any()):
                 per_mode[i] = float(g_wb[labels == i].mean())
-        return GateMetrics(tuple(h.mean(0).tolist()), accuracy, permuted, assignment, shares,
-                           per_mode)
+        return GateMetrics(
+            tuple(h.mean(0).tolist()), accuracy, permuted, assignment, shares, per_mode
+        )
     finally:
         model.train(was_training)
 
@@ -177,8 +191,10 @@ def _matching(pick: torch.Tensor, lab: torch.Tensor, n_experts: int):
     confusion = np.zeros((int(lab.max()) + 1, n_experts))  # (modes, experts)
     np.add.at(confusion, (lab.cpu().numpy(), pick.cpu().numpy()), 1)
     rows, cols = linear_sum_assignment(-confusion)
-    return (float(confusion[rows, cols].sum() / len(lab)),
-            {int(r): int(c) for r, c in zip(rows, cols, strict=True)})
+    return (
+        float(confusion[rows, cols].sum() / len(lab)),
+        {int(r): int(c) for r, c in zip(rows, cols, strict=True)},
+    )
 
 
 def _parameters(model: Expert, true_params: Mapping[str, float] | None) -> dict:

@@ -37,10 +37,16 @@ def dataset_tensors(train) -> tuple[torch.Tensor, ...]:
         raise DataError(f"expected (x, u, x_next[, mode]), got {len(tensors)} tensors")
     x, u, x_next = tensors[:3]
     n = x.shape[0]
-    if (x.ndim != 2 or x_next.shape != x.shape or u.ndim != 2
-            or any(t.shape[0] != n for t in tensors)):
-        raise DataError("inconsistent shapes (x, u, x_next[, mode]): "
-                        + ", ".join(str(tuple(t.shape)) for t in tensors))
+    if (
+        x.ndim != 2
+        or x_next.shape != x.shape
+        or u.ndim != 2
+        or any(t.shape[0] != n for t in tensors)
+    ):
+        raise DataError(
+            "inconsistent shapes (x, u, x_next[, mode]): "
+            + ", ".join(str(tuple(t.shape)) for t in tensors)
+        )
     bad = ~(torch.isfinite(x).all(1) & torch.isfinite(u).all(1) & torch.isfinite(x_next).all(1))
     if bool(bad.any()):
         raise DataError(
@@ -105,14 +111,28 @@ def fit(
     elif progress and reason == "interrupted":
         tqdm.write(message)
     trajectory = {k: np.array(v) for k, v in state.trajectory.items()}
-    return FitResult(history=list(state.history), best_epoch=state.best_epoch,
-                     best_val_loss=state.best_val, initial_val_loss=state.initial_val,
-                     stopped_reason=reason, seconds=elapsed(), theta_trajectory=trajectory,
-                     message=message)
+    return FitResult(
+        history=list(state.history),
+        best_epoch=state.best_epoch,
+        best_val_loss=state.best_val,
+        initial_val_loss=state.initial_val,
+        stopped_reason=reason,
+        seconds=elapsed(),
+        theta_trajectory=trajectory,
+        message=message,
+    )
 
 
-def _train(trainer: Trainer, state: TrainState, config: FitConfig, last: Path | None,
-           elapsed, progress: bool, callback, desc: str) -> tuple[str, int]:
+def _train(
+    trainer: Trainer,
+    state: TrainState,
+    config: FitConfig,
+    last: Path | None,
+    elapsed,
+    progress: bool,
+    callback,
+    desc: str,
+) -> tuple[str, int]:
     """Run epochs until a stop; return the reason ("converged", "max_epochs", "nan",
     "interrupted") and the last epoch written to ``last``."""
     saved = state.epoch
@@ -120,8 +140,14 @@ def _train(trainer: Trainer, state: TrainState, config: FitConfig, last: Path | 
         return "converged", saved
     last_saved = -float("inf")  # the first epoch is always written
     # disable=None: a bar on a terminal, none in logs (a bar per epoch would flood them)
-    bar = tqdm(total=config.epochs, initial=state.epoch, disable=None if progress else True,
-               desc=desc, unit="epoch", leave=False)
+    bar = tqdm(
+        total=config.epochs,
+        initial=state.epoch,
+        disable=None if progress else True,
+        desc=desc,
+        unit="epoch",
+        leave=False,
+    )
     try:
         while state.epoch < config.epochs:
             record = trainer.epoch(state)
@@ -146,8 +172,10 @@ def _train(trainer: Trainer, state: TrainState, config: FitConfig, last: Path | 
 def _message(reason: str, state: TrainState) -> str:
     done, best = state.epoch, state.best_epoch
     if reason == "nan":
-        return (f"fit stopped: non-finite loss or gradient in epoch {done + 1}; restored the "
-                f"weights of epoch {best}. Lower the learning rate or enable grad_clip.")
+        return (
+            f"fit stopped: non-finite loss or gradient in epoch {done + 1}; restored the "
+            f"weights of epoch {best}. Lower the learning rate or enable grad_clip."
+        )
     if reason == "interrupted":
         return f"fit interrupted after {done} epochs; restored the weights of epoch {best}."
     return f"fit {reason} after {done} epochs; best epoch {best} (loss {state.best_val:.4g})."

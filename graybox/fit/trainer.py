@@ -68,8 +68,11 @@ def _optimizer(model: Expert, config: FitConfig) -> torch.optim.Adam:
     params = [p for p in model.parameters() if p.requires_grad]
     groups = [
         {"params": [p for p in params if id(p) not in thetas], "weight_decay": config.weight_decay},
-        {"params": [p for p in params if id(p) in thetas], "weight_decay": 0.0,
-         "lr": config.theta_lr if config.theta_lr is not None else config.lr},
+        {
+            "params": [p for p in params if id(p) in thetas],
+            "weight_decay": 0.0,
+            "lr": config.theta_lr if config.theta_lr is not None else config.lr,
+        },
     ]
     return torch.optim.Adam([g for g in groups if g["params"]], lr=config.lr)
 
@@ -99,9 +102,16 @@ class Trainer:
         self.monitor_idx = perm[:n_val].to(device) if n_val else self.train_idx
         self.optimizer = _optimizer(model, config)
         plateau = config.lr_schedule
-        self.scheduler = (torch.optim.lr_scheduler.ReduceLROnPlateau(
-            self.optimizer, factor=plateau.factor, patience=plateau.patience,
-            min_lr=plateau.min_lr) if plateau is not None else None)
+        self.scheduler = (
+            torch.optim.lr_scheduler.ReduceLROnPlateau(
+                self.optimizer,
+                factor=plateau.factor,
+                patience=plateau.patience,
+                min_lr=plateau.min_lr,
+            )
+            if plateau is not None
+            else None
+        )
         self.white_boxes = model.white_boxes()
 
     def _batch(self, idx: torch.Tensor) -> tuple:
@@ -123,17 +133,20 @@ class Trainer:
     def start(self) -> TrainState:
         """Return the state before any epoch (the initial monitored loss and weights)."""
         initial, _ = self.monitor()
-        return TrainState(best_val=initial, initial_val=initial,
-                          trajectory={k: [wb.physical().tolist()]
-                                      for k, wb in self.white_boxes.items()},
-                          best_weights=_snapshot(self.model))
+        return TrainState(
+            best_val=initial,
+            initial_val=initial,
+            trajectory={k: [wb.physical().tolist()] for k, wb in self.white_boxes.items()},
+            best_weights=_snapshot(self.model),
+        )
 
     def train_epoch(self) -> float | None:
         """Run one pass of minibatch updates; return the mean training loss, None if a loss or
         gradient was not finite (the epoch then stops where it was)."""
         self.model.train()
-        order = self.train_idx[torch.randperm(len(self.train_idx), generator=self.generator)
-                               .to(self.train_idx.device)]
+        order = self.train_idx[
+            torch.randperm(len(self.train_idx), generator=self.generator).to(self.train_idx.device)
+        ]
         total = 0.0
         for idx in order.split(self.config.batch_size):
             self.optimizer.zero_grad(set_to_none=True)
@@ -142,8 +155,9 @@ class Trainer:
                 return None
             value.backward()
             if self.config.grad_clip is not None:
-                norm = torch.nn.utils.clip_grad_norm_(self.model.parameters(),
-                                                      self.config.grad_clip)
+                norm = torch.nn.utils.clip_grad_norm_(
+                    self.model.parameters(), self.config.grad_clip
+                )
                 if not torch.isfinite(norm):
                     return None
             self.optimizer.step()
@@ -159,8 +173,14 @@ class Trainer:
         if not np.isfinite(val_loss):
             return None
         state.epoch += 1
-        record = EpochRecord(state.epoch, train_loss, val_loss, val_rmse,
-                             self.optimizer.param_groups[0]["lr"], time.perf_counter() - t0)
+        record = EpochRecord(
+            state.epoch,
+            train_loss,
+            val_loss,
+            val_rmse,
+            self.optimizer.param_groups[0]["lr"],
+            time.perf_counter() - t0,
+        )
         state.history.append(record)
         for k, wb in self.white_boxes.items():
             state.trajectory[k].append(wb.physical().tolist())
@@ -181,14 +201,20 @@ class Trainer:
         """Write the resume point (model, optimizer, schedule, RNG and ``state``) atomically;
         ``seconds`` is the fit's wall time so far, all calls included."""
         payload = {
-            "format": CHECKPOINT_FORMAT, "model": self.model.state_dict(),
+            "format": CHECKPOINT_FORMAT,
+            "model": self.model.state_dict(),
             "optimizer": self.optimizer.state_dict(),
             "scheduler": self.scheduler.state_dict() if self.scheduler is not None else None,
-            "generator": self.generator.get_state(), "config": dataclasses.asdict(self.config),
-            "epoch": state.epoch, "history": [dataclasses.asdict(r) for r in state.history],
-            "trajectory": state.trajectory, "best_val": state.best_val,
-            "best_epoch": state.best_epoch, "bad_epochs": state.bad_epochs,
-            "initial_val": state.initial_val, "best_state": state.best_weights,
+            "generator": self.generator.get_state(),
+            "config": dataclasses.asdict(self.config),
+            "epoch": state.epoch,
+            "history": [dataclasses.asdict(r) for r in state.history],
+            "trajectory": state.trajectory,
+            "best_val": state.best_val,
+            "best_epoch": state.best_epoch,
+            "bad_epochs": state.bad_epochs,
+            "initial_val": state.initial_val,
+            "best_state": state.best_weights,
             "seconds": seconds,
         }
         save_atomic(payload, path)
@@ -202,8 +228,13 @@ class Trainer:
             self.scheduler.load_state_dict(saved["scheduler"])
         self.generator.set_state(saved["generator"])
         return TrainState(
-            best_val=saved["best_val"], initial_val=saved["initial_val"],
-            trajectory=saved["trajectory"], best_weights=saved["best_state"],
-            epoch=saved["epoch"], history=[EpochRecord(**r) for r in saved["history"]],
-            best_epoch=saved["best_epoch"], bad_epochs=saved["bad_epochs"],
-            seconds=float(saved.get("seconds", 0.0)))
+            best_val=saved["best_val"],
+            initial_val=saved["initial_val"],
+            trajectory=saved["trajectory"],
+            best_weights=saved["best_state"],
+            epoch=saved["epoch"],
+            history=[EpochRecord(**r) for r in saved["history"]],
+            best_epoch=saved["best_epoch"],
+            bad_epochs=saved["bad_epochs"],
+            seconds=float(saved.get("seconds", 0.0)),
+        )

@@ -7,6 +7,7 @@ normalizer)`` builds one. The paper's four kinds register here, one module each.
 # Each module registers its kind; the import order is the kinds' order in reports and CLIs.
 # isort: off
 from graybox.kinds import nmoe, bb, mbb, mwb  # noqa: F401
+
 # isort: on
 from graybox.kinds.assemble import Assembly, assemble
 from graybox.kinds.context import BuildContext, FitInterrupted, WarmStart
@@ -24,6 +25,23 @@ from graybox.kinds.registry import (
 )
 from graybox.kinds.white_box import WhiteBox, spec_parameters, spec_robot
 
-__all__ = ["Assembly", "BuildContext", "FitInterrupted", "ModelKind", "WarmStart", "WhiteBox",
-           "assemble", "check_kinds", "default_kinds", "fit_order", "get", "kind_options",
-           "names", "register", "registered", "spec_parameters", "spec_robot", "unregister"]
+__all__ = [
+    "Assembly",
+    "BuildContext",
+    "FitInterrupted",
+    "ModelKind",
+    "WarmStart",
+    "WhiteBox",
+    "assemble",
+    "check_kinds",
+    "default_kinds",
+    "fit_order",
+    "get",
+    "kind_options",
+    "names",
+    "register",
+    "registered",
+    "spec_parameters",
+    "spec_robot",
+    "unregister",
+]

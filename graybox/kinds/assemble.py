@@ -30,11 +30,17 @@ class Assembly:
             ``parameters.initial_error``; 0: the URDF's values, e.g. a user's own robot).
     """
 
-    def __init__(self, spec: SystemSpec, backend: str = "c", seed: int = 0,
-                 initial_error: float | None = None):
+    def __init__(
+        self,
+        spec: SystemSpec,
+        backend: str = "c",
+        seed: int = 0,
+        initial_error: float | None = None,
+    ):
         self.spec, self.backend, self.seed = spec, backend, seed
-        self.initial_error = (spec.parameters.initial_error if initial_error is None
-                              else initial_error)
+        self.initial_error = (
+            spec.parameters.initial_error if initial_error is None else initial_error
+        )
         self.gate_hidden = check_networks(spec)
 
     @cached_property
@@ -50,24 +56,45 @@ class Assembly:
     def white(self) -> WhiteBox:
         """The spec's white box (compiled on first use), theta0 drawn with the seed."""
         white = WhiteBox.build(self.spec, self.robot, self.backend)
-        white.theta0 = perturbed_theta(white.params, self.initial_error,
-                                       torch.Generator().manual_seed(self.seed))
+        white.theta0 = perturbed_theta(
+            white.params, self.initial_error, torch.Generator().manual_seed(self.seed)
+        )
         return white
 
     def build(self, kind: str, normalizer: Normalizer) -> Expert:
         """Return an untrained model of ``kind`` normalized by ``normalizer``."""
         k = registry.get(kind)
-        ctx = BuildContext(self.spec, normalizer, self.seed, kind_options(self.spec, kind),
-                           self.gate_hidden, self.white if k.uses_white_box else None)
+        ctx = BuildContext(
+            self.spec,
+            normalizer,
+            self.seed,
+            kind_options(self.spec, kind),
+            self.gate_hidden,
+            self.white if k.uses_white_box else None,
+        )
         return k.build(ctx)
 
-    def warm_start(self, kind: str, model: Expert, normalizer: Normalizer, train: tuple,
-                   config: FitConfig, fitted: dict | None = None,
-                   fit_seconds: dict | None = None, progress: bool = False) -> WarmStart:
+    def warm_start(
+        self,
+        kind: str,
+        model: Expert,
+        normalizer: Normalizer,
+        train: tuple,
+        config: FitConfig,
+        fitted: dict | None = None,
+        fit_seconds: dict | None = None,
+        progress: bool = False,
+    ) -> WarmStart:
         """Run ``kind``'s warm start on ``model``; return the context with ``seconds`` set to
         the reused fits' time (0 without a warm start)."""
-        ws = WarmStart(lambda other: self.build(other, normalizer), train, config,
-                       dict(fitted or {}), dict(fit_seconds or {}), progress)
+        ws = WarmStart(
+            lambda other: self.build(other, normalizer),
+            train,
+            config,
+            dict(fitted or {}),
+            dict(fit_seconds or {}),
+            progress,
+        )
         hook = registry.get(kind).warm_start
         ws.seconds = hook(model, ws) if hook is not None else 0.0
         return ws
@@ -79,12 +106,13 @@ class Assembly:
         custom = registry.get(kind).train
         if custom is not None:
             return custom(model, ws)
-        return fit(model, ws.train, ws.config, progress=ws.progress, desc=f"fit {kind}",
-                   **fit_kwargs)
+        return fit(
+            model, ws.train, ws.config, progress=ws.progress, desc=f"fit {kind}", **fit_kwargs
+        )
 
 
-def assemble(spec: SystemSpec, backend: str = "c", seed: int = 0, *,
-             initial_error: float | None = None) -> Assembly:
+def assemble(
+    spec: SystemSpec, backend: str = "c", seed: int = 0, *, initial_error: float | None = None
+) -> Assembly:
     """Return the :class:`Assembly` of ``spec`` (see there)."""
     return Assembly(spec, backend, seed, initial_error)
-

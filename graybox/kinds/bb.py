@@ -10,9 +10,18 @@ from graybox.nn.expert import Expert
 
 def build(ctx: BuildContext) -> Expert:
     """Return an untrained MLP of the spec's BB sizes."""
-    return builders.bb(ctx.nx, ctx.nu, ctx.normalizer, ctx.options["hidden"],
-                       seed=ctx.seed).double()
+    return builders.bb(
+        ctx.nx, ctx.nu, ctx.normalizer, ctx.options["hidden"], seed=ctx.seed
+    ).double()
 
 
-KIND = register(ModelKind(name="bb", label="BB", uses_white_box=False, build=build,
-                          options={"hidden": (256, 256)}, color="C0"))
+KIND = register(
+    ModelKind(
+        name="bb",
+        label="BB",
+        uses_white_box=False,
+        build=build,
+        options={"hidden": (256, 256)},
+        color="C0",
+    )
+)

@@ -10,9 +10,24 @@ from graybox.nn.expert import Expert
 
 def build(ctx: BuildContext) -> Expert:
     """Return an untrained competitive mixture of one MLP per spec mode."""
-    return builders.mbb(len(ctx.spec.modes), ctx.nx, ctx.nu, ctx.normalizer,
-                        ctx.options["hidden"], ctx.gate_hidden, seed=ctx.seed).double()
+    return builders.mbb(
+        len(ctx.spec.modes),
+        ctx.nx,
+        ctx.nu,
+        ctx.normalizer,
+        ctx.options["hidden"],
+        ctx.gate_hidden,
+        seed=ctx.seed,
+    ).double()
 
 
-KIND = register(ModelKind(name="mbb", label="MBB", uses_white_box=False, build=build,
-                          options={"hidden": (128,)}, color="C1"))
+KIND = register(
+    ModelKind(
+        name="mbb",
+        label="MBB",
+        uses_white_box=False,
+        build=build,
+        options={"hidden": (128,)},
+        color="C1",
+    )
+)

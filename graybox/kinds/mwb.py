@@ -10,9 +10,9 @@ from graybox.nn.expert import Expert
 
 def build(ctx: BuildContext) -> Expert:
     """Return an untrained competitive mixture of the spec's white-box experts."""
-    return builders.mwb(ctx.white.experts(), ctx.nx, ctx.nu, ctx.normalizer, ctx.gate_hidden,
-                        seed=ctx.seed).double()
+    return builders.mwb(
+        ctx.white.experts(), ctx.nx, ctx.nu, ctx.normalizer, ctx.gate_hidden, seed=ctx.seed
+    ).double()
 
 
-KIND = register(ModelKind(name="mwb", label="MWB", uses_white_box=True, build=build,
-                          color="C2"))
+KIND = register(ModelKind(name="mwb", label="MWB", uses_white_box=True, build=build, color="C2"))

@@ -18,9 +18,16 @@ WHITE_BOX_PRIOR: float | None = 0.9
 
 def build(ctx: BuildContext) -> Expert:
     """Return an untrained NMOE over the spec's modes."""
-    return builders.nmoe(ctx.white.experts(), ctx.nx, ctx.nu, ctx.normalizer,
-                         ctx.options["hidden"], ctx.gate_hidden, seed=ctx.seed,
-                         white_box_prior=WHITE_BOX_PRIOR).double()
+    return builders.nmoe(
+        ctx.white.experts(),
+        ctx.nx,
+        ctx.nu,
+        ctx.normalizer,
+        ctx.options["hidden"],
+        ctx.gate_hidden,
+        seed=ctx.seed,
+        white_box_prior=WHITE_BOX_PRIOR,
+    ).double()
 
 
 def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
@@ -44,6 +51,15 @@ def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
     return seconds
 
 
-KIND = register(ModelKind(
-    name="nmoe", label="NMOE", uses_white_box=True, build=build, options={"hidden": (32,)},
-    warm_start=warm_start_from_mwb, reuses=("mwb",), color="C3"))
+KIND = register(
+    ModelKind(
+        name="nmoe",
+        label="NMOE",
+        uses_white_box=True,
+        build=build,
+        options={"hidden": (32,)},
+        warm_start=warm_start_from_mwb,
+        reuses=("mwb",),
+        color="C3",
+    )
+)

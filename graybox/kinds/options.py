@@ -32,16 +32,17 @@ def kind_options(spec: SystemSpec, name: str) -> Mapping[str, Any]:
 def _checked(spec: SystemSpec, where: str, default: Any, value: Any) -> Any:
     if isinstance(default, tuple):  # layer widths
         if not isinstance(value, tuple) or not all(
-                isinstance(v, int) and not isinstance(v, bool) and v >= 1 for v in value):
-            raise SpecError(spec.path, where, f"expected an array of layer widths >= 1, "
-                            f"got {value!r}")
+            isinstance(v, int) and not isinstance(v, bool) and v >= 1 for v in value
+        ):
+            raise SpecError(
+                spec.path, where, f"expected an array of layer widths >= 1, got {value!r}"
+            )
         return value
-    if isinstance(default, bool) != isinstance(value, bool) or not isinstance(
-            value, type(default)):
-        if not (isinstance(default, float) and isinstance(value, int)
-                and not isinstance(value, bool)):
-            raise SpecError(spec.path, where, f"expected {type(default).__name__}, got "
-                            f"{value!r}")
+    if isinstance(default, bool) != isinstance(value, bool) or not isinstance(value, type(default)):
+        if not (
+            isinstance(default, float) and isinstance(value, int) and not isinstance(value, bool)
+        ):
+            raise SpecError(spec.path, where, f"expected {type(default).__name__}, got {value!r}")
         value = float(value)
     return value
 
@@ -52,12 +53,22 @@ def check_networks(spec: SystemSpec) -> int:
     net = spec.networks
     for name in net.kinds:
         if name not in registry.names():
-            raise SpecError(spec.path, f"networks.{name}", "not a model kind (kinds: "
-                            f"{', '.join(registry.names())})")
+            raise SpecError(
+                spec.path,
+                f"networks.{name}",
+                f"not a model kind (kinds: {', '.join(registry.names())})",
+            )
     if net.activation != "elu":
-        raise SpecError(spec.path, "networks.activation", f"{net.activation!r} is not "
-                        "supported; the paper's networks use 'elu'")
+        raise SpecError(
+            spec.path,
+            "networks.activation",
+            f"{net.activation!r} is not supported; the paper's networks use 'elu'",
+        )
     if len(net.gate_hidden) > 1:
-        raise SpecError(spec.path, "networks.gate_hidden", f"has {len(net.gate_hidden)} "
-                        "layers; gates have one hidden layer (the paper's FC(16, softmax))")
+        raise SpecError(
+            spec.path,
+            "networks.gate_hidden",
+            f"has {len(net.gate_hidden)} "
+            "layers; gates have one hidden layer (the paper's FC(16, softmax))",
+        )
     return net.gate_hidden[0] if net.gate_hidden else 0

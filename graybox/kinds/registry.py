@@ -109,8 +109,9 @@ def check_kinds(kinds: Sequence[str], spec: SystemSpec | None = None) -> tuple[s
         raise GrayboxError(f"no model kinds given; kinds: {', '.join(_KINDS)}")
     unknown = [k for k in kinds if k not in _KINDS]
     if unknown:
-        raise GrayboxError(f"unknown model kind(s) {', '.join(unknown)}; kinds: "
-                           f"{', '.join(_KINDS)}")
+        raise GrayboxError(
+            f"unknown model kind(s) {', '.join(unknown)}; kinds: {', '.join(_KINDS)}"
+        )
     if spec is not None:
         for k in kinds:
             reason = _KINDS[k].applies(spec)
@@ -121,8 +122,9 @@ def check_kinds(kinds: Sequence[str], spec: SystemSpec | None = None) -> tuple[s
 
 def default_kinds(spec: SystemSpec | None = None) -> tuple[str, ...]:
     """Return the kinds fitted when none are named: the default ones that can model ``spec``."""
-    return tuple(k.name for k in _KINDS.values()
-                 if k.default and (spec is None or k.applies(spec) is None))
+    return tuple(
+        k.name for k in _KINDS.values() if k.default and (spec is None or k.applies(spec) is None)
+    )
 
 
 def fit_order(kinds: Sequence[str]) -> tuple[str, ...]:

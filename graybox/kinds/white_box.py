@@ -53,9 +53,12 @@ def spec_parameters(spec: SystemSpec, robot: Robot) -> ParameterSet:
 def _wall(spec: SystemSpec, params: ParameterSet) -> CompliantContact:
     wall = spec.wall
     return CompliantContact(
-        wall.frame, tuple(wall.normal), wall.offset,
+        wall.frame,
+        tuple(wall.normal),
+        wall.offset,
         WALL_STIFFNESS if WALL_STIFFNESS in params.names else wall.stiffness,
-        WALL_DAMPING if WALL_DAMPING in params.names else wall.damping)
+        WALL_DAMPING if WALL_DAMPING in params.names else wall.damping,
+    )
 
 
 def mode_steps(spec: SystemSpec, robot: Robot, params: ParameterSet) -> tuple[cs.Function, ...]:
@@ -66,8 +69,15 @@ def mode_steps(spec: SystemSpec, robot: Robot, params: ParameterSet) -> tuple[cs
             kwargs = {"contact": (), "compliant": [_wall(spec, params)]}
         else:
             kwargs = {"contact": tuple(mode.contacts)}
-        steps.append(robot.step(spec.simulation.dt, spec.actuated_joints, params=params,
-                                name=_identifier(f"{spec.name}_{mode.name}"), **kwargs))
+        steps.append(
+            robot.step(
+                spec.simulation.dt,
+                spec.actuated_joints,
+                params=params,
+                name=_identifier(f"{spec.name}_{mode.name}"),
+                **kwargs,
+            )
+        )
     return tuple(steps)
 
 
@@ -91,8 +101,9 @@ class WhiteBox:
     _combined: object = field(default=None, repr=False)
 
     @classmethod
-    def build(cls, spec: SystemSpec, robot: Robot, backend: str,
-              theta0: torch.Tensor | None = None) -> WhiteBox:
+    def build(
+        cls, spec: SystemSpec, robot: Robot, backend: str, theta0: torch.Tensor | None = None
+    ) -> WhiteBox:
         """Return the spec's white box with ops of ``backend``; theta0 defaults to nominal."""
         params = spec_parameters(spec, robot)
         steps = mode_steps(spec, robot, params)

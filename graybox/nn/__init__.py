@@ -17,8 +17,24 @@ from graybox.nn.normalizer import Normalizer
 from graybox.nn.white_box import WhiteBoxExpert, perturbed_theta
 
 __all__ = [
-    "Expert", "WhiteBoxExpert", "MLPExpert", "Gate", "Mixture", "CooperativeMixture",
-    "CompetitiveMixture", "FusedNMOE", "FusionParts", "Normalizer", "perturbed_theta", "nmoe",
-    "bb", "mbb", "mwb", "seeded", "mse_loss", "competitive_loss", "gate_label_loss",
+    "Expert",
+    "WhiteBoxExpert",
+    "MLPExpert",
+    "Gate",
+    "Mixture",
+    "CooperativeMixture",
+    "CompetitiveMixture",
+    "FusedNMOE",
+    "FusionParts",
+    "Normalizer",
+    "perturbed_theta",
+    "nmoe",
+    "bb",
+    "mbb",
+    "mwb",
+    "seeded",
+    "mse_loss",
+    "competitive_loss",
+    "gate_label_loss",
     "target_scale",
 ]

@@ -39,16 +39,25 @@ def _check(white_boxes: Sequence[WhiteBoxExpert], nx: int, nu: int, normalizer: 
         raise GrayboxError("need at least one white-box expert (one per contact mode)")
     for i, wb in enumerate(white_boxes):
         if (wb.nx, wb.nu) != (nx, nu):
-            raise GrayboxError(f"white-box {i} has (nx, nu) = ({wb.nx}, {wb.nu}), "
-                               f"expected ({nx}, {nu})")
+            raise GrayboxError(
+                f"white-box {i} has (nx, nu) = ({wb.nx}, {wb.nu}), expected ({nx}, {nu})"
+            )
     if (normalizer.nx, normalizer.nu) != (nx, nu):
-        raise GrayboxError(f"normalizer has (nx, nu) = ({normalizer.nx}, {normalizer.nu}), "
-                           f"expected ({nx}, {nu})")
+        raise GrayboxError(
+            f"normalizer has (nx, nu) = ({normalizer.nx}, {normalizer.nu}), expected ({nx}, {nu})"
+        )
 
 
-def nmoe(white_boxes: Sequence[WhiteBoxExpert], nx: int, nu: int, normalizer: Normalizer,
-         mlp_hidden: Sequence[int] = (32,), gate_hidden: int = 16,
-         seed: int | None = None, white_box_prior: float | None = None) -> CompetitiveMixture:
+def nmoe(
+    white_boxes: Sequence[WhiteBoxExpert],
+    nx: int,
+    nu: int,
+    normalizer: Normalizer,
+    mlp_hidden: Sequence[int] = (32,),
+    gate_hidden: int = 16,
+    seed: int | None = None,
+    white_box_prior: float | None = None,
+) -> CompetitiveMixture:
     """Return the NMOE: competitive over modes of cooperative(MLP, white-box) (paper sec. 3).
 
     Args:
@@ -65,21 +74,33 @@ def nmoe(white_boxes: Sequence[WhiteBoxExpert], nx: int, nu: int, normalizer: No
     norm = copy.deepcopy(normalizer)
     prior = None if white_box_prior is None else [1.0 - white_box_prior, white_box_prior]
     with seeded(seed):
-        modes = [CooperativeMixture([MLPExpert(nx, nu, mlp_hidden, normalizer=norm), wb],
-                                    Gate(nx + nu, 2, gate_hidden, norm, prior=prior))
-                 for wb in white_boxes]
+        modes = [
+            CooperativeMixture(
+                [MLPExpert(nx, nu, mlp_hidden, normalizer=norm), wb],
+                Gate(nx + nu, 2, gate_hidden, norm, prior=prior),
+            )
+            for wb in white_boxes
+        ]
         return CompetitiveMixture(modes, Gate(nx + nu, len(modes), gate_hidden, norm))
 
 
-def bb(nx: int, nu: int, normalizer: Normalizer, hidden: Sequence[int] = (32,),
-       seed: int | None = None) -> MLPExpert:
+def bb(
+    nx: int, nu: int, normalizer: Normalizer, hidden: Sequence[int] = (32,), seed: int | None = None
+) -> MLPExpert:
     """Return the BB baseline: a single MLP expert."""
     with seeded(seed):
         return MLPExpert(nx, nu, hidden, normalizer=copy.deepcopy(normalizer))
 
 
-def mbb(n_modes: int, nx: int, nu: int, normalizer: Normalizer, hidden: Sequence[int] = (32,),
-        gate_hidden: int = 16, seed: int | None = None) -> CompetitiveMixture:
+def mbb(
+    n_modes: int,
+    nx: int,
+    nu: int,
+    normalizer: Normalizer,
+    hidden: Sequence[int] = (32,),
+    gate_hidden: int = 16,
+    seed: int | None = None,
+) -> CompetitiveMixture:
     """Return the MBB baseline: a competitive mixture of ``n_modes`` MLP experts."""
     if n_modes < 1:
         raise GrayboxError(f"n_modes must be >= 1, got {n_modes}")
@@ -89,11 +110,18 @@ def mbb(n_modes: int, nx: int, nu: int, normalizer: Normalizer, hidden: Sequence
         return CompetitiveMixture(experts, Gate(nx + nu, n_modes, gate_hidden, norm))
 
 
-def mwb(white_boxes: Sequence[WhiteBoxExpert], nx: int, nu: int, normalizer: Normalizer,
-        gate_hidden: int = 16, seed: int | None = None) -> CompetitiveMixture:
+def mwb(
+    white_boxes: Sequence[WhiteBoxExpert],
+    nx: int,
+    nu: int,
+    normalizer: Normalizer,
+    gate_hidden: int = 16,
+    seed: int | None = None,
+) -> CompetitiveMixture:
     """Return the MWB baseline: a competitive mixture of the white-box experts."""
     _check(white_boxes, nx, nu, normalizer)
     norm = copy.deepcopy(normalizer)
     with seeded(seed):
-        return CompetitiveMixture(list(white_boxes), Gate(nx + nu, len(white_boxes),
-                                                          gate_hidden, norm))
+        return CompetitiveMixture(
+            list(white_boxes), Gate(nx + nu, len(white_boxes), gate_hidden, norm)
+        )

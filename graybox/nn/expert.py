@@ -47,9 +47,15 @@ class Expert(nn.Module, metaclass=abc.ABCMeta):
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return x_next, shape (B, nx)."""
 
-    def loss(self, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tensor,
-             mode: torch.Tensor | None = None, label_weight: float = 0.0,
-             scale: torch.Tensor | None = None) -> torch.Tensor:
+    def loss(
+        self,
+        x: torch.Tensor,
+        u: torch.Tensor,
+        x_next: torch.Tensor,
+        mode: torch.Tensor | None = None,
+        label_weight: float = 0.0,
+        scale: torch.Tensor | None = None,
+    ) -> torch.Tensor:
         """Return the training objective on a batch: mean_b ||(y_b - f(x_b, u_b)) / scale||^2.
 
         Args:
@@ -93,11 +99,17 @@ class Expert(nn.Module, metaclass=abc.ABCMeta):
     def white_boxes(self) -> dict[str, Expert]:
         """Return the white-box experts inside this model by module path ("white_box" for
         the model itself)."""
-        return {name or "white_box": m for name, m in self.named_modules()
-                if isinstance(m, Expert) and m.is_white_box()}
+        return {
+            name or "white_box": m
+            for name, m in self.named_modules()
+            if isinstance(m, Expert) and m.is_white_box()
+        }
 
     def check_inputs(self, x: torch.Tensor, u: torch.Tensor) -> None:
         """Raise ShapeError unless x is (B, nx) and u is (B, nu)."""
         if x.ndim != 2 or x.shape[1] != self.nx or u.ndim != 2 or u.shape != (x.shape[0], self.nu):
-            raise ShapeError(f"{type(self).__name__}: (x, u)", f"(B, {self.nx}), (B, {self.nu})",
-                             f"{tuple(x.shape)}, {tuple(u.shape)}")
+            raise ShapeError(
+                f"{type(self).__name__}: (x, u)",
+                f"(B, {self.nx}), (B, {self.nu})",
+                f"{tuple(x.shape)}, {tuple(u.shape)}",
+            )

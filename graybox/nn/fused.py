@@ -120,8 +120,11 @@ class FusedNMOE:
         g = torch.softmax(_apply(self.gates, z), dim=-1)  # (M, B, 2): [black, white]
         uu = u.to(x.dtype)
         if self.bank is not None:  # all modes in one op: (B, M, nx) -> (M, B, nx)
-            white = self.bank.op(x, uu, self.white[0][1].to(x.dtype)).reshape(
-                x.shape[0], self.n_modes, -1).transpose(0, 1)
+            white = (
+                self.bank.op(x, uu, self.white[0][1].to(x.dtype))
+                .reshape(x.shape[0], self.n_modes, -1)
+                .transpose(0, 1)
+            )
         else:
             white = torch.stack([op(x, uu, theta.to(x.dtype)) for op, theta in self.white])
         o = g[..., :1] * black + g[..., 1:] * white

@@ -28,17 +28,25 @@ class Gate(nn.Module):
             with bias log(prior) and weights scaled by 0.1, so h(x) ~ prior everywhere at first.
     """
 
-    def __init__(self, n_in: int, n_experts: int, hidden: int = 16,
-                 normalizer: Normalizer | None = None, prior=None):
+    def __init__(
+        self,
+        n_in: int,
+        n_experts: int,
+        hidden: int = 16,
+        normalizer: Normalizer | None = None,
+        prior=None,
+    ):
         super().__init__()
         if normalizer is not None and normalizer.nx + normalizer.nu != n_in:
-            raise ShapeError("Gate: normalizer nx + nu", str(n_in),
-                             str(normalizer.nx + normalizer.nu))
+            raise ShapeError(
+                "Gate: normalizer nx + nu", str(n_in), str(normalizer.nx + normalizer.nu)
+            )
         self.n_in, self.n_experts = n_in, n_experts
         self.normalizer = normalizer
         if hidden:
-            self.net = nn.Sequential(nn.Linear(n_in, hidden), nn.ELU(),
-                                     nn.Linear(hidden, n_experts))
+            self.net = nn.Sequential(
+                nn.Linear(n_in, hidden), nn.ELU(), nn.Linear(hidden, n_experts)
+            )
         else:
             self.net = nn.Sequential(nn.Linear(n_in, n_experts))
         if prior is not None:

@@ -36,8 +36,13 @@ def _unit_error(pred: torch.Tensor, x_next: torch.Tensor, scale: torch.Tensor | 
     return err if scale is None else err / scale.to(err.dtype)
 
 
-def mse_loss(model: Expert, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tensor,
-             scale: torch.Tensor | None = None) -> torch.Tensor:
+def mse_loss(
+    model: Expert,
+    x: torch.Tensor,
+    u: torch.Tensor,
+    x_next: torch.Tensor,
+    scale: torch.Tensor | None = None,
+) -> torch.Tensor:
     """Return mean_b ||(y_b - f(x_b, u_b)) / scale||^2 (the BB objective; cooperative too).
 
     Args:
@@ -47,9 +52,14 @@ def mse_loss(model: Expert, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tens
     return _unit_error(model(x, u), x_next, scale).pow(2).sum(-1).mean()
 
 
-def competitive_loss(model: CompetitiveMixture, x: torch.Tensor, u: torch.Tensor,
-                     x_next: torch.Tensor, scale: torch.Tensor | None = None,
-                     h: torch.Tensor | None = None) -> torch.Tensor:
+def competitive_loss(
+    model: CompetitiveMixture,
+    x: torch.Tensor,
+    u: torch.Tensor,
+    x_next: torch.Tensor,
+    scale: torch.Tensor | None = None,
+    h: torch.Tensor | None = None,
+) -> torch.Tensor:
     """Return mean_b (1/M) sum_i h_i(x_b) ||(y_b - o_i(x_b)) / scale||^2 (paper's loss).
 
     Each o_i is the i-th expert's whole prediction (the cooperative sum inside it for an NMOE).

@@ -38,9 +38,11 @@ class Mixture(Expert):
         if len(sizes) != 1:
             raise GrayboxError(f"{type(self).__name__}: experts disagree on (nx, nu): {sizes}")
         if gate.n_experts != len(experts):
-            raise GrayboxError(f"{type(self).__name__}: gate has {gate.n_experts} outputs for "
-                               f"{len(experts)} experts")
-        (self.nx, self.nu), = sizes
+            raise GrayboxError(
+                f"{type(self).__name__}: gate has {gate.n_experts} outputs for "
+                f"{len(experts)} experts"
+            )
+        ((self.nx, self.nu),) = sizes
         self.experts = nn.ModuleList(experts)
         self.gate = gate
 
@@ -77,8 +79,9 @@ class CooperativeMixture(Mixture):
         black, white = (e.fusion_parts() for e in self.experts)
         if black is None or white is None or black.mlp is None or white.white is None:
             return None
-        return FusionParts(normalizer=black.normalizer, mlp=black.mlp, gate=self.gate,
-                           white=white.white)
+        return FusionParts(
+            normalizer=black.normalizer, mlp=black.mlp, gate=self.gate, white=white.white
+        )
 
     def white_box_share(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor | None:
         """Return the summed responsibility of the white-box experts (B,), None if it has none."""

@@ -13,8 +13,9 @@ from graybox.nn.fused import FusionParts
 from graybox.nn.normalizer import Normalizer
 
 
-def perceptron(n_in: int, n_out: int, hidden: Sequence[int],
-               activation: type[nn.Module] = nn.ELU) -> nn.Sequential:
+def perceptron(
+    n_in: int, n_out: int, hidden: Sequence[int], activation: type[nn.Module] = nn.ELU
+) -> nn.Sequential:
     """Return Linear -> activation -> ... -> Linear (no activation on the output layer)."""
     layers: list[nn.Module] = []
     for width in hidden:
@@ -43,13 +44,22 @@ class MLPExpert(Expert):
             so one Normalizer can serve every expert and gate of a model).
     """
 
-    def __init__(self, nx: int, nu: int, hidden: Sequence[int] = (32,),
-                 activation: type[nn.Module] = nn.ELU, normalizer: Normalizer | None = None):
+    def __init__(
+        self,
+        nx: int,
+        nu: int,
+        hidden: Sequence[int] = (32,),
+        activation: type[nn.Module] = nn.ELU,
+        normalizer: Normalizer | None = None,
+    ):
         super().__init__()
         normalizer = normalizer if normalizer is not None else Normalizer(nx, nu)
         if (normalizer.nx, normalizer.nu) != (nx, nu):
-            raise ShapeError("MLPExpert: normalizer (nx, nu)", f"({nx}, {nu})",
-                             f"({normalizer.nx}, {normalizer.nu})")
+            raise ShapeError(
+                "MLPExpert: normalizer (nx, nu)",
+                f"({nx}, {nu})",
+                f"({normalizer.nx}, {normalizer.nu})",
+            )
         self.nx, self.nu = nx, nu
         self.normalizer = normalizer
         self.mlp = perceptron(nx + nu, nx, tuple(hidden), activation)

@@ -30,8 +30,9 @@ class Normalizer(nn.Module):
             self.register_buffer(f"{name}_std", torch.ones(n))
 
     @classmethod
-    def fit(cls, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tensor,
-            min_std: float = 1e-6) -> Normalizer:
+    def fit(
+        cls, x: torch.Tensor, u: torch.Tensor, x_next: torch.Tensor, min_std: float = 1e-6
+    ) -> Normalizer:
         """Return a Normalizer with the statistics of a training set.
 
         Args:
@@ -42,8 +43,11 @@ class Normalizer(nn.Module):
                 joint that never moves) does not divide by zero.
         """
         if x.ndim != 2 or u.ndim != 2 or x_next.shape != x.shape or u.shape[0] != x.shape[0]:
-            raise ShapeError("Normalizer.fit: (x, u, x_next)", "(N, nx), (N, nu), (N, nx)",
-                             f"{tuple(x.shape)}, {tuple(u.shape)}, {tuple(x_next.shape)}")
+            raise ShapeError(
+                "Normalizer.fit: (x, u, x_next)",
+                "(N, nx), (N, nu), (N, nx)",
+                f"{tuple(x.shape)}, {tuple(u.shape)}, {tuple(x_next.shape)}",
+            )
         if x.shape[0] < 2:
             raise DataError(f"Normalizer.fit needs at least 2 samples, got {x.shape[0]}")
         norm = cls(x.shape[1], u.shape[1])

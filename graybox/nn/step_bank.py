@@ -24,8 +24,9 @@ def combined_step(steps: Sequence[cs.Function]) -> cs.Function:
         raise GrayboxError(f"mode steps have different input sizes: {dims}")
     x, u, theta = (cs.SX.sym(n, d) for n, d in zip(("x", "u", "theta"), dims[0]))
     out = cs.cse(cs.vertcat(*[s(x, u, theta) for s in steps]))
-    return cs.Function(f"{first.name()}_all_modes", [x, u, theta], [out],
-                       ["x", "u", "theta"], ["x_next_all"])
+    return cs.Function(
+        f"{first.name()}_all_modes", [x, u, theta], [out], ["x", "u", "theta"], ["x_next_all"]
+    )
 
 
 class StepBank:
@@ -48,8 +49,13 @@ class StepBank:
         """Return every mode's x_next, shape (B, M, nx)."""
         key = self._key(x, u, theta)
         cached = self._inputs
-        if cached is None or len(cached) != len(key) or not all(
-                a is b if isinstance(a, torch.Tensor) else a == b for a, b in zip(cached, key)):
+        if (
+            cached is None
+            or len(cached) != len(key)
+            or not all(
+                a is b if isinstance(a, torch.Tensor) else a == b for a, b in zip(cached, key)
+            )
+        ):
             out = self.op(x, u.to(x.dtype), theta.to(x.dtype))
             self._out = out.reshape(*out.shape[:-1], self.n_modes, self.nx)
             self._inputs = key

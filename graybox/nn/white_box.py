@@ -27,27 +27,37 @@ class WhiteBoxExpert(Expert):
     the input's dtype.
     """
 
-    def __init__(self, op, theta_init: torch.Tensor | np.ndarray,
-                 param_names: Sequence[str] | None = None, params: ParameterSet | None = None):
+    def __init__(
+        self,
+        op,
+        theta_init: torch.Tensor | np.ndarray,
+        param_names: Sequence[str] | None = None,
+        params: ParameterSet | None = None,
+    ):
         super().__init__()
         dims = op.signature.in_dims
         if len(dims) != 3:
-            raise GrayboxError(f"white-box op must take (x, u, theta), got inputs "
-                               f"{op.signature.in_names}")
+            raise GrayboxError(
+                f"white-box op must take (x, u, theta), got inputs {op.signature.in_names}"
+            )
         self.nx, self.nu, n_theta = dims
-        theta = (theta_init.detach().to("cpu", torch.float64).clone()
-                 if isinstance(theta_init, torch.Tensor)
-                 else torch.as_tensor(np.array(theta_init, dtype=float)))
+        theta = (
+            theta_init.detach().to("cpu", torch.float64).clone()
+            if isinstance(theta_init, torch.Tensor)
+            else torch.as_tensor(np.array(theta_init, dtype=float))
+        )
         if theta.shape != (n_theta,):
             raise ShapeError("WhiteBoxExpert: theta_init", f"({n_theta},)", str(tuple(theta.shape)))
         if params is not None and params.size != n_theta:
             raise ShapeError("WhiteBoxExpert: params", f"{n_theta} entries", f"{params.size}")
         if param_names is None:
-            param_names = params.names if params is not None else [f"theta:{i}" for i in
-                                                                   range(n_theta)]
+            param_names = (
+                params.names if params is not None else [f"theta:{i}" for i in range(n_theta)]
+            )
         if len(param_names) != n_theta:
-            raise ShapeError("WhiteBoxExpert: param_names", f"{n_theta} names",
-                             f"{len(param_names)}")
+            raise ShapeError(
+                "WhiteBoxExpert: param_names", f"{n_theta} names", f"{len(param_names)}"
+            )
         self.op = op
         self.params = params
         self.param_names = tuple(param_names)
@@ -86,8 +96,9 @@ class WhiteBoxExpert(Expert):
         return f"nx={self.nx}, nu={self.nu}, params={list(self.param_names)}"
 
 
-def perturbed_theta(params: ParameterSet, initial_error: float,
-                    generator: torch.Generator) -> torch.Tensor:
+def perturbed_theta(
+    params: ParameterSet, initial_error: float, generator: torch.Generator
+) -> torch.Tensor:
     """Return theta of physical values drawn uniformly within ±initial_error of nominal.
 
     Each physical value v_k = nominal_k * (1 + e_k), e_k ~ U(-initial_error, initial_error)

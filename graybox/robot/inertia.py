@@ -85,5 +85,17 @@ def pi_to_log_cholesky(pi: np.ndarray) -> np.ndarray:
     u = p @ lower @ p
     a = np.log(u[3, 3])
     u = u / u[3, 3]
-    return np.array([a, np.log(u[0, 0]), np.log(u[1, 1]), np.log(u[2, 2]),
-                     u[0, 1], u[1, 2], u[0, 2], u[0, 3], u[1, 3], u[2, 3]])
+    return np.array(
+        [
+            a,
+            np.log(u[0, 0]),
+            np.log(u[1, 1]),
+            np.log(u[2, 2]),
+            u[0, 1],
+            u[1, 2],
+            u[0, 2],
+            u[0, 3],
+            u[1, 3],
+            u[2, 3],
+        ]
+    )

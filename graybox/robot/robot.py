@@ -143,8 +143,9 @@ class Robot:
         for _ in range(4):
             q = _random_configuration(model, rng)
             for name in frames:
-                jac = pin.computeFrameJacobian(model, data, q, self.frame_id(name),
-                                               pin.LOCAL_WORLD_ALIGNED)
+                jac = pin.computeFrameJacobian(
+                    model, data, q, self.frame_id(name), pin.LOCAL_WORLD_ALIGNED
+                )
                 used |= np.abs(jac[:3]).max(axis=1) > 1e-12
         return tuple(int(r) for r in np.flatnonzero(used))
 
@@ -169,8 +170,9 @@ class Robot:
         q, v = cs.SX.sym("q", self.nq), cs.SX.sym("v", self.nv)
         tau, theta = cs.SX.sym("tau", self.nv), cs.SX.sym("theta", _n_theta(params))
         ddq = fn(q, v, tau, theta)
-        return cs.Function("ddq", [q, v, tau, theta], [cs.densify(ddq)],
-                           ["q", "v", "tau", "theta"], ["ddq"])
+        return cs.Function(
+            "ddq", [q, v, tau, theta], [cs.densify(ddq)], ["q", "v", "tau", "theta"], ["ddq"]
+        )
 
     def step(
         self,
@@ -188,14 +190,16 @@ class Robot:
             raise GrayboxError(f"dt must be positive, got {dt}")
         for joint in actuated:
             if joint not in self.joint_names:
-                raise GrayboxError(f"unknown actuated joint {joint!r}; joints: "
-                                   f"{', '.join(self.joint_names)}")
+                raise GrayboxError(
+                    f"unknown actuated joint {joint!r}; joints: {', '.join(self.joint_names)}"
+                )
             if self._model.joints[self._model.getJointId(joint)].nv != 1:
                 raise GrayboxError(f"actuated joint {joint!r} must have one degree of freedom")
         ddq_of = self._ddq_builder(contact, params, rows, compliant, damping)
         st = selection_matrix(self._model, actuated)
-        return step_function(name, self._model, self.integrate_function(), ddq_of, st,
-                             _n_theta(params), dt)
+        return step_function(
+            name, self._model, self.integrate_function(), ddq_of, st, _n_theta(params), dt
+        )
 
     def _ddq_builder(self, contact, params, rows, compliant, damping):
         mode = check_mode(contact, self.frame_names)
@@ -207,12 +211,15 @@ class Robot:
             return params.value_expr(theta, entry) if isinstance(entry, str) else float(entry)
 
         def ddq_of(q, v, tau, theta):
-            surfaces = [(self.frame_id(c.frame), c, value(c.stiffness, theta),
-                         value(c.damping, theta)) for c in compliant]
+            surfaces = [
+                (self.frame_id(c.frame), c, value(c.stiffness, theta), value(c.damping, theta))
+                for c in compliant
+            ]
             frame_ids = frames_of(ids, surfaces)
             p = params.full_vector(theta, frame_ids)
-            return forward_dynamics_expr(self.rigid_body(frame_ids), q, v, tau, p, ids, rows,
-                                         surfaces, damping)
+            return forward_dynamics_expr(
+                self.rigid_body(frame_ids), q, v, tau, p, ids, rows, surfaces, damping
+            )
 
         return ddq_of
 

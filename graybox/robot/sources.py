@@ -1,4 +1,5 @@
-"""Resolve a robot source (a URDF path or an example-robot-data name) to a URDF file; parse it."""
+"""Resolve a robot source (a URDF path, a bundled URDF's name or an example-robot-data name)
+to a URDF file; parse it."""
 
 from __future__ import annotations
 
@@ -15,6 +16,7 @@ from pathlib import Path
 import pinocchio as pin
 
 from graybox.errors import URDFError
+from graybox.resources import bundled_urdfs
 
 _log = logging.getLogger(__name__)
 
@@ -47,25 +49,35 @@ def example_robot_data_dir() -> Path:
     raise URDFError("example-robot-data", "the example-robot-data package is not installed")
 
 
+def robot_names() -> list[str]:
+    """Return the robot names a source may be: graybox's bundled URDFs (``hopper``, ...) and
+    example-robot-data's (``solo12``, ...)."""
+    return sorted({*bundled_urdfs(), *EXAMPLE_ROBOTS})
+
+
 def resolve(source: str | Path) -> tuple[Path, str | None]:
-    """Return (URDF path, natural root joint) for a path or an example-robot-data name.
+    """Return (URDF path, natural root joint) for a path, a bundled URDF's name (fixed base;
+    the planar robots carry their root chain) or an example-robot-data name.
 
     Raises:
         URDFError: the path does not exist and is not a known robot name.
     """
     text = str(source)
+    path = Path(text).expanduser()
+    if path.is_file():
+        return path.resolve(), None
     if text in EXAMPLE_ROBOTS:
         known = EXAMPLE_ROBOTS[text]
         return example_robot_data_dir() / known.relpath, known.root_joint
-    path = Path(text).expanduser()
-    if not path.is_file():
-        names = ", ".join(sorted(EXAMPLE_ROBOTS))
-        raise URDFError(text, f"no such file (nor an example-robot-data name: {names})")
-    return path.resolve(), None
+    bundled = bundled_urdfs()
+    if text in bundled:
+        return bundled[text], None
+    raise URDFError(text, f"no such file (nor a robot name: {', '.join(robot_names())})")
 
 
-def parse_urdf(path: Path, root_joint: pin.JointModel | None = None
-               ) -> tuple[pin.Model | None, str]:
+def parse_urdf(
+    path: Path, root_joint: pin.JointModel | None = None
+) -> tuple[pin.Model | None, str]:
     """Parse a URDF file with Pinocchio (urdfdom); return (model, "") or (None, the reason).
 
     urdfdom's C++ parser writes its diagnostics straight to file descriptor 2, bypassing
@@ -75,8 +87,11 @@ def parse_urdf(path: Path, root_joint: pin.JointModel | None = None
     """
     with _captured_fd2() as captured:
         try:
-            model = (pin.buildModelFromUrdf(str(path), root_joint) if root_joint is not None
-                     else pin.buildModelFromUrdf(str(path)))
+            model = (
+                pin.buildModelFromUrdf(str(path), root_joint)
+                if root_joint is not None
+                else pin.buildModelFromUrdf(str(path))
+            )
         except (RuntimeError, ValueError) as exc:
             model, error = None, (str(exc).strip().splitlines() or ["not a valid URDF"])[0]
     messages = _diagnostics("".join(captured))
@@ -114,5 +129,8 @@ def _captured_fd2() -> Iterator[list[str]]:
 def _diagnostics(text: str) -> list[str]:
     """Return urdfdom's messages in captured text, without their "at line N in file.cpp" lines."""
     lines = [line.strip() for line in text.splitlines()]
-    return [line.removeprefix("Error:").strip() for line in lines
-            if line and not line.startswith("at line ")]
+    return [
+        line.removeprefix("Error:").strip()
+        for line in lines
+        if line and not line.startswith("at line ")
+    ]

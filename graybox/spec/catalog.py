@@ -10,14 +10,12 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 from functools import cache
-from importlib import resources
 from pathlib import Path
 
 from graybox.errors import UsageError
+from graybox.resources import bundled_dir
 from graybox.spec.loader import load_spec
 from graybox.spec.schema import SystemSpec
-
-_CHECKOUT = Path(__file__).resolve().parents[2] / "models"
 
 
 class UnknownSystem(UsageError):
@@ -30,14 +28,7 @@ class UnknownSystem(UsageError):
 
 def models_dir() -> Path:
     """Return the folder of the bundled specs (the checkout's ``models/`` if there is one)."""
-    if _CHECKOUT.is_dir() and any(_CHECKOUT.glob("*.toml")):
-        return _CHECKOUT
-    return Path(str(resources.files("graybox") / "bundled" / "models"))
-
-
-def bundled_urdf(name: str) -> Path:
-    """Return a bundled URDF by file name (``hopper.urdf``), checkout or wheel."""
-    return models_dir().parent / "urdf" / name
+    return bundled_dir("models")
 
 
 def spec_path(system: str, folder: Path | None = None) -> Path:

@@ -45,15 +45,18 @@ def check_names(urdf: Path, contacts: Sequence[str], actuated: Sequence[str]) ->
     if not actuated:
         raise GrayboxError("--actuated: name at least one actuated joint")
     robot = Robot.from_urdf(urdf)
-    for what, names, known in (("--actuated", actuated, robot.joint_names),
-                               ("--contacts", contacts, robot.frame_names)):
+    for what, names, known in (
+        ("--actuated", actuated, robot.joint_names),
+        ("--contacts", contacts, robot.frame_names),
+    ):
         twice = sorted({n for n in names if list(names).count(n) > 1})
         if twice:
             raise GrayboxError(f"{what}: {', '.join(twice)} named twice")
         unknown = [n for n in names if n not in known]
         if unknown:
-            raise GrayboxError(f"{what}: unknown {', '.join(unknown)}; the robot has: "
-                               f"{', '.join(known)}")
+            raise GrayboxError(
+                f"{what}: unknown {', '.join(unknown)}; the robot has: {', '.join(known)}"
+            )
     model = robot.model
     for joint in actuated:
         if model.joints[model.getJointId(joint)].nv != 1:

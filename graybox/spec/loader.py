@@ -10,10 +10,9 @@ from __future__ import annotations
 
 import hashlib
 import os
+import tomllib
 from types import MappingProxyType
 from typing import Any
-
-import tomllib
 
 from graybox.errors import SpecError
 from graybox.spec import toml_table as T
@@ -54,8 +53,9 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
     path = os.path.abspath(os.fspath(path))
     raw_bytes, data = _read(path)
     root = Table(path, data, "")
-    urdf = os.path.normpath(os.path.join(os.path.dirname(path),
-                                         root.get("urdf", T.str_, "a string")))
+    urdf = os.path.normpath(
+        os.path.join(os.path.dirname(path), root.get("urdf", T.str_, "a string"))
+    )
     if not os.path.isfile(urdf):
         root.fail("urdf", f"no such file: {urdf}")
     with open(urdf, "rb") as fh:
@@ -67,8 +67,10 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
     reward_table = root.table("reward", required=True)
     reward = _reward(reward_table)
     if reward.max_base_pitch is not None and sampling.placement != "ground":
-        reward_table.fail("max_base_pitch", 'needs sampling.placement = "ground" (its '
-                          "pitch_joint is the base's pitch)")
+        reward_table.fail(
+            "max_base_pitch",
+            'needs sampling.placement = "ground" (its pitch_joint is the base\'s pitch)',
+        )
     spec = SystemSpec(
         name=os.path.splitext(os.path.basename(path))[0],
         path=path,
@@ -122,12 +124,14 @@ def _actuators(root: Table) -> tuple[ActuatorSpec, ...]:
     actuators = []
     for i, item in enumerate(acts):
         a = Table(root.path, item, f"actuators[{i}]")
-        actuators.append(ActuatorSpec(
-            joint=a.get("joint", T.str_, "a joint name"),
-            limit=a.get("limit", T.pos, "a number > 0"),
-            gear=a.get("gear", T.pos, "a number > 0"),
-            armature=a.get("armature", T.nonneg, "a number >= 0 [kg m^2]", 0.0),
-        ))
+        actuators.append(
+            ActuatorSpec(
+                joint=a.get("joint", T.str_, "a joint name"),
+                limit=a.get("limit", T.pos, "a number > 0"),
+                gear=a.get("gear", T.pos, "a number > 0"),
+                armature=a.get("armature", T.nonneg, "a number >= 0 [kg m^2]", 0.0),
+            )
+        )
         a.done()
     joints = [a.joint for a in actuators]
     if len(set(joints)) != len(joints):
@@ -145,8 +149,9 @@ def _contacts(root: Table) -> tuple[tuple[str, ...], tuple[ModeSpec, ...]]:
     modes = []
     for i, item in enumerate(items):
         m = Table(root.path, item, f"modes[{i}]")
-        mode = ModeSpec(m.get("name", T.str_, "a string"),
-                        m.get("contacts", T.list_(T.str_), "frames"))
+        mode = ModeSpec(
+            m.get("name", T.str_, "a string"), m.get("contacts", T.list_(T.str_), "frames")
+        )
         for f in mode.contacts:
             if f not in frames:
                 m.fail("contacts", f"{f!r} is not in contacts.frames {list(frames)}")
@@ -269,8 +274,9 @@ def _study(t: Table) -> StudySpec:
         initial_samples=t.get("initial_samples", T.int_, "an integer >= 1", d.initial_samples),
         refit_steps=t.get("refit_steps", T.int_, "an integer >= 1", d.refit_steps),
         gating=gating,
-        gating_levels=t.get("gating_levels", T.list_(T.nonneg), "an array of numbers >= 0",
-                            d.gating_levels),
+        gating_levels=t.get(
+            "gating_levels", T.list_(T.nonneg), "an array of numbers >= 0", d.gating_levels
+        ),
     )
     t.done()
     return spec
@@ -308,11 +314,13 @@ def _reward(t: Table) -> RewardSpec:
     terms = []
     for i, item in enumerate(items):
         r = Table(t.path, item, t.key(f"terms[{i}]"))
-        terms.append(RewardTermSpec(
-            signal=r.get("signal", T.str_, "a string"),
-            bounds=r.get("bounds", T.range_, "[low, high]"),
-            margin=r.get("margin", T.nonneg, "a number >= 0"),
-        ))
+        terms.append(
+            RewardTermSpec(
+                signal=r.get("signal", T.str_, "a string"),
+                bounds=r.get("bounds", T.range_, "[low, high]"),
+                margin=r.get("margin", T.nonneg, "a number >= 0"),
+            )
+        )
         r.done()
     target = t.get("target", T.list_(T.num), "an array of numbers", ())
     max_pitch = t.get("max_base_pitch", T.pos, "a number > 0 [rad]", None)

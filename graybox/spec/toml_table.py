@@ -154,5 +154,3 @@ def unit3(v: Any) -> tuple[float, float, float]:
     if abs(norm - 1.0) > 1e-9:
         raise ValueError(f"must be a unit vector (norm {norm:.6g})")
     return n
-
-

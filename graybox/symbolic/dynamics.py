@@ -31,7 +31,10 @@ def frames_of(contact_ids: Sequence[int], compliant: Sequence[Surface]) -> list[
 
 def forward_dynamics_expr(
     rigid_body: cs.Function,
-    q, v, tau, p,
+    q,
+    v,
+    tau,
+    p,
     contact_ids: Sequence[int],
     rows: Sequence[int],
     compliant: Sequence[Surface] = (),
@@ -55,13 +58,21 @@ def forward_dynamics_expr(
     for fid, surface, k, b in compliant:
         lin = slice(6 * frame_ids.index(fid), 6 * frame_ids.index(fid) + 3)
         ddq_free = ddq_free + compliant_acceleration(
-            jac[lin, :], minv_jt[:, lin], out["frame_pos"][3 * frame_ids.index(fid) :][:3], v,
-            surface.normal, surface.offset, k, b)
+            jac[lin, :],
+            minv_jt[:, lin],
+            out["frame_pos"][3 * frame_ids.index(fid) :][:3],
+            v,
+            surface.normal,
+            surface.offset,
+            k,
+            b,
+        )
     sel = [6 * frame_ids.index(f) + r for f in contact_ids for r in rows]
     if not sel:
         return ddq_free
-    return projected_acceleration(ddq_free, minv_jt[:, sel], jac[sel, :], out["Jdot_v"][sel],
-                                  damping)
+    return projected_acceleration(
+        ddq_free, minv_jt[:, sel], jac[sel, :], out["Jdot_v"][sel], damping
+    )
 
 
 def selection_matrix(model: pin.Model, actuated: Sequence[str]) -> np.ndarray:

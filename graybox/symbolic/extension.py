@@ -34,16 +34,21 @@ def load_library(path: Path) -> ctypes.CDLL:
         lib.gb_abi.restype = ctypes.c_char_p
         abi = lib.gb_abi()
         ptr = ctypes.POINTER(ctypes.c_void_p)
-        lib.gb_rigid_body.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_int), ctypes.c_int,
-                                      ptr]
+        lib.gb_rigid_body.argtypes = [
+            ctypes.c_char_p,
+            ctypes.POINTER(ctypes.c_int),
+            ctypes.c_int,
+            ptr,
+        ]
         lib.gb_integrate.argtypes = [ctypes.c_char_p, ptr]
         lib.gb_free.argtypes = [ctypes.c_void_p]
     except (OSError, AttributeError) as exc:
         first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
         raise CompilerError(f"cannot load the extension {path}: {first}") from None
     if abi != ABI:
-        raise CompilerError(f"the extension {path} has ABI {abi!r}, expected {ABI!r}; "
-                            "rerun graybox build-ext")
+        raise CompilerError(
+            f"the extension {path} has ABI {abi!r}, expected {ABI!r}; rerun graybox build-ext"
+        )
     return lib
 
 

@@ -13,8 +13,9 @@ def check_mode(mode: Sequence[str], frame_names: Iterable[str]) -> tuple[str, ..
     from graybox.errors import FrameNotFound
 
     if isinstance(mode, str):
-        raise GrayboxError(f"a contact mode is a tuple of frame names, not a string: use "
-                           f"({mode!r},)")
+        raise GrayboxError(
+            f"a contact mode is a tuple of frame names, not a string: use ({mode!r},)"
+        )
     mode = tuple(mode)
     known = set(frame_names)
     for name in mode:

@@ -28,8 +28,10 @@ SOURCES = ("dynamics.cpp", "cholesky.cpp", "frames.cpp", "api.cpp")
 HEADERS = ("rigid_body.hpp",)
 STEM = "libgraybox_rigid_body"  # the library is STEM-<sha16>.so (see graybox.cache)
 ABI = b"graybox-rigid-body/2"  # what the library's gb_abi() returns; bump with api.cpp's
-_PROBE = ("import ctypes, sys; lib = ctypes.CDLL(sys.argv[1]); "
-          "lib.gb_abi.restype = ctypes.c_char_p; sys.stdout.write(lib.gb_abi().decode())")
+_PROBE = (
+    "import ctypes, sys; lib = ctypes.CDLL(sys.argv[1]); "
+    "lib.gb_abi.restype = ctypes.c_char_p; sys.stdout.write(lib.gb_abi().decode())"
+)
 _log = logging.getLogger(__name__)
 # The compile definitions that pinocchio's CMake config exports to its users.
 DEFINES = (
@@ -97,8 +99,11 @@ def library_path() -> Path:
         lib = cached_library(out_dir, key)
         if lib is None:
             t0 = time.perf_counter()
-            _log.info("building the Pinocchio-on-CasADi extension in %s (once per pin/casadi "
-                      "version; about 2 minutes)", out_dir)
+            _log.info(
+                "building the Pinocchio-on-CasADi extension in %s (once per pin/casadi "
+                "version; about 2 minutes)",
+                out_dir,
+            )
             lib = install_library(out_dir, _build(out_dir), STEM, key, check=probe_abi)
             _log.info("extension built in %.0f s", time.perf_counter() - t0)
     return lib
@@ -111,8 +116,10 @@ def check_cached(lib: Path) -> None:
         CompilerError: it is not (damaged or replaced since it was built).
     """
     if cached_library(lib.parent, build_key()) != lib:
-        raise CompilerError(f"the extension {lib} does not match its manifest (damaged or "
-                            "replaced); rerun graybox build-ext")
+        raise CompilerError(
+            f"the extension {lib} does not match its manifest (damaged or "
+            "replaced); rerun graybox build-ext"
+        )
 
 
 def probe_abi(lib: Path) -> None:
@@ -123,15 +130,17 @@ def probe_abi(lib: Path) -> None:
     Raises:
         CompilerError: it does not load there, or reports another ABI than :data:`ABI`.
     """
-    res = subprocess.run([sys.executable, "-I", "-c", _PROBE, str(lib)], capture_output=True,
-                         text=True, timeout=300)
+    res = subprocess.run(
+        [sys.executable, "-I", "-c", _PROBE, str(lib)], capture_output=True, text=True, timeout=300
+    )
     if res.returncode != 0:
         lines = res.stderr.strip().splitlines()
         why = lines[-1] if lines else f"exit code {res.returncode}"
         raise CompilerError(f"the built extension {lib.name} does not load: {why}")
     if res.stdout != ABI.decode():
-        raise CompilerError(f"the built extension {lib.name} has ABI {res.stdout!r}, "
-                            f"expected {ABI.decode()!r}")
+        raise CompilerError(
+            f"the built extension {lib.name} has ABI {res.stdout!r}, expected {ABI.decode()!r}"
+        )
 
 
 def _build(out_dir: Path) -> Path:
@@ -140,10 +149,20 @@ def _build(out_dir: Path) -> Path:
     cxx = _compiler()
     objects = _compile_objects(out_dir, cxx, prefix, casadi_dir)
     tmp = out_dir / f"{STEM}.tmp{os.getpid()}"
-    link = [cxx, "-shared", *map(str, objects), "-o", str(tmp),
-            f"-L{prefix / 'lib'}", f"-L{casadi_dir}",
-            "-lpinocchio_default", "-lboost_serialization", "-lcasadi",
-            f"-Wl,-rpath,{prefix / 'lib'}", f"-Wl,-rpath,{casadi_dir}"]
+    link = [
+        cxx,
+        "-shared",
+        *map(str, objects),
+        "-o",
+        str(tmp),
+        f"-L{prefix / 'lib'}",
+        f"-L{casadi_dir}",
+        "-lpinocchio_default",
+        "-lboost_serialization",
+        "-lcasadi",
+        f"-Wl,-rpath,{prefix / 'lib'}",
+        f"-Wl,-rpath,{casadi_dir}",
+    ]
     res = subprocess.run(link, capture_output=True, text=True)
     for obj in objects:
         obj.unlink(missing_ok=True)
@@ -155,8 +174,11 @@ def _build(out_dir: Path) -> Path:
 
 def _compile_objects(out_dir: Path, cxx: str, prefix: Path, casadi_dir: Path) -> list[Path]:
     """Compile the translation units in parallel; return the object files."""
-    includes = [f"-I{prefix / 'include'}", f"-I{casadi_dir / 'include'}",
-                f"-I{casadi_dir / 'include' / 'eigen3'}"]
+    includes = [
+        f"-I{prefix / 'include'}",
+        f"-I{casadi_dir / 'include'}",
+        f"-I{casadi_dir / 'include' / 'eigen3'}",
+    ]
     common = [cxx, "-std=c++17", "-fPIC", *OPT, *DEFINES, *includes]
     src = _source_dir()
     procs, objects = [], []

@@ -23,8 +23,15 @@ class KindAPI:
 
     kind: str
 
-    def from_spec(self, spec: SystemSpec | str | Path, train: Dataset, *, seed: int = 0,
-                  backend: str = "c", initial_error: float | None = None) -> Expert:
+    def from_spec(
+        self,
+        spec: SystemSpec | str | Path,
+        train: Dataset,
+        *,
+        seed: int = 0,
+        backend: str = "c",
+        initial_error: float | None = None,
+    ) -> Expert:
         """Return an untrained model of this kind for ``spec``, normalized on ``train``.
 
         Args:
@@ -39,7 +46,8 @@ class KindAPI:
         K.check_kinds([self.kind], spec)
         normalizer = Normalizer.fit(*D.tensors(train)[:3])
         return K.assemble(spec, backend, seed, initial_error=initial_error).build(
-            self.kind, normalizer)
+            self.kind, normalizer
+        )
 
 
 def kind(name: str) -> KindAPI:

@@ -39,8 +39,18 @@ def save_model(path: Path, kind: str, model: torch.nn.Module, recipe: dict) -> N
     from graybox._version import __version__
     from graybox.fit import save_atomic
 
-    save_atomic({"format": 1, "graybox_version": __version__, "kind": kind, "recipe": recipe,
-                 "nx": model.nx, "nu": model.nu, "state_dict": model.state_dict()}, path)
+    save_atomic(
+        {
+            "format": 1,
+            "graybox_version": __version__,
+            "kind": kind,
+            "recipe": recipe,
+            "nx": model.nx,
+            "nu": model.nu,
+            "state_dict": model.state_dict(),
+        },
+        path,
+    )
 
 
 def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> None:
@@ -55,8 +65,13 @@ def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> 
     import yourdfpy
 
     try:
-        urdf = yourdfpy.URDF.load(src, load_meshes=False, build_scene_graph=False,
-                                  build_collision_scene_graph=False, load_collision_meshes=False)
+        urdf = yourdfpy.URDF.load(
+            src,
+            load_meshes=False,
+            build_scene_graph=False,
+            build_collision_scene_graph=False,
+            load_collision_meshes=False,
+        )
     except Exception as exc:  # yourdfpy raises many kinds
         raise GrayboxError(f"cannot read {src} with yourdfpy: {exc}") from exc
     robot = urdf.robot
@@ -83,8 +98,9 @@ def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> 
                     joint.origin = _scaled_origin(joint.origin, ratio)
     from lxml import etree
 
-    xml = etree.tostring(urdf.write_xml(), xml_declaration=True, pretty_print=True,
-                         encoding="UTF-8")
+    xml = etree.tostring(
+        urdf.write_xml(), xml_declaration=True, pretty_print=True, encoding="UTF-8"
+    )
     atomic_write(dst, lambda fh: fh.write(xml))
 
 

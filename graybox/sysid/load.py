@@ -19,16 +19,22 @@ def recipe(spec: SystemSpec) -> dict:
     """Return how to rebuild ``spec``: its TOML path, or the URDF-only defaults' arguments."""
     if spec.path:
         return {"spec": str(Path(spec.path).resolve()), "spec_hash": spec.hash}
-    return {"urdf": spec.urdf, "contacts": list(spec.contact_frames),
-            "actuated": list(spec.actuated_joints), "dt": spec.simulation.dt, "name": spec.name}
+    return {
+        "urdf": spec.urdf,
+        "contacts": list(spec.contact_frames),
+        "actuated": list(spec.actuated_joints),
+        "dt": spec.simulation.dt,
+        "name": spec.name,
+    }
 
 
 def spec_of(recipe: dict) -> SystemSpec:
     """Return the spec a recipe describes."""
     if "spec" in recipe:
         return load_spec(recipe["spec"])
-    return spec_from_urdf(recipe["urdf"], recipe["contacts"], recipe["actuated"], recipe["dt"],
-                          recipe["name"])
+    return spec_from_urdf(
+        recipe["urdf"], recipe["contacts"], recipe["actuated"], recipe["dt"], recipe["name"]
+    )
 
 
 class FittedModel:
@@ -51,10 +57,12 @@ class FittedModel:
 
     def __call__(self, x, u):
         is_numpy = not isinstance(x, torch.Tensor)
-        xt = torch.as_tensor(np.asarray(x) if is_numpy else x, dtype=torch.float64,
-                             device=self.device)
-        ut = torch.as_tensor(np.asarray(u) if is_numpy else u, dtype=torch.float64,
-                             device=self.device)
+        xt = torch.as_tensor(
+            np.asarray(x) if is_numpy else x, dtype=torch.float64, device=self.device
+        )
+        ut = torch.as_tensor(
+            np.asarray(u) if is_numpy else u, dtype=torch.float64, device=self.device
+        )
         single = xt.ndim == 1
         if single:
             xt, ut = xt[None], ut[None]
@@ -70,8 +78,12 @@ class FittedModel:
         return {}
 
 
-def load(run: str | Path, kind: str = "nmoe", device: str | torch.device = "cpu",
-         backend: str | None = None) -> FittedModel:
+def load(
+    run: str | Path,
+    kind: str = "nmoe",
+    device: str | torch.device = "cpu",
+    backend: str | None = None,
+) -> FittedModel:
     """Return the fitted ``kind`` of a ``graybox sysid`` run folder.
 
     Args:
@@ -96,6 +108,8 @@ def load(run: str | Path, kind: str = "nmoe", device: str | torch.device = "cpu"
     try:
         module.load_state_dict(state["state_dict"])
     except RuntimeError as exc:
-        raise GrayboxError(f"{path} does not fit {spec.name}'s current spec (did its modes or "
-                           f"networks change since the run?): {str(exc).splitlines()[0]}") from None
+        raise GrayboxError(
+            f"{path} does not fit {spec.name}'s current spec (did its modes or "
+            f"networks change since the run?): {str(exc).splitlines()[0]}"
+        ) from None
     return FittedModel(module.to(device).eval(), state["kind"], spec)

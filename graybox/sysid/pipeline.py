@@ -74,16 +74,17 @@ def identify(
         torch.set_num_threads(threads)
     try:
         kinds = K.check_kinds(kinds if kinds is not None else K.default_kinds(spec), spec)
-        assembly = K.assemble(spec, backend, seed,
-                              initial_error=None if true_values else 0.0)
-        return _identify(assembly, train, test, kinds, config, true_values, out, progress,
-                         log, resume)
+        assembly = K.assemble(spec, backend, seed, initial_error=None if true_values else 0.0)
+        return _identify(
+            assembly, train, test, kinds, config, true_values, out, progress, log, resume
+        )
     finally:
         torch.set_num_threads(previous)
 
 
-def _identify(assembly: K.Assembly, train, test, kinds, config, true_values, out, progress,
-              log, resume) -> SysidResult:
+def _identify(
+    assembly: K.Assembly, train, test, kinds, config, true_values, out, progress, log, resume
+) -> SysidResult:
     spec, seed = assembly.spec, assembly.seed
     train, test = D.align_modes(train, spec, "train"), D.align_modes(test, spec, "test")
     D.check_widths(train, spec, assembly.nx, "train")
@@ -91,8 +92,9 @@ def _identify(assembly: K.Assembly, train, test, kinds, config, true_values, out
     config = config or default_fit_config(len(train), seed)
     train_t, test_t = D.tensors(train), D.tensors(test)
     normalizer = Normalizer.fit(*train_t[:3])
-    report = SysidReport(spec.name, __version__, len(train), len(test), seed,
-                         assembly.backend, spec.mode_names)
+    report = SysidReport(
+        spec.name, __version__, len(train), len(test), seed, assembly.backend, spec.mode_names
+    )
     result = SysidResult(report, assembly=assembly)
     seconds: dict[str, float] = {}
     for kind in K.fit_order(kinds):
@@ -100,23 +102,31 @@ def _identify(assembly: K.Assembly, train, test, kinds, config, true_values, out
         ckpt = out / "checkpoints" / kind if out is not None else None
         t0 = time.perf_counter()
         try:
-            ws = assembly.warm_start(kind, model, normalizer, train_t, config, result.models,
-                                     seconds, progress)
+            ws = assembly.warm_start(
+                kind, model, normalizer, train_t, config, result.models, seconds, progress
+            )
         except K.FitInterrupted:
             result.interrupted, report.interrupted = True, kind
             break
         warm = time.perf_counter() - t0
-        fitted = assembly.train(kind, model, ws, checkpoint_dir=ckpt,
-                                resume=resume and ckpt is not None)
+        fitted = assembly.train(
+            kind, model, ws, checkpoint_dir=ckpt, resume=resume and ckpt is not None
+        )
         # the warm start's own fits, this kind's fit (all calls of a resumed one), reused fits
         seconds[kind] = warm + fitted.seconds + ws.seconds
-        metrics = evaluate(model, *test_t[:3], test_t[3] if len(test_t) == 4 else None,
-                           true_params=_truth(assembly, kind, true_values))
+        metrics = evaluate(
+            model,
+            *test_t[:3],
+            test_t[3] if len(test_t) == 4 else None,
+            true_params=_truth(assembly, kind, true_values),
+        )
         entry = model_report(kind, model, fitted, metrics, spec, assembly, seconds[kind])
         report.models[kind] = entry
         result.models[kind], result.fits[kind] = model, fitted
-        log(f"{kind}: test RMSE {entry.test_rmse:.4g} in {seconds[kind]:.1f} s "
-            f"({fitted.stopped_reason}, best epoch {fitted.best_epoch})")
+        log(
+            f"{kind}: test RMSE {entry.test_rmse:.4g} in {seconds[kind]:.1f} s "
+            f"({fitted.stopped_reason}, best epoch {fitted.best_epoch})"
+        )
         if fitted.stopped_reason == "interrupted":
             result.interrupted, report.interrupted = True, kind
             break
@@ -133,8 +143,15 @@ def _truth(assembly: K.Assembly, kind: str, true_values: bool) -> dict[str, floa
     return dict(zip(params.names, params.nominal))
 
 
-def model_report(kind: str, model: Expert, fitted: FitResult, metrics: Metrics,
-                 spec: SystemSpec, assembly: K.Assembly, seconds: float) -> ModelReport:
+def model_report(
+    kind: str,
+    model: Expert,
+    fitted: FitResult,
+    metrics: Metrics,
+    spec: SystemSpec,
+    assembly: K.Assembly,
+    seconds: float,
+) -> ModelReport:
     """Return the report entry of one fitted model."""
     names = spec.mode_names
     gate = metrics.gate
@@ -143,18 +160,24 @@ def model_report(kind: str, model: Expert, fitted: FitResult, metrics: Metrics,
     if K.get(kind).uses_white_box and metrics.parameters:
         params = parameter_table(assembly, next(iter(metrics.parameters.values())))
     return ModelReport(
-        test_rmse=metrics.rmse, test_rmse_normalized=metrics.rmse_normalized,
+        test_rmse=metrics.rmse,
+        test_rmse_normalized=metrics.rmse_normalized,
         test_rmse_per_mode={names[m]: v for m, v in metrics.rmse_per_mode.items()},
-        fit_seconds=seconds, n_params=n_trainable(model), epochs=len(fitted.history),
-        best_epoch=fitted.best_epoch, stopped_reason=fitted.stopped_reason,
+        fit_seconds=seconds,
+        n_params=n_trainable(model),
+        epochs=len(fitted.history),
+        best_epoch=fitted.best_epoch,
+        stopped_reason=fitted.stopped_reason,
         val_rmse=tuple(r.val_rmse for r in fitted.history),
         gate_accuracy=gate.accuracy if gate is not None else None,
         gate_accuracy_permuted=gate.accuracy_permuted if gate is not None else None,
-        white_box_share_per_mode=({names[m]: v for m, v in gate.white_box_share_per_mode.items()}
-                                  if shares else None),
+        white_box_share_per_mode=(
+            {names[m]: v for m, v in gate.white_box_share_per_mode.items()} if shares else None
+        ),
         white_box_share={names[i]: v for i, v in shares.items()} if shares else None,
         parameters=params,
-        warm_start=", ".join(K.get(kind).reuses) if K.get(kind).warm_start else None)
+        warm_start=", ".join(K.get(kind).reuses) if K.get(kind).warm_start else None,
+    )
 
 
 def parameter_table(assembly: K.Assembly, estimate) -> dict[str, ParameterRow]:
@@ -167,13 +190,14 @@ def parameter_table(assembly: K.Assembly, estimate) -> dict[str, ParameterRow]:
         ident, init = float(estimate.identified[i]), float(initial[i])
         errors = {}
         if true is not None and true != 0:
-            errors = {"relative_error_initial": abs(init - true) / abs(true),
-                      "relative_error_identified": abs(ident - true) / abs(true)}
+            errors = {
+                "relative_error_initial": abs(init - true) / abs(true),
+                "relative_error_identified": abs(ident - true) / abs(true),
+            }
         elif true is not None:
             errors = {"error_initial": abs(init - true), "error_identified": abs(ident - true)}
         unit = "rad (rail incline = nominal incline + this)" if name == RAIL_ANGLE else None
-        table[name] = ParameterRow(float(params.nominal[i]), init, ident, true, unit=unit,
-                                   **errors)
+        table[name] = ParameterRow(float(params.nominal[i]), init, ident, true, unit=unit, **errors)
     return table
 
 

@@ -23,12 +23,22 @@ def learning_curves(report, path: Path) -> None:
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(6, 4))
     for kind, e in report.models.items():
-        line, = ax.plot(np.arange(1, len(e.val_rmse) + 1), e.val_rmse, label=kind)
+        (line,) = ax.plot(np.arange(1, len(e.val_rmse) + 1), e.val_rmse, label=kind)
         if 1 <= e.best_epoch <= len(e.val_rmse):
-            ax.plot(e.best_epoch, e.val_rmse[e.best_epoch - 1], "o", color=line.get_color(),
-                    ms=6, mfc="none")
-    ax.set(xlabel="epoch (o: best, the one kept)", ylabel="validation RMSE (next state)",
-           yscale="log", title=f"{report.system}, {report.n_train} training samples")
+            ax.plot(
+                e.best_epoch,
+                e.val_rmse[e.best_epoch - 1],
+                "o",
+                color=line.get_color(),
+                ms=6,
+                mfc="none",
+            )
+    ax.set(
+        xlabel="epoch (o: best, the one kept)",
+        ylabel="validation RMSE (next state)",
+        yscale="log",
+        title=f"{report.system}, {report.n_train} training samples",
+    )
     ax.legend()
     fig.tight_layout()
     fig.savefig(path, dpi=120)
@@ -81,8 +91,11 @@ def gate_phase_plot(model, spec, path: Path, n: int = 120) -> None:
     fig, ax = plt.subplots(figsize=(5, 4))
     mesh = ax.pcolormesh(qq, vv, h, vmin=0, vmax=1, cmap="coolwarm", shading="auto")
     fig.colorbar(mesh, ax=ax, label=f"h_1 ({spec.modes[0].name})")
-    ax.set(xlabel=f"{joint} position", ylabel=f"{joint} velocity",
-           title=f"{spec.name}: top gate h at u = 0")
+    ax.set(
+        xlabel=f"{joint} position",
+        ylabel=f"{joint} velocity",
+        title=f"{spec.name}: top gate h at u = 0",
+    )
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)

@@ -39,10 +39,19 @@ class ParameterRow:
     unit: str | None = None
 
     def to_dict(self) -> dict:
-        out = {"nominal": self.nominal, "initial": self.initial, "identified": self.identified,
-               "true": self.true}
-        for key in ("relative_error_initial", "relative_error_identified", "error_initial",
-                    "error_identified", "unit"):
+        out = {
+            "nominal": self.nominal,
+            "initial": self.initial,
+            "identified": self.identified,
+            "true": self.true,
+        }
+        for key in (
+            "relative_error_initial",
+            "relative_error_identified",
+            "error_initial",
+            "error_identified",
+            "unit",
+        ):
             if getattr(self, key) is not None:
                 out[key] = getattr(self, key)
         return out
@@ -69,13 +78,23 @@ class ModelReport:
     warm_start: str | None = None
 
     def to_dict(self) -> dict:
-        out = {"test_rmse": self.test_rmse, "test_rmse_normalized": self.test_rmse_normalized,
-               "test_rmse_per_mode": dict(self.test_rmse_per_mode),
-               "fit_seconds": self.fit_seconds, "n_params": self.n_params,
-               "epochs": self.epochs, "best_epoch": self.best_epoch,
-               "stopped_reason": self.stopped_reason, "val_rmse": list(self.val_rmse)}
-        for key in ("gate_accuracy", "gate_accuracy_permuted", "white_box_share_per_mode",
-                    "white_box_share"):
+        out = {
+            "test_rmse": self.test_rmse,
+            "test_rmse_normalized": self.test_rmse_normalized,
+            "test_rmse_per_mode": dict(self.test_rmse_per_mode),
+            "fit_seconds": self.fit_seconds,
+            "n_params": self.n_params,
+            "epochs": self.epochs,
+            "best_epoch": self.best_epoch,
+            "stopped_reason": self.stopped_reason,
+            "val_rmse": list(self.val_rmse),
+        }
+        for key in (
+            "gate_accuracy",
+            "gate_accuracy_permuted",
+            "white_box_share_per_mode",
+            "white_box_share",
+        ):
             if getattr(self, key) is not None:
                 out[key] = getattr(self, key)
         if self.parameters is not None:
@@ -102,10 +121,16 @@ class SysidReport:
     label_weight: float = 0.0
 
     def to_dict(self) -> dict:
-        out = {"system": self.system, "graybox_version": self.graybox_version,
-               "n_train": self.n_train, "n_test": self.n_test, "seed": self.seed,
-               "backend": self.backend, "modes": list(self.modes),
-               "models": {k: m.to_dict() for k, m in self.models.items()}}
+        out = {
+            "system": self.system,
+            "graybox_version": self.graybox_version,
+            "n_train": self.n_train,
+            "n_test": self.n_test,
+            "seed": self.seed,
+            "backend": self.backend,
+            "modes": list(self.modes),
+            "models": {k: m.to_dict() for k, m in self.models.items()},
+        }
         if self.interrupted is not None:
             out["interrupted"] = self.interrupted
         out["dropped_nonfinite"] = self.dropped_nonfinite
@@ -116,20 +141,33 @@ class SysidReport:
 def format_table(report: SysidReport) -> str:
     """Return the per-model results as an aligned text table."""
     modes = report.modes
-    head = (f"{'model':<6} {'test RMSE':>10} {'params':>8} {'fit [s]':>8} {'epochs':>6}  "
-            + " ".join(f"{m[:9]:>9}" for m in modes) + "  gate acc.")
-    lines = [f"{report.system}: {report.n_train} training samples, {report.n_test} test "
-             f"samples, seed {report.seed} (per-mode: test RMSE)", head]
+    head = (
+        f"{'model':<6} {'test RMSE':>10} {'params':>8} {'fit [s]':>8} {'epochs':>6}  "
+        + " ".join(f"{m[:9]:>9}" for m in modes)
+        + "  gate acc."
+    )
+    lines = [
+        f"{report.system}: {report.n_train} training samples, {report.n_test} test "
+        f"samples, seed {report.seed} (per-mode: test RMSE)",
+        head,
+    ]
     for kind, e in report.models.items():
         per_mode = " ".join(f"{e.test_rmse_per_mode.get(m, float('nan')):>9.4g}" for m in modes)
         gate = f"{e.gate_accuracy:.3f}" if e.gate_accuracy is not None else "-"
-        lines.append(f"{kind:<6} {e.test_rmse:>10.4g} {e.n_params:>8} "
-                     f"{e.fit_seconds:>8.1f} {e.epochs:>6}  {per_mode}  {gate:>9}")
+        lines.append(
+            f"{kind:<6} {e.test_rmse:>10.4g} {e.n_params:>8} "
+            f"{e.fit_seconds:>8.1f} {e.epochs:>6}  {per_mode}  {gate:>9}"
+        )
     for kind, e in report.models.items():
         for name, row in (e.parameters or {}).items():
-            extra = (f"  true {row.true:.4g}  rel. error {row.relative_error_initial:.1%} -> "
-                     f"{row.relative_error_identified:.1%}"
-                     if row.true is not None and row.relative_error_initial is not None else "")
-            lines.append(f"  {kind} {name:<22} initial {row.initial:.4g} -> identified "
-                         f"{row.identified:.4g}{extra}")
+            extra = (
+                f"  true {row.true:.4g}  rel. error {row.relative_error_initial:.1%} -> "
+                f"{row.relative_error_identified:.1%}"
+                if row.true is not None and row.relative_error_initial is not None
+                else ""
+            )
+            lines.append(
+                f"  {kind} {name:<22} initial {row.initial:.4g} -> identified "
+                f"{row.identified:.4g}{extra}"
+            )
     return "\n".join(lines)

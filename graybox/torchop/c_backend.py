@@ -93,23 +93,29 @@ def vjp_function(fn: cs.Function) -> cs.Function:
 def generate_source(fn: cs.Function) -> str:
     """Return the C source of the forward, the VJP and the batch wrapper (without the key)."""
     sig = Signature.of(fn)
-    fwd = cs.Function("gb_fwd", fn.sx_in() if fn.is_a("SXFunction") else fn.mx_in(),
-                      [cs.densify(o) for o in fn.call(fn.sx_in() if fn.is_a("SXFunction")
-                                                      else fn.mx_in())])
+    fwd = cs.Function(
+        "gb_fwd",
+        fn.sx_in() if fn.is_a("SXFunction") else fn.mx_in(),
+        [cs.densify(o) for o in fn.call(fn.sx_in() if fn.is_a("SXFunction") else fn.mx_in())],
+    )
     gen = cs.CodeGenerator("gb_op.c", {"with_header": False, "casadi_real": "double"})
     gen.add(fwd)
     gen.add(vjp_function(fn))
-    wrapper = (_WRAPPER.replace("IN_DIMS", ", ".join(map(str, sig.in_dims)) or "0")
-               .replace("OUT_DIMS", ", ".join(map(str, sig.out_dims)) or "0")
-               .replace("N_IN", str(len(sig.in_dims))).replace("N_OUT", str(len(sig.out_dims))))
+    wrapper = (
+        _WRAPPER.replace("IN_DIMS", ", ".join(map(str, sig.in_dims)) or "0")
+        .replace("OUT_DIMS", ", ".join(map(str, sig.out_dims)) or "0")
+        .replace("N_IN", str(len(sig.in_dims)))
+        .replace("N_OUT", str(len(sig.out_dims)))
+    )
     return gen.dump() + wrapper
 
 
 def _compiler() -> str:
     cc = os.environ.get("CC") or shutil.which("cc") or shutil.which("gcc")
     if not cc:
-        raise CompilerError('no C compiler found (set CC or install gcc); use backend="torch", '
-                            "which needs none")
+        raise CompilerError(
+            'no C compiler found (set CC or install gcc); use backend="torch", which needs none'
+        )
     return cc
 
 
@@ -135,12 +141,14 @@ def _compile(folder: Path, source: str, key: str, cc: str) -> Path:
     src = folder / "op.c"
     src.write_text(source.replace('"KEY"', f'"{key}"'))
     tmp = folder / f"op.tmp{os.getpid()}"
-    res = subprocess.run([cc, *CFLAGS, str(src), "-o", str(tmp), "-lm"], capture_output=True,
-                         text=True)
+    res = subprocess.run(
+        [cc, *CFLAGS, str(src), "-o", str(tmp), "-lm"], capture_output=True, text=True
+    )
     if res.returncode != 0:
         tmp.unlink(missing_ok=True)
-        raise CompilerError(f"compiling {src} failed:\n{res.stderr[-3000:]}\n"
-                            'backend="torch" needs no compiler')
+        raise CompilerError(
+            f'compiling {src} failed:\n{res.stderr[-3000:]}\nbackend="torch" needs no compiler'
+        )
     return tmp
 
 
@@ -149,8 +157,10 @@ def _load(lib_path: Path, key: str) -> ctypes.CDLL:
     lib = ctypes.CDLL(str(lib_path))
     lib.gb_key.restype = ctypes.c_char_p
     if lib.gb_key().decode() != key:
-        raise CompilerError(f"{lib_path} carries key {lib.gb_key().decode()!r}, expected "
-                            f"{key!r}; delete the folder and retry")
+        raise CompilerError(
+            f"{lib_path} carries key {lib.gb_key().decode()!r}, expected "
+            f"{key!r}; delete the folder and retry"
+        )
     pp = ctypes.POINTER(ctypes.c_void_p)
     lib.gb_forward.argtypes = [ctypes.c_longlong, pp, ctypes.POINTER(ctypes.c_longlong), pp]
     lib.gb_backward.argtypes = [ctypes.c_longlong, pp, ctypes.POINTER(ctypes.c_longlong), pp, pp]
@@ -172,9 +182,11 @@ class COp:
         """Evaluate on (B, n) or (n,) CPU tensors; return one tensor per output."""
         batch, dtype, device = self.signature.check(inputs)
         if device.type != "cpu":
-            raise DeviceError(f"{self.signature.name}: input device",
-                              'the CPU (backend "c"; backend="torch" runs on any device)',
-                              str(device))
+            raise DeviceError(
+                f"{self.signature.name}: input device",
+                'the CPU (backend "c"; backend="torch" runs on any device)',
+                str(device),
+            )
         if torch.is_grad_enabled() and any(t.requires_grad for t in inputs):
             outs = _CFunction.apply(self, batch, *inputs)
         else:  # no graph to record (e.g. planning under no_grad): skip autograd's bookkeeping
@@ -193,8 +205,10 @@ class COp:
     def backward_raw(self, batch, xs, ybars) -> list[torch.Tensor]:
         rows = 1 if batch is None else batch
         ybars = [(g.reshape(rows, -1)).to(torch.float64).contiguous() for g in ybars]
-        xbars = [torch.zeros((rows, d) if x.ndim == 2 else (d,), dtype=torch.float64)
-                 for x, d in zip(xs, self.signature.in_dims)]
+        xbars = [
+            torch.zeros((rows, d) if x.ndim == 2 else (d,), dtype=torch.float64)
+            for x, d in zip(xs, self.signature.in_dims)
+        ]
         rc = self._lib.gb_backward(rows, _ptrs(xs), _strides(xs), _ptrs(ybars), _ptrs(xbars))
         if rc:
             raise CompilerError(f"{self.signature.name}: C VJP failed (code {rc})")
@@ -207,7 +221,8 @@ def _ptrs(tensors) -> ctypes.Array:
 
 def _strides(tensors) -> ctypes.Array:
     return (ctypes.c_longlong * max(len(tensors), 1))(
-        *[t.shape[1] if t.ndim == 2 else 0 for t in tensors])
+        *[t.shape[1] if t.ndim == 2 else 0 for t in tensors]
+    )
 
 
 class _CFunction(torch.autograd.Function):
@@ -224,8 +239,16 @@ class _CFunction(torch.autograd.Function):
     @torch.autograd.function.once_differentiable
     def backward(ctx, *grads):
         xs = ctx.saved_tensors
-        ybars = [torch.zeros(ctx.op.signature.out_dims[j] if ctx.batch is None
-                             else (ctx.batch, ctx.op.signature.out_dims[j]), dtype=torch.float64)
-                 if grads[j] is None else grads[j] for j in range(len(grads))]
+        ybars = [
+            torch.zeros(
+                ctx.op.signature.out_dims[j]
+                if ctx.batch is None
+                else (ctx.batch, ctx.op.signature.out_dims[j]),
+                dtype=torch.float64,
+            )
+            if grads[j] is None
+            else grads[j]
+            for j in range(len(grads))
+        ]
         xbars = ctx.op.backward_raw(ctx.batch, list(xs), ybars)
         return (None, None, *[xb.to(dt) for xb, dt in zip(xbars, ctx.dtypes)])

@@ -71,8 +71,7 @@ class Signature:
             if dtype is not None and t.dtype != dtype:
                 raise ShapeError(f"{self.name}: input {name!r} dtype", str(dtype), str(t.dtype))
             if device is not None and t.device != device:
-                raise DeviceError(f"{self.name}: input {name!r} device", str(device),
-                                  str(t.device))
+                raise DeviceError(f"{self.name}: input {name!r} device", str(device), str(t.device))
             dtype, device = t.dtype, t.device
             if t.ndim == 1 and t.shape[0] == dim:
                 continue

@@ -102,9 +102,15 @@ def _pair(fn, a, b):
 
 
 # Binary functions of mixed tensor/float operands, by the names the generated code uses.
-_PAIRS = {"_pow": torch.pow, "_atan2": torch.atan2, "_fmin": torch.minimum,
-          "_fmax": torch.maximum, "_copysign": torch.copysign, "_fmod": torch.fmod,
-          "_hypot": torch.hypot}
+_PAIRS = {
+    "_pow": torch.pow,
+    "_atan2": torch.atan2,
+    "_fmin": torch.minimum,
+    "_fmax": torch.maximum,
+    "_copysign": torch.copysign,
+    "_fmod": torch.fmod,
+    "_hypot": torch.hypot,
+}
 
 
 def _cmp(name, a, b):
@@ -172,8 +178,9 @@ class TorchOp:
         self.fn = fn  # the casadi Function this op evaluates
         if fn.is_a("SXFunction"):  # outputs by row, not by nonzero: densify them
             ins = fn.sx_in()
-            fn = cs.Function(fn.name(), ins, [cs.densify(o) for o in fn.call(ins)],
-                             fn.name_in(), fn.name_out())
+            fn = cs.Function(
+                fn.name(), ins, [cs.densify(o) for o in fn.call(ins)], fn.name_in(), fn.name_out()
+            )
         namespace = dict(_RUNTIME, torch=torch, float=float)
         exec(compile(translate(fn), f"<graybox-torch:{fn.name()}>", "exec"), namespace)
         self._run = namespace["run"]
@@ -203,9 +210,7 @@ class TorchOp:
                 for c in full
             ]
             out = (
-                torch.stack(full, dim=1)
-                if dim
-                else torch.zeros(rows, 0, dtype=work, device=device)
+                torch.stack(full, dim=1) if dim else torch.zeros(rows, 0, dtype=work, device=device)
             ).to(dtype)
             results.append(out if batch is not None else out[0])
         return results[0] if len(results) == 1 else tuple(results)
