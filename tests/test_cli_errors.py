@@ -78,3 +78,18 @@ def test_verify_tolerance_failure_exits_3(monkeypatch, capsys):
     assert main(argv) == 3
     out = capsys.readouterr().out
     assert "1 check(s) exceed tolerance" in out
+
+
+def test_internal_errors_are_one_line_with_exit_1(monkeypatch, capsys):
+    """An unexpected exception prints one line (no traceback) and exits 1; --debug re-raises."""
+    import graybox.verify as verify
+
+    def boom(*args, **kwargs):
+        raise RuntimeError("kaput\nsecond line")
+
+    monkeypatch.setattr(verify, "verify_robot", boom)
+    assert main(["verify", "double_pendulum", "--n", "1"]) == 1
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "RuntimeError: kaput" in err[0] and "--debug" in err[0]
+    with pytest.raises(RuntimeError):
+        main(["--debug", "verify", "double_pendulum", "--n", "1"])

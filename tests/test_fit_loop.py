@@ -9,7 +9,7 @@ import torch
 
 from graybox.errors import DataError
 from graybox.fit import FitConfig, FitWarning, fit, load_checkpoint
-from graybox.nn import Expert, Normalizer, mbb
+from graybox.nn import Expert, MLPExpert, Normalizer, mbb
 
 CONFIG = FitConfig(epochs=6, batch_size=32, lr=1e-2, patience=None, seed=7)
 
@@ -113,3 +113,17 @@ def test_non_finite_data_is_rejected():
     x[5, 1] = float("nan")
     with pytest.raises(DataError, match="row 5"):
         fit(model(linear_data(n=20)), (x, u, x_next, mode), CONFIG, progress=False)
+
+
+def test_resuming_a_converged_fit_trains_no_more(tmp_path):
+    """fit(resume=True) on a converged checkpoint returns at once with the same history."""
+    gen = torch.Generator().manual_seed(0)
+    x, u = torch.randn(64, 2, generator=gen), torch.randn(64, 1, generator=gen)
+    x_next = x + 0.1 * u
+    model = MLPExpert(2, 1, (8,), normalizer=Normalizer.fit(x, u, x_next))
+    config = FitConfig(epochs=400, patience=3, seed=0, lr=1e-2)
+    first = fit(model, (x, u, x_next), config, progress=False, checkpoint_dir=tmp_path)
+    assert first.stopped_reason == "converged"
+    again = fit(model, (x, u, x_next), config, progress=False, checkpoint_dir=tmp_path, resume=True)
+    assert again.stopped_reason == "converged"
+    assert len(again.history) == len(first.history)

@@ -64,7 +64,9 @@ def test_mixture_nests_as_expert():
     assert outputs.shape == (7, 3, NX) and h.shape == (7, 3)
     assert torch.allclose(h.sum(-1), torch.ones(7, dtype=h.dtype))
     assert torch.allclose(inner.responsibilities(x, u).sum(-1), torch.ones(7, dtype=h.dtype))
-    assert bool((h >= 0).all())
+    # h is the softmax of the gate's own scores, and the output mixes the experts with it
+    torch.testing.assert_close(h, torch.softmax(outer.gate.logits(x, u), dim=-1))
+    torch.testing.assert_close(outer(x, u), (h.unsqueeze(-1) * outputs).sum(1))
 
 
 def test_cooperative_output_is_gate_weighted_sum():

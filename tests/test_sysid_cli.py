@@ -136,6 +136,10 @@ def test_loaded_model_reproduces_report_rmse(cart_run):
     np.testing.assert_allclose(one, pred[0], rtol=1e-12, atol=1e-12)
     identified = {k: v["identified"] for k, v in report["models"]["nmoe"]["parameters"].items()}
     assert model.parameters() == pytest.approx(identified)
+    with torch.no_grad():  # the reported gate accuracy is argmax h against the test labels
+        h = model.module.mode_responsibilities(torch.tensor(test.x), torch.tensor(test.u))
+    accuracy = float((h.argmax(1).numpy() == test.mode).mean())
+    assert accuracy == pytest.approx(report["models"]["nmoe"]["gate_accuracy"], abs=1e-12)
 
 
 def assert_usage_error(code: int, stderr: str, *fragments: str) -> None:
@@ -420,3 +424,217 @@ def test_torch_backend_run_matches_the_c_backend(tmp_path):
         assert code == 0, err
         results[backend] = json.loads((out / "report.json").read_text())["models"]["mwb"]
     assert results["torch"]["test_rmse"] == pytest.approx(results["c"]["test_rmse"], rel=1e-9)
+
+
+def test_out_that_is_a_file_or_a_foreign_folder_is_refused(tmp_path, capsys):
+    """--out naming a file, or --overwrite on a folder that is no run, exits 2."""
+    a_file = tmp_path / "f"
+    a_file.write_text("x")
+    assert main(["sysid", CART, "--out", str(a_file), "--no-progress"]) == 2
+    foreign = tmp_path / "mine"
+    foreign.mkdir()
+    (foreign / "thesis.tex").write_text("precious")
+    assert main(["sysid", CART, "--out", str(foreign), "--overwrite", "--no-progress"]) == 2
+    assert (foreign / "thesis.tex").is_file()
+    assert "not a graybox run folder" in capsys.readouterr().err
+
+
+def test_out_of_range_mode_labels_are_refused(tmp_path, capsys):
+    """Mode labels beyond the spec's modes exit 2 before any fit."""
+    from graybox.data import collect
+    from graybox.spec import load_spec
+
+    data = collect(load_spec(CART), 16, seed=0)
+    path = tmp_path / "d.npz"
+    np.savez(path, x=data.x, u=data.u, x_next=data.x_next, mode=np.full(16, 5))
+    code = main(
+        [
+            "sysid",
+            CART,
+            "--data",
+            str(path),
+            "--test",
+            str(path),
+            "--out",
+            str(tmp_path / "o"),
+            "--no-progress",
+            "--models",
+            "bb",
+        ]
+    )
+    assert code == 2
+    assert "mode labels" in capsys.readouterr().err
+
+
+def test_resume_under_other_settings_is_refused(tmp_path):
+    """--resume with another seed (or size) exits 2 naming what differs; the run is kept."""
+    out = tmp_path / "o"
+    args = [
+        "sysid",
+        CART,
+        "--out",
+        str(out),
+        *TINY,
+        "--epochs",
+        "2",
+        "--models",
+        "bb",
+        "--no-plots",
+    ]
+    assert run_cli([*args, "--seed", "0"])[0] == 0
+    before = (out / "report.json").read_text()
+    code, _, err = run_cli([*args, "--seed", "1", "--resume"])
+    assert_usage_error(code, err, "other settings", "seed: 0 there, 1 now")
+    code, _, err = run_cli([*args, "--seed", "0", "--n-test", "64", "--resume"])
+    assert_usage_error(code, err, "n_test: 128 there, 64 now")
+    assert (out / "report.json").read_text() == before
+    assert run_cli([*args, "--seed", "0", "--resume"])[0] == 0  # the same settings resume
+
+
+@pytest.mark.parametrize("models", ["bb", "mwb"])
+@pytest.mark.parametrize(
+    "flag, value, fragment",
+    [
+        ("--actuated", "thigh_joint,nosuch", "--actuated: unknown nosuch"),
+        ("--actuated", "thigh_joint,thigh_joint", "--actuated: thigh_joint named twice"),
+        ("--contacts", "toe,nosuch", "--contacts: unknown nosuch"),
+    ],
+)
+def test_urdf_names_are_checked_for_every_kind(tmp_path, models, flag, value, fragment):
+    """Unknown or repeated --actuated joints and unknown --contacts frames exit 2 whatever the
+    kinds, before anything is written."""
+    data = tmp_path / "logs.npz"
+    d = collect(load_spec(HOPPER), 16, seed=0)
+    np.savez(data, x=d.x, u=d.u, x_next=d.x_next)
+    names = {
+        "--actuated": "thigh_joint,leg_joint,foot_joint",
+        "--contacts": "toe,heel",
+        flag: value,
+    }
+    out = tmp_path / "o"
+    code, _, err = run_cli(
+        [
+            "sysid",
+            "--urdf",
+            str(REPO / "urdf" / "hopper.urdf"),
+            "--actuated",
+            names["--actuated"],
+            "--contacts",
+            names["--contacts"],
+            "--dt",
+            "0.01",
+            "--data",
+            str(data),
+            "--models",
+            models,
+            "--out",
+            str(out),
+            "--no-progress",
+        ]
+    )
+    assert_usage_error(code, err, fragment)
+    assert not out.exists()
+
+
+def test_a_rejected_run_leaves_no_folder_behind(tmp_path):
+    """Data with NaN exits 2 without creating --out; the corrected rerun needs no --overwrite."""
+    data = tmp_path / "nan.npz"
+    save_cart_npz(data, 48, seed=3, nan_rows=(3,))
+    out = tmp_path / "o"
+    argv = [
+        "sysid",
+        CART,
+        "--data",
+        str(data),
+        "--out",
+        str(out),
+        "--models",
+        "bb",
+        "--n-test",
+        "32",
+        "--epochs",
+        "2",
+        "--no-progress",
+        "--no-plots",
+    ]
+    assert run_cli(argv)[0] == 2
+    assert not out.exists()
+    code, _, err = run_cli([*argv, "--drop-nonfinite"])
+    assert code == 0, err
+
+
+def test_own_data_matches_urdf_modes_by_contact_set(tmp_path):
+    """graybox's own data (modes named heel_toe, ...) fits a --urdf run, whose modes are named
+    by their frames (toe+heel): labels are matched by contact set, and gate accuracy reported."""
+    spec = load_spec(HOPPER)
+    data = tmp_path / "hopper.npz"
+    assert main(["collect", HOPPER, "--n", "60", "--seed", "2", "--out", str(data)]) == 0
+    out = tmp_path / "o"
+    code, _, err = run_cli(
+        [
+            "sysid",
+            "--urdf",
+            spec.urdf,
+            "--contacts",
+            "toe,heel",
+            "--actuated",
+            "thigh_joint,leg_joint,foot_joint",
+            "--data",
+            str(data),
+            "--models",
+            "mbb",
+            "--epochs",
+            "2",
+            "--out",
+            str(out),
+            "--no-progress",
+            "--no-plots",
+        ]
+    )
+    assert code == 0, err
+    report = json.loads((out / "report.json").read_text())
+    assert report["modes"] == ["toe", "heel", "toe+heel", "free"]
+    own = load_npz(data)
+    test_labels = set(own.meta["mode_names"][m] for m in own.mode)
+    named = {"heel_toe": "toe+heel"}
+    assert set(report["models"]["mbb"]["test_rmse_per_mode"]) <= {
+        named.get(m, m) for m in test_labels
+    }
+    assert "gate_accuracy" in report["models"]["mbb"]
+
+
+def test_n_train_beyond_the_data_is_said(tmp_path):
+    """--n-train larger than the data uses all of it and says so."""
+    data = tmp_path / "d.npz"
+    save_cart_npz(data, 40, seed=1)
+    code, _, err = run_cli(
+        [
+            "sysid",
+            CART,
+            "--data",
+            str(data),
+            "--n-train",
+            "100",
+            "--n-test",
+            "16",
+            "--models",
+            "bb",
+            "--epochs",
+            "1",
+            "--out",
+            str(tmp_path / "o"),
+            "--no-progress",
+            "--no-plots",
+        ]
+    )
+    assert code == 0
+    assert "--n-train 100: the data hold only 40 transitions; using all of them" in err
+
+
+def test_the_run_says_where_its_outputs_are(cart_run):
+    """The last line names the run folder and the files written there."""
+    run, _, stdout = cart_run
+    last = stdout.strip().splitlines()[-1]
+    assert last.startswith(f"wrote {run}:")
+    for name in ("report.json", "models/", "identified.urdf", "learning_curves.png"):
+        assert name in last

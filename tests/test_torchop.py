@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from functools import cache
 
+import casadi as cs
 import numpy as np
 import pytest
 import torch
@@ -240,3 +241,15 @@ def test_torch_backend_covers_casadi_operations():
     t = torch.rand(7, 2, generator=torch.Generator().manual_seed(9), dtype=torch.float64) + 0.1
     ref = np.stack([np.array(fn(row)).ravel() for row in t.numpy()])
     np.testing.assert_allclose(to_torch(fn, "torch")(t).numpy(), ref, rtol=1e-12, atol=1e-12)
+
+
+def test_torch_backend_places_sparse_outputs_by_row():
+    """A structurally sparse output lands in its rows, as CasADi and the C backend put it."""
+    x = cs.SX.sym("x", 2)
+    y = cs.SX(3, 1)
+    y[2] = 2 * x[1]
+    fn = cs.Function("sparse", [x], [y])
+    t = torch.tensor([[1.0, 2.0]], dtype=torch.float64)
+    expected = torch.tensor([[0.0, 0.0, 4.0]], dtype=torch.float64)
+    for backend in ("torch", "c"):
+        torch.testing.assert_close(to_torch(fn, backend)(t), expected)
