@@ -10,7 +10,7 @@ from conftest import load_robot
 
 from graybox.errors import GrayboxError
 from graybox.robot.inertia import log_cholesky_to_pi, pi_to_log_cholesky
-from graybox.robot.parameters import link_length
+from graybox.robot.parameter_choice import link_length
 from graybox.verify import random_state
 
 

@@ -15,7 +15,19 @@ Entries, their physical value and their theta (so that every theta is physically
   physical value is theta itself. Any theta is a valid body.
 - ``gravity:roll`` / ``gravity:pitch`` [rad], a tilt of the gravity vector about world x / y
   (e.g. an unknown rail or base inclination); theta is the angle.
+- ``pi:<link>:<k>`` (k = 0..9) the body's raw dynamic parameters (m, m c, I about the body
+  origin), theta itself: what linear least squares on the joint-torque regressor identifies
+  (not constrained to a physically valid body).
+- ``armature:<joint>`` [kg m^2 or kg], the drive's reflected rotor inertia on the mass
+  matrix's diagonal; ``damping:<joint>``, ``friction:<joint>``, ``stiffness:<joint>``: its
+  viscous damping, Coulomb friction and spring (``graybox.symbolic.physics``); positive,
+  theta = log(value). ``rest:<joint>``: the spring's rest position, theta itself.
+- ``contact:<name>``, ``limit:<name>``: the compliant ground contact's and joint limits'
+  stiffness, damping and friction coefficient; positive, theta = log(value).
 - ``<name>`` for extra scalars (e.g. a wall's stiffness), positive; theta = log(value).
+
+Kinds: :data:`LOG_KINDS` are positive (theta is the log); the others are theta itself.
+:data:`GEOMETRIC_KINDS` are the URDF's own values (what an initial error perturbs).
 """
 
 from __future__ import annotations
@@ -28,10 +40,12 @@ import numpy as np
 import pinocchio as pin
 
 from graybox.errors import GrayboxError
-from graybox.robot.inertia import body_scaled, log_cholesky_to_pi, pi_to_log_cholesky
+from graybox.robot.inertia import body_scaled, log_cholesky_to_pi
 
-LOG_KINDS = ("mass", "length", "scalar")
-DUMMY_MASS_RATIO = 1e-4  # masses=True skips links lighter than this fraction of the heaviest
+LOG_KINDS = ("mass", "length", "scalar", "armature", "damping", "friction", "stiffness",
+             "contact", "limit")
+GEOMETRIC_KINDS = ("mass", "length", "inertia", "gravity", "scalar", "pi")
+DRIVE_TERMS = ("armature", "damping", "friction", "stiffness", "rest")
 
 
 @dataclass(frozen=True, eq=False)
@@ -41,7 +55,7 @@ class ParameterSet:
     Attributes:
         names: entry names, shape (n_theta,).
         nominal: nominal physical values of the entries (units by kind, see module doc).
-        kinds: "mass" | "length" | "inertia" | "gravity" | "scalar" per entry.
+        kinds: the entry kinds (see the module docstring), one per entry.
     """
 
     names: tuple[str, ...]
@@ -114,10 +128,12 @@ class ParameterSet:
         parts = []
         for j in range(1, model.njoints):
             pi_nom = model.inertias[j].toDynamicParameters()
-            key = f"inertia:{self.body_names[j]}:0"
+            key, raw = f"inertia:{self.body_names[j]}:0", f"pi:{self.body_names[j]}:0"
             if key in entries:
                 k0 = entries[key]
                 parts.append(log_cholesky_to_pi(theta[k0 : k0 + 10]))
+            elif raw in entries:
+                parts.append(theta[entries[raw] : entries[raw] + 10])
             else:
                 parts.append(body_scaled(pi_nom, scale("mass", j), scale("length", j)))
             parent_scale = scale("length", model.parents[j])
@@ -141,103 +157,15 @@ class ParameterSet:
             )
             gravity = rx @ ry @ gravity
         parts.append(gravity)
+        parts.append(self._armature(theta, entries))
         return cs.vertcat(*parts)
 
-
-def body_names(model: pin.Model) -> tuple[str, ...]:
-    """Return, per joint index, the name of the URDF link it moves ("universe" for 0)."""
-    names = ["universe"] + [""] * (model.njoints - 1)
-    for frame in model.frames:
-        if (
-            frame.type == pin.FrameType.BODY
-            and frame.parentJoint > 0
-            and not names[frame.parentJoint]
-        ):
-            names[frame.parentJoint] = frame.name
-    return tuple(n or model.names[j] for j, n in enumerate(names))
-
-
-def link_length(model: pin.Model, joint: int) -> float:
-    """Return the nominal length of a joint's link: to its child joint, else its farthest frame."""
-    children = [j for j in range(1, model.njoints) if model.parents[j] == joint]
-    if len(children) == 1:
-        length = float(np.linalg.norm(model.jointPlacements[children[0]].translation))
-    else:
-        attached = [
-            np.linalg.norm(f.placement.translation)
-            for f in model.frames
-            if f.parentJoint == joint and f.type != pin.FrameType.JOINT
-        ]
-        length = float(max(attached, default=0.0))
-    if length <= 0:
-        raise GrayboxError(f"link of joint {model.names[joint]!r} has no measurable length")
-    return length
-
-
-def build_parameter_set(
-    model: pin.Model,
-    masses: bool | Sequence[str] = True,
-    lengths: Sequence[str] = (),
-    inertias: bool | Sequence[str] = False,
-    gravity: Sequence[str] = (),
-    extra: dict[str, float] | None = None,
-) -> ParameterSet:
-    """Return the ParameterSet of the given choice (see ``Robot.parameters``)."""
-    bodies = body_names(model)
-    joint_of = {name: j for j, name in enumerate(bodies) if j > 0}
-
-    def pick(choice, what: str) -> list[int]:
-        if choice is True:
-            # Massless or near-massless dummy links (a planar root chain) are not parameters.
-            heaviest = max(model.inertias[j].mass for j in range(model.njoints))
-            return [
-                j
-                for j in range(1, model.njoints)
-                if model.inertias[j].mass > DUMMY_MASS_RATIO * heaviest
-            ]
-        if choice is False or choice is None:
-            return []
-        unknown = [c for c in choice if c not in joint_of]
-        if unknown:
-            raise GrayboxError(
-                f"unknown link(s) for {what}: {', '.join(unknown)}; moving links: "
-                f"{', '.join(bodies[1:])}"
-            )
-        return [joint_of[c] for c in choice]
-
-    names, nominal, kinds = [], [], []
-
-    def add(name: str, value: float, kind: str) -> None:
-        names.append(name), nominal.append(float(value)), kinds.append(kind)
-
-    inertia_joints = pick(inertias, "inertias")
-    for j in pick(masses, "masses"):
-        if j in inertia_joints:
-            continue
-        if model.inertias[j].mass <= 0:
-            raise GrayboxError(f"link {bodies[j]!r} has zero mass: it cannot be scaled")
-        add(f"mass:{bodies[j]}", model.inertias[j].mass, "mass")
-    for j in pick(list(lengths), "lengths"):
-        if j in inertia_joints:
-            raise GrayboxError(f"link {bodies[j]!r}: choose either its length or its inertia")
-        add(f"length:{bodies[j]}", link_length(model, j), "length")
-    for j in inertia_joints:
-        try:
-            coords = pi_to_log_cholesky(model.inertias[j].toDynamicParameters())
-        except ValueError as exc:
-            raise GrayboxError(
-                f"link {bodies[j]!r}: {exc}; it cannot be an inertia parameter"
-            ) from None
-        for k in range(10):
-            add(f"inertia:{bodies[j]}:{k}", coords[k], "inertia")
-    for axis in gravity:
-        if axis not in ("roll", "pitch"):
-            raise GrayboxError(f"gravity tilt axis must be 'roll' or 'pitch', got {axis!r}")
-        add(f"gravity:{axis}", 0.0, "gravity")
-    for name, value in (extra or {}).items():
-        add(name, value, "scalar")
-    if len(set(names)) != len(names):
-        raise GrayboxError(f"duplicated parameter names: {names}")
-    return ParameterSet(
-        tuple(names), np.array(nominal, dtype=float), tuple(kinds), model.copy(), bodies
-    )
+    def _armature(self, theta: cs.SX, entries: dict[str, int]) -> cs.SX:
+        """The armature per velocity index: trainable entries, else the model's own."""
+        model = self.model
+        out = cs.SX(cs.DM(np.asarray(model.armature, dtype=float)))
+        for j in range(1, model.njoints):
+            i = entries.get(f"armature:{model.names[j]}")
+            if i is not None:
+                out[model.joints[j].idx_v] = cs.exp(theta[i])
+        return out

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import casadi as cs
@@ -10,7 +10,8 @@ import numpy as np
 import pinocchio as pin
 
 from graybox.errors import FrameNotFound, GrayboxError, URDFError
-from graybox.robot.parameters import ParameterSet, build_parameter_set
+from graybox.robot.parameter_choice import build_parameter_set
+from graybox.robot.parameters import ParameterSet
 from graybox.robot.sources import resolve
 from graybox.symbolic import extension
 from graybox.symbolic.contact import DEFAULT_DAMPING, CompliantContact
@@ -21,6 +22,7 @@ from graybox.symbolic.dynamics import (
     step_function,
 )
 from graybox.symbolic.modes import check_mode
+from graybox.symbolic.physics import INTEGRATORS, Physics, passive_torque
 
 ROOT_JOINTS = {None: None, "fixed": None, "free_flyer": pin.JointModelFreeFlyer}
 
@@ -103,6 +105,9 @@ class Robot:
         inertias: bool | Sequence[str] = False,
         gravity: Sequence[str] = (),
         extra: dict[str, float] | None = None,
+        drives: Mapping[str, Mapping[str, float]] | None = None,
+        scalars: Mapping[str, tuple[float, str]] | None = None,
+        raw_inertias: bool | Sequence[str] = False,
     ) -> ParameterSet:
         """Return a ParameterSet: which physical parameters are trainable.
 
@@ -113,8 +118,15 @@ class Robot:
                 (log-Cholesky, always physically valid).
             gravity: tilt angles of gravity to identify, among "roll", "pitch".
             extra: further positive scalars by name and nominal value (e.g. wall stiffness).
+            drives: trainable drive terms, {term: {joint: start value}}, terms among
+                armature, damping, friction, stiffness, rest.
+            scalars: trainable contact and limit coefficients, {name: (start, "contact" or
+                "limit")}, e.g. {"stiffness": (2e4, "contact")} for ``contact:stiffness``.
+            raw_inertias: True or link names whose 10 raw dynamic parameters are trainable
+                (linear least squares; not constrained to a valid body).
         """
-        return build_parameter_set(self._model, masses, lengths, inertias, gravity, extra)
+        return build_parameter_set(self._model, masses, lengths, inertias, gravity, extra,
+                                   drives, scalars, raw_inertias)
 
     def rigid_body(self, frame_ids: Sequence[int]) -> cs.Function:
         """Return the extension's rigid_body Function for these frames (cached)."""
@@ -184,8 +196,18 @@ class Robot:
         compliant: Sequence[CompliantContact] = (),
         damping: float = DEFAULT_DAMPING,
         name: str = "step",
+        physics: Physics | None = None,
     ) -> cs.Function:
-        """Return ``step(x, u, theta) -> x_next``, x = [q; v], u the actuated joints' efforts."""
+        """Return ``step(x, u, theta) -> x_next``, x = [q; v], u the actuated joints' efforts.
+
+        ``physics`` adds drives, joint limits, compliant ground contact, substeps and the
+        integrator (``graybox.symbolic.physics``); None is the paper's explicit Euler step of
+        the rigid body.
+        """
+        physics = physics if physics is not None else Physics()
+        if physics.integrator not in INTEGRATORS or physics.substeps < 1:
+            raise GrayboxError(f"integrator must be one of {', '.join(INTEGRATORS)} with "
+                               f"substeps >= 1, got {physics.integrator!r}, {physics.substeps}")
         if dt <= 0:
             raise GrayboxError(f"dt must be positive, got {dt}")
         for joint in actuated:
@@ -195,13 +217,12 @@ class Robot:
                 )
             if self._model.joints[self._model.getJointId(joint)].nv != 1:
                 raise GrayboxError(f"actuated joint {joint!r} must have one degree of freedom")
-        ddq_of = self._ddq_builder(contact, params, rows, compliant, damping)
+        ddq_of = self._ddq_builder(contact, params, rows, compliant, damping, physics)
         st = selection_matrix(self._model, actuated)
-        return step_function(
-            name, self._model, self.integrate_function(), ddq_of, st, _n_theta(params), dt
-        )
+        return step_function(name, self._model, self.integrate_function(), ddq_of, st,
+                             _n_theta(params), dt, physics.substeps, physics.integrator)
 
-    def _ddq_builder(self, contact, params, rows, compliant, damping):
+    def _ddq_builder(self, contact, params, rows, compliant, damping, physics=None):
         mode = check_mode(contact, self.frame_names)
         params = params if params is not None else self.parameters(masses=False)
         rows = tuple(rows) if rows is not None else self.contact_rows(mode)
@@ -210,16 +231,25 @@ class Robot:
         def value(entry, theta):
             return params.value_expr(theta, entry) if isinstance(entry, str) else float(entry)
 
+        ground = physics.ground if physics is not None else None
+        ground_ids = [self.frame_id(f) for f in ground.frames] if ground is not None else []
+        passive = physics is not None and (physics.drives or physics.limits or ground)
+
         def ddq_of(q, v, tau, theta):
             surfaces = [
                 (self.frame_id(c.frame), c, value(c.stiffness, theta), value(c.damping, theta))
                 for c in compliant
             ]
-            frame_ids = frames_of(ids, surfaces)
+            frame_ids = frames_of([*ids, *ground_ids], surfaces)
             p = params.full_vector(theta, frame_ids)
-            return forward_dynamics_expr(
-                self.rigid_body(frame_ids), q, v, tau, p, ids, rows, surfaces, damping
-            )
+
+            def extra(out):
+                return passive_torque(physics, out, q, v, frame_ids, ground_ids,
+                                      lambda e: value(e, theta), self.nv)
+
+            return forward_dynamics_expr(self.rigid_body(frame_ids), q, v, tau, p, ids, rows,
+                                         surfaces, damping, extra if passive else None,
+                                         frame_ids)
 
         return ddq_of
 

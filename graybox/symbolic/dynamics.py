@@ -39,6 +39,8 @@ def forward_dynamics_expr(
     rows: Sequence[int],
     compliant: Sequence[Surface] = (),
     damping: float = DEFAULT_DAMPING,
+    extra: Callable[[dict], object] | None = None,
+    frame_ids: Sequence[int] | None = None,
 ):
     """Return ddq (nv, 1) as an SX expression.
 
@@ -49,12 +51,19 @@ def forward_dynamics_expr(
         contact_ids: frame ids held in (rigid) contact.
         rows: rows of each contact frame's 6-row LOCAL_WORLD_ALIGNED Jacobian to constrain.
         compliant: surfaces whose spring-damper force acts in this mode.
+        extra: ``extra(outputs) -> (nv, 1)``: a generalized force from the rigid body's
+            outputs (drives, joint limits, compliant ground contact), added before any
+            contact projection.
+        frame_ids: the frames ``rigid_body`` was built for (default: ``frames_of(contact_ids,
+            compliant)``).
     """
-    frame_ids = frames_of(contact_ids, compliant)
+    frame_ids = list(frame_ids) if frame_ids is not None else frames_of(contact_ids, compliant)
     out = dict(zip(rigid_body.name_out(), rigid_body(q, v, tau, p)))
     jac, minv_jt = out["J"], out["Minv_Jt"]
     # A^-1 (tau - b - g) by Pinocchio's sparse Cholesky: the same value as ABA in fewer ops.
     ddq_free = out["ddq_chol"]
+    if extra is not None:
+        ddq_free = ddq_free + out["Minv"] @ extra(out)
     for fid, surface, k, b in compliant:
         lin = slice(6 * frame_ids.index(fid), 6 * frame_ids.index(fid) + 3)
         ddq_free = ddq_free + compliant_acceleration(
@@ -92,11 +101,14 @@ def step_function(
     actuated_st: np.ndarray,
     n_theta: int,
     dt: float,
+    substeps: int = 1,
+    integrator: str = "euler",
 ) -> cs.Function:
-    """Return ``name(x, u, theta) -> x_next``, the paper's explicit Euler step.
+    """Return ``name(x, u, theta) -> x_next``: ``substeps`` steps of h = dt / substeps.
 
-    q_next = q (+) dt v (Pinocchio's integrate: on the manifold for free-flyers and continuous
-    joints), v_next = v + dt ddq(q, v, S^T u, theta).
+    Each step: v' = v + h ddq(q, v, S^T u, theta), then q' = q (+) h v ("euler", the paper's,
+    with one step) or q' = q (+) h v' ("semi_implicit", MuJoCo's), (+) Pinocchio's integrate
+    (on the manifold for free-flyers and continuous joints). The input is held over dt.
     """
     nq, nv = model.nq, model.nv
     x = cs.SX.sym("x", nq + nv)
@@ -104,6 +116,10 @@ def step_function(
     theta = cs.SX.sym("theta", n_theta)
     q, v = x[:nq], x[nq:]
     tau = cs.DM(actuated_st) @ u if actuated_st.shape[1] else cs.SX.zeros(nv)
-    ddq = ddq_of(q, v, tau, theta)
-    x_next = cs.vertcat(integrate(q, dt * v), v + dt * ddq)
+    h = dt / substeps
+    for _ in range(substeps):
+        v_next = v + h * ddq_of(q, v, tau, theta)
+        q = integrate(q, h * (v_next if integrator == "semi_implicit" else v))
+        v = v_next
+    x_next = cs.vertcat(q, v)
     return cs.Function(name, [x, u, theta], [cs.densify(x_next)], ["x", "u", "theta"], ["x_next"])

@@ -27,7 +27,7 @@ from graybox.errors import CompilerError
 SOURCES = ("dynamics.cpp", "cholesky.cpp", "frames.cpp", "api.cpp")
 HEADERS = ("rigid_body.hpp",)
 STEM = "libgraybox_rigid_body"  # the library is STEM-<sha16>.so (see graybox.cache)
-ABI = b"graybox-rigid-body/2"  # what the library's gb_abi() returns; bump with api.cpp's
+ABI = b"graybox-rigid-body/3"  # what the library's gb_abi() returns; bump with api.cpp's
 _PROBE = (
     "import ctypes, sys; lib = ctypes.CDLL(sys.argv[1]); "
     "lib.gb_abi.restype = ctypes.c_char_p; sys.stdout.write(lib.gb_abi().decode())"

@@ -17,7 +17,8 @@
 //   p = [ for joint i = 1..njoints-1: pi_i (10: Pinocchio's dynamic parameters m, mc, I),
 //                                     t_i (3: joint placement translation in the parent),
 //         for each requested frame f: t_f (3: frame placement translation in its joint),
-//         gravity (3: linear gravity in the world frame) ]
+//         gravity (3: linear gravity in the world frame),
+//         armature (nv: reflected rotor inertia added to the mass matrix's diagonal) ]
 #include <cstdlib>
 #include <cstring>
 #include <exception>
@@ -63,7 +64,7 @@ std::string build_rigid_body(const pinocchio::Model& model_d, const std::vector<
   for (int f : frames)
     if (f < 0 || f >= model.nframes) throw std::runtime_error("frame index out of range");
 
-  const int np = 13 * (nj - 1) + 3 * nf + 3;
+  const int np = 13 * (nj - 1) + 3 * nf + 3 + model.nv;
   SX q = SX::sym("q", model.nq), v = SX::sym("v", model.nv), tau = SX::sym("tau", model.nv);
   SX p = SX::sym("p", np);
   int k = 0;
@@ -76,6 +77,7 @@ std::string build_rigid_body(const pinocchio::Model& model_d, const std::vector<
   for (int f : frames)
     for (int j = 0; j < 3; ++j) model.frames[f].placement.translation()[j] = p(k++);
   for (int j = 0; j < 3; ++j) model.gravity.linear()[j] = p(k++);
+  for (int j = 0; j < model.nv; ++j) model.armature[j] = p(k++);  // crba, aba add it
 
   const std::vector<SX> kin = frame_terms(model, q, v, frames);          // J, Jdot_v, pos
   const std::vector<SX> art = articulated_terms(model, q, v, tau);        // ddq, Minv
@@ -127,5 +129,5 @@ int gb_integrate(const char* model_text, char** out) {
 
 void gb_free(char* p) { std::free(p); }
 
-const char* gb_abi() { return "graybox-rigid-body/2"; }
+const char* gb_abi() { return "graybox-rigid-body/3"; }
 }

@@ -1,0 +1,149 @@
+"""Choosing a robot's trainable parameters: :func:`build_parameter_set` (see
+:meth:`graybox.robot.Robot.parameters`) and the link names and lengths it reads off the model.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import pinocchio as pin
+
+from graybox.errors import GrayboxError
+from graybox.robot.inertia import pi_to_log_cholesky
+from graybox.robot.parameters import DRIVE_TERMS, ParameterSet
+
+DUMMY_MASS_RATIO = 1e-4  # masses=True skips links lighter than this fraction of the heaviest
+
+
+def body_names(model: pin.Model) -> tuple[str, ...]:
+    """Return, per joint index, the name of the URDF link it moves ("universe" for 0)."""
+    names = ["universe"] + [""] * (model.njoints - 1)
+    for frame in model.frames:
+        if (
+            frame.type == pin.FrameType.BODY
+            and frame.parentJoint > 0
+            and not names[frame.parentJoint]
+        ):
+            names[frame.parentJoint] = frame.name
+    return tuple(n or model.names[j] for j, n in enumerate(names))
+
+
+def link_length(model: pin.Model, joint: int) -> float:
+    """Return the nominal length of a joint's link: to its child joint, else its farthest frame."""
+    children = [j for j in range(1, model.njoints) if model.parents[j] == joint]
+    if len(children) == 1:
+        length = float(np.linalg.norm(model.jointPlacements[children[0]].translation))
+    else:
+        attached = [
+            np.linalg.norm(f.placement.translation)
+            for f in model.frames
+            if f.parentJoint == joint and f.type != pin.FrameType.JOINT
+        ]
+        length = float(max(attached, default=0.0))
+    if length <= 0:
+        raise GrayboxError(f"link of joint {model.names[joint]!r} has no measurable length")
+    return length
+
+
+def pick_links(model: pin.Model, choice, what: str) -> list[int]:
+    """Return the joint indices of the links ``choice`` names (True: every link with mass;
+    massless dummy links, a planar root chain's, are not parameters)."""
+    bodies = body_names(model)
+    joint_of = {name: j for j, name in enumerate(bodies) if j > 0}
+    if choice is True:
+        heaviest = max(model.inertias[j].mass for j in range(model.njoints))
+        return [j for j in range(1, model.njoints)
+                if model.inertias[j].mass > DUMMY_MASS_RATIO * heaviest]
+    if choice is False or choice is None:
+        return []
+    unknown = [c for c in choice if c not in joint_of]
+    if unknown:
+        raise GrayboxError(f"unknown link(s) for {what}: {', '.join(unknown)}; moving links: "
+                           f"{', '.join(bodies[1:])}")
+    return [joint_of[c] for c in choice]
+
+
+class _Entries:
+    """The entries being chosen: names, nominal values and kinds, each name once."""
+
+    def __init__(self):
+        self.names, self.nominal, self.kinds = [], [], []
+
+    def add(self, name: str, value: float, kind: str) -> None:
+        if name in self.names:
+            raise GrayboxError(f"parameter {name!r} chosen twice")
+        self.names.append(name), self.nominal.append(float(value)), self.kinds.append(kind)
+
+
+def build_parameter_set(
+    model: pin.Model,
+    masses: bool | Sequence[str] = True,
+    lengths: Sequence[str] = (),
+    inertias: bool | Sequence[str] = False,
+    gravity: Sequence[str] = (),
+    extra: dict[str, float] | None = None,
+    drives: Mapping[str, Mapping[str, float]] | None = None,
+    scalars: Mapping[str, tuple[float, str]] | None = None,
+    raw_inertias: bool | Sequence[str] = False,
+) -> ParameterSet:
+    """Return the ParameterSet of the given choice (see ``Robot.parameters``)."""
+    bodies = body_names(model)
+    e = _Entries()
+    inertia_joints = pick_links(model, inertias, "inertias")
+    raw_joints = pick_links(model, raw_inertias, "raw inertias")
+    if set(inertia_joints) & set(raw_joints):
+        raise GrayboxError("a link's inertia is either log-Cholesky or raw, not both")
+    for j in pick_links(model, masses, "masses"):
+        if j in inertia_joints or j in raw_joints:
+            continue
+        if model.inertias[j].mass <= 0:
+            raise GrayboxError(f"link {bodies[j]!r} has zero mass: it cannot be scaled")
+        e.add(f"mass:{bodies[j]}", model.inertias[j].mass, "mass")
+    for j in pick_links(model, list(lengths), "lengths"):
+        if j in inertia_joints or j in raw_joints:
+            raise GrayboxError(f"link {bodies[j]!r}: choose either its length or its inertia")
+        e.add(f"length:{bodies[j]}", link_length(model, j), "length")
+    _inertia_entries(model, bodies, inertia_joints, raw_joints, e)
+    for axis in gravity:
+        if axis not in ("roll", "pitch"):
+            raise GrayboxError(f"gravity tilt axis must be 'roll' or 'pitch', got {axis!r}")
+        e.add(f"gravity:{axis}", 0.0, "gravity")
+    for name, value in (extra or {}).items():
+        e.add(name, value, "scalar")
+    _drive_entries(model, drives or {}, e)
+    for name, (value, kind) in (scalars or {}).items():
+        if kind not in ("contact", "limit"):
+            raise GrayboxError(f"scalar {name!r}: kind must be contact or limit, got {kind!r}")
+        e.add(f"{kind}:{name}", value, kind)
+    return ParameterSet(tuple(e.names), np.array(e.nominal, dtype=float), tuple(e.kinds),
+                        model.copy(), bodies)
+
+
+def _inertia_entries(model, bodies, inertia_joints, raw_joints, e: _Entries) -> None:
+    for j in inertia_joints:
+        try:
+            coords = pi_to_log_cholesky(model.inertias[j].toDynamicParameters())
+        except ValueError as exc:
+            raise GrayboxError(
+                f"link {bodies[j]!r}: {exc}; it cannot be an inertia parameter") from None
+        for k in range(10):
+            e.add(f"inertia:{bodies[j]}:{k}", coords[k], "inertia")
+    for j in raw_joints:
+        for k, value in enumerate(model.inertias[j].toDynamicParameters()):
+            e.add(f"pi:{bodies[j]}:{k}", value, "pi")
+
+
+def _drive_entries(model: pin.Model, drives: Mapping[str, Mapping[str, float]],
+                   e: _Entries) -> None:
+    """Add trainable drive terms: {term: {joint: start value}}."""
+    for term, per_joint in drives.items():
+        if term not in DRIVE_TERMS:
+            raise GrayboxError(f"unknown drive term {term!r}; terms: {', '.join(DRIVE_TERMS)}")
+        for joint, value in per_joint.items():
+            if joint not in model.names or model.joints[model.getJointId(joint)].nv != 1:
+                raise GrayboxError(f"drive {term}: {joint!r} is not a one-dof joint of the "
+                                   f"robot")
+            if term != "rest" and not value > 0:
+                raise GrayboxError(f"drive {term} of {joint!r} must start positive, got {value}")
+            e.add(f"{term}:{joint}", value, term)
