@@ -161,7 +161,7 @@ def test_effects_scalar_or_per_joint():
     hop = load_spec(REPO / "models" / "hopper.toml").effects
     assert dict(hop.damping) == dict.fromkeys(("thigh_joint", "leg_joint", "foot_joint"), 0.1)
     ch = load_spec(REPO / "models" / "half_cheetah.toml").effects
-    assert ch.damping["bthigh"] == 0.06 and ch.damping["ffoot"] == 0.015
+    assert ch.damping["bthigh"] == 6.0 and ch.damping["ffoot"] == 1.5  # gym's
 
 
 @pytest.mark.parametrize(

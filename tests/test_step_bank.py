@@ -9,14 +9,15 @@ import torch
 from graybox.kinds import assemble
 from graybox.nn import Normalizer
 from graybox.nn.step_bank import combined_step
-from graybox.spec import load_spec
+from graybox.spec import load_spec, with_whitebox
 from graybox.torchop import to_torch
 
 
 @cache
 def hopper():
     """The Hopper's assembly at nominal theta, its white box and per-mode ops."""
-    assembly = assemble(load_spec("models/hopper.toml"), "c", 0, initial_error=0.0)
+    spec = with_whitebox(load_spec("models/hopper.toml"), "paper")  # one step per mode
+    assembly = assemble(spec, "c", 0, initial_error=0.0)
     return assembly, assembly.white, assembly.white.ops
 
 

@@ -111,7 +111,10 @@ def test_hopper_run_with_model_subset(hopper_run):
     report = json.loads((run / "report.json").read_text())
     check_report(report, ["nmoe", "mwb"], ["toe", "heel", "heel_toe", "free"], 64)
     assert sorted(p.name for p in (run / "models").iterdir()) == ["mwb.pt", "nmoe.pt"]
-    assert all(row["true"] is not None for row in report["models"]["nmoe"]["parameters"].values())
+    params = report["models"]["nmoe"]["parameters"]
+    for name, row in params.items():  # the soft contact's and limits' have no MuJoCo truth
+        assert (row["true"] is None) == name.startswith(("contact:", "limit:")), name
+    assert params["damping:thigh_joint"]["true"] == 0.1  # the simulator's [effects]
     check_identified_masses(run, report)
     assert (run / "learning_curves.png").is_file() and "hopper" in stdout
 

@@ -54,8 +54,12 @@ def data_efficiency(
     n_test: int = TEST_SIZE,
     progress: bool = True,
     log: Callable[[str], None] = lambda s: None,
+    whitebox: str = "spec",
 ) -> RunSummary:
     """Fit every (system, kind, size, seed) run not yet in ``out/results.csv``; draw the figure.
+
+    ``whitebox``: "spec" (graybox's white boxes) or "paper" (the paper's configuration; its
+    rows carry the variant's own spec hash, so keep them in their own ``out``).
 
     One Ray task per (system, size, seed) cell fits all its missing kinds (see
     ``graybox.bench.sweep``); its rows are appended when it finishes. ``systems`` None: every
@@ -70,7 +74,7 @@ def data_efficiency(
     out = Path(out)
     _check_counts(sizes, seeds, epochs, n_test, workers)
     systems = list(systems) if systems is not None else list(system_names())
-    specs = {s: load_system(s) for s in systems}
+    specs = {s: load_system(s, whitebox=whitebox) for s in systems}
     kinds = check_kinds(kinds)
     store = ResultsStore(out / "results.csv")
     hashes = {s: spec.hash for s, spec in specs.items()}

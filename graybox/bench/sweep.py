@@ -25,7 +25,7 @@ from graybox.data.dataset import Dataset
 from graybox.errors import UsageError
 from graybox.fit import default_fit_config
 from graybox.kinds import check_kinds
-from graybox.spec import SystemSpec, load_spec, spec_path
+from graybox.spec import SystemSpec, load_spec, spec_path, with_whitebox
 from graybox.sysid.pipeline import SysidResult, identify
 from graybox.sysid.report import SysidReport
 
@@ -56,9 +56,10 @@ class Cell:
     effects_scale: float = 1.0
 
 
-def load_system(system: str, effects_scale: float = 1.0) -> SystemSpec:
-    """Return the bundled spec of ``system`` with its joint damping and friction scaled."""
-    return scaled_effects(load_spec(spec_path(system)), effects_scale)
+def load_system(system: str, effects_scale: float = 1.0, whitebox: str = "spec") -> SystemSpec:
+    """Return the bundled spec of ``system`` with its joint damping and friction scaled and
+    the named white box (``graybox.spec.with_whitebox``)."""
+    return with_whitebox(scaled_effects(load_spec(spec_path(system)), effects_scale), whitebox)
 
 
 def scaled_effects(spec: SystemSpec, factor: float) -> SystemSpec:

@@ -47,6 +47,13 @@ def _register_data_efficiency(studies) -> None:
         help="comma-separated model kinds (default: the registry's default kinds)",
     )
     d.add_argument("--out", default="results/data_efficiency")
+    d.add_argument(
+        "--whitebox",
+        choices=["spec", "paper"],
+        default="spec",
+        help="graybox's white boxes (the specs') or the paper's configuration "
+        "(per-mode projected contact, one Euler step); use its own --out",
+    )
     _common(d)
     d.set_defaults(handler=run_data_efficiency)
 
@@ -179,6 +186,7 @@ def run_data_efficiency(args: argparse.Namespace) -> int:
         n_test=args.n_test,
         progress=not args.no_progress,
         log=_log,
+        whitebox=args.whitebox,
     )
     print(
         f"data-efficiency: {s.fitted} runs fitted, {s.skipped} skipped; results in "

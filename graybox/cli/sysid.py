@@ -48,6 +48,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--drop-nonfinite", action="store_true", help="drop rows with NaN/inf")
     p.add_argument("--backend", choices=["c", "torch"], default="c", help="white-box backend")
     p.add_argument(
+        "--whitebox",
+        choices=["spec", "paper"],
+        default="spec",
+        help="the white box: the spec's [whitebox] (graybox's: drives, limits, "
+        "compliant contact, substeps) or the paper's (per-mode projected contact, "
+        "one Euler step)",
+    )
+    p.add_argument(
         "--label-weight",
         type=float,
         default=0.0,

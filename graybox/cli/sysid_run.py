@@ -151,9 +151,11 @@ def execute(args, out=sys.stdout) -> int:
     """Run `graybox sysid`; return the exit code (130 if a fit was interrupted)."""
     from graybox import kinds as K
     from graybox.fit import default_fit_config
+    from graybox.spec import with_whitebox
     from graybox.sysid.pipeline import identify
 
     spec, simulated = _spec(args)
+    spec = with_whitebox(spec, args.whitebox)
     names = [k.strip() for k in args.models.split(",") if k.strip()] if args.models else None
     kinds = K.check_kinds(names if names is not None else K.default_kinds(spec), spec)
     _check_args(args, simulated)

@@ -7,15 +7,18 @@ from __future__ import annotations
 from functools import cached_property
 
 import torch
+from torch import nn
 
 from graybox.fit import FitConfig, FitResult
 from graybox.kinds import registry
 from graybox.kinds.context import BuildContext, WarmStart
 from graybox.kinds.options import check_networks, kind_options
-from graybox.kinds.white_box import WhiteBox, spec_robot
-from graybox.nn import Normalizer, perturbed_theta
+from graybox.kinds.physics import uses_ground
+from graybox.kinds.white_box import WhiteBox, geometry_op, spec_parameters, spec_robot
+from graybox.nn import Normalizer, WhiteBoxExpert, perturbed_theta
 from graybox.nn.expert import Expert
-from graybox.robot import Robot
+from graybox.nn.features import ContactForceFeatures, GeometricFeatures
+from graybox.robot import ParameterSet, Robot
 from graybox.spec.schema import SystemSpec
 
 
@@ -53,13 +56,45 @@ class Assembly:
         return self.robot.nq + self.robot.nv
 
     @cached_property
+    def params(self) -> ParameterSet:
+        """The white box's trainable parameters (theta's meaning)."""
+        return spec_parameters(self.spec, self.robot)
+
+    @cached_property
     def white(self) -> WhiteBox:
         """The spec's white box (compiled on first use), theta0 drawn with the seed."""
-        white = WhiteBox.build(self.spec, self.robot, self.backend)
+        white = WhiteBox.build(self.spec, self.robot, self.backend, params=self.params)
         white.theta0 = perturbed_theta(
             white.params, self.initial_error, torch.Generator().manual_seed(self.seed)
         )
         return white
+
+    @cached_property
+    def _geometry(self):
+        return geometry_op(self.spec, self.robot, self.params, self.backend)
+
+    def features(self, expert: WhiteBoxExpert | None = None) -> nn.Module | None:
+        """Return the gates' features (None if the spec gives the gates none).
+
+        With compliant contact they are the white box's own contact forces, evaluated with
+        ``expert``'s theta through its StepBank (None: a white box at the nominal values);
+        otherwise the contact frames' geometry (forward kinematics).
+        """
+        if not self.spec.whitebox.gate_features or not self.spec.contact_frames:
+            return None
+        if uses_ground(self.spec):
+            if expert is None:
+                source, theta = self.white.ops[0], torch.as_tensor(self.params.theta_nominal)
+            else:
+                source, theta = expert.bank or expert.op, expert.theta
+            weight = 9.81 * sum(
+                self.robot.model.inertias[j].mass for j in range(self.robot.model.njoints)
+            )
+            return ContactForceFeatures(
+                source, theta, weight, self.nx, len(self.spec.contact_frames)
+            )
+        theta = expert.theta if expert is not None else torch.as_tensor(self.params.theta_nominal)
+        return GeometricFeatures(self._geometry, theta, self.spec.simulation.dt)
 
     def build(self, kind: str, normalizer: Normalizer) -> Expert:
         """Return an untrained model of ``kind`` normalized by ``normalizer``."""
@@ -71,6 +106,7 @@ class Assembly:
             kind_options(self.spec, kind),
             self.gate_hidden,
             self.white if k.uses_white_box else None,
+            self.features,
         )
         return k.build(ctx)
 

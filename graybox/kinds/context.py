@@ -28,6 +28,9 @@ class BuildContext:
         options: the kind's options, defaults merged with the spec's ``[networks.<kind>]``.
         gate_hidden: the hidden width of every gate (0: a linear softmax gate).
         white: the spec's white box (None for kinds that do not use it).
+        features: ``features(white-box expert or None) -> module or None``: the gates'
+            features (the white box's contact forces, or the geometry) following that expert
+            (None: the nominal robot), None for a spec without them.
     """
 
     spec: SystemSpec
@@ -36,6 +39,7 @@ class BuildContext:
     options: Mapping[str, Any]
     gate_hidden: int
     white: WhiteBox | None = None
+    features: Callable[[torch.Tensor | None], Any] = lambda theta: None
 
     @property
     def nx(self) -> int:
@@ -81,3 +85,14 @@ class WarmStart:
         if result.stopped_reason == "interrupted":
             raise FitInterrupted
         return result
+
+
+def contact_top_gate(spec: SystemSpec, features, n_in: int):
+    """Return ``top_gate(normalizer)``: the factorized ContactGate over the spec's modes when
+    the gates' features are the white box's contact forces, else None (a plain Gate)."""
+    from graybox.nn.contact_gate import ContactGate
+
+    if not getattr(features, "per_frame_contact", False):
+        return None
+    modes = [[spec.contact_frames.index(f) for f in m.contacts] for m in spec.modes]
+    return lambda normalizer: ContactGate(n_in, modes, features, normalizer)

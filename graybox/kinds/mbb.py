@@ -2,14 +2,17 @@
 
 from __future__ import annotations
 
-from graybox.kinds.context import BuildContext
+from graybox.kinds.context import BuildContext, contact_top_gate
 from graybox.kinds.registry import ModelKind, register
 from graybox.nn import builders
 from graybox.nn.expert import Expert
 
 
 def build(ctx: BuildContext) -> Expert:
-    """Return an untrained competitive mixture of one MLP per spec mode."""
+    """Return an untrained competitive mixture of one MLP per spec mode (its gate sees the
+    nominal robot's contact geometry when the spec gives the gates features; with the white
+    box's contact forces it is the factorized ContactGate, as NMOE's)."""
+    features = ctx.features(None)
     return builders.mbb(
         len(ctx.spec.modes),
         ctx.nx,
@@ -18,6 +21,8 @@ def build(ctx: BuildContext) -> Expert:
         ctx.options["hidden"],
         ctx.gate_hidden,
         seed=ctx.seed,
+        features=features,
+        top_gate=contact_top_gate(ctx.spec, features, ctx.nx + ctx.nu),
     ).double()
 
 

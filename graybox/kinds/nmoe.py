@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import torch
 
-from graybox.kinds.context import BuildContext, WarmStart
+from graybox.kinds.context import BuildContext, WarmStart, contact_top_gate
 from graybox.kinds.registry import ModelKind, register
 from graybox.nn import builders
 from graybox.nn.expert import Expert
@@ -17,9 +17,13 @@ WHITE_BOX_PRIOR: float | None = 0.9
 
 
 def build(ctx: BuildContext) -> Expert:
-    """Return an untrained NMOE over the spec's modes."""
+    """Return an untrained NMOE over the spec's modes. When the spec gives the gates
+    features they see them; with the white box's contact forces h is the factorized
+    ContactGate."""
+    experts = ctx.white.experts(len(ctx.spec.modes))
+    features = ctx.features(experts[0])
     return builders.nmoe(
-        ctx.white.experts(),
+        experts,
         ctx.nx,
         ctx.nu,
         ctx.normalizer,
@@ -27,6 +31,8 @@ def build(ctx: BuildContext) -> Expert:
         ctx.gate_hidden,
         seed=ctx.seed,
         white_box_prior=WHITE_BOX_PRIOR,
+        features=features,
+        top_gate=contact_top_gate(ctx.spec, features, ctx.nx + ctx.nu),
     ).double()
 
 

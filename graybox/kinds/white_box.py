@@ -1,8 +1,11 @@
-"""From a system spec to its white box: the robot, the trainable parameters, one step per mode,
-their torch ops, and the white-box experts built on them.
+"""From a system spec to its white box: the robot, the trainable parameters, the steps, their
+torch ops, the gates' geometric features, and the white-box experts built on them.
 
-A mode whose frames are the wall's frame is the compliant wall contact (the paper's cart); any
-other mode holds its frames in rigid point contact (the paper's appendix B).
+With ``[whitebox] contact_model = "projected"`` (the paper's) there is one step per mode: a
+mode whose frames are the wall's frame is the compliant wall contact (the paper's cart); any
+other mode holds its frames in rigid point contact (the paper's appendix B). With
+``"compliant"`` the ground contact is decided by geometry, so one step serves every mode.
+Both add the spec's drives, joint limits, substeps and integrator (``graybox.kinds.physics``).
 """
 
 from __future__ import annotations
@@ -14,23 +17,28 @@ from pathlib import Path
 import casadi as cs
 import torch
 
+from graybox.kinds.physics import contact_radii, learned_entries, spec_physics, uses_ground
 from graybox.nn import WhiteBoxExpert
 from graybox.nn.step_bank import StepBank, combined_step
 from graybox.robot import ParameterSet, Robot
 from graybox.spec.schema import SystemSpec
 from graybox.symbolic.contact import CompliantContact
+from graybox.symbolic.physics import GroundContact
 from graybox.torchop import to_torch
 
 WALL_STIFFNESS, WALL_DAMPING, RAIL_ANGLE = "wall_stiffness", "wall_damping", "gravity:pitch"
 
 
 def spec_robot(spec: SystemSpec) -> Robot:
-    """Return the spec's robot: its URDF plus the drives' known armature."""
+    """Return the spec's robot: its URDF plus the drives' known armature (the actuators'
+    ``armature`` and a known ``[whitebox.drives] armature``)."""
     model = Robot.from_urdf(spec.urdf).model
+    known = spec.whitebox.drives.get("armature")
     for act in spec.actuators:
-        if act.armature:
+        extra = known.values.get(act.joint, 0.0) if known is not None and not known.learn else 0
+        if act.armature or extra:
             joint = model.joints[model.getJointId(act.joint)]
-            model.armature[joint.idx_v] = act.armature
+            model.armature[joint.idx_v] = act.armature + extra
     return Robot(model, Path(spec.urdf))
 
 
@@ -47,7 +55,15 @@ def spec_parameters(spec: SystemSpec, robot: Robot) -> ParameterSet:
     if spec.wall is not None and p.wall_damping:
         extra[WALL_DAMPING] = spec.wall.damping
     gravity = ("pitch",) if p.rail_angle else ()
-    return robot.parameters(masses=p.masses, lengths=p.lengths, gravity=gravity, extra=extra)
+    drives, scalars = learned_entries(spec, robot)
+    return robot.parameters(
+        masses=p.masses,
+        lengths=p.lengths,
+        gravity=gravity,
+        extra=extra,
+        drives=drives,
+        scalars=scalars,
+    )
 
 
 def _wall(spec: SystemSpec, params: ParameterSet) -> CompliantContact:
@@ -62,7 +78,20 @@ def _wall(spec: SystemSpec, params: ParameterSet) -> CompliantContact:
 
 
 def mode_steps(spec: SystemSpec, robot: Robot, params: ParameterSet) -> tuple[cs.Function, ...]:
-    """Return one casadi step ``(x, u, theta) -> x_next`` per spec mode, in spec order."""
+    """Return the casadi steps ``(x, u, theta) -> x_next``: one per spec mode, in spec order,
+    or one for every mode with compliant ground contact."""
+    physics = spec_physics(spec, robot, params.names)
+    if uses_ground(spec):
+        return (
+            robot.step(
+                spec.simulation.dt,
+                spec.actuated_joints,
+                params=params,
+                physics=physics,
+                name=_identifier(f"{spec.name}_compliant"),
+                contact_forces=spec.whitebox.gate_features,
+            ),
+        )
     steps = []
     for mode in spec.modes:
         if spec.wall is not None and tuple(mode.contacts) == (spec.wall.frame,):
@@ -75,6 +104,7 @@ def mode_steps(spec: SystemSpec, robot: Robot, params: ParameterSet) -> tuple[cs
                 spec.actuated_joints,
                 params=params,
                 name=_identifier(f"{spec.name}_{mode.name}"),
+                physics=physics,
                 **kwargs,
             )
         )
@@ -102,10 +132,15 @@ class WhiteBox:
 
     @classmethod
     def build(
-        cls, spec: SystemSpec, robot: Robot, backend: str, theta0: torch.Tensor | None = None
+        cls,
+        spec: SystemSpec,
+        robot: Robot,
+        backend: str,
+        theta0: torch.Tensor | None = None,
+        params: ParameterSet | None = None,
     ) -> WhiteBox:
         """Return the spec's white box with ops of ``backend``; theta0 defaults to nominal."""
-        params = spec_parameters(spec, robot)
+        params = params if params is not None else spec_parameters(spec, robot)
         steps = mode_steps(spec, robot, params)
         theta = theta0 if theta0 is not None else torch.as_tensor(params.theta_nominal)
         return cls(robot, params, steps, [to_torch(s, backend) for s in steps], theta)
@@ -116,17 +151,29 @@ class WhiteBox:
             self._combined = to_torch(combined_step(self.steps), self.ops[0].backend)
         return self._combined
 
-    def experts(self) -> list[WhiteBoxExpert]:
+    def experts(self, n_modes: int | None = None) -> list[WhiteBoxExpert]:
         """Return one WhiteBoxExpert per mode, sharing one theta (one robot) and, with several
-        modes, one StepBank (all modes' steps evaluated at once)."""
-        experts = [WhiteBoxExpert(op, self.theta0, params=self.params) for op in self.ops]
+        modes, one StepBank (all modes' steps evaluated at once). With one step for every mode
+        (compliant contact), the ``n_modes`` experts share that step's single evaluation."""
+        n = len(self.ops) if n_modes is None else n_modes
+        ops = self.ops if len(self.ops) == n else [self.ops[0]] * n
+        experts = [WhiteBoxExpert(op, self.theta0, params=self.params) for op in ops]
         for wb in experts[1:]:
             wb.theta = experts[0].theta  # one robot, one set of physical parameters
-        if len(self.ops) > 1:
-            bank = StepBank(self.combined_op(), len(self.ops))
+        if n > 1:
+            bank = StepBank(self.combined_op() if len(self.ops) > 1 else self.ops[0], len(self.ops))
             for i, wb in enumerate(experts):
-                wb.share(bank, i)
+                wb.share(bank, i if len(self.ops) > 1 else 0)
         return experts
+
+
+def geometry_op(spec: SystemSpec, robot: Robot, params: ParameterSet, backend: str):
+    """Return the torch op of the contact frames' ``geometry(x, theta) -> [phi; vn]`` (the
+    gates' features), None for a spec without contact frames or without gate features."""
+    if not (spec.whitebox.gate_features and spec.contact_frames):
+        return None
+    ground = GroundContact(tuple(spec.contact_frames), contact_radii(spec), 0.0, 0.0, 0.0)
+    return to_torch(robot.geometry(ground, params, _identifier(f"{spec.name}_geometry")), backend)
 
 
 def _identifier(text: str) -> str:

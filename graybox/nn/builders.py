@@ -11,9 +11,10 @@ from __future__ import annotations
 
 import contextlib
 import copy
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 
 import torch
+from torch import nn
 
 from graybox.errors import GrayboxError
 from graybox.nn.gate import Gate
@@ -57,6 +58,8 @@ def nmoe(
     gate_hidden: int = 16,
     seed: int | None = None,
     white_box_prior: float | None = None,
+    features: nn.Module | None = None,
+    top_gate: Callable[[Normalizer], nn.Module] | None = None,
 ) -> CompetitiveMixture:
     """Return the NMOE: competitive over modes of cooperative(MLP, white-box) (paper sec. 3).
 
@@ -69,6 +72,9 @@ def nmoe(
         seed: initialisation seed.
         white_box_prior: if given, every g starts near [1 - p, p] (trust the physics first;
             see ``Gate(prior=...)``); None: the default initialisation (g ~ [0.5, 0.5]).
+        features: what every gate (h and each g) sees beside [x; u] (``Gate(features=...)``).
+        top_gate: ``top_gate(normalizer) -> gate`` instead of a Gate for h (e.g. the
+            factorized ``ContactGate``).
     """
     _check(white_boxes, nx, nu, normalizer)
     norm = copy.deepcopy(normalizer)
@@ -77,11 +83,16 @@ def nmoe(
         modes = [
             CooperativeMixture(
                 [MLPExpert(nx, nu, mlp_hidden, normalizer=norm), wb],
-                Gate(nx + nu, 2, gate_hidden, norm, prior=prior),
+                Gate(nx + nu, 2, gate_hidden, norm, prior=prior, features=features),
             )
             for wb in white_boxes
         ]
-        return CompetitiveMixture(modes, Gate(nx + nu, len(modes), gate_hidden, norm))
+        top = (
+            top_gate(norm)
+            if top_gate is not None
+            else Gate(nx + nu, len(modes), gate_hidden, norm, features=features)
+        )
+        return CompetitiveMixture(modes, top)
 
 
 def bb(
@@ -100,14 +111,22 @@ def mbb(
     hidden: Sequence[int] = (32,),
     gate_hidden: int = 16,
     seed: int | None = None,
+    features: nn.Module | None = None,
+    top_gate: Callable[[Normalizer], nn.Module] | None = None,
 ) -> CompetitiveMixture:
-    """Return the MBB baseline: a competitive mixture of ``n_modes`` MLP experts."""
+    """Return the MBB baseline: a competitive mixture of ``n_modes`` MLP experts (its gate
+    sees ``features`` too, if given; ``top_gate`` replaces it, as for ``nmoe``)."""
     if n_modes < 1:
         raise GrayboxError(f"n_modes must be >= 1, got {n_modes}")
     norm = copy.deepcopy(normalizer)
     with seeded(seed):
         experts = [MLPExpert(nx, nu, hidden, normalizer=norm) for _ in range(n_modes)]
-        return CompetitiveMixture(experts, Gate(nx + nu, n_modes, gate_hidden, norm))
+        gate = (
+            top_gate(norm)
+            if top_gate is not None
+            else Gate(nx + nu, n_modes, gate_hidden, norm, features=features)
+        )
+        return CompetitiveMixture(experts, gate)
 
 
 def mwb(
@@ -117,11 +136,17 @@ def mwb(
     normalizer: Normalizer,
     gate_hidden: int = 16,
     seed: int | None = None,
+    features: nn.Module | None = None,
+    top_gate: Callable[[Normalizer], nn.Module] | None = None,
 ) -> CompetitiveMixture:
-    """Return the MWB baseline: a competitive mixture of the white-box experts."""
+    """Return the MWB baseline: a competitive mixture of the white-box experts (its gate
+    sees ``features`` too, if given; ``top_gate`` replaces it, as for ``nmoe``)."""
     _check(white_boxes, nx, nu, normalizer)
     norm = copy.deepcopy(normalizer)
     with seeded(seed):
-        return CompetitiveMixture(
-            list(white_boxes), Gate(nx + nu, len(white_boxes), gate_hidden, norm)
+        gate = (
+            top_gate(norm)
+            if top_gate is not None
+            else Gate(nx + nu, len(white_boxes), gate_hidden, norm, features=features)
         )
+        return CompetitiveMixture(list(white_boxes), gate)

@@ -106,6 +106,10 @@ class FusedNMOE:
         self.normalizer = copy.deepcopy(norm)
         self.mlp = _stacked_layers([m.mlp for m in modes])
         self.gates = _stacked_layers([m.gate.net for m in modes])
+        features = {id(m.gate.features) for m in modes} | {id(getattr(top, "features", None))}
+        if len(features) != 1 or top.normalizer is not norm:
+            raise GrayboxError("cannot fuse an NMOE whose gates see different inputs")
+        self.features = copy.deepcopy(modes[0].gate.features)
         self.white = [(m.white.op, m.white.theta.detach().clone()) for m in modes]
         bank = modes[0].white.bank
         self.bank = bank if all(m.white.bank is bank for m in modes) else None
@@ -115,18 +119,26 @@ class FusedNMOE:
     @torch.no_grad()
     def __call__(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return x_next (B, nx) for x (B, nx), u (B, nu)."""
-        z = self.normalizer.inputs(x, u).unsqueeze(0).expand(self.n_modes, -1, -1)
+        flat = self.normalizer.inputs(x, u)
+        z = flat.unsqueeze(0).expand(self.n_modes, -1, -1)
         black = self.normalizer.step_from_unit(x.unsqueeze(0), _apply(self.mlp, z))
-        g = torch.softmax(_apply(self.gates, z), dim=-1)  # (M, B, 2): [black, white]
         uu = u.to(x.dtype)
-        if self.bank is not None:  # all modes in one op: (B, M, nx) -> (M, B, nx)
-            white = (
+        if self.bank is not None:  # all modes in one op: (B, S, w) -> (S, B, w), S = M or 1
+            out = (
                 self.bank.op(x, uu, self.white[0][1].to(x.dtype))
-                .reshape(x.shape[0], self.n_modes, -1)
+                .reshape(x.shape[0], self.bank.n_modes, -1)
                 .transpose(0, 1)
             )
         else:
-            white = torch.stack([op(x, uu, theta.to(x.dtype)) for op, theta in self.white])
+            out = torch.stack([op(x, uu, theta.to(x.dtype)) for op, theta in self.white])
+        white = out[..., : self.nx]
+        if self.features is not None:  # the white box's own contact forces, or geometry
+            raw = getattr(self.features, "raw", None)
+            feats = raw(out[0]) if raw is not None else self.features(x, u)
+            flat = torch.cat([flat, feats.to(flat.dtype)], -1)
+        zg = flat.unsqueeze(0).expand(self.n_modes, -1, -1)
+        g = torch.softmax(_apply(self.gates, zg), dim=-1)  # (M, B, 2): [black, white]
         o = g[..., :1] * black + g[..., 1:] * white
-        h = self.top(x, u).transpose(0, 1).unsqueeze(-1).to(o.dtype)  # (M, B, 1)
+        h = torch.softmax(self.top.scores(flat), dim=-1)  # the top gate on the same inputs
+        h = h.transpose(0, 1).unsqueeze(-1).to(o.dtype)  # (M, B, 1)
         return (h * o).sum(0)

@@ -26,6 +26,9 @@ class Gate(nn.Module):
         normalizer: statistics to normalise [x; u] with (identity if None; shared).
         prior: initial responsibilities (K,), positive, summing to 1: the output layer starts
             with bias log(prior) and weights scaled by 0.1, so h(x) ~ prior everywhere at first.
+        features: a module ``x -> (B, n_out)`` whose outputs the gate sees beside [x; u] (the
+            contact geometry, ``graybox.nn.features``); ``n_in`` counts [x; u] only. Shared
+            with the other gates of a model, not copied.
     """
 
     def __init__(
@@ -35,6 +38,7 @@ class Gate(nn.Module):
         hidden: int = 16,
         normalizer: Normalizer | None = None,
         prior=None,
+        features: nn.Module | None = None,
     ):
         super().__init__()
         if normalizer is not None and normalizer.nx + normalizer.nu != n_in:
@@ -43,12 +47,14 @@ class Gate(nn.Module):
             )
         self.n_in, self.n_experts = n_in, n_experts
         self.normalizer = normalizer
+        self.features = features
+        width = n_in + (features.n_out if features is not None else 0)
         if hidden:
             self.net = nn.Sequential(
-                nn.Linear(n_in, hidden), nn.ELU(), nn.Linear(hidden, n_experts)
+                nn.Linear(width, hidden), nn.ELU(), nn.Linear(hidden, n_experts)
             )
         else:
-            self.net = nn.Sequential(nn.Linear(n_in, n_experts))
+            self.net = nn.Sequential(nn.Linear(width, n_experts))
         if prior is not None:
             prior = torch.as_tensor(prior, dtype=torch.float32)
             if prior.shape != (n_experts,) or bool((prior <= 0).any()):
@@ -63,7 +69,17 @@ class Gate(nn.Module):
         z = self.normalizer.inputs(x, u) if self.normalizer is not None else torch.cat([x, u], -1)
         if z.shape[-1] != self.n_in:
             raise ShapeError("Gate: [x; u] width", str(self.n_in), str(z.shape[-1]))
-        return self.net(z)
+        return self.scores(self.inputs(z, x, u))
+
+    def scores(self, inputs: torch.Tensor) -> torch.Tensor:
+        """Return the pre-softmax scores (B, K) of the network's inputs [z; features]."""
+        return self.net(inputs)
+
+    def inputs(self, z: torch.Tensor, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
+        """Return the network's input: the normalized [x; u] ``z`` and the features."""
+        if self.features is None:
+            return z
+        return torch.cat([z, self.features(x, u).to(z.dtype)], -1)
 
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return the responsibilities, shape (B, K), rows summing to 1."""

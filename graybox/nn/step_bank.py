@@ -38,7 +38,8 @@ class StepBank:
 
     def __init__(self, op, n_modes: int):
         self.op, self.n_modes = op, n_modes
-        self.nx = op.signature.out_dims[0] // n_modes
+        self.nx = op.signature.in_dims[0]
+        self.width = op.signature.out_dims[0] // n_modes  # nx, plus any extra outputs
         self._inputs: tuple | None = None
         self._out: torch.Tensor | None = None
 
@@ -46,7 +47,8 @@ class StepBank:
         return (x, x._version, u, u._version, theta, theta._version, torch.is_grad_enabled())
 
     def __call__(self, x: torch.Tensor, u: torch.Tensor, theta: torch.Tensor) -> torch.Tensor:
-        """Return every mode's x_next, shape (B, M, nx)."""
+        """Return every mode's output, shape (B, M, width): x_next in [..., :nx], then any
+        extra outputs of the step (the white box's contact forces)."""
         key = self._key(x, u, theta)
         cached = self._inputs
         if (
@@ -57,6 +59,6 @@ class StepBank:
             )
         ):
             out = self.op(x, u.to(x.dtype), theta.to(x.dtype))
-            self._out = out.reshape(*out.shape[:-1], self.n_modes, self.nx)
+            self._out = out.reshape(*out.shape[:-1], self.n_modes, self.width)
             self._inputs = key
         return self._out

@@ -18,7 +18,8 @@ class WhiteBoxExpert(Expert):
     """First-principles expert (final) ``x_next = step(x, u, theta)`` with ``theta`` trainable.
 
     Args:
-        op: a torch op of ``step(x, u, theta) -> x_next`` (``graybox.torchop.to_torch``).
+        op: a torch op of ``step(x, u, theta) -> x_next`` (``graybox.torchop.to_torch``); its
+            output may carry extra entries after x_next (the contact forces), left out here.
         theta_init: initial theta, shape (n_theta,) (copied; see :func:`perturbed_theta`).
         param_names: a name per theta entry; defaults to ``params.names`` or "theta:<i>".
         params: the ParameterSet theta belongs to, used to report physical values.
@@ -76,8 +77,8 @@ class WhiteBoxExpert(Expert):
         """Return x_next, shape (B, nx), in x's dtype."""
         self.check_inputs(x, u)
         if self.bank is not None:
-            return self.bank(x, u, self.theta)[..., self.index, :]
-        return self.op(x, u.to(x.dtype), self.theta.to(x.dtype))
+            return self.bank(x, u, self.theta)[..., self.index, : self.nx]
+        return self.op(x, u.to(x.dtype), self.theta.to(x.dtype))[..., : self.nx]
 
     def fusion_parts(self) -> FusionParts:
         """Return its step (op, theta and shared bank) for a fused planner."""

@@ -53,14 +53,19 @@ def pick_links(model: pin.Model, choice, what: str) -> list[int]:
     joint_of = {name: j for j, name in enumerate(bodies) if j > 0}
     if choice is True:
         heaviest = max(model.inertias[j].mass for j in range(model.njoints))
-        return [j for j in range(1, model.njoints)
-                if model.inertias[j].mass > DUMMY_MASS_RATIO * heaviest]
+        return [
+            j
+            for j in range(1, model.njoints)
+            if model.inertias[j].mass > DUMMY_MASS_RATIO * heaviest
+        ]
     if choice is False or choice is None:
         return []
     unknown = [c for c in choice if c not in joint_of]
     if unknown:
-        raise GrayboxError(f"unknown link(s) for {what}: {', '.join(unknown)}; moving links: "
-                           f"{', '.join(bodies[1:])}")
+        raise GrayboxError(
+            f"unknown link(s) for {what}: {', '.join(unknown)}; moving links: "
+            f"{', '.join(bodies[1:])}"
+        )
     return [joint_of[c] for c in choice]
 
 
@@ -84,7 +89,7 @@ def build_parameter_set(
     gravity: Sequence[str] = (),
     extra: dict[str, float] | None = None,
     drives: Mapping[str, Mapping[str, float]] | None = None,
-    scalars: Mapping[str, tuple[float, str]] | None = None,
+    scalars: Mapping[str, float] | None = None,
     raw_inertias: bool | Sequence[str] = False,
 ) -> ParameterSet:
     """Return the ParameterSet of the given choice (see ``Robot.parameters``)."""
@@ -112,12 +117,16 @@ def build_parameter_set(
     for name, value in (extra or {}).items():
         e.add(name, value, "scalar")
     _drive_entries(model, drives or {}, e)
-    for name, (value, kind) in (scalars or {}).items():
-        if kind not in ("contact", "limit"):
-            raise GrayboxError(f"scalar {name!r}: kind must be contact or limit, got {kind!r}")
-        e.add(f"{kind}:{name}", value, kind)
-    return ParameterSet(tuple(e.names), np.array(e.nominal, dtype=float), tuple(e.kinds),
-                        model.copy(), bodies)
+    for name, value in (scalars or {}).items():
+        kind = name.split(":", 1)[0]
+        if kind not in ("contact", "limit") or ":" not in name:
+            raise GrayboxError(f"scalar {name!r}: name it contact:<name> or limit:<name>")
+        if not value > 0:
+            raise GrayboxError(f"scalar {name!r} must start positive, got {value}")
+        e.add(name, value, kind)
+    return ParameterSet(
+        tuple(e.names), np.array(e.nominal, dtype=float), tuple(e.kinds), model.copy(), bodies
+    )
 
 
 def _inertia_entries(model, bodies, inertia_joints, raw_joints, e: _Entries) -> None:
@@ -126,7 +135,8 @@ def _inertia_entries(model, bodies, inertia_joints, raw_joints, e: _Entries) -> 
             coords = pi_to_log_cholesky(model.inertias[j].toDynamicParameters())
         except ValueError as exc:
             raise GrayboxError(
-                f"link {bodies[j]!r}: {exc}; it cannot be an inertia parameter") from None
+                f"link {bodies[j]!r}: {exc}; it cannot be an inertia parameter"
+            ) from None
         for k in range(10):
             e.add(f"inertia:{bodies[j]}:{k}", coords[k], "inertia")
     for j in raw_joints:
@@ -134,16 +144,16 @@ def _inertia_entries(model, bodies, inertia_joints, raw_joints, e: _Entries) -> 
             e.add(f"pi:{bodies[j]}:{k}", value, "pi")
 
 
-def _drive_entries(model: pin.Model, drives: Mapping[str, Mapping[str, float]],
-                   e: _Entries) -> None:
+def _drive_entries(
+    model: pin.Model, drives: Mapping[str, Mapping[str, float]], e: _Entries
+) -> None:
     """Add trainable drive terms: {term: {joint: start value}}."""
     for term, per_joint in drives.items():
         if term not in DRIVE_TERMS:
             raise GrayboxError(f"unknown drive term {term!r}; terms: {', '.join(DRIVE_TERMS)}")
         for joint, value in per_joint.items():
             if joint not in model.names or model.joints[model.getJointId(joint)].nv != 1:
-                raise GrayboxError(f"drive {term}: {joint!r} is not a one-dof joint of the "
-                                   f"robot")
+                raise GrayboxError(f"drive {term}: {joint!r} is not a one-dof joint of the robot")
             if term != "rest" and not value > 0:
                 raise GrayboxError(f"drive {term} of {joint!r} must start positive, got {value}")
             e.add(f"{term}:{joint}", value, term)

@@ -42,8 +42,17 @@ import pinocchio as pin
 from graybox.errors import GrayboxError
 from graybox.robot.inertia import body_scaled, log_cholesky_to_pi
 
-LOG_KINDS = ("mass", "length", "scalar", "armature", "damping", "friction", "stiffness",
-             "contact", "limit")
+LOG_KINDS = (
+    "mass",
+    "length",
+    "scalar",
+    "armature",
+    "damping",
+    "friction",
+    "stiffness",
+    "contact",
+    "limit",
+)
 GEOMETRIC_KINDS = ("mass", "length", "inertia", "gravity", "scalar", "pi")
 DRIVE_TERMS = ("armature", "damping", "friction", "stiffness", "rest")
 

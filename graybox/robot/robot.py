@@ -22,7 +22,14 @@ from graybox.symbolic.dynamics import (
     step_function,
 )
 from graybox.symbolic.modes import check_mode
-from graybox.symbolic.physics import INTEGRATORS, Physics, passive_torque
+from graybox.symbolic.physics import (
+    INTEGRATORS,
+    GroundContact,
+    Physics,
+    frame_kinematics,
+    ground_geometry,
+    passive_torque,
+)
 
 ROOT_JOINTS = {None: None, "fixed": None, "free_flyer": pin.JointModelFreeFlyer}
 
@@ -106,7 +113,7 @@ class Robot:
         gravity: Sequence[str] = (),
         extra: dict[str, float] | None = None,
         drives: Mapping[str, Mapping[str, float]] | None = None,
-        scalars: Mapping[str, tuple[float, str]] | None = None,
+        scalars: Mapping[str, float] | None = None,
         raw_inertias: bool | Sequence[str] = False,
     ) -> ParameterSet:
         """Return a ParameterSet: which physical parameters are trainable.
@@ -120,13 +127,14 @@ class Robot:
             extra: further positive scalars by name and nominal value (e.g. wall stiffness).
             drives: trainable drive terms, {term: {joint: start value}}, terms among
                 armature, damping, friction, stiffness, rest.
-            scalars: trainable contact and limit coefficients, {name: (start, "contact" or
-                "limit")}, e.g. {"stiffness": (2e4, "contact")} for ``contact:stiffness``.
+            scalars: trainable contact and limit coefficients by entry name and start, e.g.
+                {"contact:stiffness": 2632.0, "limit:damping": 105.0}.
             raw_inertias: True or link names whose 10 raw dynamic parameters are trainable
                 (linear least squares; not constrained to a valid body).
         """
-        return build_parameter_set(self._model, masses, lengths, inertias, gravity, extra,
-                                   drives, scalars, raw_inertias)
+        return build_parameter_set(
+            self._model, masses, lengths, inertias, gravity, extra, drives, scalars, raw_inertias
+        )
 
     def rigid_body(self, frame_ids: Sequence[int]) -> cs.Function:
         """Return the extension's rigid_body Function for these frames (cached)."""
@@ -197,17 +205,21 @@ class Robot:
         damping: float = DEFAULT_DAMPING,
         name: str = "step",
         physics: Physics | None = None,
+        contact_forces: bool = False,
     ) -> cs.Function:
         """Return ``step(x, u, theta) -> x_next``, x = [q; v], u the actuated joints' efforts.
 
         ``physics`` adds drives, joint limits, compliant ground contact, substeps and the
         integrator (``graybox.symbolic.physics``); None is the paper's explicit Euler step of
-        the rigid body.
+        the rigid body. ``contact_forces`` (with compliant ground contact) appends each ground
+        frame's largest normal force over the step [N] to the output.
         """
         physics = physics if physics is not None else Physics()
         if physics.integrator not in INTEGRATORS or physics.substeps < 1:
-            raise GrayboxError(f"integrator must be one of {', '.join(INTEGRATORS)} with "
-                               f"substeps >= 1, got {physics.integrator!r}, {physics.substeps}")
+            raise GrayboxError(
+                f"integrator must be one of {', '.join(INTEGRATORS)} with "
+                f"substeps >= 1, got {physics.integrator!r}, {physics.substeps}"
+            )
         if dt <= 0:
             raise GrayboxError(f"dt must be positive, got {dt}")
         for joint in actuated:
@@ -219,8 +231,40 @@ class Robot:
                 raise GrayboxError(f"actuated joint {joint!r} must have one degree of freedom")
         ddq_of = self._ddq_builder(contact, params, rows, compliant, damping, physics)
         st = selection_matrix(self._model, actuated)
-        return step_function(name, self._model, self.integrate_function(), ddq_of, st,
-                             _n_theta(params), dt, physics.substeps, physics.integrator)
+        n_forces = len(physics.ground.frames) if contact_forces and physics.ground else 0
+        return step_function(
+            name,
+            self._model,
+            self.integrate_function(),
+            ddq_of,
+            st,
+            _n_theta(params),
+            dt,
+            physics.substeps,
+            physics.integrator,
+            n_forces,
+        )
+
+    def geometry(
+        self, ground: GroundContact, params: ParameterSet | None = None, name: str = "geometry"
+    ) -> cs.Function:
+        """Return ``geometry(x, theta) -> [phi; vn]``: each contact frame's signed distance to
+        the ground [m] and normal velocity [m/s], by forward kinematics (the gates' features).
+        """
+        params = params if params is not None else self.parameters(masses=False)
+        ids = [self.frame_id(f) for f in ground.frames]
+        x = cs.SX.sym("x", self.nq + self.nv)
+        theta = cs.SX.sym("theta", params.size)
+        q, v = x[: self.nq], x[self.nq :]
+        fn = self.rigid_body(ids)
+        out = dict(
+            zip(fn.name_out(), fn(q, v, cs.SX.zeros(self.nv), params.full_vector(theta, ids)))
+        )
+        pos, vel, _ = frame_kinematics(out, ids, ids, v)
+        phi, vn = ground_geometry(ground, pos, vel)
+        return cs.Function(
+            name, [x, theta], [cs.densify(cs.vertcat(phi, vn))], ["x", "theta"], ["features"]
+        )
 
     def _ddq_builder(self, contact, params, rows, compliant, damping, physics=None):
         mode = check_mode(contact, self.frame_names)
@@ -235,7 +279,7 @@ class Robot:
         ground_ids = [self.frame_id(f) for f in ground.frames] if ground is not None else []
         passive = physics is not None and (physics.drives or physics.limits or ground)
 
-        def ddq_of(q, v, tau, theta):
+        def ddq_of(q, v, tau, theta, record=None):
             surfaces = [
                 (self.frame_id(c.frame), c, value(c.stiffness, theta), value(c.damping, theta))
                 for c in compliant
@@ -244,12 +288,31 @@ class Robot:
             p = params.full_vector(theta, frame_ids)
 
             def extra(out):
-                return passive_torque(physics, out, q, v, frame_ids, ground_ids,
-                                      lambda e: value(e, theta), self.nv)
+                return passive_torque(
+                    physics,
+                    out,
+                    q,
+                    v,
+                    frame_ids,
+                    ground_ids,
+                    lambda e: value(e, theta),
+                    self.nv,
+                    record,
+                )
 
-            return forward_dynamics_expr(self.rigid_body(frame_ids), q, v, tau, p, ids, rows,
-                                         surfaces, damping, extra if passive else None,
-                                         frame_ids)
+            return forward_dynamics_expr(
+                self.rigid_body(frame_ids),
+                q,
+                v,
+                tau,
+                p,
+                ids,
+                rows,
+                surfaces,
+                damping,
+                extra if passive else None,
+                frame_ids,
+            )
 
         return ddq_of
 

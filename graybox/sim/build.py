@@ -96,6 +96,8 @@ def build_model(spec: SystemSpec, *, effects: bool = True) -> BuiltModel:
         # MuJoCo 4 joint damping is a polynomial in the velocity: [linear, quadratic, cubic].
         joint.damping = [fx.damping.get(act.joint, 0.0) if effects else 0.0, 0.0, 0.0]
         joint.frictionloss = fx.frictionloss.get(act.joint, 0.0) if effects else 0.0
+        joint.stiffness = [fx.stiffness.get(act.joint, 0.0) if effects else 0.0, 0.0, 0.0]
+        joint.springref = fx.springref.get(act.joint, 0.0) if effects else 0.0
         # The drive's known armature always; the spec's extra (unmodelled) armature as an effect.
         joint.armature = act.armature + (fx.armature.get(act.joint, 0.0) if effects else 0.0)
         # The URDF's effort limit would clip the (gain-scaled) actuator force; the

@@ -18,8 +18,12 @@ from graybox.spec.schema import (
     SystemSpec,
     WallSpec,
 )
+from graybox.spec.variants import WHITEBOX_VARIANTS, with_whitebox
+from graybox.spec.whitebox_schema import TermSpec, WhiteBoxSpec
 
 __all__ = [
+    "TermSpec",
+    "WhiteBoxSpec",
     "ActuatorSpec",
     "EffectsSpec",
     "EnvSpec",
@@ -34,9 +38,11 @@ __all__ = [
     "StudySpec",
     "SystemSpec",
     "UnknownSystem",
+    "WHITEBOX_VARIANTS",
     "WallSpec",
     "load_spec",
     "resolve_spec",
     "spec_path",
     "system_names",
+    "with_whitebox",
 ]

@@ -9,11 +9,16 @@ TOML; this builds the equivalent :class:`SystemSpec` with these defaults:
   values* (initial_error 0: the URDF is the user's best guess, not a perturbed truth);
 - networks: gates [16] and every model kind's own default sizes (``graybox.kinds``: the
   paper's Hopper/HalfCheetah sizes, NMOE MLP [32], BB [256, 256], MBB [128]);
+- the white box: graybox's (:func:`default_whitebox`): drives with unknown armature, damping
+  and Coulomb friction on every actuated joint (learned from 1 % of their priors' tops), the
+  URDF's joint limits, compliant ground contact at the contact frames (a floor at z = 0),
+  semi-implicit integration in substeps of at most 2 ms, gates that see the contacts;
 - no simulator: effects, sampling, MPPI and reward are empty placeholders.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from pathlib import Path
 from types import MappingProxyType
@@ -32,9 +37,28 @@ from graybox.spec.schema import (
     SimulationSpec,
     SystemSpec,
 )
+from graybox.spec.whitebox_schema import PRIOR_START, TermSpec, WhiteBoxSpec
 from graybox.symbolic.modes import enumerate_modes
 
 _EMPTY = MappingProxyType({})
+PRIORS = {"armature": (0.0, 0.1), "damping": (0.0, 1.0), "friction": (0.0, 1.0)}
+MAX_SUBSTEP = 0.002  # [s]
+
+
+def default_whitebox(actuated: Sequence[str], contacts: Sequence[str], dt: float) -> WhiteBoxSpec:
+    """Return graybox's white box for a robot known only by its URDF (see the module doc)."""
+    drives = {
+        term: TermSpec(MappingProxyType(dict.fromkeys(actuated, PRIOR_START * hi)), True, (lo, hi))
+        for term, (lo, hi) in PRIORS.items()
+    }
+    return WhiteBoxSpec(
+        contact_model="compliant",
+        integrator="semi_implicit",
+        substeps=max(1, math.ceil(dt / MAX_SUBSTEP - 1e-9)),
+        drives=MappingProxyType(drives),
+        joint_limits=True,
+        gate_features=bool(contacts),
+    )
 
 
 def check_names(urdf: Path, contacts: Sequence[str], actuated: Sequence[str]) -> None:
@@ -103,4 +127,5 @@ def spec_from_urdf(
         networks=NetworkSpec("elu", (16,), _EMPTY),
         mppi=MPPISpec(64, 64, 0.01, 0.1),
         reward=RewardSpec((), ()),
+        whitebox=default_whitebox(actuated, contacts, dt),
     )

@@ -33,6 +33,7 @@ from graybox.spec.schema import (
     WallSpec,
 )
 from graybox.spec.toml_table import Table
+from graybox.spec.whitebox_loader import parse_whitebox
 
 GATING_STUDIES = ("phase", "effects")
 
@@ -90,6 +91,7 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
         reward=reward,
         env=_env(root.table("env")),
         study=_study(root.table("study")),
+        whitebox=parse_whitebox(root.table("whitebox"), joints),
     )
     root.done()
     return spec
@@ -177,9 +179,23 @@ def _effects(t: Table, joints: tuple[str, ...]) -> EffectsSpec:
         ),
         contact_friction=t.get("contact_friction", T.nonneg, "a number >= 0", 1.0),
         actuator_gain=t.get("actuator_gain", T.pos, "a number > 0", 1.0),
+        stiffness=t.get("stiffness", per_joint, "a number >= 0 or a table", zero),
+        springref=t.get("springref", _signed_per_joint(joints), "a number or a table", zero),
     )
     t.done()
     return effects
+
+
+def _signed_per_joint(joints: tuple[str, ...]):
+    def parse(v: Any) -> MappingProxyType:
+        if isinstance(v, dict):
+            unknown = sorted(set(v) - set(joints))
+            if unknown:
+                raise ValueError(f"not an actuated joint: {unknown[0]}")
+            return MappingProxyType({j: T.num(v.get(j, 0.0)) for j in joints})
+        return MappingProxyType(dict.fromkeys(joints, T.num(v)))
+
+    return parse
 
 
 def _wall(t: Table, frames: tuple[str, ...]) -> WallSpec:

@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
+from graybox.spec.whitebox_schema import WhiteBoxSpec
+
 Range = tuple[float, float]
 
 
@@ -74,6 +76,8 @@ class EffectsSpec:
         damping: viscous joint damping [N·m·s/rad or N·s/m].
         frictionloss: dry joint friction [N·m or N].
         armature: rotor inertia added to the joint [kg·m² or kg].
+        stiffness: joint spring [N·m/rad or N/m] (MuJoCo's joint stiffness).
+        springref: the springs' rest positions [rad or m].
         contact_solref: MuJoCo contact solref (timeconst [s], dampratio), or (-k, -b).
         contact_solimp: MuJoCo contact solimp (5 numbers).
         contact_friction: sliding friction coefficient of the contact geoms.
@@ -87,6 +91,8 @@ class EffectsSpec:
     contact_solimp: tuple[float, float, float, float, float]
     contact_friction: float
     actuator_gain: float
+    stiffness: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
+    springref: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
 
 
 @dataclass(frozen=True)
@@ -286,6 +292,7 @@ class SystemSpec:
     reward: RewardSpec
     env: EnvSpec = field(default_factory=EnvSpec)
     study: StudySpec = field(default_factory=StudySpec)
+    whitebox: WhiteBoxSpec = field(default_factory=WhiteBoxSpec)
 
     @property
     def mode_names(self) -> tuple[str, ...]:

@@ -103,12 +103,16 @@ def step_function(
     dt: float,
     substeps: int = 1,
     integrator: str = "euler",
+    contact_frames: int = 0,
 ) -> cs.Function:
     """Return ``name(x, u, theta) -> x_next``: ``substeps`` steps of h = dt / substeps.
 
     Each step: v' = v + h ddq(q, v, S^T u, theta), then q' = q (+) h v ("euler", the paper's,
     with one step) or q' = q (+) h v' ("semi_implicit", MuJoCo's), (+) Pinocchio's integrate
     (on the manifold for free-flyers and continuous joints). The input is held over dt.
+    With ``contact_frames`` > 0, ``ddq_of`` takes a fifth argument, a list receiving (frame,
+    normal force) pairs, and the output is [x_next; the largest normal force of each ground
+    frame over the substeps [N]] (the white box's own contact estimate, for the gates).
     """
     nq, nv = model.nq, model.nv
     x = cs.SX.sym("x", nq + nv)
@@ -117,9 +121,15 @@ def step_function(
     q, v = x[:nq], x[nq:]
     tau = cs.DM(actuated_st) @ u if actuated_st.shape[1] else cs.SX.zeros(nv)
     h = dt / substeps
+    forces = [0] * contact_frames
     for _ in range(substeps):
-        v_next = v + h * ddq_of(q, v, tau, theta)
+        record = [] if contact_frames else None
+        v_next = v + h * (
+            ddq_of(q, v, tau, theta, record) if contact_frames else ddq_of(q, v, tau, theta)
+        )
+        for c, f in record or ():
+            forces[c] = cs.fmax(forces[c], f)
         q = integrate(q, h * (v_next if integrator == "semi_implicit" else v))
         v = v_next
-    x_next = cs.vertcat(q, v)
-    return cs.Function(name, [x, u, theta], [cs.densify(x_next)], ["x", "u", "theta"], ["x_next"])
+    out = cs.vertcat(q, v, *forces)
+    return cs.Function(name, [x, u, theta], [cs.densify(out)], ["x", "u", "theta"], ["x_next"])

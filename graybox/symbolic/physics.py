@@ -10,15 +10,25 @@ a number (a known value) or an expression of the trainable theta.
   Coulomb friction is smoothed by ``tanh(v / v_s)`` with ``v_s`` = :data:`FRICTION_SMOOTHING`
   [rad/s or m/s]: within about ``v_s`` of rest the friction grows linearly, beyond ``3 v_s``
   it is within 1 % of ``mu sign(v)``.
-- Joint limits: one-sided, compliant, at the acceleration level like MuJoCo's soft limits:
-  past a limit by ``r`` the joint gets ``tau = (k r - b v_into) / (M^-1)_jj`` (never pulling),
-  so that its own acceleration changes by ``k r - b v_into`` whatever its inertia; ``k``
-  [1/s^2] and ``b`` [1/s] are shared by the joints.
-- Ground contact: each contact frame is a sphere of radius ``r`` on a plane ``n . p = offset``.
-  Its signed distance is ``phi = n . p - offset - r``; while ``phi < 0`` the ground pushes with
-  ``f_n = max(0, -k phi - b n . pdot)`` (a spring-damper that never pulls) and rubs with
-  smoothed Coulomb friction ``f_t = -mu f_n v_t / sqrt(|v_t|^2 + v_s^2)``, ``v_t`` the
-  tangential velocity and ``v_s`` = :data:`FRICTION_SMOOTHING` [m/s].
+- Joint limits and ground contact are compliant, one-sided constraints at the acceleration
+  level, the way MuJoCo's soft constraints are: a constraint coordinate ``c`` (a joint past its
+  limit; a contact frame's normal and tangential motion) has a reference acceleration, a
+  spring-damper ``a_ref = k r - b c_dot`` (``r`` the penetration; friction rows: ``-b c_dot``),
+  and gets the force ``f = d (a_ref - a_c) / A_cc`` that moves its acceleration ``a_c`` (from
+  the inputs, drives and rigid-body terms) the share ``d`` = :data:`IMPEDANCE` of the way to
+  ``a_ref``; ``A_cc = J M^-1 J^T`` is the coordinate's inverse effective mass, so ``k`` [1/s^2]
+  and ``b`` [1/s] mean the same on any link. Limit forces never pull (``f >= 0``, 0 without
+  penetration). A contact's Coulomb friction is its friction pyramid, MuJoCo's default cone:
+  the constraint rows are the edges ``n +- mu t`` (t each tangent the frame can move along),
+  each with ``f >= 0``, so the normal force is the edges' sum and the friction ``mu`` times
+  their difference. Each row is solved on its own, with MuJoCo's regularizer R = (1 - d) / d A
+  (the coupling between simultaneous rows is left out: a Jacobi step, not MuJoCo's full solve;
+  measured on the Hopper it predicts MuJoCo's contact labels 96 % of the time).
+- Ground contact geometry: each contact frame is a sphere of radius ``r``; its signed distance
+  to the plane ``n . p = offset`` is ``phi = n . p - offset - r``, its penetration ``-phi``.
+
+The defaults of ``k`` and ``b`` (``[whitebox]`` specs) are MuJoCo's default solref (time
+constant 0.02 s, damping ratio 1) at d = 0.95: k = 1 / (d tc)^2 * d = 2632, b = 2 / (d tc) = 105.
 """
 
 from __future__ import annotations
@@ -69,7 +79,10 @@ class GroundContact:
 
     Attributes:
         frames: contact frame names; radius: each frame's sphere radius [m].
-        stiffness: k [N/m]; damping: b [N s/m]; friction: mu; each a number or entry name.
+        stiffness: k [1/s^2]; damping: b [1/s]; friction: mu; each a number or entry name.
+        normal, offset: the plane.
+        tangents: the directions friction acts along (default: two orthogonal to the normal;
+            a planar robot gives only its in-plane one: the other has no Jacobian row).
     """
 
     frames: tuple[str, ...]
@@ -79,6 +92,11 @@ class GroundContact:
     friction: Value
     normal: tuple[float, float, float] = (0.0, 0.0, 1.0)
     offset: float = 0.0
+    tangents: tuple[tuple[float, float, float], ...] = ()
+
+    def friction_directions(self) -> tuple[tuple[float, float, float], ...]:
+        """The tangents friction acts along."""
+        return self.tangents or tuple(_tangents(self.normal))
 
 
 @dataclass(frozen=True)
@@ -107,7 +125,8 @@ class Physics:
     def is_paper(self) -> bool:
         """Whether this is the paper's white box: one explicit Euler step, nothing added."""
         return (self.substeps, self.integrator) == (1, "euler") and not (
-            self.drives or self.limits or self.ground)
+            self.drives or self.limits or self.ground
+        )
 
 
 INTEGRATORS = ("euler", "semi_implicit")
@@ -124,22 +143,6 @@ def drive_torque(drives: Sequence[Drive], q, v, value, nv: int):
     return tau
 
 
-def limit_torque(limits: Sequence[JointLimit], q, v, minv, k, b, nv: int):
-    """Return the joint limits' generalized force (nv, 1), with ``minv`` = M^-1 (nv, nv)."""
-    tau = cs.SX.zeros(nv, 1)
-    for lim in limits:
-        qj, vj = q[lim.idx_q], v[lim.idx_v]
-        accel = 0
-        if lim.lower > -float("inf"):  # below the lower limit: push up, damp downward motion
-            pen = lim.lower - qj
-            accel = accel + cs.if_else(pen > 0, cs.fmax(0, k * pen - b * vj), 0)
-        if lim.upper < float("inf"):
-            pen = qj - lim.upper
-            accel = accel - cs.if_else(pen > 0, cs.fmax(0, k * pen + b * vj), 0)
-        tau[lim.idx_v] += accel / minv[lim.idx_v, lim.idx_v]
-    return tau
-
-
 def ground_geometry(ground: GroundContact, positions, velocities):
     """Return (signed distances phi (n,), normal velocities (n,)) of the contact frames, from
     their world positions and velocities (3 each, stacked)."""
@@ -150,20 +153,6 @@ def ground_geometry(ground: GroundContact, positions, velocities):
         phi.append(n.T @ p - ground.offset - r)
         vn.append(n.T @ pdot)
     return cs.vertcat(*phi), cs.vertcat(*vn)
-
-
-def ground_forces(ground: GroundContact, positions, velocities, k, b, mu):
-    """Return each frame's contact force in the world (3 per frame, stacked)."""
-    n = cs.DM(ground.normal)
-    phi, vn = ground_geometry(ground, positions, velocities)
-    forces = []
-    for i in range(len(ground.radius)):
-        pdot = velocities[3 * i : 3 * i + 3]
-        f_n = cs.if_else(phi[i] < 0, cs.fmax(0, -k * phi[i] - b * vn[i]), 0)
-        v_t = pdot - vn[i] * n
-        slip = cs.sqrt(cs.sumsqr(v_t) + FRICTION_SMOOTHING**2)
-        forces.append(f_n * n - mu * f_n * v_t / slip)
-    return cs.vertcat(*forces)
 
 
 def frame_kinematics(out: dict, frame_ids: Sequence[int], wanted: Sequence[int], v):
@@ -179,24 +168,96 @@ def frame_kinematics(out: dict, frame_ids: Sequence[int], wanted: Sequence[int],
     return cs.vertcat(*pos), cs.vertcat(*vel), jacs
 
 
-def passive_torque(physics: Physics, out: dict, q, v, frame_ids: Sequence[int],
-                   ground_ids: Sequence[int], value, nv: int):
-    """Return the generalized force of the drives, joint limits and ground contact (nv, 1).
+IMPEDANCE = 0.95  # d: the share of the reference acceleration a soft constraint achieves
+
+
+def _soft_force(a_ref, a_unc, inv_mass, d=IMPEDANCE):
+    """The force of a soft constraint on one coordinate: d (a_ref - a_unc) / A, with A the
+    coordinate's inverse effective mass (MuJoCo's solution for one constraint)."""
+    return d * (a_ref - a_unc) / inv_mass
+
+
+def passive_torque(
+    physics: Physics,
+    out: dict,
+    q,
+    v,
+    frame_ids: Sequence[int],
+    ground_ids: Sequence[int],
+    value,
+    nv: int,
+    record: list | None = None,
+):
+    """Return the generalized force (nv, 1) of the drives, the joint limits and the ground.
+
+    The drives act as forces; the joint limits and the ground contact as soft constraints on
+    the acceleration the drives and inputs give (see the module docstring).
 
     Args:
-        out: the rigid body's outputs by name (M^-1, frame positions and Jacobians).
+        out: the rigid body's outputs by name (M^-1, frame positions, Jacobians, Jdot v).
         frame_ids: the frames the rigid body was built for; ground_ids: the ground's frames.
         value: evaluates a Value (a number, or an entry of theta).
+        record: receives (ground frame index, normal force [N]) per ground frame.
     """
-    tau = drive_torque(physics.drives, q, v, value, nv)
-    if physics.limits:
-        tau += limit_torque(physics.limits, q, v, out["Minv"], value(physics.limit_stiffness),
-                            value(physics.limit_damping), nv)
+    tau_d = drive_torque(physics.drives, q, v, value, nv)
+    a0 = out["ddq_chol"] + out["Minv"] @ tau_d
+    minv = out["Minv"]
+    tau_c = cs.SX.zeros(nv, 1)
+    k, b = value(physics.limit_stiffness), value(physics.limit_damping)
+    for lim in physics.limits:
+        i, j = lim.idx_q, lim.idx_v
+        a_unc, inv_m = a0[j], minv[j, j]
+        if lim.lower > -float("inf"):
+            pen = lim.lower - q[i]
+            f = cs.fmax(0, _soft_force(k * pen - b * v[j], a_unc, inv_m))
+            tau_c[j] += cs.if_else(pen > 0, f, 0)
+        if lim.upper < float("inf"):
+            pen = q[i] - lim.upper
+            f = cs.fmax(0, _soft_force(k * pen + b * v[j], -a_unc, inv_m))
+            tau_c[j] -= cs.if_else(pen > 0, f, 0)
     g = physics.ground
     if g is not None:
-        pos, vel, jacs = frame_kinematics(out, frame_ids, ground_ids, v)
-        forces = ground_forces(g, pos, vel, value(g.stiffness), value(g.damping),
-                               value(g.friction))
-        for i, jac in enumerate(jacs):
-            tau += jac.T @ forces[3 * i : 3 * i + 3]
+        tau_c += _soft_ground(g, out, v, a0, frame_ids, ground_ids, value, record)
+    return tau_d + tau_c
+
+
+def _soft_ground(g: GroundContact, out, v, a0, frame_ids, ground_ids, value, record=None):
+    """The ground's generalized force: each frame's friction pyramid (MuJoCo's default
+    cone), its edges ``n +- mu t`` soft constraints with ``f >= 0`` solved one by one; the
+    frames' normal forces are appended to ``record`` if given."""
+    k, b, mu = value(g.stiffness), value(g.damping), value(g.friction)
+    n = cs.DM(g.normal)
+    tau = 0
+    for c, f_id in enumerate(ground_ids):
+        i = list(frame_ids).index(f_id)
+        jac, jdv = out["J"][6 * i : 6 * i + 3, :], out["Jdot_v"][6 * i : 6 * i + 3]
+        pen = g.offset + g.radius[c] - n.T @ out["frame_pos"][3 * i : 3 * i + 3]
+        edges = [n + sign * mu * cs.DM(t) for t in g.friction_directions() for sign in (1, -1)]
+        force, f_normal = 0, 0
+        for e in edges:
+            row = e.T @ jac  # the edge's Jacobian row (1 x nv)
+            inv_mass = row @ out["Minv"] @ row.T
+            f = _soft_force(
+                k * pen - b * (row @ v),
+                row @ a0 + e.T @ jdv,
+                inv_mass * (1 + (1 - IMPEDANCE) / IMPEDANCE),
+                d=1.0,
+            )
+            f = cs.if_else(pen > 0, cs.fmax(0, f), 0)
+            force, f_normal = force + f * e, f_normal + f
+        if record is not None:
+            record.append((c, f_normal))
+        tau = tau + jac.T @ force
     return tau
+
+
+def _tangents(normal) -> list[tuple[float, float, float]]:
+    """Two unit vectors orthogonal to ``normal`` and to each other."""
+    import numpy as np
+
+    n = np.asarray(normal, dtype=float)
+    a = np.array([1.0, 0.0, 0.0]) if abs(n[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    t1 = a - n * (a @ n)
+    t1 /= np.linalg.norm(t1)
+    t2 = np.cross(n, t1)
+    return [tuple(t1), tuple(t2)]

@@ -7,6 +7,7 @@ collection, files and plots.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -19,6 +20,7 @@ from graybox._version import __version__
 from graybox.data import ops as D
 from graybox.data.dataset import Dataset
 from graybox.fit import FitConfig, FitResult, Metrics, default_fit_config, evaluate
+from graybox.kinds.physics import true_values as simulator_truth
 from graybox.kinds.white_box import RAIL_ANGLE
 from graybox.nn import Expert, Normalizer
 from graybox.spec.schema import SystemSpec
@@ -93,7 +95,14 @@ def _identify(
     train_t, test_t = D.tensors(train), D.tensors(test)
     normalizer = Normalizer.fit(*train_t[:3])
     report = SysidReport(
-        spec.name, __version__, len(train), len(test), seed, assembly.backend, spec.mode_names
+        spec.name,
+        __version__,
+        len(train),
+        len(test),
+        seed,
+        assembly.backend,
+        spec.mode_names,
+        whitebox=spec.whitebox.summary(),
     )
     result = SysidResult(report, assembly=assembly)
     seconds: dict[str, float] = {}
@@ -140,7 +149,7 @@ def _truth(assembly: K.Assembly, kind: str, true_values: bool) -> dict[str, floa
     if not (true_values and K.get(kind).uses_white_box):
         return None
     params = assembly.white.params
-    return dict(zip(params.names, params.nominal))
+    return simulator_truth(assembly.spec, params.names, params.nominal)
 
 
 def model_report(
@@ -187,6 +196,7 @@ def parameter_table(assembly: K.Assembly, estimate) -> dict[str, ParameterRow]:
     table = {}
     for i, name in enumerate(params.names):
         true = estimate.true[i] if estimate.true is not None else None
+        true = true if true is not None and math.isfinite(true) else None  # no counterpart
         ident, init = float(estimate.identified[i]), float(initial[i])
         errors = {}
         if true is not None and true != 0:

@@ -6,7 +6,8 @@ file edge (:mod:`graybox.sysid.files`) writes:
     {"system": str, "graybox_version": str, "n_train": int, "n_test": int, "seed": int,
      "backend": "c" | "torch", "modes": [mode names], "models": {kind: {...}},
      "interrupted": kind (only if Ctrl-C stopped a fit), "dropped_nonfinite": int,
-     "label_weight": float}
+     "label_weight": float, "whitebox": {"variant": "paper"} or {contact_model, integrator,
+     substeps, joint_limits, gate_features, drives: {term: learned | known}}}
 
 with per kind: test_rmse, test_rmse_normalized, test_rmse_per_mode {mode: float},
 fit_seconds, n_params, epochs, best_epoch, stopped_reason, val_rmse [per epoch], and where
@@ -119,6 +120,7 @@ class SysidReport:
     interrupted: str | None = None
     dropped_nonfinite: int = 0
     label_weight: float = 0.0
+    whitebox: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         out = {
@@ -135,6 +137,7 @@ class SysidReport:
             out["interrupted"] = self.interrupted
         out["dropped_nonfinite"] = self.dropped_nonfinite
         out["label_weight"] = self.label_weight
+        out["whitebox"] = dict(self.whitebox)
         return out
 
 

@@ -1,0 +1,151 @@
+"""Parse a spec's ``[whitebox]`` table into a :class:`~graybox.spec.whitebox_schema.WhiteBoxSpec`.
+
+A coefficient (a drive term, or the contact's and limits' stiffness, damping and friction) is
+
+- a number: known, the same on every actuated joint (drives) or the one value (scalars);
+- a table joint -> number (drives): known, per joint (the others 0);
+- ``{ value = <number or joint table>, learn = true }``: learned, starting at the value;
+- ``{ prior = [low, high] }``: unknown, learned, starting at 1 % of ``high`` (at least
+  ``low``: :data:`~graybox.spec.whitebox_schema.PRIOR_START`); log-parameterized, so it moves
+  by factors and stays positive.
+
+Every value must be >= 0 (a rest position may be any number); errors name the dotted key and
+the valid values.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from types import MappingProxyType
+from typing import Any
+
+from graybox.spec import toml_table as T
+from graybox.spec.toml_table import Table
+from graybox.spec.whitebox_schema import (
+    CONTACT_MODELS,
+    DRIVE_TERMS,
+    INTEGRATORS,
+    PRIOR_START,
+    TermSpec,
+    WhiteBoxSpec,
+)
+
+
+def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:
+    """Return the ``[whitebox]`` table's spec (the paper's white box if the table is empty)."""
+    if not t.data:
+        return WhiteBoxSpec.paper()
+    d = WhiteBoxSpec()
+    contact_model = _choice(t, "contact_model", CONTACT_MODELS, "compliant")
+    integrator = _choice(t, "integrator", INTEGRATORS, "semi_implicit")
+    spec = WhiteBoxSpec(
+        contact_model=contact_model,
+        integrator=integrator,
+        substeps=t.get("substeps", T.int_, "an integer >= 1", 1),
+        drives=_drives(t.table("drives"), joints),
+        joint_limits=t.get("joint_limits", T.bool_, "a boolean", True),
+        gate_features=t.get("gate_features", T.bool_, "a boolean", contact_model == "compliant"),
+        **_limits(t.table("limits"), d),
+        **_contact(t.table("contact"), d),
+    )
+    t.done()
+    return spec
+
+
+def _choice(t: Table, name: str, choices: tuple[str, ...], default: str) -> str:
+    value = t.get(name, T.str_, f"one of {', '.join(choices)}", default)
+    if value not in choices:
+        t.fail(name, f"expected one of {', '.join(choices)}, got {value!r}")
+    return value
+
+
+def _drives(t: Table, joints: tuple[str, ...]) -> Mapping[str, TermSpec]:
+    out = {}
+    for term in DRIVE_TERMS:
+        if term in t.data:
+            out[term] = _term(t, term, joints, signed=term == "rest")
+    t.done()
+    return MappingProxyType(out)
+
+
+def _limits(t: Table, d: WhiteBoxSpec) -> dict:
+    spec = {
+        "limit_joints": t.get("joints", T.list_(T.str_), "an array of joint names", None),
+        "limit_ranges": t.get(
+            "ranges", T.ranges, "a table joint -> [lower, upper]", MappingProxyType({})
+        ),
+        "limit_stiffness": _scalar(t, "stiffness", d.limit_stiffness),
+        "limit_damping": _scalar(t, "damping", d.limit_damping),
+    }
+    t.done()
+    return spec
+
+
+def _contact(t: Table, d: WhiteBoxSpec) -> dict:
+    spec = {
+        "contact_stiffness": _scalar(t, "stiffness", d.contact_stiffness),
+        "contact_damping": _scalar(t, "damping", d.contact_damping),
+        "contact_friction": _scalar(t, "friction", d.contact_friction),
+        "contact_radius": t.get(
+            "radius", _radii, "a table frame -> radius [m] >= 0", MappingProxyType({})
+        ),
+    }
+    t.done()
+    return spec
+
+
+def _radii(v: Any) -> MappingProxyType:
+    if not isinstance(v, dict):
+        raise TypeError
+    return MappingProxyType({T.str_(k): T.nonneg(r) for k, r in v.items()})
+
+
+def _scalar(t: Table, name: str, default: TermSpec) -> TermSpec:
+    if name not in t.data:
+        return default
+    return _term(t, name, ("",), signed=False)
+
+
+def _term(t: Table, name: str, joints: tuple[str, ...], signed: bool) -> TermSpec:
+    """Parse one coefficient (see the module docstring)."""
+    raw = t.raw(name)
+    conv = T.num if signed else T.nonneg
+    expected = ("a number" if signed else "a number >= 0") + (
+        ", a table joint -> number" if joints != ("",) else ""
+    )
+    if isinstance(raw, dict) and ("prior" in raw or "value" in raw or "learn" in raw):
+        return _learned(Table(t.path, raw, t.key(name)), joints, conv, expected)
+    values = t.get(name, lambda v: _values(v, joints, conv), expected)
+    return TermSpec(values, False)
+
+
+def _learned(t: Table, joints, conv, expected: str) -> TermSpec:
+    prior = t.get("prior", T.range_, "[low, high] with 0 <= low <= high", None)
+    if prior is not None:
+        if prior[0] < 0 or not prior[1] > 0:
+            t.fail(
+                "prior",
+                f"expected [low, high] with 0 <= low <= high and high > 0, got {list(prior)}",
+            )
+        if "value" in t.data:
+            t.fail("value", "give either a value or a prior, not both")
+        start = max(prior[0], PRIOR_START * prior[1])
+        t.done()
+        return TermSpec(MappingProxyType(dict.fromkeys(joints, start)), True, prior)
+    values = t.get("value", lambda v: _values(v, joints, conv), expected)
+    learn = t.get("learn", T.bool_, "a boolean", True)
+    t.done()
+    if learn and any(v <= 0 for v in values.values()) and conv is T.nonneg:
+        t.fail("value", "a learned coefficient starts > 0 (it is log-parameterized)")
+    return TermSpec(values, learn)
+
+
+def _values(v: Any, joints: tuple[str, ...], conv) -> MappingProxyType:
+    if isinstance(v, dict):
+        if joints == ("",):
+            raise TypeError
+        unknown = sorted(set(v) - set(joints))
+        if unknown:
+            raise ValueError(f"not an actuated joint: {unknown[0]}")
+        return MappingProxyType({j: conv(v.get(j, 0.0)) for j in joints})
+    return MappingProxyType(dict.fromkeys(joints, conv(v)))

@@ -1,0 +1,114 @@
+"""Typed view of a spec's ``[whitebox]`` table: the physics of the white box beyond the
+paper's rigid body (drives, joint limits, compliant contact, integration, gate features)."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from types import MappingProxyType
+
+CONTACT_MODELS = ("projected", "compliant")
+INTEGRATORS = ("euler", "semi_implicit")
+DRIVE_TERMS = ("armature", "damping", "friction", "stiffness", "rest")
+
+
+@dataclass(frozen=True)
+class TermSpec:
+    """One white-box coefficient: its value per actuated joint (or one value, key ""), and
+    whether it is learned (then the value is where it starts).
+
+    Attributes:
+        values: joint -> value; a scalar term (contact, limits) has the one key "".
+        learn: trainable (True) or known (False).
+        prior: the (low, high) range an unknown term was given (None: a value was given);
+            it starts at :data:`PRIOR_START` times ``high`` (at least ``low``).
+    """
+
+    values: Mapping[str, float]
+    learn: bool = False
+    prior: tuple[float, float] | None = None
+
+    @property
+    def value(self) -> float:
+        """The single value of a scalar term."""
+        return self.values[""]
+
+
+PRIOR_START = 0.01  # an unknown term starts at 1 % of its prior's upper bound
+
+
+@dataclass(frozen=True)
+class WhiteBoxSpec:
+    """The white box (``[whitebox]``): what physics the model has beyond the rigid body.
+
+    Without the table a spec gets the paper's white box (:meth:`paper`): the per-mode
+    contact-projected dynamics, one explicit Euler step, no drives, no limits.
+
+    Attributes:
+        contact_model: "projected" (the paper's: each mode's frames held rigidly, N_c and
+            Lambda_c) or "compliant" (ground contact decided by geometry: one white box for
+            every mode).
+        integrator: "euler" (the paper's) or "semi_implicit" (MuJoCo's).
+        substeps: integration steps per sample interval.
+        drives: drive terms (armature, damping, friction, stiffness, rest) of the actuated
+            joints.
+        joint_limits: whether the URDF's joint limits act (compliant, one-sided).
+        limit_joints: the joints whose limits act (None: every limited one-dof joint).
+        limit_ranges: overrides of the URDF's ranges, joint -> (lower, upper).
+        limit_stiffness, limit_damping: the limits' k [1/s^2] and b [1/s].
+        contact_stiffness, contact_damping, contact_friction: the ground's k [1/s^2], b [1/s]
+            and mu (compliant contact).
+        contact_radius: frame -> sphere radius [m] (default: the URDF's collision sphere).
+        gate_features: whether the gates see the contact frames' heights and normal
+            velocities (computed by forward kinematics) beside (x, u).
+    """
+
+    contact_model: str = "projected"
+    integrator: str = "euler"
+    substeps: int = 1
+    drives: Mapping[str, TermSpec] = field(default_factory=lambda: MappingProxyType({}))
+    joint_limits: bool = False
+    limit_joints: tuple[str, ...] | None = None
+    limit_ranges: Mapping[str, tuple[float, float]] = field(
+        default_factory=lambda: MappingProxyType({})
+    )
+    limit_stiffness: TermSpec = field(
+        default_factory=lambda: TermSpec(MappingProxyType({"": 2632.0}), True)
+    )
+    limit_damping: TermSpec = field(
+        default_factory=lambda: TermSpec(MappingProxyType({"": 105.0}), True)
+    )
+    contact_stiffness: TermSpec = field(
+        default_factory=lambda: TermSpec(MappingProxyType({"": 2632.0}), True)
+    )
+    contact_damping: TermSpec = field(
+        default_factory=lambda: TermSpec(MappingProxyType({"": 105.0}), True)
+    )
+    contact_friction: TermSpec = field(
+        default_factory=lambda: TermSpec(MappingProxyType({"": 1.0}), True)
+    )
+    contact_radius: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
+    gate_features: bool = False
+
+    @classmethod
+    def paper(cls) -> WhiteBoxSpec:
+        """The paper's white box: projected contact, one Euler step, nothing added."""
+        return cls()
+
+    def summary(self) -> dict:
+        """Return the configuration as plain data (for reports)."""
+        if self.is_paper:
+            return {"variant": "paper"}
+        return {
+            "contact_model": self.contact_model,
+            "integrator": self.integrator,
+            "substeps": self.substeps,
+            "joint_limits": self.joint_limits,
+            "gate_features": self.gate_features,
+            "drives": {t: ("learned" if d.learn else "known") for t, d in self.drives.items()},
+        }
+
+    @property
+    def is_paper(self) -> bool:
+        """Whether this is the paper's configuration."""
+        return self == WhiteBoxSpec.paper()
