@@ -20,10 +20,10 @@ from graybox.data import collect, load_npz
 from graybox.kinds import default_kinds
 from graybox.spec import load_spec
 
-KINDS = default_kinds()
 
 REPO = Path(__file__).resolve().parents[1]
 CART = str(REPO / "models" / "cart_elastic_wall.toml")
+KINDS = default_kinds(load_spec(CART))  # every default kind that models the cart (not ls)
 HOPPER = str(REPO / "models" / "hopper.toml")
 TINY = ["--n-train", "64", "--n-test", "128", "--no-progress"]
 
@@ -170,7 +170,9 @@ def save_cart_npz(
 def test_unknown_model_kind_lists_kinds(tmp_path):
     """An unknown --models kind exits 2 with a message listing the kinds."""
     code, _, err = run_cli(["sysid", CART, "--out", str(tmp_path / "o"), "--models", "nmoe,gp"])
-    assert_usage_error(code, err, "gp", ", ".join(KINDS))
+    from graybox.kinds import names
+
+    assert_usage_error(code, err, "gp", ", ".join(names()))
 
 
 def test_existing_out_needs_overwrite(tmp_path):

@@ -35,6 +35,7 @@ from graybox.bench.sweep import (
 from graybox.data.dataset import load_npz, save_npz
 from graybox.errors import DataError, UsageError
 from graybox.kinds import check_kinds
+from graybox.kinds import get as get_kind
 from graybox.spec import load_spec, spec_path, system_names
 from graybox.sysid.files import write_json_atomic
 
@@ -78,8 +79,15 @@ def data_efficiency(
     kinds = check_kinds(kinds)
     store = ResultsStore(out / "results.csv")
     hashes = {s: spec.hash for s, spec in specs.items()}
-    cells = plan(systems, sizes, seeds, kinds, store.keys(), hashes=hashes, epochs=epochs)
-    total = len(systems) * len(sizes) * len(seeds) * len(kinds)
+    cells, total = [], 0
+    for system in systems:  # each system fits the kinds that can model it (ls: no contacts)
+        mine = [k for k in kinds if get_kind(k).applies(specs[system]) is None]
+        skipped = sorted(set(kinds) - set(mine))
+        if skipped:
+            log(f"{system}: {', '.join(skipped)} cannot model it: skipped")
+        if mine:
+            cells += plan([system], sizes, seeds, mine, store.keys(), hashes=hashes, epochs=epochs)
+        total += len(sizes) * len(seeds) * len(mine)
     summary = RunSummary(skipped=total - sum(len(c.kinds) for c in cells))
     if summary.skipped:
         log(f"{summary.skipped} of {total} runs already in {store.path}: skipped")

@@ -214,7 +214,10 @@ def _write_outputs(args, spec, result, out_dir: Path) -> list[str]:
     for kind, model in result.models.items():
         save_model(out_dir / "models" / f"{kind}.pt", kind, model, recipe(spec))
     written = ["report.json", f"models/ ({', '.join(result.models) or 'none'})"]
-    wb_kind = next((k for k, e in report.models.items() if e.parameters), None)
+    names = set(result.assembly.params.names) if result.assembly is not None else set()
+    wb_kind = next(
+        (k for k, e in report.models.items() if e.parameters and set(e.parameters) == names), None
+    )  # a kind on the spec's parameters
     if wb_kind is not None:
         params = result.assembly.white.params
         table = report.models[wb_kind].parameters

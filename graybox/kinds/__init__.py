@@ -6,7 +6,7 @@ normalizer)`` builds one. The paper's four kinds register here, one module each.
 
 # Each module registers its kind; the import order is the kinds' order in reports and CLIs.
 # isort: off
-from graybox.kinds import nmoe, bb, mbb, mwb  # noqa: F401
+from graybox.kinds import nmoe, bb, mbb, mwb, ls  # noqa: F401
 
 # isort: on
 from graybox.kinds.assemble import Assembly, assemble

@@ -126,6 +126,7 @@ class Assembly:
         ws = WarmStart(
             lambda other: self.build(other, normalizer),
             train,
+            self.spec,
             config,
             dict(fitted or {}),
             dict(fit_seconds or {}),

@@ -62,6 +62,7 @@ class WarmStart:
         build: ``build(kind) -> Expert``: an untrained model of another kind, on the same
             spec, data statistics, white box and seed.
         train: the training tensors (x, u, x_next[, mode]).
+        spec: the system.
         config: the fit settings.
         fitted: models already fitted in this run, by kind.
         fit_seconds: their fit times [s].
@@ -71,6 +72,7 @@ class WarmStart:
 
     build: Callable[[str], Expert]
     train: tuple[torch.Tensor, ...]
+    spec: SystemSpec
     config: FitConfig
     fitted: dict[str, Expert] = field(default_factory=dict)
     fit_seconds: dict[str, float] = field(default_factory=dict)

@@ -11,7 +11,7 @@ from torch import nn
 from graybox.errors import GrayboxError, ShapeError
 from graybox.nn.expert import Expert
 from graybox.nn.fused import FusionParts, WhiteStep
-from graybox.robot.parameters import ParameterSet
+from graybox.robot.parameters import GEOMETRIC_KINDS, ParameterSet
 
 
 class WhiteBoxExpert(Expert):
@@ -63,6 +63,7 @@ class WhiteBoxExpert(Expert):
         self.params = params
         self.param_names = tuple(param_names)
         self.theta = nn.Parameter(theta)
+        self.register_buffer("theta_init", theta.clone(), persistent=False)  # where it began
         self.bank, self.index = None, 0  # see share()
 
     def share(self, bank, index: int) -> None:
@@ -102,7 +103,8 @@ def perturbed_theta(
 ) -> torch.Tensor:
     """Return theta of physical values drawn uniformly within ±initial_error of nominal.
 
-    Each physical value v_k = nominal_k * (1 + e_k), e_k ~ U(-initial_error, initial_error)
+    Each URDF value (mass, length, inertia, gravity tilt, extra scalar) becomes
+    v_k = nominal_k * (1 + e_k), e_k ~ U(-initial_error, initial_error)
     (e.g. 0.5 for the paper's 50 % margin), then mapped with ``params.to_theta``. An entry
     whose nominal is 0 (a gravity tilt) is drawn as U(-initial_error, initial_error) itself.
 
@@ -119,4 +121,8 @@ def perturbed_theta(
     e = (2 * torch.rand(params.size, generator=generator, dtype=torch.float64) - 1) * initial_error
     nominal = np.asarray(params.nominal, dtype=float)
     values = np.where(nominal != 0, nominal * (1 + e.numpy()), e.numpy())
+    # only the URDF's own values are perturbed: drive, contact and limit coefficients start
+    # where the spec says (their priors' documented start)
+    geometric = np.array([k in GEOMETRIC_KINDS for k in params.kinds], dtype=bool)
+    values = np.where(geometric, values, nominal)
     return torch.as_tensor(params.to_theta(values))

@@ -148,8 +148,14 @@ def _truth(assembly: K.Assembly, kind: str, true_values: bool) -> dict[str, floa
     kind, None when they are unknown."""
     if not (true_values and K.get(kind).uses_white_box):
         return None
+    model = assembly.robot.model  # the URDF's bodies are the truth of the raw parameters
     params = assembly.white.params
-    return simulator_truth(assembly.spec, params.names, params.nominal)
+    names, nominal = list(params.names), list(params.nominal)
+    for j in range(1, model.njoints):
+        body = params.body_names[j]
+        for k, value in enumerate(model.inertias[j].toDynamicParameters()):
+            names.append(f"pi:{body}:{k}"), nominal.append(float(value))
+    return simulator_truth(assembly.spec, names, nominal)
 
 
 def model_report(
@@ -167,7 +173,8 @@ def model_report(
     shares = gate.white_box_share if gate is not None and gate.white_box_share else None
     params = None
     if K.get(kind).uses_white_box and metrics.parameters:
-        params = parameter_table(assembly, next(iter(metrics.parameters.values())))
+        name, estimate = next(iter(metrics.parameters.items()))
+        params = parameter_table(model.white_boxes()[name], estimate)
     return ModelReport(
         test_rmse=metrics.rmse,
         test_rmse_normalized=metrics.rmse_normalized,
@@ -189,10 +196,11 @@ def model_report(
     )
 
 
-def parameter_table(assembly: K.Assembly, estimate) -> dict[str, ParameterRow]:
-    """Return the identified parameters with their nominal, initial and true values."""
-    params = assembly.white.params
-    initial = params.physical(assembly.white.theta0.numpy())
+def parameter_table(white_box, estimate) -> dict[str, ParameterRow]:
+    """Return a white-box expert's identified parameters with their nominal, initial (where
+    the expert began) and true values."""
+    params = white_box.params
+    initial = params.physical(white_box.theta_init.cpu().numpy())
     table = {}
     for i, name in enumerate(params.names):
         true = estimate.true[i] if estimate.true is not None else None
