@@ -60,8 +60,10 @@ class StateSampler:
         self.q_hi = np.array([s.q.get(j, (0.0, 0.0))[1] for j in joints])
         self.v_lo = np.array([s.v[j][0] for j in joints])
         self.v_hi = np.array([s.v[j][1] for j in joints])
-        self.u_lo = np.array([s.u[j][0] for j in spec.actuated_joints])
-        self.u_hi = np.array([s.u[j][1] for j in spec.actuated_joints])
+        centre = np.array([0.5 * (s.u[j][0] + s.u[j][1]) for j in spec.actuated_joints])
+        half = np.array([0.5 * (s.u[j][1] - s.u[j][0]) for j in spec.actuated_joints])
+        self.u_lo = centre - s.input_scale * half  # input_scale shrinks about the centre
+        self.u_hi = centre + s.input_scale * half
         self.ground = s.placement == "ground"
         if self.ground:
             for key in ("height_joint", "pitch_joint"):

@@ -11,7 +11,8 @@ from graybox.nn.expert import Expert
 def build(ctx: BuildContext) -> Expert:
     """Return an untrained competitive mixture of one MLP per spec mode (its gate sees the
     nominal robot's contact geometry when the spec gives the gates features; with the white
-    box's contact forces it is the factorized ContactGate, as NMOE's)."""
+    box's contact forces it is the factorized ContactGate, as NMOE's, unless the spec's
+    ``[networks.mbb] gate = "learned"``: a plain gate on [x; u] and the features)."""
     features = ctx.features(None)
     return builders.mbb(
         len(ctx.spec.modes),
@@ -22,7 +23,11 @@ def build(ctx: BuildContext) -> Expert:
         ctx.gate_hidden,
         seed=ctx.seed,
         features=features,
-        top_gate=contact_top_gate(ctx.spec, features, ctx.nx + ctx.nu),
+        top_gate=(
+            contact_top_gate(ctx.spec, features, ctx.nx + ctx.nu)
+            if ctx.options["gate"] == "contact"
+            else None
+        ),
     ).double()
 
 
@@ -32,7 +37,8 @@ KIND = register(
         label="MBB",
         uses_white_box=False,
         build=build,
-        options={"hidden": (128,)},
+        options={"hidden": (128,), "gate": "contact"},
+        choices={"gate": ("contact", "learned")},
         color="C1",
     )
 )

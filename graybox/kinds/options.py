@@ -26,6 +26,11 @@ def kind_options(spec: SystemSpec, name: str) -> Mapping[str, Any]:
             known = ", ".join(kind.options) or "none"
             raise SpecError(spec.path, where, f"unknown option (known: {known})")
         out[key] = _checked(spec, where, kind.options[key], value)
+        allowed = kind.choices.get(key)
+        if allowed is not None and out[key] not in allowed:
+            raise SpecError(
+                spec.path, where, f"expected one of {', '.join(allowed)}, got {out[key]!r}"
+            )
     return MappingProxyType(out)
 
 

@@ -47,6 +47,7 @@ class ModelKind:
         applies: ``applies(spec) -> None`` if the kind can model the system, else the reason.
         default: whether ``graybox sysid`` and the sweep fit it when no kinds are given.
         color: its matplotlib colour in figures.
+        choices: the valid values of its string options.
     """
 
     name: str
@@ -60,6 +61,7 @@ class ModelKind:
     applies: Callable[[SystemSpec], str | None] = lambda spec: None
     default: bool = True
     color: str | None = None
+    choices: Mapping[str, tuple[str, ...]] = field(default_factory=lambda: MappingProxyType({}))
 
 
 _KINDS: dict[str, ModelKind] = {}

@@ -26,9 +26,10 @@ from graybox.symbolic.physics import (
     INTEGRATORS,
     GroundContact,
     Physics,
+    constraint_acceleration,
+    drive_torque,
     frame_kinematics,
     ground_geometry,
-    passive_torque,
 )
 
 ROOT_JOINTS = {None: None, "fixed": None, "free_flyer": pin.JointModelFreeFlyer}
@@ -277,9 +278,12 @@ class Robot:
 
         ground = physics.ground if physics is not None else None
         ground_ids = [self.frame_id(f) for f in ground.frames] if ground is not None else []
-        passive = physics is not None and (physics.drives or physics.limits or ground)
+        constrained = physics is not None and bool(physics.limits or ground)
+        drives = physics.drives if physics is not None else ()
 
         def ddq_of(q, v, tau, theta, record=None):
+            if drives:  # the drives' torques join the inputs' (they depend on q, v only)
+                tau = tau + drive_torque(drives, q, v, lambda e: value(e, theta), self.nv)
             surfaces = [
                 (self.frame_id(c.frame), c, value(c.stiffness, theta), value(c.damping, theta))
                 for c in compliant
@@ -288,16 +292,8 @@ class Robot:
             p = params.full_vector(theta, frame_ids)
 
             def extra(out):
-                return passive_torque(
-                    physics,
-                    out,
-                    q,
-                    v,
-                    frame_ids,
-                    ground_ids,
-                    lambda e: value(e, theta),
-                    self.nv,
-                    record,
+                return constraint_acceleration(
+                    physics, out, q, v, frame_ids, ground_ids, lambda e: value(e, theta), record
                 )
 
             return forward_dynamics_expr(
@@ -310,7 +306,7 @@ class Robot:
                 rows,
                 surfaces,
                 damping,
-                extra if passive else None,
+                extra if constrained else None,
                 frame_ids,
             )
 

@@ -95,9 +95,9 @@ def spec_from_urdf(
     name: str | None = None,
 ) -> SystemSpec:
     """Return a SystemSpec with graybox's defaults for a URDF (see the module docstring)."""
-    path = Path(urdf).expanduser().resolve()
-    if not path.is_file():
-        raise GrayboxError(f"no such URDF: {urdf}")
+    from graybox.robot.sources import resolve
+
+    path, _ = resolve(urdf)  # a file, a bundled URDF's or an example-robot-data name
     if dt <= 0:
         raise GrayboxError(f"dt must be positive, got {dt}")
     check_names(path, contacts, actuated)

@@ -314,6 +314,7 @@ def _sampling(t: Table, actuators: tuple[ActuatorSpec, ...]) -> SamplingSpec:
         penetration=t.get("penetration", T.range_, "[low, high] [m]", (0.0, 0.003)),
         rollout_length=t.get("rollout_length", T.int_, "an integer >= 1", 50),
         min_base_height=t.get("min_base_height", T.num, "a number [m]", None),
+        input_scale=t.get("input_scale", T.fraction, "a number in (0, 1]", 1.0),
     )
     if set(spec.u) != {a.joint for a in actuators}:
         t.fail("u", "needs exactly one range per actuated joint")

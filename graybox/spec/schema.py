@@ -135,6 +135,8 @@ class SamplingSpec:
         penetration: (low, high) depth [m] of the touching contact points.
         rollout_length: steps per random-input rollout before a restart.
         min_base_height: a rollout restarts when the height joint drops below this [m].
+        input_scale: inputs are drawn in this share of their ranges (1: all of them; the
+            ``[mppi] input_scale`` of a task, for data like what control applies).
     """
 
     q: Mapping[str, Range]
@@ -147,6 +149,7 @@ class SamplingSpec:
     penetration: Range
     rollout_length: int
     min_base_height: float | None
+    input_scale: float = 1.0
 
 
 @dataclass(frozen=True)

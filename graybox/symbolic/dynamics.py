@@ -51,9 +51,8 @@ def forward_dynamics_expr(
         contact_ids: frame ids held in (rigid) contact.
         rows: rows of each contact frame's 6-row LOCAL_WORLD_ALIGNED Jacobian to constrain.
         compliant: surfaces whose spring-damper force acts in this mode.
-        extra: ``extra(outputs) -> (nv, 1)``: a generalized force from the rigid body's
-            outputs (drives, joint limits, compliant ground contact), added before any
-            contact projection.
+        extra: ``extra(outputs) -> (nv, 1)``: an acceleration from the rigid body's outputs
+            (joint limits, compliant ground contact), added before any contact projection.
         frame_ids: the frames ``rigid_body`` was built for (default: ``frames_of(contact_ids,
             compliant)``).
     """
@@ -63,7 +62,7 @@ def forward_dynamics_expr(
     # A^-1 (tau - b - g) by Pinocchio's sparse Cholesky: the same value as ABA in fewer ops.
     ddq_free = out["ddq_chol"]
     if extra is not None:
-        ddq_free = ddq_free + out["Minv"] @ extra(out)
+        ddq_free = ddq_free + extra(out)
     for fid, surface, k, b in compliant:
         lin = slice(6 * frame_ids.index(fid), 6 * frame_ids.index(fid) + 3)
         ddq_free = ddq_free + compliant_acceleration(

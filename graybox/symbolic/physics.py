@@ -177,7 +177,7 @@ def _soft_force(a_ref, a_unc, inv_mass, d=IMPEDANCE):
     return d * (a_ref - a_unc) / inv_mass
 
 
-def passive_torque(
+def constraint_acceleration(
     physics: Physics,
     out: dict,
     q,
@@ -185,70 +185,83 @@ def passive_torque(
     frame_ids: Sequence[int],
     ground_ids: Sequence[int],
     value,
-    nv: int,
     record: list | None = None,
 ):
-    """Return the generalized force (nv, 1) of the drives, the joint limits and the ground.
+    """Return the acceleration (nv, 1) the joint limits and the ground contact add.
 
-    The drives act as forces; the joint limits and the ground contact as soft constraints on
-    the acceleration the drives and inputs give (see the module docstring).
+    Both are soft constraints on ``a0 = out["ddq_chol"]``, the acceleration of the inputs,
+    the drives (in the rigid body's tau) and the rigid-body terms (see the module docstring).
+    M^-1 enters through the sparse Cholesky solves the extension makes (``Minv_Jt``) and, for
+    the limited joints, a dense Cholesky of M.
 
     Args:
-        out: the rigid body's outputs by name (M^-1, frame positions, Jacobians, Jdot v).
+        out: the rigid body's outputs by name (M, ddq_chol, frame positions, J, Jdot v,
+            M^-1 J^T).
         frame_ids: the frames the rigid body was built for; ground_ids: the ground's frames.
         value: evaluates a Value (a number, or an entry of theta).
         record: receives (ground frame index, normal force [N]) per ground frame.
     """
-    tau_d = drive_torque(physics.drives, q, v, value, nv)
-    a0 = out["ddq_chol"] + out["Minv"] @ tau_d
-    minv = out["Minv"]
-    tau_c = cs.SX.zeros(nv, 1)
-    k, b = value(physics.limit_stiffness), value(physics.limit_damping)
-    for lim in physics.limits:
-        i, j = lim.idx_q, lim.idx_v
-        a_unc, inv_m = a0[j], minv[j, j]
-        if lim.lower > -float("inf"):
-            pen = lim.lower - q[i]
-            f = cs.fmax(0, _soft_force(k * pen - b * v[j], a_unc, inv_m))
-            tau_c[j] += cs.if_else(pen > 0, f, 0)
-        if lim.upper < float("inf"):
-            pen = q[i] - lim.upper
-            f = cs.fmax(0, _soft_force(k * pen + b * v[j], -a_unc, inv_m))
-            tau_c[j] -= cs.if_else(pen > 0, f, 0)
+    a0 = out["ddq_chol"]
+    dq = cs.SX.zeros(a0.shape[0], 1)
+    if physics.limits:
+        dq += _limit_acceleration(physics, out["M"], q, v, a0, value)
     g = physics.ground
     if g is not None:
-        tau_c += _soft_ground(g, out, v, a0, frame_ids, ground_ids, value, record)
-    return tau_d + tau_c
+        dq += _soft_ground(g, out, v, a0, frame_ids, ground_ids, value, record)
+    return dq
+
+
+def _limit_acceleration(physics: Physics, mass, q, v, a0, value):
+    """Each limited joint's soft constraint, through its column of M^-1."""
+    k, b = value(physics.limit_stiffness), value(physics.limit_damping)
+    r = cs.chol(mass)  # M = r^T r
+    dq = 0
+    for lim in physics.limits:
+        i, j = lim.idx_q, lim.idx_v
+        e = cs.DM.zeros(mass.shape[0], 1)
+        e[j] = 1.0
+        col = cs.solve(r, cs.solve(r.T, e))  # M^-1 e_j
+        f = 0
+        if lim.lower > -float("inf"):
+            pen = lim.lower - q[i]
+            push = cs.fmax(0, _soft_force(k * pen - b * v[j], a0[j], col[j]))
+            f = f + cs.if_else(pen > 0, push, 0)
+        if lim.upper < float("inf"):
+            pen = q[i] - lim.upper
+            push = cs.fmax(0, _soft_force(k * pen + b * v[j], -a0[j], col[j]))
+            f = f - cs.if_else(pen > 0, push, 0)
+        dq = dq + col * f
+    return dq
 
 
 def _soft_ground(g: GroundContact, out, v, a0, frame_ids, ground_ids, value, record=None):
-    """The ground's generalized force: each frame's friction pyramid (MuJoCo's default
-    cone), its edges ``n +- mu t`` soft constraints with ``f >= 0`` solved one by one; the
-    frames' normal forces are appended to ``record`` if given."""
+    """The ground's acceleration: each frame's friction pyramid (MuJoCo's default cone), its
+    edges ``n +- mu t`` soft constraints with ``f >= 0`` solved one by one; the frames' normal
+    forces are appended to ``record`` if given."""
     k, b, mu = value(g.stiffness), value(g.damping), value(g.friction)
     n = cs.DM(g.normal)
-    tau = 0
+    dq = 0
     for c, f_id in enumerate(ground_ids):
         i = list(frame_ids).index(f_id)
         jac, jdv = out["J"][6 * i : 6 * i + 3, :], out["Jdot_v"][6 * i : 6 * i + 3]
+        minv_jt = out["Minv_Jt"][:, 6 * i : 6 * i + 3]  # M^-1 J^T, linear rows
+        inv_a = jac @ minv_jt  # J M^-1 J^T (3 x 3)
         pen = g.offset + g.radius[c] - n.T @ out["frame_pos"][3 * i : 3 * i + 3]
         edges = [n + sign * mu * cs.DM(t) for t in g.friction_directions() for sign in (1, -1)]
         force, f_normal = 0, 0
         for e in edges:
-            row = e.T @ jac  # the edge's Jacobian row (1 x nv)
-            inv_mass = row @ out["Minv"] @ row.T
             f = _soft_force(
-                k * pen - b * (row @ v),
-                row @ a0 + e.T @ jdv,
-                inv_mass * (1 + (1 - IMPEDANCE) / IMPEDANCE),
+                k * pen - b * (e.T @ jac @ v),
+                e.T @ (jac @ a0 + jdv),
+                (e.T @ inv_a @ e) * (1 + (1 - IMPEDANCE) / IMPEDANCE),
                 d=1.0,
             )
             f = cs.if_else(pen > 0, cs.fmax(0, f), 0)
             force, f_normal = force + f * e, f_normal + f
         if record is not None:
             record.append((c, f_normal))
-        tau = tau + jac.T @ force
-    return tau
+        dq = dq + minv_jt @ force
+    return dq
 
 
 def _tangents(normal) -> list[tuple[float, float, float]]:

@@ -53,6 +53,7 @@ def identify(
     log: Callable[[str], None] = lambda s: None,
     threads: int | None = 1,
     resume: bool = False,
+    tests: dict[str, Dataset] | None = None,
 ) -> SysidResult:
     """Fit each model kind on ``train`` and evaluate it on ``test``.
 
@@ -70,6 +71,8 @@ def identify(
         threads: torch intra-op threads during the fits (None: leave torch's setting). The
             networks are small: one thread is several times faster than two contending ones.
         resume: continue each kind's fit from ``out/checkpoints/<kind>/last.pt`` if present.
+        tests: further test sets by name (e.g. "onpolicy"); each model reports its RMSE on
+            them as ``test_rmse_<name>``.
     """
     previous = torch.get_num_threads()
     if threads is not None:
@@ -77,9 +80,16 @@ def identify(
     try:
         kinds = K.check_kinds(kinds if kinds is not None else K.default_kinds(spec), spec)
         assembly = K.assemble(spec, backend, seed, initial_error=None if true_values else 0.0)
-        return _identify(
+        result = _identify(
             assembly, train, test, kinds, config, true_values, out, progress, log, resume
         )
+        for name, extra in (tests or {}).items():
+            extra = D.align_modes(extra, assembly.spec, name)
+            tensors = D.tensors(extra)
+            for kind, model in result.models.items():
+                rmse = evaluate(model, *tensors[:3]).rmse
+                result.report.models[kind].other_tests[name] = rmse
+        return result
     finally:
         torch.set_num_threads(previous)
 

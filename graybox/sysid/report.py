@@ -13,7 +13,7 @@ with per kind: test_rmse, test_rmse_normalized, test_rmse_per_mode {mode: float}
 fit_seconds, n_params, epochs, best_epoch, stopped_reason, val_rmse [per epoch], and where
 they apply gate_accuracy, gate_accuracy_permuted, white_box_share_per_mode, white_box_share,
 parameters {name: {nominal, initial, identified, true, relative_error_initial, ...}},
-warm_start.
+warm_start, and test_rmse_<name> for each further test set (e.g. test_rmse_onpolicy).
 """
 
 from __future__ import annotations
@@ -77,6 +77,7 @@ class ModelReport:
     white_box_share: dict[str, float] | None = None
     parameters: dict[str, ParameterRow] | None = None
     warm_start: str | None = None
+    other_tests: dict[str, float] = field(default_factory=dict)
 
     def to_dict(self) -> dict:
         out = {
@@ -102,6 +103,8 @@ class ModelReport:
             out["parameters"] = {k: row.to_dict() for k, row in self.parameters.items()}
         if self.warm_start is not None:
             out["warm_start"] = self.warm_start
+        for name, value in self.other_tests.items():
+            out[f"test_rmse_{name}"] = value
         return out
 
 

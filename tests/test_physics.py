@@ -1,0 +1,213 @@
+"""The white box's physics (graybox.symbolic.physics) against oracles: hand formulas, Pinocchio,
+MuJoCo, finite differences; and the spec's [whitebox] table's bad input."""
+
+from __future__ import annotations
+
+import dataclasses
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+import pytest
+import torch
+
+from graybox.data import collect
+from graybox.errors import SpecError
+from graybox.kinds import assemble
+from graybox.kinds.physics import true_values
+from graybox.robot import Robot
+from graybox.spec import load_spec, with_whitebox
+from graybox.symbolic.physics import IMPEDANCE, JointLimit, Physics
+from graybox.torchop import to_torch
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+@cache
+def spec_of(name: str):
+    return load_spec(REPO / "models" / f"{name}.toml")
+
+
+def true_theta(white, spec) -> torch.Tensor:
+    """theta with the simulator's true drive terms (the rest at their nominal values)."""
+    truth = true_values(spec, white.params.names, white.params.nominal)
+    values = [max(truth.get(n, v), 1e-12) for n, v in zip(white.params.names, white.params.nominal)]
+    return torch.as_tensor(white.params.to_theta(values))
+
+
+def test_armature_is_on_the_mass_matrix_diagonal():
+    """The extension's M and ABA with armature in p equal Pinocchio's with model.armature."""
+    robot = Robot.from_urdf(REPO / "urdf" / "reacher.urdf")
+    params = robot.parameters(masses=False, drives={"armature": {"joint0": 0.3, "joint1": 0.05}})
+    model = robot.model
+    model.armature[:] = [0.3, 0.05]
+    fn = robot.rigid_body([])
+    import casadi as cs
+
+    p = cs.evalf(params.full_vector(cs.DM(params.theta_nominal), []))
+    q, v, tau = np.array([0.4, -1.0]), np.array([0.5, 2.0]), np.array([0.01, -0.02])
+    out = dict(zip(fn.name_out(), fn(q, v, tau, p)))
+    data = model.createData()
+    m_ref = pin.crba(model, data, q)
+    np.testing.assert_allclose(
+        np.array(out["M"]), np.triu(m_ref) + np.triu(m_ref, 1).T, rtol=1e-12, atol=1e-14
+    )
+    np.testing.assert_allclose(
+        np.array(out["ddq_chol"]).ravel(), pin.aba(model, data, q, v, tau), rtol=1e-10, atol=1e-12
+    )
+
+
+def test_white_box_with_the_true_drives_is_near_mujoco():
+    """On the Reacher (no friction loss), graybox's white box with the simulator's armature and
+    damping predicts MuJoCo's step far better than the paper's explicit Euler step."""
+    spec = spec_of("reacher")
+    effects = dataclasses.replace(
+        spec.effects, frictionloss=dict.fromkeys(spec.actuated_joints, 0.0)
+    )
+    spec = dataclasses.replace(spec, effects=effects)
+    data = collect(spec, 128, seed=0)
+    x, u, x_next = (torch.tensor(a) for a in (data.x, data.u, data.x_next))
+    errors = {}
+    for variant in ("spec", "paper"):
+        s = with_whitebox(spec, variant)
+        white = assemble(s, "c", 0, initial_error=0.0).white
+        pred = white.ops[0](x, u, true_theta(white, s))[:, :4]
+        errors[variant] = float((pred - x_next).pow(2).mean().sqrt())
+    hold = float((x - x_next).pow(2).mean().sqrt())
+    assert errors["spec"] < 0.01 * hold and errors["spec"] < 0.1 * errors["paper"], errors
+
+
+def test_a_joint_past_its_limit_is_pushed_back_at_the_soft_constraints_rate():
+    """At rest past a limit by r with no input, the joint's acceleration is d k r (the soft
+    constraint's share d of its reference k r), whatever the joint's inertia."""
+    robot = Robot.from_urdf(REPO / "urdf" / "reacher.urdf")
+    model = robot.model
+    jm = model.joints[model.getJointId("joint1")]
+    for k in (1000.0, 4000.0):
+        limit = JointLimit("joint1", jm.idx_q, jm.idx_v, -1.0, 1.0)
+        physics = Physics(limits=(limit,), limit_stiffness=k, limit_damping=50.0)
+        step = robot.step(1e-3, robot.joint_names, physics=physics)
+        op = to_torch(step, "c")
+        r = 0.01
+        x = torch.tensor([[0.3, 1.0 + r, 0.0, 0.0]], dtype=torch.float64)
+        out = op(x, torch.zeros(1, 2, dtype=torch.float64), torch.zeros(0, dtype=torch.float64))
+        ddq = (out[0, 2:] - x[0, 2:]) / 1e-3
+        assert float(ddq[1]) == pytest.approx(-IMPEDANCE * k * r, rel=1e-6)
+
+
+@pytest.fixture(scope="module")
+def hopper():
+    """The Hopper's compliant white box at the URDF's values and 256 uniform samples."""
+    spec = spec_of("hopper")
+    data = collect(spec, 256, seed=4)
+    return spec, assemble(spec, "c", 0, initial_error=0.0), data
+
+
+def test_the_white_box_predicts_mujocos_contact_labels(hopper):
+    """The contact forces the compliant white box reports (F > 1 N per frame) give MuJoCo's
+    contact-mode label for >= 90 % of uniform Hopper samples, at the URDF's values."""
+    spec, assembly, data = hopper
+    out = assembly.white.ops[0](
+        torch.tensor(data.x), torch.tensor(data.u), torch.as_tensor(assembly.params.theta_nominal)
+    )
+    forces = out[:, 12:].numpy()
+    pred = [
+        spec.mode_index({f for f, c in zip(spec.contact_frames, row) if c > 1.0}) for row in forces
+    ]
+    accuracy = float(np.mean(np.array(pred) == data.mode))
+    assert accuracy >= 0.9, accuracy
+
+
+def test_contact_free_states_get_no_contact_force(hopper):
+    """States with every frame well above the ground, falling slowly, report zero forces and
+    follow the contact-free step."""
+    spec, assembly, data = hopper
+    x = torch.tensor(data.x[data.mode == spec.mode_names.index("free")][:16])
+    x[:, 1] += 0.5  # lift the base: every frame far above the ground
+    x[:, 7] = 0.0  # no vertical base speed
+    u = torch.zeros(len(x), 3, dtype=torch.float64)
+    out = assembly.white.ops[0](x, u, torch.as_tensor(assembly.params.theta_nominal))
+    assert torch.all(out[:, 12:] == 0)
+
+
+def test_compliant_step_gradients_match_finite_differences(hopper):
+    """torch.autograd.gradcheck of the compliant step (drives, limits, contact, 5 substeps)
+    with respect to x, u and theta, on the torch backend, at contact states."""
+    spec, assembly, data = hopper
+    op = to_torch(assembly.white.steps[0], "torch")
+    idx = np.flatnonzero(data.mode == spec.mode_names.index("toe"))[:2]
+    x = torch.tensor(data.x[idx], requires_grad=True)
+    u = torch.tensor(data.u[idx], requires_grad=True)
+    theta = torch.as_tensor(assembly.params.theta_nominal).clone().requires_grad_(True)
+    assert torch.autograd.gradcheck(
+        lambda a, b, c: op(a, b, c)[:, :12], (x, u, theta), eps=1e-7, atol=1e-4, rtol=1e-3
+    )
+
+
+def test_contact_gate_weights_are_products_of_frame_probabilities():
+    """h_m = prod_{c in m} p_c prod_{c not in m} (1 - p_c), normalized over the modes."""
+    from graybox.nn.contact_gate import ContactGate
+
+    class Fixed(torch.nn.Module):
+        n_out = 2
+
+        def forward(self, x, u):
+            return torch.tensor([[0.9, 0.1], [0.0, 1.0]], dtype=torch.float64)
+
+    modes = [[0], [1], [0, 1], []]
+    gate = ContactGate(3, modes, Fixed())
+    h = gate(torch.zeros(2, 2, dtype=torch.float64), torch.zeros(2, 1, dtype=torch.float64))
+    f = Fixed()(None, None)
+    p = torch.sigmoid(gate.weight * f + gate.bias)
+    expected = torch.stack(
+        [
+            p[:, 0] * (1 - p[:, 1]),
+            (1 - p[:, 0]) * p[:, 1],
+            p[:, 0] * p[:, 1],
+            (1 - p[:, 0]) * (1 - p[:, 1]),
+        ],
+        1,
+    )
+    torch.testing.assert_close(h, expected / expected.sum(1, keepdim=True))
+
+
+@pytest.mark.parametrize(
+    "old, new, key",
+    [
+        ('contact_model = "compliant"', 'contact_model = "rigid"', "whitebox.contact_model"),
+        ('integrator = "semi_implicit"', 'integrator = "rk4"', "whitebox.integrator"),
+        (
+            "substeps = 5                   #",
+            "substeps = 0                   #",
+            "whitebox.substeps",
+        ),
+        (
+            "damping = { prior = [0.0, 1.0] }",
+            "damping = { prior = [-1.0, 1.0] }",
+            "whitebox.drives.damping.prior",
+        ),
+        ("damping = { prior = [0.0, 1.0] }", "damping = -0.5", "whitebox.drives.damping"),
+    ],
+)
+def test_bad_whitebox_fields_name_the_key(tmp_path, old, new, key):
+    """An unknown contact model or integrator, substeps < 1 and a negative prior or value
+    raise SpecError naming the dotted key, with the valid values."""
+    text = (REPO / "models" / "hopper.toml").read_text().replace('"../urdf/', f'"{REPO}/urdf/')
+    assert old in text
+    path = tmp_path / "hopper.toml"
+    path.write_text(text.replace(old, new, 1))
+    with pytest.raises(SpecError) as err:
+        load_spec(path)
+    assert err.value.key == key
+
+
+def test_a_limit_override_on_a_missing_joint_names_it(tmp_path):
+    """[whitebox.limits] ranges of a joint the URDF lacks is an error naming the joint and
+    the joints that exist."""
+    text = (REPO / "models" / "hopper.toml").read_text().replace('"../urdf/', f'"{REPO}/urdf/')
+    old = "[whitebox.limits]\n"
+    path = tmp_path / "hopper.toml"
+    path.write_text(text.replace(old, old + "ranges = { knee = [0.0, 1.0] }\n", 1))
+    with pytest.raises(SpecError, match="whitebox.limits.ranges.knee.*thigh_joint"):
+        assemble(load_spec(path)).white
