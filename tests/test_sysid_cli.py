@@ -20,7 +20,6 @@ from graybox.data import collect, load_npz
 from graybox.kinds import default_kinds
 from graybox.spec import load_spec
 
-
 REPO = Path(__file__).resolve().parents[1]
 CART = str(REPO / "models" / "cart_elastic_wall.toml")
 KINDS = default_kinds(load_spec(CART))  # every default kind that models the cart (not ls)
