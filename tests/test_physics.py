@@ -210,4 +210,4 @@ def test_a_limit_override_on_a_missing_joint_names_it(tmp_path):
     path = tmp_path / "hopper.toml"
     path.write_text(text.replace(old, old + "ranges = { knee = [0.0, 1.0] }\n", 1))
     with pytest.raises(SpecError, match="whitebox.limits.ranges.knee.*thigh_joint"):
-        assemble(load_spec(path)).white
+        assemble(load_spec(path)).white  # noqa: B018 (building it raises)
