@@ -6,8 +6,8 @@ Run: .venv/bin/python benchmarks/sysid_targets.py [--systems ...] [--seeds 0,1,2
      [--reference-n 4096] [--out results/sysid_targets]
 
 Each (system, n_train, seed) run is graybox's default ``identify`` on uniform samples (test set
-seeded separately) and is written as ``<out>/<system>-n<n_train>-seed<seed>.json``; existing
-files are reused, so the script resumes. The on-policy test set (MPPI on the MuJoCo truth with
+seeded separately) and is written as ``<out>/<system>-<spec hash>-n<n_train>-seed<seed>.json``;
+existing files of the same spec are reused, so the script resumes. The on-policy test set (MPPI on the MuJoCo truth with
 the spec's [study] T and K, ONPOLICY_EPISODES episodes) is collected once per system into
 ``<out>/test_sets``. ``--reference-n`` also fits BB on that many samples (the strong
 data-efficiency claim: NMOE at 256 against BB at 4096). Prints the medians, the gate
@@ -66,10 +66,10 @@ def run_one(
     whitebox: str,
     label_weight: float = 0.0,
 ) -> dict:
-    path = out / f"{system}-n{n_train}-seed{seed}.json"
+    spec = _spec(system, whitebox)
+    path = out / f"{system}-{spec.hash}-n{n_train}-seed{seed}.json"
     if path.is_file():
         return json.loads(path.read_text())
-    spec = with_whitebox(load_spec(REPO / "models" / f"{system}.toml"), whitebox)
     kinds = [k for k in models if get(k).applies(spec) is None]
     train = collect(spec, n_train, seed=seed)
     test = collect(spec, n_test, seed=10_000 + seed)
@@ -82,6 +82,18 @@ def run_one(
     payload = report.to_dict()
     write_json_atomic(path, payload)
     return payload
+
+
+def _spec(system: str, whitebox: str):
+    return with_whitebox(load_spec(REPO / "models" / f"{system}.toml"), whitebox)
+
+
+def _reports(out: Path, system: str, whitebox: str, n: int) -> list[dict]:
+    """The reports of the system's current spec (the hash in the name drops stale runs)."""
+    spec_hash = _spec(system, whitebox).hash
+    return [
+        json.loads(p.read_text()) for p in sorted(out.glob(f"{system}-{spec_hash}-n{n}-seed*.json"))
+    ]
 
 
 def summarize(reports: list[dict]) -> list[str]:
@@ -123,15 +135,12 @@ def _parameters(rs: list[dict]) -> list[str]:
     return lines
 
 
-def targets(out: Path, n: int, reference_n: int) -> list[str]:
+def targets(out: Path, n: int, reference_n: int, whitebox: str) -> list[str]:
     """The issue-11 target lines from the reports found under ``out``."""
     lines = []
     for system in LEGGED:
-        rs = [json.loads(p.read_text()) for p in sorted(out.glob(f"{system}-n{n}-seed*.json"))]
-        ref = [
-            json.loads(p.read_text())
-            for p in sorted(out.glob(f"{system}-n{reference_n}-seed*.json"))
-        ]
+        rs = _reports(out, system, whitebox, n)
+        ref = _reports(out, system, whitebox, reference_n)
         if not rs:
             continue
         med = {
@@ -202,9 +211,10 @@ def main(argv=None) -> None:
                 )
                 if args.reference_n and system in LEGGED:
                     run_one(system, args.reference_n, args.n_test, seed, ["bb"], out, args.whitebox)
-    reports = [json.loads(p.read_text()) for p in sorted(out.glob(f"*-n{args.n_train}-*.json"))]
+    systems = args.systems.split(",")
+    reports = [r for s in systems for r in _reports(out, s, args.whitebox, args.n_train)]
     print("\n".join(summarize(reports)))
-    print("\n".join(targets(out, args.n_train, args.reference_n)))
+    print("\n".join(targets(out, args.n_train, args.reference_n, args.whitebox)))
 
 
 if __name__ == "__main__":

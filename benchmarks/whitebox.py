@@ -6,7 +6,10 @@ Prints per-sample microseconds on one core for (a) the c backend forward, (b) c 
 wrt (x, u, theta), (c) the torch backend forward + VJP, (d) pin.aba and
 pin.computeABADerivatives called per sample from a Python loop on the same states (the
 reference), plus symbolic generation / C compile / cache-hit times. The last lines are
-`ratio <robot> <(b) / (d: derivatives) at the largest batch>` (goal: <= 1).
+`ratio <robot> <(b) / (d: derivatives) at the largest batch>` (goal: <= 1). Then one row per
+system spec and white box (``--whitebox spec``, graybox's default, and ``paper``): the SX op
+counts of its steps and the c forward + VJP of the step its models evaluate, beside
+pin.computeABADerivatives times the substeps.
 """
 
 from __future__ import annotations
@@ -66,6 +69,11 @@ def states(robot: Robot, batch: int, rng: np.random.Generator) -> np.ndarray:
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--batches", default="1,64,4096")
+    parser.add_argument(
+        "--specs",
+        default="reacher,cart_elastic_wall,hopper,half_cheetah",
+        help="systems whose spec white boxes (graybox's and the paper's) to time ('' skips)",
+    )
     args = parser.parse_args(argv)
     batches = [int(b) for b in args.batches.split(",")]
     torch.set_num_threads(1)
@@ -139,6 +147,62 @@ def main(argv=None) -> None:
     print()
     for name, ratio in ratios:
         print(f"ratio {name} {ratio:.3f}")
+    if args.specs:
+        spec_table(args.specs.split(","), max(batches), rng)
+
+
+def spec_step(system: str, whitebox: str):
+    """Return a spec's white-box step as its models evaluate it: the one compliant step, or
+    every projected mode merged into one function (common subexpressions eliminated)."""
+    from graybox.kinds.white_box import mode_steps, spec_parameters, spec_robot
+    from graybox.nn.step_bank import combined_step
+    from graybox.spec import load_spec, with_whitebox
+
+    spec = with_whitebox(load_spec(REPO / "models" / f"{system}.toml"), whitebox)
+    robot = spec_robot(spec)
+    params = spec_parameters(spec, robot)
+    steps = mode_steps(spec, robot, params)
+    merged = steps[0] if len(steps) == 1 else combined_step(steps)
+    return spec, robot, params, steps, merged
+
+
+def spec_table(systems, batch: int, rng: np.random.Generator) -> None:
+    """Print, per system and white box (graybox's spec / the paper's), the SX op counts of
+    the per-mode steps and of the evaluated step, and its c forward + VJP per sample, beside
+    pin.computeABADerivatives per sample (x substeps, what a numeric step would call)."""
+    print(
+        f"\n{'system':<18} {'whitebox':<8} {'modes':>5} {'substeps':>8} {'ops per mode':>13} "
+        f"{'ops evaluated':>13} {'c fwd+vjp':>10} {'pin.dABA x substeps':>20}   [us/sample]"
+    )
+    for system in systems:
+        for whitebox in ("spec", "paper"):
+            spec, robot, params, steps, merged = spec_step(system, whitebox)
+            op = to_torch(merged, "c")
+            x = torch.tensor(states(robot, batch, rng))
+            u = torch.tensor(rng.uniform(-1, 1, (batch, len(spec.actuated_joints))))
+            theta = torch.tensor(params.theta_nominal)
+            grads = [t.clone().requires_grad_(True) for t in (x, u, theta)]
+
+            def fwd_bwd():
+                out = op(*grads)
+                torch.autograd.grad(out, grads, torch.ones_like(out))
+
+            t = best_time(fwd_bwd) / batch
+            model, data = robot.model, robot.model.createData()
+            xs = x.numpy()
+            n = min(batch, 512)
+
+            def deriv_loop():
+                for i in range(n):
+                    q, v = xs[i, : robot.nq], xs[i, robot.nq :]
+                    pin.computeABADerivatives(model, data, q, v, np.zeros(robot.nv))
+
+            ref = best_time(deriv_loop) / n * spec.whitebox.substeps
+            per_mode = sum(s.n_instructions() for s in steps) // len(steps)
+            print(
+                f"{system:<18} {whitebox:<8} {len(steps):>5} {spec.whitebox.substeps:>8} "
+                f"{per_mode:>13} {merged.n_instructions():>13} {t * 1e6:>10.2f} {ref * 1e6:>20.2f}"
+            )
 
 
 if __name__ == "__main__":

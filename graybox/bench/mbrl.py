@@ -41,6 +41,9 @@ OVERRIDABLE = (
     "refit_steps",
     "fit_steps",
     "initial_samples",
+    "refit_every",
+    "rollout_horizon",
+    "initial_sampler",
 )
 
 
@@ -58,9 +61,14 @@ def study_config(spec: SystemSpec, seed: int, **overrides) -> OnlineConfig:
         raise UsageError(
             f"cannot override {', '.join(unknown)}; overridable: {', '.join(OVERRIDABLE)}"
         )
-    bad = {k: v for k, v in given.items() if not (isinstance(v, int) and v >= 1)}
+    low = {"refit_every": 0}
+    bad = {
+        k: v
+        for k, v in given.items()
+        if k != "initial_sampler" and not (isinstance(v, int) and v >= low.get(k, 1))
+    }
     if bad:
-        raise UsageError(f"settings must be integers >= 1, got {bad}")
+        raise UsageError(f"settings must be integers >= 1 (refit_every: >= 0), got {bad}")
     st = spec.study
     config = OnlineConfig(
         episodes=st.episodes,
@@ -70,6 +78,9 @@ def study_config(spec: SystemSpec, seed: int, **overrides) -> OnlineConfig:
         horizon=st.horizon,
         samples=st.samples,
         refit_steps=st.refit_steps,
+        initial_sampler=st.initial_sampler,
+        refit_every=st.refit_every,
+        rollout_horizon=st.rollout_horizon,
     )
     return dataclasses.replace(config, **given)
 

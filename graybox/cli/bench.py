@@ -118,8 +118,11 @@ def _register_mbrl(studies) -> None:
         "refit-steps",
         "fit-steps",
         "initial-samples",
+        "refit-every",
+        "rollout-horizon",
     ):
         small.add_argument(f"--{name}", type=int, default=None)
+    small.add_argument("--initial-sampler", choices=["uniform", "env"], default=None)
     m.set_defaults(handler=run_mbrl)
 
 

@@ -40,6 +40,26 @@ def register(subparsers) -> None:
     small.add_argument(
         "--refit-steps", type=int, default=2000, help="optimizer steps per refit (default 2000)"
     )
+    learn = p.add_argument_group("learning options (default: the paper's loop)")
+    learn.add_argument(
+        "--initial-sampler",
+        choices=["uniform", "env"],
+        default="uniform",
+        help="initial data: uniform in the spec's ranges (the paper's) or random-input "
+        "episodes from the task's start states",
+    )
+    learn.add_argument(
+        "--refit-every",
+        type=int,
+        default=0,
+        help="also refit every N steps within an episode (0: only after each episode)",
+    )
+    learn.add_argument(
+        "--rollout-horizon",
+        type=int,
+        default=1,
+        help="multi-step loss over windows of N transitions (1: one-step loss only)",
+    )
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(handler=run)
 
@@ -67,6 +87,11 @@ def run(args: argparse.Namespace) -> int:
         value = getattr(args, name)
         if value is not None and value < 1:
             raise UsageError(f"--{name.replace('_', '-')} must be >= 1, got {value}")
+    if args.refit_every < 0 or args.rollout_horizon < 1:
+        raise UsageError(
+            f"--refit-every must be >= 0 and --rollout-horizon >= 1, got {args.refit_every}, "
+            f"{args.rollout_horizon}"
+        )
     spec = resolve_spec(args.spec)
     config = OnlineConfig(
         episodes=args.episodes,
@@ -77,6 +102,9 @@ def run(args: argparse.Namespace) -> int:
         samples=args.samples,
         fit_steps=args.fit_steps,
         refit_steps=args.refit_steps,
+        initial_sampler=args.initial_sampler,
+        refit_every=args.refit_every,
+        rollout_horizon=args.rollout_horizon,
     )
     rows = run_online(
         spec,

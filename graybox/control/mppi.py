@@ -95,20 +95,42 @@ def model_dynamics(model, fuse: bool = True) -> Dynamics:
     return model
 
 
+class PlanDynamics:
+    """The dynamics MPPI plans with, replaceable mid-episode (after a refit) without losing
+    MPPI's nominal input sequence."""
+
+    def __init__(self, fn: Dynamics):
+        self.fn = fn
+
+    def __call__(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
+        return self.fn(x, u)
+
+
 class Controller:
     """An MPPI controller in physical inputs: ``act(x) -> u``.
 
     Args:
-        mppi: the pytorch_mppi.MPPI instance (in normalized inputs).
+        mppi: the pytorch_mppi.MPPI instance (in normalized inputs), planning with ``plan``.
         u_limit: the planned inputs' limits [N·m or N], shape (nu,): ``input_scale`` times the
             actuator limits.
         seed: seed of the noise draws.
+        plan: the dynamics the MPPI instance was given (None: not replaceable).
     """
 
-    def __init__(self, mppi: MPPI, u_limit: np.ndarray, *, seed: int):
+    def __init__(
+        self, mppi: MPPI, u_limit: np.ndarray, *, seed: int, plan: PlanDynamics | None = None
+    ):
         self.mppi = mppi
         self.u_limit = np.array(u_limit, dtype=float)
         self._rng = np.random.default_rng(seed)
+        self._plan = plan
+
+    def set_dynamics(self, dynamics, fuse: bool = True) -> None:
+        """Plan with ``dynamics`` from the next step on (e.g. the model after a refit: a fused
+        planner is a snapshot and must be rebuilt)."""
+        if self._plan is None:
+            raise TypeError("this controller's dynamics cannot be replaced")
+        self._plan.fn = model_dynamics(dynamics, fuse)
 
     def reset(self) -> None:
         """Forget the nominal input sequence (start of an episode): all zeros."""
@@ -225,13 +247,13 @@ def make_controller(
     device = torch.device(device)
     dtype = torch.float64
     scale = torch.tensor(limit, dtype=dtype, device=device)
-    fn = model_dynamics(dynamics, fuse)
+    plan = PlanDynamics(model_dynamics(dynamics, fuse))
     T = int(horizon or m.horizon)
     K = int(samples or m.samples)
     sigma = m.noise * torch.eye(nu, dtype=dtype)
     fall = fall_limits(spec, sim.joint_names)
     mppi = MPPI(
-        fn,
+        plan,
         running_cost(reward, speed_limits(spec, sim.joint_names), fall),
         len(state_names),
         noise_sigma=sigma,
@@ -244,4 +266,4 @@ def make_controller(
         u_scale=scale,
         U_init=torch.zeros(T, nu, dtype=dtype, device=device),
     )
-    return Controller(mppi, limit, seed=seed)
+    return Controller(mppi, limit, seed=seed, plan=plan)

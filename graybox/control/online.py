@@ -28,11 +28,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Protocol
 
-import numpy as np
 import torch
 
 from graybox import kinds as K
-from graybox.control.mppi import Controller, TruthDynamics, make_controller
+from graybox.control.episode import episode_seed, random_episodes, run_episode
+from graybox.control.mppi import TruthDynamics, make_controller
 from graybox.data import Dataset, collect
 from graybox.data import ops as D
 from graybox.envs.system_env import SystemEnv
@@ -77,6 +77,15 @@ class OnlineConfig:
         fit_steps: optimizer-step budget of the first fit (None: ``default_fit_config``'s).
         refit_steps: optimizer-step budget of each warm-started refit.
         backend: white-box op backend ("c" on the CPU).
+        initial_sampler: the random-input dataset: "uniform" (the paper's: states uniform in
+            the spec's ranges, :func:`graybox.data.collect`) or "env" (random-input episodes
+            from the task's start states, inputs within ``[mppi] input_scale`` of the limits:
+            :func:`graybox.control.episode.random_episodes`).
+        refit_every: also refit every this many steps within an episode, on the buffer and the
+            episode so far, and plan with the refitted model from then on (0: only after
+            each episode, the paper's).
+        rollout_horizon: the fits' multi-step loss horizon (:mod:`graybox.fit.rollout`;
+            1: the one-step loss only, the paper's).
     """
 
     episodes: int = 20
@@ -88,6 +97,9 @@ class OnlineConfig:
     fit_steps: int | None = None
     refit_steps: int = 2000
     backend: str = "c"
+    initial_sampler: str = "uniform"
+    refit_every: int = 0
+    rollout_horizon: int = 1
 
 
 @dataclass
@@ -123,62 +135,6 @@ def run_settings(spec: SystemSpec, kind: str, config: OnlineConfig) -> dict:
     }
 
 
-def episode_seed(seed: int, episode: int) -> int:
-    """Return the seed of one episode's start state and MPPI noise."""
-    return int(np.random.SeedSequence([seed, episode]).generate_state(1)[0])
-
-
-def run_episode(
-    env: SystemEnv,
-    controller: Controller,
-    *,
-    seed: int,
-    log: Callable[[str], None] = lambda s: None,
-) -> dict:
-    """Run one episode; return its transitions, return, steps, and whether MPPI failed or the
-    environment terminated it (e.g. a fallen Hopper).
-
-    A non-finite MPPI input ends the episode as failed (the state is logged); the transitions
-    until then are kept.
-    """
-    x, _ = env.reset(seed=seed)
-    controller.reset()
-    xs, us, xn, modes, total, failed, terminated = [], [], [], [], 0.0, False, False
-    for _ in range(env.max_episode_steps):
-        u = controller.act(x)
-        if not np.all(np.isfinite(u)):
-            failed = True
-            log(
-                f"MPPI returned a non-finite input at step {len(xs)}, state "
-                f"{np.array2string(x, precision=4)}; episode marked failed"
-            )
-            break
-        x1, r, terminated, truncated, info = env.step(u)
-        if np.all(np.isfinite(x1)):
-            xs.append(x)
-            us.append(np.clip(u, -env.u_limit, env.u_limit))
-            xn.append(x1)
-            modes.append(info["mode"])
-        total += r
-        x = x1
-        if terminated or truncated:
-            break
-    nx, nu = env.sim.nx, env.sim.nu
-    data = Dataset(
-        np.reshape(xs, (-1, nx)),
-        np.reshape(us, (-1, nu)),
-        np.reshape(xn, (-1, nx)),
-        np.array(modes, dtype=np.int64),
-    )
-    return {
-        "data": data,
-        "return": total,
-        "steps": len(xs),
-        "failed": failed,
-        "terminated": terminated,
-    }
-
-
 def one_step_rmse(dynamics, data: Dataset) -> float:
     """Return the one-step RMSE [state units] of ``dynamics`` on ``data`` (NaN if empty)."""
     if len(data) == 0:
@@ -199,21 +155,26 @@ class Learner:
     def first_fit(self, data: Dataset) -> None:
         """Fit from scratch with the kind's warm start (Ctrl-C raises KeyboardInterrupt)."""
         train = D.tensors(data)
-        config = default_fit_config(len(data), self.config.seed, self.config.fit_steps)
+        config = self._fit_config(len(data), self.config.seed, self.config.fit_steps)
         try:
             ws = self.assembly.warm_start(self.kind, self.model, self.normalizer, train, config)
         except K.FitInterrupted:
             raise KeyboardInterrupt from None
         _stop_if_interrupted(self.assembly.train(self.kind, self.model, ws))
 
-    def refit(self, data: Dataset, episode: int) -> None:
-        """Refit the current weights on ``data`` (a fresh Adam, ``refit_steps`` at most)."""
-        config = default_fit_config(
-            len(data), self.config.seed + episode + 1, self.config.refit_steps
-        )
+    def refit(self, data: Dataset, episode: int, step: int = 0) -> None:
+        """Refit the current weights on ``data`` (a fresh Adam, ``refit_steps`` at most);
+        ``step`` > 0: a refit within the episode, after that many steps."""
+        seed = self.config.seed + episode + 1 + 1000 * step
+        config = self._fit_config(len(data), seed, self.config.refit_steps)
         _stop_if_interrupted(
             fit(self.model, D.tensors(data), config, progress=False, desc=f"refit {self.kind}")
         )
+        self.model.eval()
+
+    def _fit_config(self, n: int, seed: int, max_steps: int | None):
+        config = default_fit_config(n, seed, max_steps)
+        return dataclasses.replace(config, rollout_horizon=self.config.rollout_horizon)
 
 
 def _stop_if_interrupted(result) -> None:
@@ -223,6 +184,18 @@ def _stop_if_interrupted(result) -> None:
         raise KeyboardInterrupt
 
 
+INITIAL_SAMPLERS = ("uniform", "env")
+
+
+def initial_data(spec: SystemSpec, config: OnlineConfig) -> Dataset:
+    """Return the random-input dataset the first fit sees (``config.initial_sampler``)."""
+    if config.initial_sampler == "env":
+        return random_episodes(
+            spec, config.initial_samples, seed=config.seed, episode_steps=config.episode_steps
+        )
+    return collect(spec, config.initial_samples, seed=config.seed)
+
+
 def check_run(spec: SystemSpec, kind: str, config: OnlineConfig) -> None:
     """Raise UsageError/GrayboxError for an unknown kind, counts below 1, or a spec that has
     no reward to control for."""
@@ -230,6 +203,16 @@ def check_run(spec: SystemSpec, kind: str, config: OnlineConfig) -> None:
         raise UsageError(f"unknown model {kind!r}; choose one of {', '.join(model_choices())}")
     if config.episodes < 1 or config.initial_samples < 1:
         raise UsageError("episodes and initial samples must be >= 1")
+    if config.initial_sampler not in INITIAL_SAMPLERS:
+        raise UsageError(
+            f"initial_sampler: expected one of {', '.join(INITIAL_SAMPLERS)}, got "
+            f"{config.initial_sampler!r}"
+        )
+    if config.refit_every < 0 or config.rollout_horizon < 1:
+        raise UsageError(
+            f"refit_every must be >= 0 and rollout_horizon >= 1, got {config.refit_every}, "
+            f"{config.rollout_horizon}"
+        )
     if not spec.reward.terms:
         raise GrayboxError(f"{spec.name}: the spec has no [reward] terms to control for")
 
@@ -279,7 +262,7 @@ def _start(spec, kind, config, store, env, log) -> tuple[OnlineState, Learner | 
     state = OnlineState(settings)
     if kind == TRUTH:
         return state, None
-    state.buffer = collect(spec, config.initial_samples, seed=config.seed)
+    state.buffer = initial_data(spec, config)
     learner = Learner(spec, kind, config, Normalizer.fit(*D.tensors(state.buffer)[:3]))
     learner.first_fit(state.buffer)
     state.model = learner.model.state_dict()
@@ -327,15 +310,29 @@ def _episode(spec, env, dynamics, learner, state: OnlineState, config, episode, 
         horizon=config.horizon,
         samples=config.samples,
     )
-    result = run_episode(env, controller, seed=seed, log=log)
-    t_episode = time.perf_counter() - t0
+    fit_time = [0.0]
+
+    def refit_within(partial: Dataset):
+        t = time.perf_counter()
+        learner.refit(D.concat(state.buffer, partial), episode, step=len(partial))
+        fit_time[0] += time.perf_counter() - t
+        return learner.model
+
+    result = run_episode(
+        env,
+        controller,
+        seed=seed,
+        log=log,
+        refit=refit_within if learner is not None else None,
+        refit_every=config.refit_every,
+    )
+    t_episode = time.perf_counter() - t0 - fit_time[0]
     data = result["data"]
     rmse = one_step_rmse(dynamics, data)
     state.buffer = data if state.buffer is None else D.concat(state.buffer, data)
     t1 = time.perf_counter()
     if learner is not None:
         learner.refit(state.buffer, episode)
-        learner.model.eval()
     return {
         "episode": episode,
         "return": result["return"],
@@ -344,7 +341,7 @@ def _episode(spec, env, dynamics, learner, state: OnlineState, config, episode, 
         "terminated": int(result["terminated"]),
         "model_rmse": rmse,
         "episode_seconds": t_episode,
-        "fit_seconds": time.perf_counter() - t1,
+        "fit_seconds": time.perf_counter() - t1 + fit_time[0],
         "seconds": time.perf_counter() - t0,
         "n_buffer": len(state.buffer),
     }

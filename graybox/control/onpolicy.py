@@ -10,8 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from graybox.control.episode import episode_seed, run_episode
 from graybox.control.mppi import TruthDynamics, make_controller
-from graybox.control.online import episode_seed, run_episode
 from graybox.data import ops as D
 from graybox.data.dataset import Dataset
 from graybox.envs.system_env import SystemEnv

@@ -35,6 +35,9 @@ class FitConfig:
         lr_schedule: plateau schedule, None for a constant lr.
         grad_clip: max global gradient norm, None for no clipping.
         label_weight: weight of the cross-entropy of h against contact-mode labels (0 = off).
+        rollout_horizon: transitions per window of the multi-step loss
+            (:mod:`graybox.fit.rollout`); 1: the one-step loss only (the paper's).
+        rollout_weight: weight of the multi-step loss beside the one-step loss.
         checkpoint_seconds: write ``last.pt`` after an epoch only if this long has passed since
             the last write (0: after every epoch); it is always written when the fit ends.
         seed: seeds the validation split and the minibatch shuffling (a torch.Generator).
@@ -51,8 +54,17 @@ class FitConfig:
     lr_schedule: Plateau | None = field(default_factory=Plateau)
     grad_clip: float | None = 10.0
     label_weight: float = 0.0
+    rollout_horizon: int = 1
+    rollout_weight: float = 1.0
     checkpoint_seconds: float = 0.0
     seed: int = 0
+
+    def __post_init__(self):
+        if self.rollout_horizon < 1 or self.rollout_weight < 0:
+            raise ValueError(
+                f"rollout_horizon must be >= 1 and rollout_weight >= 0, got "
+                f"{self.rollout_horizon}, {self.rollout_weight}"
+            )
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ from graybox.errors import DataError
 from graybox.fit.checkpoint import load, save_atomic
 from graybox.fit.config import EpochRecord, FitConfig
 from graybox.fit.evaluate import model_device, model_dtype, predict
+from graybox.fit.rollout import rollout_loss, window_starts
 from graybox.nn.expert import Expert
 
 CHECKPOINT_FORMAT = 1
@@ -113,6 +114,11 @@ class Trainer:
             else None
         )
         self.white_boxes = model.white_boxes()
+        self.windows = torch.zeros(0, dtype=torch.long)
+        if config.rollout_horizon > 1 and config.rollout_weight > 0:
+            in_train = torch.zeros(n, dtype=torch.bool, device=device)
+            in_train[self.train_idx] = True
+            self.windows = window_starts(self.x, self.x_next, config.rollout_horizon, in_train)
 
     def _batch(self, idx: torch.Tensor) -> tuple:
         mode = self.mode[idx] if self.mode is not None else None
@@ -151,6 +157,8 @@ class Trainer:
         for idx in order.split(self.config.batch_size):
             self.optimizer.zero_grad(set_to_none=True)
             value = self.model.loss(*self._batch(idx), self.config.label_weight)
+            if len(self.windows):
+                value = value + self.config.rollout_weight * self._rollout(len(idx))
             if not torch.isfinite(value):
                 return None
             value.backward()
@@ -163,6 +171,14 @@ class Trainer:
             self.optimizer.step()
             total += float(value.detach()) * len(idx)
         return total / len(self.train_idx)
+
+    def _rollout(self, n: int) -> torch.Tensor:
+        """The multi-step loss on ``n`` windows drawn from the training split."""
+        pick = torch.randint(len(self.windows), (n,), generator=self.generator)
+        starts = self.windows[pick.to(self.windows.device)]
+        return rollout_loss(
+            self.model, self.x, self.u, self.x_next, starts, self.config.rollout_horizon
+        )
 
     def epoch(self, state: TrainState) -> EpochRecord | None:
         """Train one epoch, monitor it and update ``state``; None (state unchanged) if it was

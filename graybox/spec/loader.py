@@ -289,6 +289,9 @@ def _study(t: Table) -> StudySpec:
         samples=t.get("samples", T.int_, "an integer >= 1", None),
         initial_samples=t.get("initial_samples", T.int_, "an integer >= 1", d.initial_samples),
         refit_steps=t.get("refit_steps", T.int_, "an integer >= 1", d.refit_steps),
+        initial_sampler=_initial_sampler(t, d.initial_sampler),
+        refit_every=t.get("refit_every", lambda v: T.int_(v, 0), "an integer >= 0", d.refit_every),
+        rollout_horizon=t.get("rollout_horizon", T.int_, "an integer >= 1", d.rollout_horizon),
         gating=gating,
         gating_levels=t.get(
             "gating_levels", T.list_(T.nonneg), "an array of numbers >= 0", d.gating_levels
@@ -296,6 +299,16 @@ def _study(t: Table) -> StudySpec:
     )
     t.done()
     return spec
+
+
+INITIAL_SAMPLERS = ("uniform", "env")
+
+
+def _initial_sampler(t: Table, default: str) -> str:
+    value = t.get("initial_sampler", T.str_, f"one of {', '.join(INITIAL_SAMPLERS)}", default)
+    if value not in INITIAL_SAMPLERS:
+        t.fail("initial_sampler", f"expected one of {', '.join(INITIAL_SAMPLERS)}, got {value!r}")
+    return value
 
 
 def _sampling(t: Table, actuators: tuple[ActuatorSpec, ...]) -> SamplingSpec:

@@ -214,7 +214,10 @@ class StudySpec:
     MBRL (``graybox bench mbrl``, reduced from the paper's to fit two cores): ``episodes`` of
     ``episode_steps`` steps after ``initial_samples`` random-input transitions, MPPI with
     ``horizon`` and ``samples`` (None: the ``[mppi]`` table's), ``refit_steps`` Adam steps
-    after each episode.
+    after each episode. The learning options (:class:`graybox.control.online.OnlineConfig`):
+    ``initial_sampler`` ("uniform", the paper's, or "env": random-input episodes from the task's
+    start), ``refit_every`` (also refit every so many steps within an episode; 0: off) and
+    ``rollout_horizon`` (the multi-step loss; 1: off). Every model kind runs with the same.
 
     Gating (``graybox bench gating``): ``gating = "phase"`` draws the top gate h over the
     phase plane of a one-dof system (the paper's cart figure); ``gating = "effects"`` fits
@@ -228,6 +231,9 @@ class StudySpec:
     samples: int | None = None
     initial_samples: int = 32
     refit_steps: int = 500
+    initial_sampler: str = "uniform"
+    refit_every: int = 0
+    rollout_horizon: int = 1
     gating: str | None = None
     gating_levels: tuple[float, ...] = (0.0, 1.0, 10.0, 30.0)
 
