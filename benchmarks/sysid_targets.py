@@ -7,8 +7,9 @@ Run: .venv/bin/python benchmarks/sysid_targets.py [--systems ...] [--seeds 0,1,2
 
 Each (system, n_train, seed) run is graybox's default ``identify`` on uniform samples (test set
 seeded separately) and is written as ``<out>/<system>-<spec hash>-n<n_train>-seed<seed>.json``;
-existing files of the same spec are reused, so the script resumes. The on-policy test set (MPPI on the MuJoCo truth with
-the spec's [study] T and K, ONPOLICY_EPISODES episodes) is collected once per system into
+existing files of the same spec are reused, so the script resumes. The on-policy test set
+(MPPI on the MuJoCo truth with the spec's [study] T and K, ONPOLICY_EPISODES episodes) is
+collected once per system into
 ``<out>/test_sets``. ``--reference-n`` also fits BB on that many samples (the strong
 data-efficiency claim: NMOE at 256 against BB at 4096). Prints the medians, the gate
 accuracies, the parameters' errors and one line per issue-11 target: holds or fails.
