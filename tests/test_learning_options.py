@@ -167,7 +167,7 @@ def test_bad_learning_options_are_refused_with_the_field_named(tmp_path):
         check_run(spec, "bb", OnlineConfig(initial_sampler="grid"))
     with pytest.raises(UsageError, match="refit_every"):
         check_run(spec, "bb", OnlineConfig(refit_every=-1))
-    text = REACHER.read_text().replace("refit_steps = 500", 'refit_steps = 500\nrefit_every = -2')
+    text = REACHER.read_text().replace("refit_steps = 500", "refit_steps = 500\nrefit_every = -2")
     (tmp_path / "models").mkdir()
     (tmp_path / "urdf").symlink_to(REPO / "urdf")
     bad = tmp_path / "models" / "reacher.toml"
