@@ -71,6 +71,16 @@ def register(sub: argparse._SubParsersAction) -> None:
     own.add_argument(
         "--dt", type=float, default=None, help="sample interval [s] (default: the data's meta)"
     )
+    own.add_argument(
+        "--root-joint",
+        default="auto",
+        help="auto (a named robot's own: solo12, go1 float; a file is fixed), fixed or free_flyer",
+    )
+    own.add_argument(
+        "--modes",
+        default=None,
+        help="contact modes, e.g. a+b,a,b,free (default: every subset of up to 4 frames)",
+    )
     p.set_defaults(handler=run)
 
 

@@ -40,7 +40,10 @@ def _spec(args):
         raise GrayboxError("--dt is required: the data's meta has no dt")
     contacts = tuple(c for c in args.contacts.split(",") if c)
     actuated = tuple(a for a in args.actuated.split(",") if a)
-    return spec_from_urdf(args.urdf, contacts, actuated, float(dt)), False
+    spec = spec_from_urdf(
+        args.urdf, contacts, actuated, float(dt), root_joint=args.root_joint, modes=args.modes
+    )
+    return spec, False
 
 
 def _check_out(args, spec) -> Path:

@@ -241,7 +241,9 @@ def make_controller(
     sim = Simulator(spec, effects=False)
     state_names = sim.state_names
     if reward is None:
-        reward = Reward(spec, state_names, Robot.from_urdf(spec.urdf).model)
+        reward = Reward(
+            spec, state_names, Robot.from_urdf(spec.urdf, root_joint=spec.root_joint).model
+        )
     limit = m.input_scale * np.array([a.limit for a in spec.actuators])
     nu = len(limit)
     device = torch.device(device)

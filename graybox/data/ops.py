@@ -34,6 +34,47 @@ def check_widths(data: Dataset, spec: SystemSpec, robot_nx: int, what: str) -> N
         )
 
 
+UNIT_TOLERANCE = 1e-6  # |norm - 1| of a quaternion block beyond which a row is normalized
+
+
+def normalize_units(
+    data: Dataset, blocks, what: str, log: Callable[[str], None] = lambda s: None
+) -> tuple[Dataset, int]:
+    """Return ``data`` with every unit block of q (a quaternion, see
+    :attr:`graybox.robot.Robot.unit_blocks`) in x and x_next at unit norm, and the number of
+    rows that were not (beyond :data:`UNIT_TOLERANCE`; reported through ``log``).
+
+    graybox normalizes such rows rather than refusing them: logged quaternions drift from
+    unit norm by integration and rounding, and the direction is what the data mean.
+
+    Raises:
+        DataError: a block of (near) zero norm, which has no direction.
+    """
+    if not blocks:
+        return data, 0
+    x, x_next, bad = data.x.copy(), data.x_next.copy(), np.zeros(len(data), dtype=bool)
+    worst = 0.0
+    for arr in (x, x_next):
+        for start, n in blocks:
+            norm = np.linalg.norm(arr[:, start : start + n], axis=1)
+            if np.any(norm < 1e-9):
+                raise DataError(
+                    f"{what}: {int((norm < 1e-9).sum())} row(s) hold a quaternion of zero norm "
+                    f"(state columns {start}..{start + n - 1})"
+                )
+            off = np.abs(norm - 1.0) > UNIT_TOLERANCE
+            worst = max(worst, float(np.abs(norm - 1.0).max()))
+            bad |= off
+            arr[off, start : start + n] /= norm[off, None]
+    count = int(bad.sum())
+    if count:
+        log(
+            f"{what}: {count} row(s) hold a quaternion whose norm is off 1 by more than "
+            f"{UNIT_TOLERANCE:g} (at most {worst:.3g}); normalized"
+        )
+    return Dataset(x, data.u, x_next, data.mode, data.meta), count
+
+
 def align_modes(data: Dataset, spec: SystemSpec, what: str) -> Dataset:
     """Return ``data`` with its mode labels as indices into ``spec.modes``, matched by contact
     set (not by name): graybox's own data names its modes as its spec does (``heel_toe``),

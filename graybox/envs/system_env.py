@@ -82,7 +82,9 @@ class SystemEnv(gym.Env):
         env = self.system.env
         self.sim = Simulator(self.system)
         self.reward_fn = Reward(
-            self.system, self.sim.state_names, Robot.from_urdf(self.system.urdf).model
+            self.system,
+            self.sim.state_names,
+            Robot.from_urdf(self.system.urdf, root_joint=self.system.root_joint).model,
         )
         self.max_episode_steps = int(max_episode_steps or env.episode_steps)
         self.init_noise = float(env.init_noise if init_noise is None else init_noise)

@@ -18,6 +18,7 @@ from scipy.optimize import linear_sum_assignment
 
 from graybox.nn.expert import Expert
 from graybox.nn.losses import target_scale
+from graybox.nn.manifold import align_signs
 
 
 @dataclass(frozen=True)
@@ -132,14 +133,17 @@ def evaluate(
 
     Returns:
         Metrics: ``rmse`` is sqrt(mean over samples and dims of the squared next-state error)
-        in physical units (the paper's metric), ``rmse_normalized`` the same on errors divided
-        by dx_std; per-mode RMSEs with labels; ``gate`` for models with a top gate;
+        in physical units (the paper's metric; a predicted quaternion is first flipped to
+        the target's sign, :func:`graybox.nn.manifold.align_signs`), ``rmse_normalized``
+        the same on errors divided by dx_std; per-mode RMSEs with labels; ``gate`` for
+        models with a top gate;
         ``parameters`` for every white-box module.
     """
     dtype, device = model_dtype(model), model_device(model)
     x, u, x_next = x.to(device, dtype), u.to(device, dtype), x_next.to(device, dtype)
     labels = mode.to(device).long() if mode is not None else None
-    err = predict(model, x, u) - x_next
+    blocks = getattr(model, "unit_blocks", ())
+    err = align_signs(predict(model, x, u), x_next, blocks) - x_next  # q ~ -q
     scale = target_scale(model)
     unit = err / scale.to(err.dtype) if scale is not None else err
     per_mode, counts = {}, {}

@@ -18,6 +18,7 @@ from graybox.kinds.white_box import WhiteBox, geometry_op, spec_parameters, spec
 from graybox.nn import Normalizer, WhiteBoxExpert, perturbed_theta
 from graybox.nn.expert import Expert
 from graybox.nn.features import ContactForceFeatures, GeometricFeatures
+from graybox.nn.manifold import set_unit_blocks
 from graybox.robot import ParameterSet, Robot
 from graybox.spec.schema import SystemSpec
 
@@ -108,7 +109,9 @@ class Assembly:
             self.white if k.uses_white_box else None,
             self.features,
         )
-        return k.build(ctx)
+        model = k.build(ctx)
+        set_unit_blocks(model, self.robot.unit_blocks)  # e.g. a floating base's quaternion
+        return model
 
     def warm_start(
         self,

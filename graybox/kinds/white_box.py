@@ -32,7 +32,7 @@ WALL_STIFFNESS, WALL_DAMPING, RAIL_ANGLE = "wall_stiffness", "wall_damping", "gr
 def spec_robot(spec: SystemSpec) -> Robot:
     """Return the spec's robot: its URDF plus the drives' known armature (the actuators'
     ``armature`` and a known ``[whitebox.drives] armature``)."""
-    model = Robot.from_urdf(spec.urdf).model
+    model = Robot.from_urdf(spec.urdf, root_joint=spec.root_joint).model
     known = spec.whitebox.drives.get("armature")
     for act in spec.actuators:
         extra = known.values.get(act.joint, 0.0) if known is not None and not known.learn else 0

@@ -20,6 +20,7 @@ from graybox.nn.expert import Dynamics, Expert
 from graybox.nn.fused import FusedNMOE, FusionParts
 from graybox.nn.gate import Gate
 from graybox.nn.losses import competitive_loss, gate_label_loss
+from graybox.nn.manifold import Blocks, project_units
 
 
 class Mixture(Expert):
@@ -59,10 +60,13 @@ class Mixture(Expert):
         self.check_inputs(x, u)
         return self.expert_outputs(x, u), self.responsibilities(x, u)
 
+    unit_blocks: Blocks = ()  # unit-norm blocks of the state, re-normalized after mixing
+
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
-        """Return sum_k w_k f_k, shape (B, nx)."""
+        """Return sum_k w_k f_k, shape (B, nx) (unit blocks projected back to unit norm)."""
         outputs, weights = self.mix(x, u)
-        return (weights.unsqueeze(-1).to(outputs.dtype) * outputs).sum(dim=1)
+        mixed = (weights.unsqueeze(-1).to(outputs.dtype) * outputs).sum(dim=1)
+        return project_units(mixed, self.unit_blocks)
 
 
 class CooperativeMixture(Mixture):
@@ -119,5 +123,8 @@ class CompetitiveMixture(Mixture):
             except GrayboxError:  # e.g. experts over different normalizers
                 return super().planner()
             self.eval()
+            if self.unit_blocks:
+                blocks = self.unit_blocks
+                return lambda x, u: project_units(fused(x, u), blocks)
             return fused
         return super().planner()

@@ -10,6 +10,7 @@ from torch import nn
 from graybox.errors import ShapeError
 from graybox.nn.expert import Expert
 from graybox.nn.fused import FusionParts
+from graybox.nn.manifold import Blocks, project_units
 from graybox.nn.normalizer import Normalizer
 
 
@@ -64,10 +65,13 @@ class MLPExpert(Expert):
         self.normalizer = normalizer
         self.mlp = perceptron(nx + nu, nx, tuple(hidden), activation)
 
+    unit_blocks: Blocks = ()  # unit-norm blocks of the state, projected back after the step
+
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
-        """Return x_next, shape (B, nx)."""
+        """Return x_next, shape (B, nx) (unit blocks, e.g. a quaternion, at unit norm)."""
         self.check_inputs(x, u)
-        return self.normalizer.step_from_unit(x, self.mlp(self.normalizer.inputs(x, u)))
+        x_next = self.normalizer.step_from_unit(x, self.mlp(self.normalizer.inputs(x, u)))
+        return project_units(x_next, self.unit_blocks)
 
     def fusion_parts(self) -> FusionParts:
         """Return its perceptron and Normalizer for a fused planner."""

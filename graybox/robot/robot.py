@@ -100,6 +100,18 @@ class Robot:
         """Return the names of the moving joints, in Pinocchio's order."""
         return tuple(self._model.names[1:])
 
+    @property
+    def unit_blocks(self) -> tuple[tuple[int, int], ...]:
+        """Return the (start, length) of each unit-norm block of q: a free-flyer's or a
+        spherical joint's quaternion (x, y, z, w), a continuous joint's (cos, sin)."""
+        blocks = []
+        for joint in self._model.joints[1:]:
+            if joint.nq == 7 and joint.nv == 6:  # free flyer: position, then the quaternion
+                blocks.append((joint.idx_q + 3, 4))
+            elif joint.nq > joint.nv:  # spherical (4, 3) or unbounded revolute (2, 1)
+                blocks.append((joint.idx_q, joint.nq))
+        return tuple(blocks)
+
     def frame_id(self, name: str) -> int:
         """Return a frame's index; raise FrameNotFound listing the frames otherwise."""
         if not self._model.existFrame(name):

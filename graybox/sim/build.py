@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from graybox.errors import FrameNotFound, URDFError
+from graybox.errors import FrameNotFound, GrayboxError, URDFError
 from graybox.spec import SystemSpec
 
 
@@ -46,6 +46,12 @@ def build_model(spec: SystemSpec, *, effects: bool = True) -> BuiltModel:
         URDFError: the URDF does not load.
         FrameNotFound: a contact frame or actuated joint the spec names is not in the URDF.
     """
+    if spec.root_joint is not None:
+        raise GrayboxError(
+            f"{spec.name}: root_joint = {spec.root_joint!r}: graybox has no MuJoCo ground truth "
+            "for floating-base specs yet; identify such a robot from logs (graybox sysid "
+            "--urdf ... --root-joint free_flyer --data logs.npz)"
+        )
     try:
         mj = mujoco.MjSpec.from_file(spec.urdf)
     except Exception as exc:  # MuJoCo raises ValueError with its own message

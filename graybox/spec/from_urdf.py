@@ -4,7 +4,8 @@
 TOML; this builds the equivalent :class:`SystemSpec` with these defaults:
 
 - modes: every subset of the contact frames (singles, pairs, ..., then free), as for the
-  paper's Hopper;
+  paper's Hopper, for up to :data:`MAX_DEFAULT_FRAMES` frames; more frames need ``--modes``;
+- the root: a named robot's own (solo12 and go1 float), fixed for a file, or ``--root-joint``;
 - trainable parameters: every link's mass (dummy links excluded), starting *at the URDF's
   values* (initial_error 0: the URDF is the user's best guess, not a perturbed truth);
 - networks: gates [16] and every model kind's own default sizes (``graybox.kinds``: the
@@ -61,14 +62,66 @@ def default_whitebox(actuated: Sequence[str], contacts: Sequence[str], dt: float
     )
 
 
-def check_names(urdf: Path, contacts: Sequence[str], actuated: Sequence[str]) -> None:
+MAX_DEFAULT_FRAMES = 4  # every subset of up to this many contact frames is a default mode
+ROOT_JOINTS = ("auto", "fixed", "free_flyer")
+
+
+def root_joint_of(value: str, natural: str | None) -> str | None:
+    """Return the root joint for ``--root-joint`` (``auto``: the named robot's own, or fixed
+    for a file)."""
+    if value not in ROOT_JOINTS:
+        raise GrayboxError(f"--root-joint: expected one of {', '.join(ROOT_JOINTS)}, got {value!r}")
+    if value == "auto":
+        return natural
+    return None if value == "fixed" else value
+
+
+def parse_modes(text: str | None, contacts: Sequence[str]) -> tuple[ModeSpec, ...]:
+    """Return the modes of ``--modes`` ("a+b,a,free": each a '+'-joined contact set, "free"
+    the empty one), or by default every subset of up to :data:`MAX_DEFAULT_FRAMES` frames.
+
+    Raises:
+        GrayboxError: an unknown or repeated frame, a mode named twice, or more frames than
+            the default covers without ``--modes``.
+    """
+    if not text:
+        if len(contacts) > MAX_DEFAULT_FRAMES:
+            raise GrayboxError(
+                f"--contacts: {len(contacts)} frames make {2 ** len(contacts)} contact modes; "
+                f"the default covers up to {MAX_DEFAULT_FRAMES} frames: choose the modes "
+                "with --modes (e.g. --modes a+b,a,b,free)"
+            )
+        return tuple(
+            ModeSpec("+".join(m) if m else "free", tuple(m))
+            for m in enumerate_modes(tuple(contacts))
+        )
+    modes, seen = [], set()
+    for item in (m.strip() for m in text.split(",")):
+        frames = () if item == "free" else tuple(f.strip() for f in item.split("+"))
+        unknown = [f for f in frames if f not in contacts]
+        if unknown:
+            raise GrayboxError(
+                f"--modes: {item!r} names {', '.join(unknown)}, not among --contacts "
+                f"({', '.join(contacts) or 'none'})"
+            )
+        key = frozenset(frames)
+        if key in seen or len(key) != len(frames):
+            raise GrayboxError(f"--modes: {item!r} repeats a frame or a mode")
+        seen.add(key)
+        modes.append(ModeSpec("+".join(frames) if frames else "free", frames))
+    return tuple(modes)
+
+
+def check_names(
+    urdf: Path, contacts: Sequence[str], actuated: Sequence[str], root_joint: str | None = None
+) -> None:
     """Raise GrayboxError unless the actuated joints and contact frames exist in the URDF,
     each named once, with at least one actuated joint of one degree of freedom."""
     from graybox.robot import Robot
 
     if not actuated:
         raise GrayboxError("--actuated: name at least one actuated joint")
-    robot = Robot.from_urdf(urdf)
+    robot = Robot.from_urdf(urdf, root_joint=root_joint)
     for what, names, known in (
         ("--actuated", actuated, robot.joint_names),
         ("--contacts", contacts, robot.frame_names),
@@ -93,29 +146,43 @@ def spec_from_urdf(
     actuated: Sequence[str],
     dt: float,
     name: str | None = None,
+    root_joint: str = "auto",
+    modes: str | None = None,
 ) -> SystemSpec:
-    """Return a SystemSpec with graybox's defaults for a URDF (see the module docstring)."""
+    """Return a SystemSpec with graybox's defaults for a URDF (see the module docstring).
+
+    Args:
+        urdf: a URDF file, a bundled URDF's or an example-robot-data name.
+        root_joint: "auto" (a named robot's own: solo12 and go1 float; a file is fixed),
+            "fixed" or "free_flyer".
+        modes: the contact modes, as ``--modes`` takes them (:func:`parse_modes`).
+    """
     from graybox.robot.sources import resolve
 
-    path, _ = resolve(urdf)  # a file, a bundled URDF's or an example-robot-data name
+    path, natural = resolve(urdf)
+    root = root_joint_of(root_joint, natural)
     if dt <= 0:
         raise GrayboxError(f"dt must be positive, got {dt}")
-    check_names(path, contacts, actuated)
-    modes = tuple(
-        ModeSpec("+".join(m) if m else "free", tuple(m)) for m in enumerate_modes(tuple(contacts))
-    )
+    check_names(path, contacts, actuated, root)
+    mode_specs = parse_modes(modes, contacts)
     return SystemSpec(
         name=name or path.stem,
         path="",
         hash=content_hash(
-            path.read_bytes(), ",".join(contacts), ",".join(actuated), str(dt), length=16
+            path.read_bytes(),
+            ",".join(contacts),
+            ",".join(actuated),
+            str(dt),
+            str(root),
+            ";".join(m.name for m in mode_specs),
+            length=16,
         ),
         urdf=str(path),
         description=f"{path.name} (no spec file: graybox defaults)",
         simulation=SimulationSpec(dt=dt, substeps=1, floor=False, contact_force_threshold=1.0),
         actuators=tuple(ActuatorSpec(j, float("inf"), 1.0) for j in actuated),
         contact_frames=tuple(contacts),
-        modes=modes,
+        modes=mode_specs,
         effects=EffectsSpec(
             _EMPTY, _EMPTY, _EMPTY, (0.02, 1.0), (0.9, 0.95, 0.001, 0.5, 2.0), 1.0, 1.0
         ),
@@ -128,4 +195,5 @@ def spec_from_urdf(
         mppi=MPPISpec(64, 64, 0.01, 0.1),
         reward=RewardSpec((), ()),
         whitebox=default_whitebox(actuated, contacts, dt),
+        root_joint=root,
     )

@@ -92,9 +92,20 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
         env=_env(root.table("env")),
         study=_study(root.table("study")),
         whitebox=parse_whitebox(root.table("whitebox"), joints),
+        root_joint=_root_joint(root),
     )
     root.done()
     return spec
+
+
+ROOT_JOINTS = ("fixed", "free_flyer")
+
+
+def _root_joint(t: Table) -> str | None:
+    value = t.get("root_joint", T.str_, f"one of {', '.join(ROOT_JOINTS)}", "fixed")
+    if value not in ROOT_JOINTS:
+        t.fail("root_joint", f"expected one of {', '.join(ROOT_JOINTS)}, got {value!r}")
+    return None if value == "fixed" else value
 
 
 def _read(path: str) -> tuple[bytes, dict]:

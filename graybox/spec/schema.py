@@ -281,7 +281,11 @@ class RewardSpec:
 
 @dataclass(frozen=True)
 class SystemSpec:
-    """A whole system spec; ``name`` is the file stem, ``hash`` a content hash."""
+    """A whole system spec; ``name`` is the file stem, ``hash`` a content hash.
+
+    ``root_joint``: None (the URDF's root is fixed; planar robots are URDF chains) or
+    "free_flyer" (a floating base: q starts with the base position and a unit quaternion
+    (x, y, z, w), Pinocchio's convention, v with its 6 velocities in the base frame)."""
 
     name: str
     path: str
@@ -302,6 +306,7 @@ class SystemSpec:
     env: EnvSpec = field(default_factory=EnvSpec)
     study: StudySpec = field(default_factory=StudySpec)
     whitebox: WhiteBoxSpec = field(default_factory=WhiteBoxSpec)
+    root_joint: str | None = None
 
     @property
     def mode_names(self) -> tuple[str, ...]:

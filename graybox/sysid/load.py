@@ -13,27 +13,41 @@ from graybox.nn import Expert, Normalizer
 from graybox.spec import load_spec
 from graybox.spec.from_urdf import spec_from_urdf
 from graybox.spec.schema import SystemSpec
+from graybox.spec.variants import with_whitebox
 
 
 def recipe(spec: SystemSpec) -> dict:
     """Return how to rebuild ``spec``: its TOML path, or the URDF-only defaults' arguments."""
     if spec.path:
-        return {"spec": str(Path(spec.path).resolve()), "spec_hash": spec.hash}
+        return {
+            "spec": str(Path(spec.path).resolve()),
+            "spec_hash": spec.hash,
+            "whitebox": "paper" if spec.whitebox.is_paper else "spec",
+        }
     return {
         "urdf": spec.urdf,
         "contacts": list(spec.contact_frames),
         "actuated": list(spec.actuated_joints),
         "dt": spec.simulation.dt,
         "name": spec.name,
+        "root_joint": spec.root_joint or "fixed",
+        "modes": ",".join(m.name for m in spec.modes),
     }
 
 
 def spec_of(recipe: dict) -> SystemSpec:
-    """Return the spec a recipe describes."""
+    """Return the spec a recipe describes (recipes of older versions lack the white-box
+    variant, the root joint and the modes: the defaults of then)."""
     if "spec" in recipe:
-        return load_spec(recipe["spec"])
+        return with_whitebox(load_spec(recipe["spec"]), recipe.get("whitebox", "spec"))
     return spec_from_urdf(
-        recipe["urdf"], recipe["contacts"], recipe["actuated"], recipe["dt"], recipe["name"]
+        recipe["urdf"],
+        recipe["contacts"],
+        recipe["actuated"],
+        recipe["dt"],
+        recipe["name"],
+        root_joint=recipe.get("root_joint", "fixed"),
+        modes=recipe.get("modes"),
     )
 
 

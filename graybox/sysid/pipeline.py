@@ -101,6 +101,9 @@ def _identify(
     train, test = D.align_modes(train, spec, "train"), D.align_modes(test, spec, "test")
     D.check_widths(train, spec, assembly.nx, "train")
     D.check_widths(test, spec, train.x.shape[1], "test")
+    blocks = assembly.robot.unit_blocks
+    train, fixed_train = D.normalize_units(train, blocks, "train", log)
+    test, fixed_test = D.normalize_units(test, blocks, "test", log)
     config = config or default_fit_config(len(train), seed)
     train_t, test_t = D.tensors(train), D.tensors(test)
     normalizer = Normalizer.fit(*train_t[:3])
@@ -113,6 +116,7 @@ def _identify(
         assembly.backend,
         spec.mode_names,
         whitebox=spec.whitebox.summary(),
+        normalized_quaternions=fixed_train + fixed_test,
     )
     result = SysidResult(report, assembly=assembly)
     seconds: dict[str, float] = {}

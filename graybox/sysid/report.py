@@ -6,6 +6,7 @@ file edge (:mod:`graybox.sysid.files`) writes:
     {"system": str, "graybox_version": str, "n_train": int, "n_test": int, "seed": int,
      "backend": "c" | "torch", "modes": [mode names], "models": {kind: {...}},
      "interrupted": kind (only if Ctrl-C stopped a fit), "dropped_nonfinite": int,
+     "normalized_quaternions": int (train and test rows whose quaternion was normalized),
      "label_weight": float, "whitebox": {"variant": "paper"} or {contact_model, integrator,
      substeps, joint_limits, gate_features, drives: {term: learned | known}}}
 
@@ -124,6 +125,7 @@ class SysidReport:
     dropped_nonfinite: int = 0
     label_weight: float = 0.0
     whitebox: dict = field(default_factory=dict)
+    normalized_quaternions: int = 0
 
     def to_dict(self) -> dict:
         out = {
@@ -141,12 +143,20 @@ class SysidReport:
         out["dropped_nonfinite"] = self.dropped_nonfinite
         out["label_weight"] = self.label_weight
         out["whitebox"] = dict(self.whitebox)
+        out["normalized_quaternions"] = self.normalized_quaternions
         return out
 
 
+MAX_MODE_COLUMNS = 8
+
+
 def format_table(report: SysidReport) -> str:
-    """Return the per-model results as an aligned text table."""
-    modes = report.modes
+    """Return the per-model results as an aligned text table (per-mode columns for the modes
+    that have labelled test samples, at most :data:`MAX_MODE_COLUMNS` of them)."""
+    labelled = [
+        m for m in report.modes if any(m in e.test_rmse_per_mode for e in report.models.values())
+    ]
+    modes = labelled if len(labelled) <= MAX_MODE_COLUMNS else []
     head = (
         f"{'model':<6} {'test RMSE':>10} {'params':>8} {'fit [s]':>8} {'epochs':>6}  "
         + " ".join(f"{m[:9]:>9}" for m in modes)
