@@ -211,3 +211,33 @@ def test_a_limit_override_on_a_missing_joint_names_it(tmp_path):
     path.write_text(text.replace(old, old + "ranges = { knee = [0.0, 1.0] }\n", 1))
     with pytest.raises(SpecError, match="whitebox.limits.ranges.knee.*thigh_joint"):
         assemble(load_spec(path)).white  # noqa: B018 (building it raises)
+
+
+def test_a_looped_step_equals_the_unrolled_one_on_both_backends(monkeypatch):
+    """Above LOOP_THRESHOLD operations the substeps become an MX loop over one substep
+    function (small C for many contact frames); it must be the same step, with the same
+    gradients, on the c and torch backends."""
+    import graybox.symbolic.dynamics as dyn
+    from graybox.kinds.white_box import mode_steps, spec_parameters, spec_robot
+
+    spec = spec_of("hopper")
+    robot = spec_robot(spec)
+    params = spec_parameters(spec, robot)
+    (unrolled,) = mode_steps(spec, robot, params)
+    monkeypatch.setattr(dyn, "LOOP_THRESHOLD", 0)
+    (looped,) = mode_steps(spec, robot, params)
+    assert unrolled.is_a("SXFunction") and not looped.is_a("SXFunction")
+    rng = np.random.default_rng(0)
+    x = rng.normal(0, 0.3, (16, 12))
+    x[:, 1] += 1.2
+    u, th = rng.uniform(-1, 1, (16, 3)), np.tile(params.theta_nominal, (16, 1))
+    ins = [torch.tensor(v, requires_grad=True) for v in (x, u, th)]
+    ref = to_torch(unrolled, "c")(*ins)
+    grads = torch.autograd.grad(ref.sum(), ins)
+    for backend in ("c", "torch"):
+        out = to_torch(looped, backend)(*ins)
+        assert torch.allclose(out, ref, atol=1e-10, rtol=0)
+        for g, r in zip(torch.autograd.grad(out.sum(), ins), grads):
+            assert torch.allclose(g, r, atol=1e-8, rtol=1e-8)
+    small = [torch.tensor(v[:2], requires_grad=True) for v in (x, u, th)]
+    assert torch.autograd.gradcheck(to_torch(looped, "c"), small, atol=1e-6)

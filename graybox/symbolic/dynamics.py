@@ -117,18 +117,53 @@ def step_function(
     x = cs.SX.sym("x", nq + nv)
     u = cs.SX.sym("u", actuated_st.shape[1])
     theta = cs.SX.sym("theta", n_theta)
-    q, v = x[:nq], x[nq:]
-    tau = cs.DM(actuated_st) @ u if actuated_st.shape[1] else cs.SX.zeros(nv)
     h = dt / substeps
-    forces = [0] * contact_frames
-    for _ in range(substeps):
+
+    def substep(q, v, tau, forces):
         record = [] if contact_frames else None
         v_next = v + h * (
             ddq_of(q, v, tau, theta, record) if contact_frames else ddq_of(q, v, tau, theta)
         )
+        forces = list(forces)
         for c, f in record or ():
             forces[c] = cs.fmax(forces[c], f)
-        q = integrate(q, h * (v_next if integrator == "semi_implicit" else v))
-        v = v_next
+        return integrate(q, h * (v_next if integrator == "semi_implicit" else v)), v_next, forces
+
+    tau = cs.DM(actuated_st) @ u if actuated_st.shape[1] else cs.SX.zeros(nv)
+    if substeps > 1:
+        sub = _substep_function(name, nq, nv, contact_frames, u, theta, tau, substep)
+        if sub.n_instructions() * substeps > LOOP_THRESHOLD:
+            return _looped(name, sub, nq, nv, u, theta, substeps, contact_frames)
+    q, v, forces = x[:nq], x[nq:], [0] * contact_frames
+    for _ in range(substeps):
+        q, v, forces = substep(q, v, tau, forces)
     out = cs.vertcat(q, v, *forces)
     return cs.Function(name, [x, u, theta], [cs.densify(out)], ["x", "u", "theta"], ["x_next"])
+
+
+# Above this many SX operations (one substep's times the substeps) the substeps are not
+# unrolled: the step becomes an MX loop calling one SX substep function, so the generated C
+# and its VJP hold one substep instead of all of them (solo12 with 4 feet and 5 substeps:
+# 109k operations unrolled). Below it the unrolled SX is kept (the Hopper's: 8.9k).
+LOOP_THRESHOLD = 40_000
+
+
+def _substep_function(name, nq, nv, n_forces, u, theta, tau, substep) -> cs.Function:
+    """One substep ``(q, v, forces so far, u, theta) -> (q', v', forces')`` as SX."""
+    q, v, f = cs.SX.sym("q", nq), cs.SX.sym("v", nv), cs.SX.sym("f", n_forces)
+    q1, v1, forces = substep(q, v, tau, [f[c] for c in range(n_forces)])
+    return cs.Function(
+        f"{name}_substep",
+        [q, v, f, u, theta],
+        [cs.densify(q1), cs.densify(v1), cs.densify(cs.vertcat(*forces, cs.SX(0, 1)))],
+    )
+
+
+def _looped(name, sub, nq, nv, u, theta, substeps, n_forces) -> cs.Function:
+    """The step as ``substeps`` calls of ``sub`` (an MX function)."""
+    x = cs.MX.sym("x", nq + nv)
+    uu, th = cs.MX.sym("u", u.shape[0]), cs.MX.sym("theta", theta.shape[0])
+    q, v, f = x[:nq], x[nq:], cs.MX.zeros(n_forces)
+    for _ in range(substeps):
+        q, v, f = sub(q, v, f, uu, th)
+    return cs.Function(name, [x, uu, th], [cs.vertcat(q, v, f)], ["x", "u", "theta"], ["x_next"])

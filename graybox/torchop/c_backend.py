@@ -97,10 +97,13 @@ int gb_backward(long long B, const double** x, const long long* stride, const do
 
 
 def vjp_function(fn: cs.Function) -> cs.Function:
-    """Return ``vjp(inputs..., output cotangents...) -> input cotangents...`` on SX."""
-    ins = [cs.SX.sym(f"x{i}", fn.size1_in(i)) for i in range(fn.n_in())]
+    """Return ``vjp(inputs..., output cotangents...) -> input cotangents...``: on SX, or on MX
+    for an MX Function (a looped step), whose reverse mode then calls the reverse of its inner
+    functions instead of inlining them."""
+    sym = cs.SX.sym if fn.is_a("SXFunction") else cs.MX.sym
+    ins = [sym(f"x{i}", fn.size1_in(i)) for i in range(fn.n_in())]
     outs = fn.call(ins)
-    bars = [cs.SX.sym(f"ybar{j}", fn.size1_out(j)) for j in range(fn.n_out())]
+    bars = [sym(f"ybar{j}", fn.size1_out(j)) for j in range(fn.n_out())]
     total = sum(cs.dot(o, b) for o, b in zip(outs, bars))
     grads = [cs.densify(cs.gradient(total, x)) for x in ins]
     return cs.Function("gb_vjp", ins + bars, grads)

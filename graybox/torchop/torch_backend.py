@@ -176,6 +176,8 @@ class TorchOp:
     def __init__(self, fn: cs.Function):
         self.signature = Signature.of(fn)
         self.fn = fn  # the casadi Function this op evaluates
+        if not fn.is_a("SXFunction"):  # e.g. a looped step (MX): inline it as SX
+            fn = fn.expand()
         if fn.is_a("SXFunction"):  # outputs by row, not by nonzero: densify them
             ins = fn.sx_in()
             fn = cs.Function(

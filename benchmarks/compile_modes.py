@@ -1,0 +1,100 @@
+"""Cold build cost of a quadruped's white box (issue 13): time and peak memory to generate and
+compile every op a model of solo12 with four feet needs, from an empty cache.
+
+Run: .venv/bin/python benchmarks/compile_modes.py [--robot solo12] [--configs ...]
+
+Each configuration is built in a fresh subprocess with an empty GRAYBOX_CACHE (so nothing is
+reused and peak memory is that process's and its compiler's):
+
+- ``paper``: the paper's white box, one projected op per contact mode (16 for 4 feet) and
+  the merged op the models evaluate (every mode, common subexpressions eliminated);
+- ``compliant-unrolled``: graybox's compliant white box (one op for every mode), its 5
+  substeps unrolled into one SX expression (the pre-loop code: LOOP_THRESHOLD raised);
+- ``compliant``: the same with the substeps as a loop calling one substep function (the
+  default above LOOP_THRESHOLD operations).
+
+Prints one row per configuration: operations, seconds (symbolic, C generation and compile),
+peak RSS of the build process and of the C compiler, and the ratio against ``paper``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+from graybox.cache import cache_root
+
+FEET = ("FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT")
+CHILD = r"""
+import json, resource, sys, time
+import graybox.symbolic.dynamics as dyn
+from graybox.kinds.white_box import WhiteBox, spec_robot
+from graybox.nn.step_bank import combined_step
+from graybox.robot import Robot
+from graybox.spec.from_urdf import spec_from_urdf
+from graybox.spec.variants import with_whitebox
+from graybox.torchop import to_torch
+robot_name, config = sys.argv[1], sys.argv[2]
+if config == "compliant-unrolled":
+    dyn.LOOP_THRESHOLD = float("inf")
+actuated = Robot.from_urdf(robot_name).joint_names[1:]
+t0 = time.perf_counter()
+spec = spec_from_urdf(robot_name, FEET, actuated, 0.01)
+if config == "paper":
+    spec = with_whitebox(spec, "paper")
+robot = spec_robot(spec)
+from graybox.kinds.white_box import mode_steps, spec_parameters
+steps = mode_steps(spec, robot, spec_parameters(spec, robot))
+fns = list(steps) + ([combined_step(steps)] if len(steps) > 1 else [])
+t_sym = time.perf_counter() - t0
+ops = [to_torch(f, "c") for f in fns]
+t_total = time.perf_counter() - t0
+count = sum(f.expand().n_instructions() if not f.is_a("SXFunction") else f.n_instructions()
+            for f in fns[-1:])
+print(json.dumps({"config": config, "ops": len(ops), "sx_ops": count, "symbolic_s": t_sym,
+                  "total_s": t_total,
+                  "rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
+                  "cc_rss_mb": resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024}))
+""".replace("FEET", repr(FEET))
+
+
+def build(robot: str, config: str) -> dict:
+    with tempfile.TemporaryDirectory() as cache:
+        env = {**os.environ, "GRAYBOX_CACHE": cache}
+        # the extension is compiled once per pin/casadi version, not per robot: reuse it
+        shutil.copytree(cache_root() / "native", Path(cache) / "native")
+        res = subprocess.run(
+            [sys.executable, "-c", CHILD, robot, config], env=env, capture_output=True, text=True
+        )
+    if res.returncode != 0:
+        raise SystemExit(f"{config} failed:\n{res.stderr[-2000:]}")
+    return json.loads(res.stdout.strip().splitlines()[-1])
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--robot", default="solo12")
+    parser.add_argument("--configs", default="paper,compliant-unrolled,compliant")
+    args = parser.parse_args(argv)
+    rows = [build(args.robot, c) for c in args.configs.split(",")]
+    ref = next((r for r in rows if r["config"] == "paper"), rows[0])
+    print(
+        f"{'config':<20} {'ops':>4} {'SX ops (evaluated)':>19} {'symbolic [s]':>13} "
+        f"{'cold build [s]':>15} {'peak RSS [MB]':>14} {'cc RSS [MB]':>12} {'vs paper':>9}"
+    )
+    for r in rows:
+        print(
+            f"{r['config']:<20} {r['ops']:>4} {r['sx_ops']:>19} {r['symbolic_s']:>13.1f} "
+            f"{r['total_s']:>15.1f} {r['rss_mb']:>14.0f} {r['cc_rss_mb']:>12.0f} "
+            f"{r['total_s'] / ref['total_s']:>9.2f}"
+        )
+
+
+if __name__ == "__main__":
+    main()
