@@ -235,7 +235,7 @@ def test_regenerate_draws_every_figure_from_the_demo_csvs(tmp_path):
     ]
     notes = []
     assert not any(regenerate(tmp_path / "nothing", tmp_path, log=notes.append).values())
-    assert len(notes) == 2 and all("skipped" in n for n in notes)
+    assert len(notes) == 3 and all("skipped" in n for n in notes)
 
 
 def test_a_legacy_csv_without_spec_hash_is_read_and_upgraded(tmp_path):

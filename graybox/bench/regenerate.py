@@ -1,6 +1,7 @@
 """Redraw every figure of a results folder from its CSVs (``paper_figures.ipynb`` calls this).
 
-Layout: ``<results>/data_efficiency/results.csv``, ``<results>/gating/`` (the phase studies'
+Layout: ``<results>/data_efficiency/results.csv`` (and ``data_efficiency_paper/``, the
+paper's white box), ``<results>/gating/`` (the phase studies'
 ``gating_<system>_trajectories.csv`` and the effects study's ``gating_effects.csv``),
 ``<results>/mbrl/results.csv``; a missing CSV is skipped with a note.
 """
@@ -12,6 +13,9 @@ from pathlib import Path
 
 from graybox.bench import figures, mbrl_figure
 from graybox.bench.results import ResultsStore
+
+# graybox's default white boxes, and the paper's configuration (``--whitebox paper``)
+DATA_EFFICIENCY = ("data_efficiency", "data_efficiency_paper")
 
 
 def regenerate(
@@ -30,10 +34,10 @@ def regenerate(
         return base / name
 
     done: dict[str, Path | None] = {}
-    de = results_dir / "data_efficiency" / "results.csv"
-    done["data_efficiency.png"] = figures.data_efficiency(
-        de, target("data_efficiency", "data_efficiency.png")
-    )
+    for folder in DATA_EFFICIENCY:
+        done[f"{folder}.png"] = figures.data_efficiency(
+            results_dir / folder / "results.csv", target(folder, f"{folder}.png")
+        )
     gating = results_dir / "gating"
     for traj in sorted(gating.glob("gating_*_trajectories.csv")):
         system = traj.name[len("gating_") : -len("_trajectories.csv")]

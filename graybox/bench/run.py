@@ -96,7 +96,8 @@ def data_efficiency(
             needed = {c.system for c in cells}
             tests = {s: _test_set(out, specs[s], s, 1.0, n_test, log) for s in needed}
             summary.fitted = _fit(cells, specs, tests, store, workers, progress, "data-efficiency")
-    png = figures.data_efficiency(store.path, out / "data_efficiency.png", hashes)
+    name = "data_efficiency.png" if whitebox == "spec" else f"data_efficiency_{whitebox}.png"
+    png = figures.data_efficiency(store.path, out / name, hashes)
     summary.figures += [png] if png else []
     return summary
 
@@ -119,12 +120,14 @@ def gating(
     parts: Sequence[str] = GATING_PARTS,
     progress: bool = True,
     log: Callable[[str], None] = lambda s: None,
+    whitebox: str = "spec",
 ) -> RunSummary:
     """Run the gating studies not yet done under ``out``; draw their figures.
 
     A "phase" study fits NMOE once per system (the first seed); an "effects" study fits NMOE
     per level (``levels``, default the spec's ``[study] gating_levels``) and seed. All fits
-    are Ray tasks.
+    are Ray tasks. ``whitebox``: the specs' white boxes or the paper's ("paper"; use its own
+    ``out``).
     """
     out = Path(out)
     _check_counts([n_train], seeds, epochs, n_test, workers)
@@ -137,7 +140,9 @@ def gating(
     if levels is not None and any(level < 0 for level in levels):
         raise UsageError(f"effect levels must be >= 0, got {list(levels)}")
     store = ResultsStore(out / figures.EFFECTS_CSV)
-    calls, summary = _gating_calls(out, store, seeds, n_train, levels, epochs, parts, log)
+    calls, summary = _gating_calls(
+        out, store, seeds, n_train, levels, epochs, parts, log, whitebox
+    )
     if calls:
         with ray_session(address, workers):  # connect first: a bad address fails fast
             tests = [
@@ -149,18 +154,18 @@ def gating(
     return summary
 
 
-def _gating_calls(out, store, seeds, n_train, levels, epochs, parts, log):
+def _gating_calls(out, store, seeds, n_train, levels, epochs, parts, log, whitebox="spec"):
     """Return the gating tasks still to run [(kind, cell, spec)] and the summary."""
     calls, summary = [], RunSummary()
     for system in gating_systems("phase") if "phase" in parts else []:
         if (out / figures.phase_files(system)["trajectories"]).is_file():
             summary.skipped += 1
             continue
-        spec = load_system(system)
+        spec = load_system(system, whitebox=whitebox)
         cell = Cell(system, n_train, int(seeds[0]), ("nmoe",), epochs)
         calls.append(("phase", cell, spec))
     for system in gating_systems("effects") if "effects" in parts else []:
-        spec = load_spec(spec_path(system))
+        spec = load_system(system, whitebox=whitebox)
         scales = list(levels) if levels is not None else list(spec.study.gating_levels)
         cells = plan(
             [system],
@@ -173,7 +178,7 @@ def _gating_calls(out, store, seeds, n_train, levels, epochs, parts, log):
             effects_scales=scales,
         )
         summary.skipped += len(scales) * len(seeds) - len(cells)
-        calls += [("effects", c, load_system(system, c.effects_scale)) for c in cells]
+        calls += [("effects", c, load_system(system, c.effects_scale, whitebox)) for c in cells]
     if summary.skipped:
         log(f"{summary.skipped} gating fits already under {out}: skipped")
     return calls, summary

@@ -88,6 +88,12 @@ def _register_gating(studies) -> None:
         "systems are those whose spec's [study] gating names the study",
     )
     g.add_argument("--out", default="results/gating")
+    g.add_argument(
+        "--whitebox",
+        choices=["spec", "paper"],
+        default="spec",
+        help="the specs' white boxes or the paper's configuration (use its own --out)",
+    )
     _common(g)
     g.set_defaults(handler=run_gating)
 
@@ -215,6 +221,7 @@ def run_gating(args: argparse.Namespace) -> int:
         parts=_names(args.parts),
         progress=not args.no_progress,
         log=_log,
+        whitebox=args.whitebox,
     )
     print(
         f"gating: {s.fitted} fits, {s.skipped} skipped; results in {args.out}"
