@@ -19,9 +19,12 @@ _USER_NATIVE = cache_root() / "native"  # the user's extension builds (see tmp_c
 def load_robot(source: str):
     """Return a session-cached Robot for an example-robot-data name or a project URDF stem."""
     from graybox.robot import Robot
+    from graybox.robot.sources import EXAMPLE_ROBOTS
 
     path = URDF / f"{source}.urdf"
-    return Robot.from_urdf(path if path.is_file() else source)
+    if source in EXAMPLE_ROBOTS or not path.is_file():  # solo12: the floating original
+        return Robot.from_urdf(source)
+    return Robot.from_urdf(path)
 
 
 @pytest.fixture

@@ -104,9 +104,12 @@ def test_library_code_names_no_bundled_system():
     """No string literal in graybox/ is the name of a bundled system: systems come from their
     specs, so a new system needs no code."""
     systems = {p.stem for p in (PACKAGE.parent / "models").glob("*.toml")}
+    # the table of example-robot-data names (solo12 is one) names robots, not systems
+    robots = {"graybox.robot.sources"}
     hits = [
         f"{name}:{node.lineno}: {node.value!r}"
         for name, tree in _modules().items()
+        if name not in robots
         for node in ast.walk(tree)
         if isinstance(node, ast.Constant) and isinstance(node.value, str) and node.value in systems
     ]

@@ -140,9 +140,7 @@ def gating(
     if levels is not None and any(level < 0 for level in levels):
         raise UsageError(f"effect levels must be >= 0, got {list(levels)}")
     store = ResultsStore(out / figures.EFFECTS_CSV)
-    calls, summary = _gating_calls(
-        out, store, seeds, n_train, levels, epochs, parts, log, whitebox
-    )
+    calls, summary = _gating_calls(out, store, seeds, n_train, levels, epochs, parts, log, whitebox)
     if calls:
         with ray_session(address, workers):  # connect first: a bad address fails fast
             tests = [

@@ -238,10 +238,11 @@ def run_mbrl(args: argparse.Namespace) -> int:
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers must be >= 1, got {args.workers}")
     from graybox.kinds import default_kinds
-    from graybox.spec import system_names
+    from graybox.spec import load_spec, spec_path, system_names
 
     overrides = {k: getattr(args, k) for k in OVERRIDABLE}
-    systems = _names(args.systems) if args.systems else list(system_names())
+    tasks = [s for s in system_names() if load_spec(spec_path(s)).reward.terms]  # MBRL tasks
+    systems = _names(args.systems) if args.systems else tasks
     models = _names(args.models) if args.models else [*default_kinds(), "truth"]
     s = mbrl_study(
         args.out,

@@ -34,6 +34,7 @@ from graybox.errors import GrayboxError
 from graybox.nn.expert import Expert
 from graybox.robot import Robot
 from graybox.sim import Simulator
+from graybox.sim.floating import from_mujoco, to_mujoco
 from graybox.spec.schema import SystemSpec
 
 Dynamics = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
@@ -74,6 +75,8 @@ class TruthDynamics:
         m, nq, nv = sim.model, sim.nq, sim.nv
         spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
         state0 = np.zeros((len(xs), mujoco.mj_stateSize(m, spec)))
+        if sim.floating:
+            xs = to_mujoco(xs, nq)
         state0[:, 1 : 1 + nq + nv] = xs  # [time, qpos, qvel, act, ...]; time 0, no act
         ctrl = np.repeat((us / sim._gear)[:, None, :], sim.spec.simulation.substeps, axis=1)
         states, _ = rollout.rollout(
@@ -84,7 +87,8 @@ class TruthDynamics:
             nstep=sim.spec.simulation.substeps,
             initial_warmstart=np.zeros((len(xs), nv)),
         )
-        return states[:, -1, 1 : 1 + nq + nv]
+        out = states[:, -1, 1 : 1 + nq + nv]
+        return from_mujoco(out, nq) if sim.floating else out
 
 
 def model_dynamics(model, fuse: bool = True) -> Dynamics:

@@ -22,6 +22,7 @@ import numpy as np
 
 from graybox._version import __version__
 from graybox.data.dataset import Dataset
+from graybox.data.floating_states import FloatingSampler
 from graybox.data.states import StateSampler
 from graybox.errors import UsageError
 from graybox.sim import Simulator
@@ -61,7 +62,7 @@ def collect(
         raise UsageError(f"unknown sampler {sampler!r}; choose one of {', '.join(SAMPLERS)}")
     rng = np.random.default_rng(seed)
     sim = Simulator(spec, effects=effects)
-    states = StateSampler(sim)
+    states = FloatingSampler(sim) if sim.floating else StateSampler(sim)
     x = np.empty((n, sim.nx))
     u = np.empty((n, sim.nu))
     x_next = np.empty((n, sim.nx))

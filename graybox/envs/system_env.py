@@ -79,6 +79,11 @@ class SystemEnv(gym.Env):
         if render_mode is not None:
             raise GrayboxError(f"render_mode {render_mode!r} is not supported")
         self.system = resolve_spec(spec)
+        if self.system.root_joint is not None:
+            raise GrayboxError(
+                f"{self.system.name}: graybox's environments start and place planar robots only; "
+                "a floating-base spec has no MBRL task yet"
+            )
         env = self.system.env
         self.sim = Simulator(self.system)
         self.reward_fn = Reward(

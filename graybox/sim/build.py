@@ -13,7 +13,8 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from graybox.errors import FrameNotFound, GrayboxError, URDFError
+from graybox.errors import FrameNotFound, URDFError
+from graybox.sim.floating import ROOT
 from graybox.spec import SystemSpec
 
 
@@ -46,12 +47,6 @@ def build_model(spec: SystemSpec, *, effects: bool = True) -> BuiltModel:
         URDFError: the URDF does not load.
         FrameNotFound: a contact frame or actuated joint the spec names is not in the URDF.
     """
-    if spec.root_joint is not None:
-        raise GrayboxError(
-            f"{spec.name}: root_joint = {spec.root_joint!r}: graybox has no MuJoCo ground truth "
-            "for floating-base specs yet; identify such a robot from logs (graybox sysid "
-            "--urdf ... --root-joint free_flyer --data logs.npz)"
-        )
     try:
         mj = mujoco.MjSpec.from_file(spec.urdf)
     except Exception as exc:  # MuJoCo raises ValueError with its own message
@@ -64,6 +59,8 @@ def build_model(spec: SystemSpec, *, effects: bool = True) -> BuiltModel:
     mj.option.timestep = spec.simulation.timestep
     mj.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
 
+    if spec.root_joint == "free_flyer":  # Pinocchio's free-flyer root: a free joint first
+        mj.worldbody.first_body().add_freejoint(name=ROOT)
     bodies = [b.name for b in mj.bodies]
     joints = [j.name for j in mj.joints]
     for frame in spec.contact_frames:

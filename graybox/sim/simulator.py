@@ -25,7 +25,18 @@ import numpy as np
 
 from graybox.errors import ShapeError
 from graybox.sim.build import build_model
+from graybox.sim.floating import Q_NAMES, ROOT, V_NAMES, from_mujoco, to_mujoco
 from graybox.spec import SystemSpec
+
+
+def state_names(joints: tuple[str, ...], floating: bool) -> tuple[str, ...]:
+    """Return ``q:<joint>`` for every position and ``v:<joint>`` for every velocity
+    coordinate; a floating base's are ``q:root_joint:x`` ... ``q:root_joint:qw`` and
+    ``v:root_joint:vx`` ... ``v:root_joint:wz``."""
+    rest = joints[1:] if floating else joints
+    q = tuple(f"q:{ROOT}:{c}" for c in Q_NAMES) if floating else ()
+    v = tuple(f"v:{ROOT}:{c}" for c in V_NAMES) if floating else ()
+    return q + tuple(f"q:{j}" for j in rest) + v + tuple(f"v:{j}" for j in rest)
 
 
 class Simulator:
@@ -43,9 +54,8 @@ class Simulator:
         self.data = mujoco.MjData(self.model)
         self.nq, self.nv, self.nu = self.model.nq, self.model.nv, self.model.nu
         self.joint_names = tuple(self.model.joint(i).name for i in range(self.model.njnt))
-        self.state_names = tuple(f"q:{j}" for j in self.joint_names) + tuple(
-            f"v:{j}" for j in self.joint_names
-        )
+        self.floating = spec.root_joint == "free_flyer"
+        self.state_names = state_names(self.joint_names, self.floating)
         self.input_names = spec.actuated_joints
         self._gear = np.array([a.gear for a in spec.actuators])
         self._frame_bodies = built.frame_bodies
@@ -84,6 +94,8 @@ class Simulator:
             raise ShapeError("state", f"({self.nx},)", str(x.shape))
         d = self.data
         d.time = 0.0
+        if self.floating:
+            x = to_mujoco(x, self.nq)
         d.qpos[:] = x[: self.nq]
         d.qvel[:] = x[self.nq :]
         d.qacc_warmstart[:] = 0.0
@@ -91,8 +103,10 @@ class Simulator:
         d.qfrc_applied[:] = 0.0
 
     def get_state(self) -> np.ndarray:
-        """Return a copy of the state ``[q; v]``, shape (nq + nv,)."""
-        return np.concatenate([self.data.qpos, self.data.qvel])
+        """Return a copy of the state ``[q; v]``, shape (nq + nv,) (Pinocchio's convention
+        for a floating base, :mod:`graybox.sim.floating`)."""
+        x = np.concatenate([self.data.qpos, self.data.qvel])
+        return from_mujoco(x, self.nq) if self.floating else x
 
     def step(self, u: np.ndarray) -> np.ndarray:
         """Apply input ``u`` (shape (nu,), [N·m] or [N]) for ``dt``; return the next state.

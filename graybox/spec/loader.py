@@ -72,6 +72,11 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
             "max_base_pitch",
             'needs sampling.placement = "ground" (its pitch_joint is the base\'s pitch)',
         )
+    root_joint = _root_joint(root)
+    if (sampling.placement == "floating") != (root_joint == "free_flyer"):
+        root.table("sampling").fail(
+            "placement", '"floating" is the placement of root_joint = "free_flyer", and only it'
+        )
     spec = SystemSpec(
         name=os.path.splitext(os.path.basename(path))[0],
         path=path,
@@ -92,7 +97,7 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
         env=_env(root.table("env")),
         study=_study(root.table("study")),
         whitebox=parse_whitebox(root.table("whitebox"), joints),
-        root_joint=_root_joint(root),
+        root_joint=root_joint,
     )
     root.done()
     return spec
@@ -324,9 +329,9 @@ def _initial_sampler(t: Table, default: str) -> str:
 
 def _sampling(t: Table, actuators: tuple[ActuatorSpec, ...]) -> SamplingSpec:
     default_u = MappingProxyType({a.joint: (-a.limit, a.limit) for a in actuators})
-    placement = t.get("placement", T.str_, '"none" or "ground"', "none")
-    if placement not in ("none", "ground"):
-        t.fail("placement", f'expected "none" or "ground", got {placement!r}')
+    placement = t.get("placement", T.str_, '"none", "ground" or "floating"', "none")
+    if placement not in ("none", "ground", "floating"):
+        t.fail("placement", f'expected "none", "ground" or "floating", got {placement!r}')
     spec = SamplingSpec(
         q=t.get("q", T.ranges, "a table joint -> [low, high]"),
         v=t.get("v", T.ranges, "a table joint -> [low, high]"),
@@ -339,6 +344,7 @@ def _sampling(t: Table, actuators: tuple[ActuatorSpec, ...]) -> SamplingSpec:
         rollout_length=t.get("rollout_length", T.int_, "an integer >= 1", 50),
         min_base_height=t.get("min_base_height", T.num, "a number [m]", None),
         input_scale=t.get("input_scale", T.fraction, "a number in (0, 1]", 1.0),
+        base_tilt=t.get("base_tilt", T.nonneg, "a number >= 0 [rad]", 0.0),
     )
     if set(spec.u) != {a.joint for a in actuators}:
         t.fail("u", "needs exactly one range per actuated joint")

@@ -127,8 +127,9 @@ class SamplingSpec:
         q: joint name -> (low, high) position range [rad or m].
         v: joint name -> (low, high) velocity range [rad/s or m/s].
         u: actuated joint name -> (low, high) input range; defaults to ±limit.
-        placement: "none" (every coordinate from its range) or "ground" (the height
-            joint is solved so that the contact frames touch or clear the floor).
+        placement: "none" (every coordinate from its range), "ground" (the height
+            joint is solved so that the contact frames touch or clear the floor) or
+            "floating" (a floating base placed on the floor: :mod:`graybox.data.floating_states`).
         height_joint: prismatic joint giving the base height ("ground" only).
         pitch_joint: revolute joint giving the base pitch about +y ("ground" only).
         clearance: (low, high) height [m] of the lowest contact point in free samples.
@@ -137,6 +138,7 @@ class SamplingSpec:
         min_base_height: a rollout restarts when the height joint drops below this [m].
         input_scale: inputs are drawn in this share of their ranges (1: all of them; the
             ``[mppi] input_scale`` of a task, for data like what control applies).
+        base_tilt: largest |roll| and |pitch| [rad] of a floating base ("floating" only).
     """
 
     q: Mapping[str, Range]
@@ -150,6 +152,7 @@ class SamplingSpec:
     rollout_length: int
     min_base_height: float | None
     input_scale: float = 1.0
+    base_tilt: float = 0.0
 
 
 @dataclass(frozen=True)
