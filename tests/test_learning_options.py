@@ -192,3 +192,16 @@ def test_mbrl_with_every_learning_option_runs_and_records_them(tmp_path):
     assert settings["initial_sampler"] == "env"
     assert settings["refit_every"] == 3 and settings["rollout_horizon"] == 3
     assert main(args[:-6] + ["--refit-every", "2"]) == 2  # other settings: refused
+
+
+def test_a_kind_that_cannot_model_the_system_is_refused_and_skipped(tmp_path):
+    hopper = load_spec(REPO / "models" / "hopper.toml")
+    with pytest.raises(UsageError, match="ls cannot model hopper"):
+        check_run(hopper, "ls", OnlineConfig())
+    from graybox.bench.mbrl import _applies
+
+    assert (
+        not _applies("ls", hopper)
+        and _applies("truth", hopper)
+        and _applies("ls", load_spec(REACHER))
+    )

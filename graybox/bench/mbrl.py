@@ -85,6 +85,13 @@ def study_config(spec: SystemSpec, seed: int, **overrides) -> OnlineConfig:
     return dataclasses.replace(config, **given)
 
 
+def _applies(model: str, spec: SystemSpec) -> bool:
+    """Whether ``model`` can model ``spec`` (the truth always can)."""
+    from graybox import kinds
+
+    return model == "truth" or kinds.get(model).applies(spec) is None
+
+
 def _task(spec_file: str, model: str, out: str, config: OnlineConfig) -> list[dict]:
     """One Ray task: run (or resume) one online run; return its rows."""
     return run_online(load_spec(spec_file), model, out, config, progress=False)
@@ -126,10 +133,15 @@ def mbrl_study(
         raise UsageError("at least one system and one seed are needed")
     specs = {s: load_spec(spec_path(s)) for s in systems}
     calls, skipped = [], 0
+    mine = {s: [m for m in models if _applies(m, specs[s])] for s in systems}
+    for system in systems:
+        if len(mine[system]) < len(models):
+            left = ", ".join(m for m in models if m not in mine[system])
+            log(f"{system}: {left} cannot model it: skipped")
     for seed in seeds:  # seed-major: an interrupted study has whole seeds of every system
         for system in systems:
             config = study_config(specs[system], seed, **overrides)
-            for model in models:
+            for model in mine[system]:
                 folder = out / "runs" / run_name(system, model, seed)
                 # a folder of other settings (an edited spec, other sizes) is an error here,
                 # before anything runs; never a silently reused result

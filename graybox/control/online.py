@@ -201,6 +201,9 @@ def check_run(spec: SystemSpec, kind: str, config: OnlineConfig) -> None:
     no reward to control for."""
     if kind not in model_choices():
         raise UsageError(f"unknown model {kind!r}; choose one of {', '.join(model_choices())}")
+    reason = K.get(kind).applies(spec) if kind != TRUTH else None
+    if reason is not None:
+        raise UsageError(f"{kind} cannot model {spec.name}: {reason}")
     if config.episodes < 1 or config.initial_samples < 1:
         raise UsageError("episodes and initial samples must be >= 1")
     if config.initial_sampler not in INITIAL_SAMPLERS:
