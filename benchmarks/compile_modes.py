@@ -6,8 +6,11 @@ Run: .venv/bin/python benchmarks/compile_modes.py [--robot solo12] [--configs ..
 Each configuration is built in a fresh subprocess with an empty GRAYBOX_CACHE (so nothing is
 reused and peak memory is that process's and its compiler's):
 
-- ``paper``: the paper's white box, one projected op per contact mode (16 for 4 feet) and
-  the merged op the models evaluate (every mode, common subexpressions eliminated);
+- ``paper-eager``: the paper's white box as graybox built it before: one projected op per
+  contact mode (16 for 4 feet) and the merged op the models evaluate (every mode, common
+  subexpressions eliminated);
+- ``paper``: the same white box as built now: only the merged op (per-mode ops are lazy and
+  a multi-mode model never calls them);
 - ``compliant-unrolled``: graybox's compliant white box (one op for every mode), its 5
   substeps unrolled into one SX expression (the pre-loop code: LOOP_THRESHOLD raised);
 - ``compliant``: the same with the substeps as a loop calling one substep function (the
@@ -46,17 +49,19 @@ if config == "compliant-unrolled":
 actuated = Robot.from_urdf(robot_name).joint_names[1:]
 t0 = time.perf_counter()
 spec = spec_from_urdf(robot_name, FEET, actuated, 0.01)
-if config == "paper":
+if config.startswith("paper"):
     spec = with_whitebox(spec, "paper")
 robot = spec_robot(spec)
 from graybox.kinds.white_box import mode_steps, spec_parameters
 steps = mode_steps(spec, robot, spec_parameters(spec, robot))
-fns = list(steps) + ([combined_step(steps)] if len(steps) > 1 else [])
+merged = combined_step(steps) if len(steps) > 1 else steps[0]
 t_sym = time.perf_counter() - t0
-ops = [to_torch(f, "c") for f in fns]
+if config == "paper-eager":  # the previous build: every mode's op, then the merged one
+    ops = [to_torch(f, "c") for f in (*steps, merged)]
+else:  # what a model builds now: the op it evaluates (per-mode ops are lazy)
+    ops = [to_torch(merged, "c")]
 t_total = time.perf_counter() - t0
-count = sum(f.expand().n_instructions() if not f.is_a("SXFunction") else f.n_instructions()
-            for f in fns[-1:])
+count = merged.expand().n_instructions() if not merged.is_a("SXFunction") else merged.n_instructions()
 print(json.dumps({"config": config, "ops": len(ops), "sx_ops": count, "symbolic_s": t_sym,
                   "total_s": t_total,
                   "rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
@@ -80,13 +85,13 @@ def build(robot: str, config: str) -> dict:
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robot", default="solo12")
-    parser.add_argument("--configs", default="paper,compliant-unrolled,compliant")
+    parser.add_argument("--configs", default="paper-eager,paper,compliant-unrolled,compliant")
     args = parser.parse_args(argv)
     rows = [build(args.robot, c) for c in args.configs.split(",")]
-    ref = next((r for r in rows if r["config"] == "paper"), rows[0])
+    ref = next((r for r in rows if r["config"] == "paper-eager"), rows[0])
     print(
         f"{'config':<20} {'ops':>4} {'SX ops (evaluated)':>19} {'symbolic [s]':>13} "
-        f"{'cold build [s]':>15} {'peak RSS [MB]':>14} {'cc RSS [MB]':>12} {'vs paper':>9}"
+        f"{'cold build [s]':>15} {'peak RSS [MB]':>14} {'cc RSS [MB]':>12} {'vs eager':>9}"
     )
     for r in rows:
         print(

@@ -45,10 +45,19 @@ def test_notebook_runs(path, tmp_path, monkeypatch):
     assert not errors
 
 
-def test_notebooks_are_saved_without_outputs():
-    """Notebooks are committed clean: no outputs, no execution counts."""
+def test_notebooks_are_committed_executed():
+    """Notebooks are committed executed at their full settings (a reader sees the tables and
+    figures): every code cell ran, none failed, each shows a figure, and no output holds an
+    absolute path of the machine that ran it."""
     nbformat = pytest.importorskip("nbformat")
     for path in NOTEBOOKS:
-        for cell in nbformat.read(path, as_version=4).cells:
-            if cell.cell_type == "code":
-                assert not cell.outputs and cell.execution_count is None, path.name
+        cells = [c for c in nbformat.read(path, as_version=4).cells if c.cell_type == "code"]
+        assert all(c.execution_count is not None for c in cells), path.name
+        outputs = [o for c in cells for o in c.get("outputs", [])]
+        assert not [o for o in outputs if o.get("output_type") == "error"], path.name
+        assert any("image/png" in o.get("data", {}) for o in outputs), path.name
+        text = "".join(
+            str(o.get("text", "")) + str(o.get("data", {}).get("text/plain", "")) for o in outputs
+        )
+        for root in ("/tmp/", "/root/", "/home/", "/work/"):
+            assert root not in text, (path.name, root)

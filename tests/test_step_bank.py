@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from functools import cache
+from pathlib import Path
 
 import torch
 
@@ -11,6 +12,8 @@ from graybox.nn import Normalizer
 from graybox.nn.step_bank import combined_step
 from graybox.spec import load_spec, with_whitebox
 from graybox.torchop import to_torch
+
+REPO = Path(__file__).resolve().parents[1]
 
 
 @cache
@@ -87,3 +90,15 @@ def test_gradients_through_the_bank():
         e.bank = None
     (separate,) = torch.autograd.grad(model(x, u).sum(), param)
     torch.testing.assert_close(grad, separate, rtol=1e-8, atol=1e-10)  # CSE reorders ops
+
+
+def test_per_mode_ops_are_not_compiled_when_the_merged_op_serves_the_modes():
+    """A multi-mode model evaluates every mode through the merged op: the per-mode ops are
+    lazy and stay unbuilt (a quadruped's 16 of them were most of a cold build)."""
+    spec = with_whitebox(load_spec(REPO / "models" / "hopper.toml"), "paper")
+    asm = assemble(spec, "c", 0)
+    model = asm.build("mwb", Normalizer(12, 3))
+    x, u = torch.zeros(4, 12, dtype=torch.float64), torch.zeros(4, 3, dtype=torch.float64)
+    x[:, 1] = 1.3
+    assert torch.isfinite(model(x, u)).all()
+    assert len(asm.white.ops) == 4 and not any(op.built for op in asm.white.ops)

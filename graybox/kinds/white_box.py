@@ -24,7 +24,7 @@ from graybox.robot import ParameterSet, Robot
 from graybox.spec.schema import SystemSpec
 from graybox.symbolic.contact import CompliantContact
 from graybox.symbolic.physics import GroundContact
-from graybox.torchop import to_torch
+from graybox.torchop import LazyOp, to_torch
 
 WALL_STIFFNESS, WALL_DAMPING, RAIL_ANGLE = "wall_stiffness", "wall_damping", "gravity:pitch"
 
@@ -143,7 +143,8 @@ class WhiteBox:
         params = params if params is not None else spec_parameters(spec, robot)
         steps = mode_steps(spec, robot, params)
         theta = theta0 if theta0 is not None else torch.as_tensor(params.theta_nominal)
-        return cls(robot, params, steps, [to_torch(s, backend) for s in steps], theta)
+        # one op per mode, compiled only if a model calls it (the merged op serves the modes)
+        return cls(robot, params, steps, [LazyOp(s, backend) for s in steps], theta)
 
     def combined_op(self):
         """Return the torch op of all modes' steps in one function (built once)."""

@@ -34,4 +34,31 @@ def to_torch(fn: cs.Function, backend: str = "c") -> COp | TorchOp:
     return BACKENDS[backend](fn)
 
 
-__all__ = ["to_torch", "COp", "TorchOp", "Signature"]
+class LazyOp:
+    """``to_torch(fn, backend)``, built (compiled) on its first call.
+
+    Its signature and backend are known at once. graybox's white boxes hold one such op per
+    contact mode: a model that evaluates every mode through the merged op (a StepBank) never
+    calls them, so their C is never generated or compiled (16 modes of a quadruped: most of a
+    cold build).
+    """
+
+    def __init__(self, fn: cs.Function, backend: str = "c"):
+        if backend not in BACKENDS:
+            raise GrayboxError(f"unknown backend {backend!r}; choose from {', '.join(BACKENDS)}")
+        self.fn, self.backend = fn, backend
+        self.signature = Signature.of(fn)
+        self._op = None
+
+    @property
+    def built(self) -> bool:
+        """Whether the op has been built."""
+        return self._op is not None
+
+    def __call__(self, *inputs):
+        if self._op is None:
+            self._op = to_torch(self.fn, self.backend)
+        return self._op(*inputs)
+
+
+__all__ = ["to_torch", "LazyOp", "COp", "TorchOp", "Signature"]
