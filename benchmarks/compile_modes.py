@@ -61,7 +61,8 @@ if config == "paper-eager":  # the previous build: every mode's op, then the mer
 else:  # what a model builds now: the op it evaluates (per-mode ops are lazy)
     ops = [to_torch(merged, "c")]
 t_total = time.perf_counter() - t0
-count = merged.expand().n_instructions() if not merged.is_a("SXFunction") else merged.n_instructions()
+sx = merged if merged.is_a("SXFunction") else merged.expand()
+count = sx.n_instructions()
 print(json.dumps({"config": config, "ops": len(ops), "sx_ops": count, "symbolic_s": t_sym,
                   "total_s": t_total,
                   "rss_mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024,
