@@ -151,6 +151,13 @@ def test_sysid_cli_identifies_a_floating_base_robot_from_logs(tmp_path):
         model = load(out, kind)
         pred = model(torch.tensor(test.x), torch.tensor(test.u))
         assert torch.allclose(pred[:, 3:7].norm(dim=1), torch.ones(64, dtype=pred.dtype))
+    assert main([*args, "--resume"]) == 0  # a finished run resumes to the same report
+    again = json.loads((out / "report.json").read_text())
+    assert again["models"]["nmoe"]["test_rmse"] == report["models"]["nmoe"]["test_rmse"]
+    torch_out = [a if a != str(out) else str(tmp_path / "torch") for a in args]
+    assert main([*torch_out, "--backend", "torch", "--models", "mwb"]) == 0
+    on_torch = json.loads((tmp_path / "torch" / "report.json").read_text())
+    assert on_torch["models"]["mwb"]["test_rmse"] < 1e-3
     bad = [a if a != "free_flyer" else "planar" for a in args]
     assert main([*bad, "--overwrite"]) == 2
 
