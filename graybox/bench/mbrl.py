@@ -132,6 +132,8 @@ def mbrl_study(
     if not seeds or not systems:
         raise UsageError("at least one system and one seed are needed")
     specs = {s: load_spec(spec_path(s)) for s in systems}
+    for system in systems:  # bad overrides: one error line before anything else
+        study_config(specs[system], seeds[0], **overrides)
     calls, skipped = [], 0
     mine = {s: [m for m in models if _applies(m, specs[s])] for s in systems}
     for system in systems:
