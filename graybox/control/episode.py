@@ -133,10 +133,16 @@ def random_episodes(
         data = episode if data is None else D.concat(data, episode)
         e += 1
     data = D.subset(data, np.arange(n))
+    return labelled(spec, data, "env_random", seed)
+
+
+def labelled(spec: SystemSpec, data: Dataset, sampler: str, seed: int) -> Dataset:
+    """Return ``data`` with the meta of a dataset of ``spec`` (mode names and contact sets,
+    so that its labels can be matched to any spec's modes)."""
     meta = {
         "system": spec.name,
         "dt": spec.simulation.dt,
-        "sampler": "env_random",
+        "sampler": sampler,
         "seed": int(seed),
         "spec_hash": spec.hash,
         "mode_names": list(spec.mode_names),

@@ -8,9 +8,7 @@ must be right there too, so identification reports a second test RMSE on these t
 
 from __future__ import annotations
 
-import numpy as np
-
-from graybox.control.episode import episode_seed, run_episode
+from graybox.control.episode import episode_seed, labelled, run_episode
 from graybox.control.mppi import TruthDynamics, make_controller
 from graybox.data import ops as D
 from graybox.data.dataset import Dataset
@@ -46,13 +44,4 @@ def onpolicy_dataset(
         )
         episode = run_episode(env, controller, seed=s)["data"]
         data = episode if data is None else D.concat(data, episode)
-    meta = {
-        "system": spec.name,
-        "dt": spec.simulation.dt,
-        "sampler": "onpolicy",
-        "seed": int(seed),
-        "spec_hash": spec.hash,
-        "mode_names": list(spec.mode_names),
-        "mode_contacts": [list(m.contacts) for m in spec.modes],
-    }
-    return Dataset(data.x, data.u, data.x_next, np.asarray(data.mode), meta)
+    return labelled(spec, data, "onpolicy", seed)
