@@ -205,3 +205,13 @@ def test_a_kind_that_cannot_model_the_system_is_refused_and_skipped(tmp_path):
         and _applies("truth", hopper)
         and _applies("ls", load_spec(REACHER))
     )
+
+
+def test_onpolicy_dataset_holds_consecutive_mppi_transitions_on_the_truth():
+    from graybox.control.onpolicy import onpolicy_dataset
+
+    spec = load_spec(REACHER)
+    data = onpolicy_dataset(spec, 2, seed=0, episode_steps=5, horizon=3, samples=4)
+    assert len(data) == 10 and data.meta["sampler"] == "onpolicy"
+    assert data.meta["mode_contacts"] == [list(m.contacts) for m in spec.modes]
+    assert len(window_starts(torch.tensor(data.x), torch.tensor(data.x_next), 5)) == 2
