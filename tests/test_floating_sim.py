@@ -3,6 +3,7 @@ convention, checked against Pinocchio; the quadruped's sampler; the batched trut
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import mujoco
@@ -15,7 +16,6 @@ from graybox.control.mppi import TruthDynamics
 from graybox.data import collect
 from graybox.data.floating_states import FloatingSampler
 from graybox.envs import SystemEnv
-from graybox.errors import GrayboxError
 from graybox.robot import Robot
 from graybox.sim import Simulator
 from graybox.sim.floating import from_mujoco, to_mujoco
@@ -85,6 +85,67 @@ def test_the_batched_truth_steps_as_the_simulator(solo):
     assert np.allclose(out, data.x_next, atol=1e-9)
 
 
-def test_floating_specs_have_no_environment_yet(solo):
-    with pytest.raises(GrayboxError, match="floating-base"):
-        SystemEnv(solo)
+@pytest.fixture(scope="module")
+def stand(solo):
+    return SystemEnv(solo)
+
+
+def test_the_standing_task_starts_level_on_its_feet(stand):
+    """Starts: unit quaternions, the spec's crouch, the lowest foot on the floor; the nominal
+    start is level, at rest."""
+    x0 = stand.nominal_state()
+    np.testing.assert_array_equal(x0[3:7], [0.0, 0.0, 0.0, 1.0])
+    names = stand.sim.state_names
+    for joint, value in stand.system.env.start.items():
+        assert x0[names.index(f"q:{joint}")] == value
+    assert abs(stand.contact_clearance(x0[: stand.sim.nq])) < 1e-12
+    for seed in range(3):
+        x, _ = stand.reset(seed=seed)
+        assert abs(np.linalg.norm(x[3:7]) - 1.0) < 1e-12
+        assert abs(stand.contact_clearance(x[: stand.sim.nq])) < 1e-12
+
+
+def test_base_up_is_the_rotations_zz_entry(solo, rng):
+    """The base_up reward signal equals R[2, 2] of the base's rotation (Pinocchio's)."""
+    from graybox.envs.rewards import Reward
+
+    term = type(solo.reward.terms[0])(signal="base_up", bounds=(-1.0, 1.0), margin=2.0)
+    spec = dataclasses.replace(solo, reward=dataclasses.replace(solo.reward, terms=(term,)))
+    names = Simulator(solo, effects=False).state_names
+    signal = Reward(spec, names)._signals[0]
+    for _ in range(5):
+        x = np.zeros(len(names))
+        quat = rng.normal(size=4)
+        x[3:7] = quat / np.linalg.norm(quat)
+        rotation = pin.Quaternion(x[3:7]).toRotationMatrix()  # (x, y, z, w) as in q
+        assert signal(x, np) == pytest.approx(rotation[2, 2], abs=1e-12)
+
+
+@pytest.mark.parametrize("angle", [0.5, 0.9])
+def test_a_tilted_base_has_fallen_and_costs_the_fall_cost(stand, angle):
+    """Tilted beyond reward.max_base_pitch about any horizontal axis, the episode ends and
+    MPPI's running cost adds FALL_COST; within it, neither."""
+    from graybox.control.mppi import FALL_COST, running_cost
+    from graybox.envs.system_env import fall_limits
+
+    limit = stand.system.reward.max_base_pitch
+    x = stand.nominal_state()
+    axis = np.array([1.0, 1.0, 0.0]) / np.sqrt(2.0)
+    x[3:7] = pin.Quaternion(pin.AngleAxis(angle, axis)).coeffs()
+    assert stand.fallen(x) == (angle > limit)
+    cost = running_cost(stand.reward_fn, None, fall_limits(stand.system, stand.sim.state_names))
+    c = cost(torch.tensor(x[None]), torch.zeros(1, stand.sim.nu, dtype=torch.float64))
+    extra = float(c[0] + stand.reward_fn.torch(torch.tensor(x[None]))[0])
+    assert extra == pytest.approx(FALL_COST if angle > limit else 0.0)
+
+
+def test_without_torque_the_legs_fold_and_the_episode_ends(stand):
+    """Zero torque: the base sinks below sampling.min_base_height and the episode terminates
+    (what the task asks MPPI to prevent)."""
+    stand.reset(seed=0)
+    for _ in range(60):
+        x, _, terminated, truncated, _ = stand.step(np.zeros(stand.sim.nu))
+        if terminated:
+            break
+    assert terminated and not truncated
+    assert x[2] < stand.system.sampling.min_base_height

@@ -172,8 +172,8 @@ def test_fall_cost_is_added_below_the_height_and_beyond_the_pitch():
     from graybox.envs.system_env import fall_limits
 
     env = SystemEnv("hopper")
-    fall = fall_limits(env.system, env.sim.joint_names)
-    assert fall == ((1, 0.5), (2, 0.4))  # rootz >= 0.5 m, |rooty| <= 0.4 rad
+    fall = fall_limits(env.system, env.sim.state_names)
+    assert fall == ((1, 0.5), (2, 0.4), None)  # rootz >= 0.5 m, |rooty| <= 0.4 rad
     cost = running_cost(env.reward_fn, None, fall)
     x = torch.tensor(np.stack([env.nominal_state()] * 3))
     x[1, 1] = 0.4  # below the height
@@ -207,7 +207,7 @@ def test_running_cost_penalizes_speeds_beyond_the_bound_and_nonfinite_states():
 
     spec = load_spec("models/reacher.toml")
     env = SystemEnv(spec)
-    v_max = speed_limits(spec, Simulator(spec, effects=False).joint_names)
+    v_max = speed_limits(spec, Simulator(spec, effects=False).state_names)
     np.testing.assert_allclose(v_max, [10.0, 10.0])  # 2 x the sampling range of +-5 rad/s
     cost = running_cost(env.reward_fn, v_max)
     x = torch.tensor(

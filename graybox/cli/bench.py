@@ -21,12 +21,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     _register_mbrl(studies)
 
 
-def _systems_option(p: argparse.ArgumentParser) -> None:
-    p.add_argument(
-        "--systems",
-        default=None,
-        help="comma-separated bundled systems (default: every one in models/)",
-    )
+def _systems_option(p: argparse.ArgumentParser, default: str = "every one in models/") -> None:
+    p.add_argument("--systems", default=None, help=f"comma-separated bundled systems ({default})")
 
 
 def _register_data_efficiency(studies) -> None:
@@ -106,7 +102,7 @@ def _register_mbrl(studies) -> None:
         "Ray tasks, with each spec's reduced [study] settings. Run folders go to "
         "--out/runs/ and resume; results.csv, mbrl.png and summary.csv go to --out.",
     )
-    _systems_option(m)
+    _systems_option(m, "default: those with a [reward] and [study] mbrl = true")
     m.add_argument(
         "--models",
         default=None,
@@ -241,7 +237,8 @@ def run_mbrl(args: argparse.Namespace) -> int:
     from graybox.spec import load_spec, spec_path, system_names
 
     overrides = {k: getattr(args, k) for k in OVERRIDABLE}
-    tasks = [s for s in system_names() if load_spec(spec_path(s)).reward.terms]  # MBRL tasks
+    specs = [load_spec(spec_path(s)) for s in system_names()]
+    tasks = [s.name for s in specs if s.reward.terms and s.study.mbrl]  # the MBRL study's
     systems = _names(args.systems) if args.systems else tasks
     models = _names(args.models) if args.models else [*default_kinds(), "truth"]
     s = mbrl_study(

@@ -156,22 +156,25 @@ NONFINITE_COST = 1e3  # cost per step of a non-finite planned state (a blown-up 
 FALL_COST = 1.0  # cost per step of a planned state the environment ends as fallen (see below)
 
 
-def speed_limits(spec: SystemSpec, joint_names) -> np.ndarray:
+def speed_limits(spec: SystemSpec, state_names) -> np.ndarray:
     """Return the planning speed bound per velocity coordinate: ``spec.mppi.speed_bound`` times
     the largest magnitude of the joint's sampling velocity range (inf where it has none)."""
-    span = velocity_span(spec, joint_names)
+    span = velocity_span(spec, state_names)
     return np.where(span > 0, spec.mppi.speed_bound * span, np.inf)
 
 
 def running_cost(
-    reward: Reward, v_max: np.ndarray | None = None, fall: tuple[Limit, Limit] = (None, None)
+    reward: Reward,
+    v_max: np.ndarray | None = None,
+    fall: tuple[Limit, Limit, Limit] = (None, None, None),
 ) -> Callable[[torch.Tensor, torch.Tensor], torch.Tensor]:
     """Return MPPI's running cost of a planned state ``x`` (the state after the step).
 
     The cost is ``-reward(x) + SPEED_PENALTY · Σ_j relu(|v_j| / v_max_j - 1)²`` over the
     velocity coordinates ``v = x[-len(v_max):]``, plus :data:`FALL_COST` for each fallen
-    condition the state meets (``fall = ((i, h), (j, p))``: ``x[i] < h``, ``|x[j]| > p``, the
-    environment's termination; see :func:`graybox.envs.system_env.fall_limits`). A finite
+    condition the state meets (``fall = ((i, h), (j, p), (k, t))``: ``x[i] < h``,
+    ``|x[j]| > p``, a floating base's tilt beyond t, i.e. ``1 - 2 (x[k]² + x[k+1]²) < cos t``;
+    the environment's termination; see :func:`graybox.envs.system_env.fall_limits`). A finite
     state's cost is capped at half :data:`NONFINITE_COST`, what a non-finite state costs, so
     that a blown-up rollout is always the worst.
 
@@ -186,7 +189,8 @@ def running_cost(
     # 1 / v_max, 0 where unbounded (relu(0 - 1) = 0); cached per dtype and device
     inverse = np.where(np.isfinite(v_max), 1.0 / np.where(np.isfinite(v_max), v_max, 1.0), 0.0)
     cache: dict = {}
-    height, pitch = fall
+    height, pitch, tilted = fall
+    up_min = None if tilted is None else float(np.cos(tilted[1]))
 
     def cost(x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         # in-place ops on a fresh tensor: this runs K x T times per control step
@@ -195,6 +199,10 @@ def running_cost(
             c.add_(x[..., height[0]] < height[1], alpha=FALL_COST)
         if pitch is not None:
             c.add_(x[..., pitch[0]].abs() > pitch[1], alpha=FALL_COST)
+        if tilted is not None:
+            k = tilted[0]
+            up = 1.0 - 2.0 * (x[..., k].square() + x[..., k + 1].square())
+            c.add_(up < up_min, alpha=FALL_COST)
         if nv:
             key = (x.dtype, x.device)
             if key not in cache:
@@ -257,10 +265,10 @@ def make_controller(
     T = int(horizon or m.horizon)
     K = int(samples or m.samples)
     sigma = m.noise * torch.eye(nu, dtype=dtype)
-    fall = fall_limits(spec, sim.joint_names)
+    fall = fall_limits(spec, state_names)
     mppi = MPPI(
         plan,
-        running_cost(reward, speed_limits(spec, sim.joint_names), fall),
+        running_cost(reward, speed_limits(spec, state_names), fall),
         len(state_names),
         noise_sigma=sigma,
         num_samples=K,

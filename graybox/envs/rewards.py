@@ -9,7 +9,9 @@ Signals a term may name:
 - ``q:<joint>``, ``v:<joint>``: a coordinate of the state ``x = [q; v]``;
 - ``xy_distance_sq:<frame>``: squared distance [m²] in the horizontal plane between a frame
   and the target ``reward.target = [x, y]`` [m] (the Reacher's fingertip), for a frame on a
-  planar chain of z-axis revolute joints (:class:`PlanarChain`).
+  planar chain of z-axis revolute joints (:class:`PlanarChain`);
+- ``base_up``: for a floating base, the vertical component of the base's z axis,
+  ``1 - 2 (qx² + qy²)`` from its quaternion (1 level, 0 on its side, -1 upside down).
 
 Every reward exists twice, with the same signals: numpy for the environments
 (:meth:`Reward.__call__`) and torch, batched, for the MPPI running cost (:meth:`Reward.torch`).
@@ -29,6 +31,7 @@ from graybox.errors import GrayboxError, SpecError
 from graybox.spec.schema import SystemSpec
 
 XY_DISTANCE = "xy_distance_sq:"
+BASE_UP = "base_up"
 
 
 def tolerance(s: np.ndarray, bounds: tuple[float, float], margin: float) -> np.ndarray:
@@ -130,7 +133,7 @@ class Reward:
         self, spec: SystemSpec, state_names: tuple[str, ...], model: pin.Model | None = None
     ):
         self.terms = spec.reward.terms
-        self.nq = len(state_names) // 2
+        self.nq = sum(n.startswith("q:") for n in state_names)
         self.target = None
         signals: list[Callable] = []
         for i, term in enumerate(self.terms):
@@ -148,12 +151,16 @@ class Reward:
                 self.target = tuple(float(t) for t in target)
                 frame = term.signal[len(XY_DISTANCE) :]
                 signals.append(self._distance_signal(PlanarChain(model, frame)))
+            elif term.signal == BASE_UP and "q:root_joint:qx" in state_names:
+                k = state_names.index("q:root_joint:qx")
+                signals.append(lambda x, xp, k=k: 1.0 - 2.0 * (x[..., k] ** 2 + x[..., k + 1] ** 2))
             else:
                 raise SpecError(
                     spec.path,
                     f"reward.terms[{i}].signal",
                     f"unknown signal {term.signal!r}; use one of "
-                    f"{', '.join(state_names)} or {XY_DISTANCE}<frame>",
+                    f"{', '.join(state_names)}, {XY_DISTANCE}<frame> or (a floating base) "
+                    f"{BASE_UP}",
                 )
         self._signals = tuple(signals)
 

@@ -9,13 +9,16 @@ Start states: the spec's ``[env] start`` joint positions (0 for the others), at 
 uniform noise of ``±[env] init_noise`` on every coordinate (positions [rad or m] and
 velocities), drawn with the env's ``np_random``; for a ground-placed system
 (``sampling.placement = "ground"``) the height joint is then solved so that the lowest contact
-point (frame minus its collision sphere) touches the floor.
+point (frame minus its collision sphere) touches the floor. A floating base
+(``root_joint = "free_flyer"``) starts level (the identity quaternion plus the noise,
+renormalized) and its height ``q:root_joint:z`` is solved the same way.
 
 Termination: a non-finite state, a velocity beyond ten times its sampling range (a blown-up
 simulation, as in ``graybox.data.collect``'s rollouts), or, for systems with
 ``sampling.min_base_height``, the base height below it (fallen: only the contact frames collide,
 so a fallen body would sink through the floor), and for those with ``reward.max_base_pitch``
-the pitch beyond it (:meth:`SystemEnv.fallen`). Truncation: after ``max_episode_steps``
+the pitch beyond it, for a floating base the tilt of its z axis from the vertical
+(:meth:`SystemEnv.fallen`). Truncation: after ``max_episode_steps``
 (``[env] episode_steps`` by default).
 """
 
@@ -30,30 +33,53 @@ from graybox.envs.rewards import Reward
 from graybox.errors import GrayboxError, SpecError
 from graybox.robot import Robot
 from graybox.sim import Simulator
+from graybox.sim.floating import ROOT
 from graybox.spec import SystemSpec, resolve_spec
 
 Limit = tuple[int, float] | None
 
 
-def velocity_span(spec: SystemSpec, joint_names) -> np.ndarray:
-    """Return the largest |v| of each joint's sampling velocity range (0 where it has none)."""
+def coordinate_joint(name: str) -> str:
+    """Return the joint of a state name: ``q:<joint>`` or ``q:root_joint:<coordinate>``."""
+    return name.split(":")[1]
+
+
+def velocity_span(spec: SystemSpec, state_names) -> np.ndarray:
+    """Return the largest |v| of each velocity coordinate's sampling range (0 where its joint
+    has none); a floating base's six share the ``root_joint`` range."""
+    names = [n for n in state_names if n.startswith("v:")]
     return np.array(
-        [max(map(abs, spec.sampling.v.get(j, (0.0, 0.0)))) for j in joint_names], dtype=float
+        [max(map(abs, spec.sampling.v.get(coordinate_joint(n), (0.0, 0.0)))) for n in names],
+        dtype=float,
     )
 
 
-def fall_limits(spec: SystemSpec, joint_names) -> tuple[Limit, Limit]:
-    """Return the fallen-state limits: ((height index, min height) or None, (pitch index,
-    max |pitch|) or None), indices into the state ``x = [q; v]``."""
-    s, names = spec.sampling, list(joint_names)
+def fall_limits(spec: SystemSpec, state_names) -> tuple[Limit, Limit, Limit]:
+    """Return the fallen-state limits, each (index into the state ``x = [q; v]``, value) or
+    None: (height index, min height), (pitch joint index, max |pitch|) and, for a floating
+    base, (index of its quaternion's ``qx``, max tilt [rad] of its z axis from the vertical);
+    a floating base's height is its ``z``."""
+    s, names = spec.sampling, list(state_names)
+    floating = f"q:{ROOT}:z" in names
+    height_name = f"q:{ROOT}:z" if floating else f"q:{s.height_joint}"
     height = (
-        (names.index(s.height_joint), s.min_base_height)
-        if s.placement == "ground" and s.height_joint in names and s.min_base_height is not None
+        (names.index(height_name), s.min_base_height)
+        if (floating or s.placement == "ground")
+        and height_name in names
+        and s.min_base_height is not None
         else None
     )
     p = spec.reward.max_base_pitch
-    pitch = (names.index(s.pitch_joint), p) if p is not None and s.pitch_joint in names else None
-    return height, pitch
+    pitch_name = f"q:{s.pitch_joint}"
+    pitch = (names.index(pitch_name), p) if p is not None and pitch_name in names else None
+    tilted = (names.index(f"q:{ROOT}:qx"), p) if p is not None and floating else None
+    return height, pitch, tilted
+
+
+def tilt(quat_xyzw: np.ndarray) -> float:
+    """Return the angle [rad] between a base's z axis and the vertical."""
+    x, y = quat_xyzw[0], quat_xyzw[1]
+    return float(np.arccos(np.clip(1.0 - 2.0 * (x * x + y * y), -1.0, 1.0)))
 
 
 class SystemEnv(gym.Env):
@@ -79,13 +105,9 @@ class SystemEnv(gym.Env):
         if render_mode is not None:
             raise GrayboxError(f"render_mode {render_mode!r} is not supported")
         self.system = resolve_spec(spec)
-        if self.system.root_joint is not None:
-            raise GrayboxError(
-                f"{self.system.name}: graybox's environments start and place planar robots only; "
-                "a floating-base spec has no MBRL task yet"
-            )
         env = self.system.env
         self.sim = Simulator(self.system)
+        names = self.sim.state_names
         self.reward_fn = Reward(
             self.system,
             self.sim.state_names,
@@ -99,13 +121,12 @@ class SystemEnv(gym.Env):
         self.observation_space = gym.spaces.Box(-big, big, (self.sim.nx,), np.float64)
         s = self.system.sampling
         joints = self.sim.joint_names
-        self._v_bound = 10.0 * velocity_span(self.system, joints) + 1e-9
-        self._height = (
-            joints.index(s.height_joint)
-            if s.placement == "ground" and s.height_joint in joints
-            else None
-        )
-        self._fall = fall_limits(self.system, joints)
+        self._v_bound = 10.0 * velocity_span(self.system, names) + 1e-9
+        self._quat = names.index(f"q:{ROOT}:qx") if self.sim.floating else None
+        height = f"q:{ROOT}:z" if self.sim.floating else f"q:{s.height_joint}"
+        placed = self.sim.floating or s.placement == "ground"
+        self._height = names.index(height) if placed and height in names else None
+        self._fall = fall_limits(self.system, names)
         m = self.sim.model
         self._radius = np.array(
             [
@@ -116,14 +137,17 @@ class SystemEnv(gym.Env):
             ]
         )
         self._start = np.zeros(self.sim.nx)
+        if self._quat is not None:
+            self._start[self._quat + 3] = 1.0  # level: the identity quaternion (x, y, z, w)
         for joint, value in env.start.items():
-            if joint not in joints:
+            if f"q:{joint}" not in names:
+                movable = [j for j in joints if f"q:{j}" in names]
                 raise SpecError(
                     self.system.path,
                     f"env.start.{joint}",
-                    f"not a joint of the URDF (joints: {', '.join(joints)})",
+                    f"not a one-coordinate joint of the URDF (joints: {', '.join(movable)})",
                 )
-            self._start[joints.index(joint)] = value
+            self._start[names.index(f"q:{joint}")] = value
         self._steps = 0
 
     def contact_clearance(self, q: np.ndarray) -> float:
@@ -140,6 +164,9 @@ class SystemEnv(gym.Env):
         return self._place(self._start.copy())
 
     def _place(self, x: np.ndarray) -> np.ndarray:
+        if self._quat is not None:
+            k = self._quat
+            x[k : k + 4] /= np.linalg.norm(x[k : k + 4])
         if self._height is not None:
             q = x[: self.sim.nq].copy()
             q[self._height] = 0.0
@@ -148,10 +175,11 @@ class SystemEnv(gym.Env):
 
     def fallen(self, x: np.ndarray) -> bool:
         """Return whether the state x is a fallen one (base too low or pitched too far)."""
-        height, pitch = self._fall
+        height, pitch, tilted = self._fall
         return bool(
             (height is not None and x[height[0]] < height[1])
             or (pitch is not None and abs(x[pitch[0]]) > pitch[1])
+            or (tilted is not None and tilt(x[tilted[0] : tilted[0] + 4]) > tilted[1])
         )
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):

@@ -67,10 +67,11 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
     sampling = _sampling(root.table("sampling", required=True), actuators)
     reward_table = root.table("reward", required=True)
     reward = _reward(reward_table)
-    if reward.max_base_pitch is not None and sampling.placement != "ground":
+    if reward.max_base_pitch is not None and sampling.placement not in ("ground", "floating"):
         reward_table.fail(
             "max_base_pitch",
-            'needs sampling.placement = "ground" (its pitch_joint is the base\'s pitch)',
+            'needs sampling.placement = "ground" (its pitch_joint is the base\'s pitch) '
+            'or "floating" (the tilt of the base\'s z axis)',
         )
     root_joint = _root_joint(root)
     if (sampling.placement == "floating") != (root_joint == "free_flyer"):
@@ -312,6 +313,7 @@ def _study(t: Table) -> StudySpec:
         gating_levels=t.get(
             "gating_levels", T.list_(T.nonneg), "an array of numbers >= 0", d.gating_levels
         ),
+        mbrl=t.get("mbrl", T.bool_, "true or false", d.mbrl),
     )
     t.done()
     return spec

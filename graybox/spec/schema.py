@@ -226,6 +226,10 @@ class StudySpec:
     phase plane of a one-dof system (the paper's cart figure); ``gating = "effects"`` fits
     NMOE with the simulated joint damping and friction scaled by ``gating_levels`` (the
     paper's reacher figure); None takes no part.
+
+    ``mbrl = false`` leaves a system with a task out of ``graybox bench mbrl``'s default systems
+    (``--systems`` still takes it): solo12's standing task, which MPPI on the truth does not
+    solve.
     """
 
     episodes: int = 6
@@ -239,6 +243,7 @@ class StudySpec:
     rollout_horizon: int = 1
     gating: str | None = None
     gating_levels: tuple[float, ...] = (0.0, 1.0, 10.0, 30.0)
+    mbrl: bool = True
 
 
 @dataclass(frozen=True)
@@ -273,8 +278,9 @@ class RewardSpec:
     """The reward: the product of its terms; ``target`` holds task constants.
 
     ``max_base_pitch`` [rad]: the episode ends as fallen when the base's pitch joint
-    (``sampling.pitch_joint``) leaves ±this (gym's Hopper: 0.2), as it does below
-    ``sampling.min_base_height``; None: no pitch limit.
+    (``sampling.pitch_joint``) leaves ±this (gym's Hopper: 0.2), or a floating base's z axis
+    tilts from the vertical by more than this, as it does below ``sampling.min_base_height``;
+    None: no pitch limit.
     """
 
     terms: tuple[RewardTermSpec, ...]
