@@ -238,6 +238,27 @@ def test_regenerate_draws_every_figure_from_the_demo_csvs(tmp_path):
     assert len(notes) == 3 and all("skipped" in n for n in notes)
 
 
+def test_regenerate_draws_the_second_configurations_beside_the_first(tmp_path):
+    """gating_paper/ and mbrl_paper_kt/ are drawn too; into one folder with their names."""
+    import shutil
+
+    results = tmp_path / "results"
+    for src, dst in [("gating", "gating"), ("gating", "gating_paper"), ("mbrl", "mbrl_paper_kt")]:
+        shutil.copytree(DEMO / src, results / dst)
+    done = regenerate(results, tmp_path / "out")
+    names = sorted(p.name for p in done.values() if p)
+    assert names == [
+        "gating_cart_elastic_wall.png",
+        "gating_paper-gating_cart_elastic_wall.png",
+        "gating_paper-gating_reacher.png",
+        "gating_reacher.png",
+        "mbrl_paper_kt-mbrl.png",
+    ]
+    in_place = regenerate(results)
+    assert in_place["mbrl_paper_kt/mbrl.png"] == results / "mbrl_paper_kt" / "mbrl.png"
+    assert (results / "gating_paper" / "gating_reacher.png").is_file()
+
+
 def test_a_legacy_csv_without_spec_hash_is_read_and_upgraded(tmp_path):
     """A results CSV of an older graybox (no spec_hash column) reads with spec_hash None, and
     the next append rewrites it with the column."""

@@ -2,8 +2,10 @@
 
 Layout: ``<results>/data_efficiency/results.csv`` (and ``data_efficiency_paper/``, the
 paper's white box), ``<results>/gating/`` (the phase studies'
-``gating_<system>_trajectories.csv`` and the effects study's ``gating_effects.csv``),
-``<results>/mbrl/results.csv``; a missing CSV is skipped with a note.
+``gating_<system>_trajectories.csv`` and the effects study's ``gating_effects.csv``; and
+``gating_paper/``), ``<results>/mbrl/results.csv`` (and ``mbrl_paper_kt/``, the paper's K and
+T); a missing CSV is skipped with a note. Written to one ``out_dir``, the figures of the
+second folder of each pair are prefixed with its name.
 """
 
 from __future__ import annotations
@@ -16,12 +18,14 @@ from graybox.bench.results import ResultsStore
 
 # graybox's default white boxes, and the paper's configuration (``--whitebox paper``)
 DATA_EFFICIENCY = ("data_efficiency", "data_efficiency_paper")
+GATING = ("gating", "gating_paper")
+MBRL = ("mbrl", "mbrl_paper_kt")  # the study's reduced K, T; the paper's K, T
 
 
 def regenerate(
     results_dir: Path, out_dir: Path | None = None, log: Callable[[str], None] = lambda s: None
 ) -> dict[str, Path | None]:
-    """Redraw every figure from the CSVs under ``results_dir``; return {png name: path}.
+    """Redraw every figure from the CSVs under ``results_dir``; return {"folder/png": path}.
 
     Args:
         out_dir: where the PNGs go (None: next to their CSVs).
@@ -30,28 +34,38 @@ def regenerate(
     results_dir = Path(results_dir)
 
     def target(folder: str, name: str) -> Path:
-        base = Path(out_dir) if out_dir is not None else results_dir / folder
-        return base / name
+        if out_dir is None:
+            return results_dir / folder / name
+        primary = folder in (DATA_EFFICIENCY[0], GATING[0], MBRL[0]) or name.startswith(folder)
+        return Path(out_dir) / (name if primary else f"{folder}-{name}")
 
     done: dict[str, Path | None] = {}
     for folder in DATA_EFFICIENCY:
-        done[f"{folder}.png"] = figures.data_efficiency(
+        done[f"{folder}/{folder}.png"] = figures.data_efficiency(
             results_dir / folder / "results.csv", target(folder, f"{folder}.png")
         )
-    gating = results_dir / "gating"
+    for folder in GATING:
+        figs = _gating(results_dir / folder, lambda name, f=folder: target(f, name))
+        done.update({f"{folder}/{name}": path for name, path in figs.items()})
+    for folder in MBRL:
+        csv = results_dir / folder / "results.csv"
+        if folder == MBRL[0] or csv.is_file():
+            done[f"{folder}/mbrl.png"] = mbrl_figure.figure(csv, target(folder, "mbrl.png"))
+    for name, path in done.items():
+        log(f"{name}: {path}" if path else f"{name}: skipped (no rows under {results_dir})")
+    return done
+
+
+def _gating(gating: Path, target: Callable[[str], Path]) -> dict[str, Path | None]:
+    done: dict[str, Path | None] = {}
     for traj in sorted(gating.glob("gating_*_trajectories.csv")):
         system = traj.name[len("gating_") : -len("_trajectories.csv")]
         names = figures.phase_files(system)
-        done[names["png"]] = figures.gating_phase(
-            gating / names["phase"], traj, target("gating", names["png"]), system
-        )
+        png = target(names["png"])
+        done[names["png"]] = figures.gating_phase(gating / names["phase"], traj, png, system)
     effects = gating / figures.EFFECTS_CSV
     if effects.is_file():
         for system in sorted({r["system"] for r in ResultsStore(effects).rows}):
-            png = f"gating_{system}.png"
-            done[png] = figures.gating_effects(effects, target("gating", png), system)
-    mbrl = results_dir / "mbrl" / "results.csv"
-    done["mbrl.png"] = mbrl_figure.figure(mbrl, target("mbrl", "mbrl.png"))
-    for name, path in done.items():
-        log(f"{name}: {path}" if path else f"{name}: skipped (no rows under {results_dir})")
+            name = f"gating_{system}.png"
+            done[name] = figures.gating_effects(effects, target(name), system)
     return done
