@@ -93,8 +93,13 @@ def data_efficiency(
         return None
     systems = system_order({r["system"] for r in rows})
     plt = pyplot()
-    fig, axes = plt.subplots(1, len(systems), figsize=(4.2 * len(systems), 3.6), squeeze=False)
-    for ax, system in zip(axes[0], systems):
+    cols = min(len(systems), 3)
+    rows_n = -(-len(systems) // cols)
+    fig, grid = plt.subplots(rows_n, cols, figsize=(4.2 * cols, 3.6 * rows_n), squeeze=False)
+    axes = grid.ravel()
+    for ax in axes[len(systems) :]:
+        ax.set_visible(False)
+    for ax, system in zip(axes, systems):
         mine = [r for r in rows if r["system"] == system]
         for model in model_order({r["model"] for r in mine}):
             label, color = model_style(model)
@@ -113,12 +118,23 @@ def data_efficiency(
         ax.set(xscale="log", yscale="log", title=system, xlabel="training samples")
         ax.set_xscale("log", base=2)
         ax.grid(True, which="both", alpha=0.3)
-    axes[0][0].set_ylabel("test RMSE (next state)")
-    axes[0][-1].legend(fontsize=8)
+    for row in grid:
+        row[0].set_ylabel("test RMSE (next state)")
+    legend_of_every_model(axes[: len(systems)])
     seeds = len({r["seed"] for r in rows})
     fig.suptitle(f"median and interquartile range over {seeds} seed(s)", fontsize=9)
     fig.tight_layout()
     return save(fig, plt, png)
+
+
+def legend_of_every_model(axes) -> None:
+    """Put one legend on the last panel listing every model drawn on any panel (a model that
+    only some systems have, such as LS, is still named)."""
+    handles: dict[str, object] = {}
+    for ax in axes:
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            handles.setdefault(label, handle)
+    axes[-1].legend(list(handles.values()), list(handles), fontsize=8)
 
 
 def gating_phase(
