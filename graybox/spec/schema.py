@@ -228,7 +228,7 @@ class StudySpec:
     paper's reacher figure); None takes no part.
 
     ``mbrl = false`` leaves a system with a task out of ``graybox bench mbrl``'s default systems
-    (``--systems`` still takes it), e.g. a task that MPPI on the truth does not solve.
+    (``--systems`` still takes it), e.g. one whose study would take too long.
     """
 
     episodes: int = 6
