@@ -4,8 +4,8 @@ Layout: ``<results>/data_efficiency/results.csv`` (and ``data_efficiency_paper/`
 paper's white box), ``<results>/gating/`` (the phase studies'
 ``gating_<system>_trajectories.csv`` and the effects study's ``gating_effects.csv``; and
 ``gating_paper/``), ``<results>/mbrl/results.csv`` (and ``mbrl_paper_kt/``, the paper's K and
-T, and ``mbrl_solo12/``); a missing CSV is skipped with a note. Written to one ``out_dir``, the figures of the
-folders after the first of each group are prefixed with the folder's name.
+T, and ``mbrl_solo12/``); a missing CSV is skipped with a note. Written to one ``out_dir``,
+the figures of the folders after the first of each group are prefixed with the folder's name.
 """
 
 from __future__ import annotations
