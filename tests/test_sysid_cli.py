@@ -375,6 +375,39 @@ def test_identified_urdf_scales_fused_body_mass(tmp_path):
     assert model.inertias[foot].mass == pytest.approx(doubled[params.names.index("mass:foot")])
 
 
+def test_identified_urdf_keeps_mesh_references_portable(tmp_path):
+    """Mesh references: package:// URIs as the source wrote them (not this machine's paths),
+    relative paths re-based so that they still name the source's meshes from the new folder."""
+    import re
+
+    from graybox.robot import Robot
+    from graybox.robot.sources import resolve
+    from graybox.sysid.files import write_identified_urdf
+
+    ur5, _ = resolve("ur5")
+    params = Robot.from_urdf("ur5").parameters(masses=True)
+    write_identified_urdf(str(ur5), tmp_path / "ur5.urdf", params, params.nominal)
+    meshes = r'<mesh filename="([^"]*)"'
+    written = re.findall(meshes, (tmp_path / "ur5.urdf").read_text())
+    assert written and set(written) <= set(re.findall(meshes, ur5.read_text()))
+    assert all(f.startswith("package://example-robot-data/") for f in written)
+
+    src_dir, out_dir = tmp_path / "robot" / "urdf", tmp_path / "runs" / "a"
+    (src_dir / "meshes").mkdir(parents=True)
+    out_dir.mkdir(parents=True)
+    (src_dir / "meshes" / "foot.stl").write_text("solid foot\nendsolid foot\n")
+    hopper = (REPO / "urdf" / "hopper.urdf").read_text()
+    link = '<link name="toe">'
+    assert link in hopper
+    mesh = '<visual><geometry><mesh filename="meshes/foot.stl"/></geometry></visual>'
+    (src_dir / "hopper.urdf").write_text(hopper.replace(link, link + mesh, 1))
+    params = Robot.from_urdf(src_dir / "hopper.urdf").parameters(masses=True)
+    write_identified_urdf(str(src_dir / "hopper.urdf"), out_dir / "id.urdf", params, params.nominal)
+    (ref,) = re.findall(r'filename="([^"]*)"', (out_dir / "id.urdf").read_text())
+    assert not Path(ref).is_absolute()
+    assert (out_dir / ref).resolve() == (src_dir / "meshes" / "foot.stl").resolve()
+
+
 def test_resume_continues_an_interrupted_run(tmp_path, monkeypatch):
     """--resume reuses the run's data and continues a fit from its last checkpoint."""
     import graybox.fit as fitting

@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 from pathlib import Path
 
 import numpy as np
@@ -61,12 +62,17 @@ def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> 
     scales the origins of the joints leaving them (moving and fixed), their inertial origins,
     and their inertia tensors by s^2: the same maps as the white box
     (graybox.robot.parameters).
+
+    Mesh references keep the source's meaning without naming this machine: URIs
+    (``package://...``) and absolute paths as written, relative paths re-based from the
+    source's folder to ``dst``'s (yourdfpy's default handler would write absolute paths).
     """
     import yourdfpy
 
     try:
         urdf = yourdfpy.URDF.load(
             src,
+            filename_handler=_mesh_reference(Path(src).parent, Path(dst).parent),
             load_meshes=False,
             build_scene_graph=False,
             build_collision_scene_graph=False,
@@ -102,6 +108,17 @@ def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> 
         urdf.write_xml(), xml_declaration=True, pretty_print=True, encoding="UTF-8"
     )
     atomic_write(dst, lambda fh: fh.write(xml))
+
+
+def _mesh_reference(src_dir: Path, dst_dir: Path):
+    """Return yourdfpy's filename handler for :func:`write_identified_urdf`'s mesh paths."""
+
+    def handle(filename: str) -> str:
+        if "://" in filename or Path(filename).is_absolute():
+            return filename
+        return os.path.relpath(Path(src_dir).resolve() / filename, Path(dst_dir).resolve())
+
+    return handle
 
 
 def _fused_links(robot, link: str) -> set[str]:

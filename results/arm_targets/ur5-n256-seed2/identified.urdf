@@ -8,12 +8,12 @@
     </inertial>
     <visual>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/visual/base.dae"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/visual/base.dae"/>
       </geometry>
     </visual>
     <collision>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/collision/base.stl"/>
       </geometry>
     </collision>
   </link>
@@ -25,12 +25,12 @@
     </inertial>
     <visual>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/visual/shoulder.dae"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/visual/shoulder.dae"/>
       </geometry>
     </visual>
     <collision>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/collision/shoulder.stl"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/collision/shoulder.stl"/>
       </geometry>
     </collision>
   </link>
@@ -42,12 +42,12 @@
     </inertial>
     <visual>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/visual/upperarm.dae"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/visual/upperarm.dae"/>
       </geometry>
     </visual>
     <collision>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/collision/upperarm.stl"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/collision/upperarm.stl"/>
       </geometry>
     </collision>
   </link>
@@ -59,12 +59,12 @@
     </inertial>
     <visual>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/visual/forearm.dae"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/visual/forearm.dae"/>
       </geometry>
     </visual>
     <collision>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/collision/forearm.stl"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/collision/forearm.stl"/>
       </geometry>
     </collision>
   </link>
@@ -76,12 +76,12 @@
     </inertial>
     <visual>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/visual/wrist1.dae"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/visual/wrist1.dae"/>
       </geometry>
     </visual>
     <collision>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/collision/wrist1.stl"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/collision/wrist1.stl"/>
       </geometry>
     </collision>
   </link>
@@ -93,12 +93,12 @@
     </inertial>
     <visual>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/visual/wrist2.dae"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/visual/wrist2.dae"/>
       </geometry>
     </visual>
     <collision>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/collision/wrist2.stl"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/collision/wrist2.stl"/>
       </geometry>
     </collision>
   </link>
@@ -110,12 +110,12 @@
     </inertial>
     <visual>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/visual/wrist3.dae"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/visual/wrist3.dae"/>
       </geometry>
     </visual>
     <collision>
       <geometry>
-        <mesh filename="/work/main/.venv/lib/python3.11/site-packages/cmeel.prefix/share/example-robot-data/robots/ur_description/meshes/ur5/collision/wrist3.stl"/>
+        <mesh filename="package://example-robot-data/robots/ur_description/meshes/ur5/collision/wrist3.stl"/>
       </geometry>
     </collision>
   </link>
