@@ -29,10 +29,10 @@ demo: venv
 
 lint: venv
 	$(VENV)/bin/ruff check graybox tests benchmarks notebooks
-	$(VENV)/bin/ruff format --check graybox tests benchmarks notebooks
+	$(VENV)/bin/ruff format --check graybox tests benchmarks notebooks README.md docs
 
 format: venv
-	$(VENV)/bin/ruff format graybox tests benchmarks notebooks
+	$(VENV)/bin/ruff format graybox tests benchmarks notebooks README.md docs
 
 # A non-editable install in a fresh virtual environment outside the checkout: the wheel must
 # carry the extension's sources, the bundled specs and URDFs (CI runs this).
