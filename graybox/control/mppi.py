@@ -34,7 +34,7 @@ from graybox.errors import GrayboxError
 from graybox.nn.expert import Expert
 from graybox.robot import Robot
 from graybox.sim import Simulator
-from graybox.sim.floating import from_mujoco, to_mujoco
+from graybox.sim.floating import base_up, from_mujoco, to_mujoco
 from graybox.spec.schema import SystemSpec
 
 Dynamics = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
@@ -200,9 +200,7 @@ def running_cost(
         if pitch is not None:
             c.add_(x[..., pitch[0]].abs() > pitch[1], alpha=FALL_COST)
         if tilted is not None:
-            k = tilted[0]
-            up = 1.0 - 2.0 * (x[..., k].square() + x[..., k + 1].square())
-            c.add_(up < up_min, alpha=FALL_COST)
+            c.add_(base_up(x, tilted[0]) < up_min, alpha=FALL_COST)
         if nv:
             key = (x.dtype, x.device)
             if key not in cache:

@@ -28,6 +28,7 @@ import pinocchio as pin
 import torch
 
 from graybox.errors import GrayboxError, SpecError
+from graybox.sim.floating import ROOT, base_up
 from graybox.spec.schema import SystemSpec
 
 XY_DISTANCE = "xy_distance_sq:"
@@ -151,9 +152,9 @@ class Reward:
                 self.target = tuple(float(t) for t in target)
                 frame = term.signal[len(XY_DISTANCE) :]
                 signals.append(self._distance_signal(PlanarChain(model, frame)))
-            elif term.signal == BASE_UP and "q:root_joint:qx" in state_names:
-                k = state_names.index("q:root_joint:qx")
-                signals.append(lambda x, xp, k=k: 1.0 - 2.0 * (x[..., k] ** 2 + x[..., k + 1] ** 2))
+            elif term.signal == BASE_UP and f"q:{ROOT}:qx" in state_names:
+                k = state_names.index(f"q:{ROOT}:qx")
+                signals.append(lambda x, xp, k=k: base_up(x, k))
             else:
                 raise SpecError(
                     spec.path,

@@ -33,7 +33,7 @@ from graybox.envs.rewards import Reward
 from graybox.errors import GrayboxError, SpecError
 from graybox.robot import Robot
 from graybox.sim import Simulator
-from graybox.sim.floating import ROOT
+from graybox.sim.floating import ROOT, base_up
 from graybox.spec import SystemSpec, resolve_spec
 
 Limit = tuple[int, float] | None
@@ -74,12 +74,6 @@ def fall_limits(spec: SystemSpec, state_names) -> tuple[Limit, Limit, Limit]:
     pitch = (names.index(pitch_name), p) if p is not None and pitch_name in names else None
     tilted = (names.index(f"q:{ROOT}:qx"), p) if p is not None and floating else None
     return height, pitch, tilted
-
-
-def tilt(quat_xyzw: np.ndarray) -> float:
-    """Return the angle [rad] between a base's z axis and the vertical."""
-    x, y = quat_xyzw[0], quat_xyzw[1]
-    return float(np.arccos(np.clip(1.0 - 2.0 * (x * x + y * y), -1.0, 1.0)))
 
 
 class SystemEnv(gym.Env):
@@ -179,7 +173,7 @@ class SystemEnv(gym.Env):
         return bool(
             (height is not None and x[height[0]] < height[1])
             or (pitch is not None and abs(x[pitch[0]]) > pitch[1])
-            or (tilted is not None and tilt(x[tilted[0] : tilted[0] + 4]) > tilted[1])
+            or (tilted is not None and base_up(x, tilted[0]) < np.cos(tilted[1]))
         )
 
     def reset(self, *, seed: int | None = None, options: dict | None = None):

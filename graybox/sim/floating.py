@@ -25,6 +25,14 @@ Q_NAMES = ("x", "y", "z", "qx", "qy", "qz", "qw")
 V_NAMES = ("vx", "vy", "vz", "wx", "wy", "wz")
 
 
+def base_up(x, k: int = 3):
+    """Return the vertical component of a floating base's z axis, ``1 - 2 (qx² + qy²)``, from
+    states ``x`` (..., n) whose quaternion (x, y, z, w) starts at index ``k`` (numpy or torch;
+    1 level, 0 on its side, -1 upside down)."""
+    qx, qy = x[..., k], x[..., k + 1]
+    return 1.0 - 2.0 * (qx * qx + qy * qy)
+
+
 def rotate(quat_xyzw: np.ndarray, vec: np.ndarray) -> np.ndarray:
     """Rotate ``vec`` (..., 3) by the unit quaternions ``quat_xyzw`` (..., 4)."""
     u, w = quat_xyzw[..., :3], quat_xyzw[..., 3:4]
