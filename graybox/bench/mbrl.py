@@ -61,14 +61,6 @@ def study_config(spec: SystemSpec, seed: int, **overrides) -> OnlineConfig:
         raise UsageError(
             f"cannot override {', '.join(unknown)}; overridable: {', '.join(OVERRIDABLE)}"
         )
-    low = {"refit_every": 0}
-    bad = {
-        k: v
-        for k, v in given.items()
-        if k != "initial_sampler" and not (isinstance(v, int) and v >= low.get(k, 1))
-    }
-    if bad:
-        raise UsageError(f"settings must be integers >= 1 (refit_every: >= 0), got {bad}")
     st = spec.study
     config = OnlineConfig(
         episodes=st.episodes,

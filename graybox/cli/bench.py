@@ -6,6 +6,7 @@ import argparse
 import sys
 
 from graybox.errors import UsageError
+from graybox.spec.schema import INITIAL_SAMPLERS
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -124,7 +125,7 @@ def _register_mbrl(studies) -> None:
         "rollout-horizon",
     ):
         small.add_argument(f"--{name}", type=int, default=None)
-    small.add_argument("--initial-sampler", choices=["uniform", "env"], default=None)
+    small.add_argument("--initial-sampler", choices=INITIAL_SAMPLERS, default=None)
     m.set_defaults(handler=run_mbrl)
 
 

@@ -5,6 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
+from graybox.spec.schema import INITIAL_SAMPLERS
+
 
 def register(subparsers) -> None:
     """Add the ``mbrl`` subcommand."""
@@ -43,7 +45,7 @@ def register(subparsers) -> None:
     learn = p.add_argument_group("learning options (default: the paper's loop)")
     learn.add_argument(
         "--initial-sampler",
-        choices=["uniform", "env"],
+        choices=INITIAL_SAMPLERS,
         default="uniform",
         help="initial data: uniform in the spec's ranges (the paper's) or random-input "
         "episodes from the task's start states",
@@ -87,11 +89,6 @@ def run(args: argparse.Namespace) -> int:
         value = getattr(args, name)
         if value is not None and value < 1:
             raise UsageError(f"--{name.replace('_', '-')} must be >= 1, got {value}")
-    if args.refit_every < 0 or args.rollout_horizon < 1:
-        raise UsageError(
-            f"--refit-every must be >= 0 and --rollout-horizon >= 1, got {args.refit_every}, "
-            f"{args.rollout_horizon}"
-        )
     spec = resolve_spec(args.spec)
     config = OnlineConfig(
         episodes=args.episodes,

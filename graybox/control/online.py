@@ -39,7 +39,7 @@ from graybox.envs.system_env import SystemEnv
 from graybox.errors import GrayboxError, UsageError
 from graybox.fit import default_fit_config, fit
 from graybox.nn import Normalizer
-from graybox.spec.schema import SystemSpec
+from graybox.spec.schema import INITIAL_SAMPLERS, SystemSpec
 
 TRUTH = "truth"
 COLUMNS = (
@@ -100,6 +100,20 @@ class OnlineConfig:
     initial_sampler: str = "uniform"
     refit_every: int = 0
     rollout_horizon: int = 1
+
+    def __post_init__(self):
+        """Refuse counts out of range and an unknown sampler, naming the field."""
+        counts = ("episodes", "initial_samples", "episode_steps", "horizon", "samples")
+        low = {"refit_every": 0}
+        for name in (*counts, "fit_steps", "refit_steps", "refit_every", "rollout_horizon"):
+            value, least = getattr(self, name), low.get(name, 1)
+            if value is not None and not (isinstance(value, int) and value >= least):
+                raise UsageError(f"{name} must be an integer >= {least}, got {value!r}")
+        if self.initial_sampler not in INITIAL_SAMPLERS:
+            raise UsageError(
+                f"initial_sampler: expected one of {', '.join(INITIAL_SAMPLERS)}, got "
+                f"{self.initial_sampler!r}"
+            )
 
 
 @dataclass
@@ -184,9 +198,6 @@ def _stop_if_interrupted(result) -> None:
         raise KeyboardInterrupt
 
 
-INITIAL_SAMPLERS = ("uniform", "env")
-
-
 def initial_data(spec: SystemSpec, config: OnlineConfig) -> Dataset:
     """Return the random-input dataset the first fit sees (``config.initial_sampler``)."""
     if config.initial_sampler == "env":
@@ -204,18 +215,6 @@ def check_run(spec: SystemSpec, kind: str, config: OnlineConfig) -> None:
     reason = K.get(kind).applies(spec) if kind != TRUTH else None
     if reason is not None:
         raise UsageError(f"{kind} cannot model {spec.name}: {reason}")
-    if config.episodes < 1 or config.initial_samples < 1:
-        raise UsageError("episodes and initial samples must be >= 1")
-    if config.initial_sampler not in INITIAL_SAMPLERS:
-        raise UsageError(
-            f"initial_sampler: expected one of {', '.join(INITIAL_SAMPLERS)}, got "
-            f"{config.initial_sampler!r}"
-        )
-    if config.refit_every < 0 or config.rollout_horizon < 1:
-        raise UsageError(
-            f"refit_every must be >= 0 and rollout_horizon >= 1, got {config.refit_every}, "
-            f"{config.rollout_horizon}"
-        )
     if not spec.reward.terms:
         raise GrayboxError(f"{spec.name}: the spec has no [reward] terms to control for")
 

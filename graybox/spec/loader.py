@@ -17,6 +17,7 @@ from typing import Any
 from graybox.errors import SpecError
 from graybox.spec import toml_table as T
 from graybox.spec.schema import (
+    INITIAL_SAMPLERS,
     ActuatorSpec,
     EffectsSpec,
     EnvSpec,
@@ -317,9 +318,6 @@ def _study(t: Table) -> StudySpec:
     )
     t.done()
     return spec
-
-
-INITIAL_SAMPLERS = ("uniform", "env")
 
 
 def _initial_sampler(t: Table, default: str) -> str:

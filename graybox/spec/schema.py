@@ -210,6 +210,9 @@ class EnvSpec:
     start: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
 
 
+INITIAL_SAMPLERS = ("uniform", "env")  # MBRL's random-input dataset (StudySpec, OnlineConfig)
+
+
 @dataclass(frozen=True)
 class StudySpec:
     """The system's settings in the benchmark studies (``graybox bench``).
