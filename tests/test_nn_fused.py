@@ -24,11 +24,16 @@ def hopper():
     return spec, data, Normalizer.fit(*D.tensors(data)[:3]), assemble(spec, "c", 0)
 
 
-def test_nmoe_planner_is_fused_and_equals_the_module(hopper):
+@pytest.mark.parametrize("blocks", [(), ((1, 3),)])
+def test_nmoe_planner_is_fused_and_equals_the_module(hopper, blocks):
     """An NMOE's planner() is a FusedNMOE whose (x, u) -> x_next equals the module's, for a
-    4-mode NMOE with non-trivial weights."""
+    4-mode NMOE with non-trivial weights; also with a unit-norm block in the state (as a
+    floating base's quaternion), which the module projects at every level."""
+    from graybox.nn.manifold import set_unit_blocks
+
     spec, data, normalizer, assembly = hopper
     model = assembly.build("nmoe", normalizer).eval()
+    set_unit_blocks(model, blocks)
     gen = torch.Generator().manual_seed(1)
     with torch.no_grad():  # move every gate off its prior so that all terms matter
         for p in model.parameters():

@@ -25,6 +25,7 @@ import torch
 from torch import nn
 
 from graybox.errors import GrayboxError
+from graybox.nn.manifold import Blocks, project_units
 
 
 @dataclass(frozen=True)
@@ -93,12 +94,16 @@ class FusedNMOE:
         modes: one complete FusionParts per mode (mlp, gate, white), sharing one normalizer.
         top: the top gate h (copied).
         nx, nu: state and input sizes.
+        blocks: the state's unit-norm blocks (a floating base's quaternion), projected where
+            the module projects them: each MLP's step, each mode's mixture and the sum.
 
     Raises:
         GrayboxError: the parts cannot be fused (use the model unfused).
     """
 
-    def __init__(self, modes: Sequence[FusionParts], top: nn.Module, nx: int, nu: int):
+    def __init__(
+        self, modes: Sequence[FusionParts], top: nn.Module, nx: int, nu: int, blocks: Blocks = ()
+    ):
         norm = modes[0].normalizer
         if any(m.normalizer is not norm or m.gate.normalizer is not norm for m in modes):
             raise GrayboxError("cannot fuse an NMOE whose experts use different normalizers")
@@ -115,13 +120,14 @@ class FusedNMOE:
         self.bank = bank if all(m.white.bank is bank for m in modes) else None
         self.top = copy.deepcopy(top)  # a snapshot, like the weights above
         self.n_modes = len(modes)
+        self.blocks = tuple(blocks)
 
     @torch.no_grad()
     def __call__(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return x_next (B, nx) for x (B, nx), u (B, nu)."""
         flat = self.normalizer.inputs(x, u)
         z = flat.unsqueeze(0).expand(self.n_modes, -1, -1)
-        black = self.normalizer.step_from_unit(x.unsqueeze(0), _apply(self.mlp, z))
+        black = self._unit(self.normalizer.step_from_unit(x.unsqueeze(0), _apply(self.mlp, z)))
         uu = u.to(x.dtype)
         if self.bank is not None:  # all modes in one op: (B, S, w) -> (S, B, w), S = M or 1
             out = (
@@ -138,7 +144,10 @@ class FusedNMOE:
             flat = torch.cat([flat, feats.to(flat.dtype)], -1)
         zg = flat.unsqueeze(0).expand(self.n_modes, -1, -1)
         g = torch.softmax(_apply(self.gates, zg), dim=-1)  # (M, B, 2): [black, white]
-        o = g[..., :1] * black + g[..., 1:] * white
+        o = self._unit(g[..., :1] * black + g[..., 1:] * white)
         h = torch.softmax(self.top.scores(flat), dim=-1)  # the top gate on the same inputs
         h = h.transpose(0, 1).unsqueeze(-1).to(o.dtype)  # (M, B, 1)
-        return (h * o).sum(0)
+        return self._unit((h * o).sum(0))
+
+    def _unit(self, x: torch.Tensor) -> torch.Tensor:
+        return project_units(x, self.blocks) if self.blocks else x

@@ -119,12 +119,9 @@ class CompetitiveMixture(Mixture):
         parts = [e.fusion_parts() for e in self.experts]
         if all(p is not None and p.complete for p in parts):
             try:
-                fused = FusedNMOE(parts, self.gate, self.nx, self.nu)
+                fused = FusedNMOE(parts, self.gate, self.nx, self.nu, self.unit_blocks)
             except GrayboxError:  # e.g. experts over different normalizers
                 return super().planner()
             self.eval()
-            if self.unit_blocks:
-                blocks = self.unit_blocks
-                return lambda x, u: project_units(fused(x, u), blocks)
             return fused
         return super().planner()
