@@ -172,3 +172,20 @@ def test_torch_backend_predicts_the_floating_base_as_the_c_backend():
     t = WhiteBox.build(spec, robot, "torch")
     x, u = torch.tensor(data.x), torch.tensor(data.u)
     assert torch.allclose(c.ops[0](x, u, c.theta0), t.ops[0](x, u, t.theta0), atol=1e-10)
+
+
+@pytest.mark.parametrize("kind", ["nmoe", "bb", "mwb"])
+def test_every_kind_and_expert_knows_the_quaternion_block(kind):
+    """Every model kind, and every expert inside it (white boxes too), carries the state's
+    unit blocks, so that its metrics align the quaternion's sign like every other kind's."""
+    from graybox.kinds import assemble
+    from graybox.nn import Normalizer
+
+    spec = spec_from_urdf(LEG, ("foot",), ("hip",), 0.01, root_joint="free_flyer")
+    assembly = assemble(spec, "c", 0)
+    data = white_box_data(spec, 16, 3)
+    model = assembly.build(kind, Normalizer.fit(*D.tensors(data)[:3]))
+    experts = [m for m in model.modules() if isinstance(m, Expert)]
+    assert experts and all(
+        m.unit_blocks == assembly.robot.unit_blocks == ((3, 4),) for m in experts
+    )

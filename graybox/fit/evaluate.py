@@ -142,8 +142,7 @@ def evaluate(
     dtype, device = model_dtype(model), model_device(model)
     x, u, x_next = x.to(device, dtype), u.to(device, dtype), x_next.to(device, dtype)
     labels = mode.to(device).long() if mode is not None else None
-    blocks = getattr(model, "unit_blocks", ())
-    err = align_signs(predict(model, x, u), x_next, blocks) - x_next  # q ~ -q
+    err = align_signs(predict(model, x, u), x_next, model.unit_blocks) - x_next  # q ~ -q
     scale = target_scale(model)
     unit = err / scale.to(err.dtype) if scale is not None else err
     per_mode, counts = {}, {}

@@ -42,6 +42,10 @@ class Expert(nn.Module, metaclass=abc.ABCMeta):
 
     nx: int
     nu: int
+    # the state's unit-norm blocks (start, length), e.g. a floating base's quaternion, set on
+    # every module by graybox.nn.manifold.set_unit_blocks: MLPs and mixtures project their
+    # outputs onto them, the metrics align the quaternions' signs on them
+    unit_blocks: tuple[tuple[int, int], ...] = ()
 
     @abc.abstractmethod
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:

@@ -20,7 +20,7 @@ from graybox.nn.expert import Dynamics, Expert
 from graybox.nn.fused import FusedNMOE, FusionParts
 from graybox.nn.gate import Gate
 from graybox.nn.losses import competitive_loss, gate_label_loss
-from graybox.nn.manifold import Blocks, project_units
+from graybox.nn.manifold import project_units
 
 
 class Mixture(Expert):
@@ -59,8 +59,6 @@ class Mixture(Expert):
         """Return (expert outputs (B, K, nx), responsibilities (B, K))."""
         self.check_inputs(x, u)
         return self.expert_outputs(x, u), self.responsibilities(x, u)
-
-    unit_blocks: Blocks = ()  # unit-norm blocks of the state, re-normalized after mixing
 
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return sum_k w_k f_k, shape (B, nx) (unit blocks projected back to unit norm)."""

@@ -10,7 +10,7 @@ from torch import nn
 from graybox.errors import ShapeError
 from graybox.nn.expert import Expert
 from graybox.nn.fused import FusionParts
-from graybox.nn.manifold import Blocks, project_units
+from graybox.nn.manifold import project_units
 from graybox.nn.normalizer import Normalizer
 
 
@@ -64,8 +64,6 @@ class MLPExpert(Expert):
         self.nx, self.nu = nx, nu
         self.normalizer = normalizer
         self.mlp = perceptron(nx + nu, nx, tuple(hidden), activation)
-
-    unit_blocks: Blocks = ()  # unit-norm blocks of the state, projected back after the step
 
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return x_next, shape (B, nx) (unit blocks, e.g. a quaternion, at unit norm)."""
