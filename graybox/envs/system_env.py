@@ -54,6 +54,16 @@ def velocity_span(spec: SystemSpec, state_names) -> np.ndarray:
     )
 
 
+def height_index(spec: SystemSpec, state_names) -> int | None:
+    """Return the index in ``x = [q; v]`` of a placed robot's base height: a floating base's
+    ``z``, a ground-placed one's height joint (None for others)."""
+    names = list(state_names)
+    if f"q:{ROOT}:z" in names:
+        return names.index(f"q:{ROOT}:z")
+    name = f"q:{spec.sampling.height_joint}"
+    return names.index(name) if spec.sampling.placement == "ground" and name in names else None
+
+
 def fall_limits(spec: SystemSpec, state_names) -> tuple[Limit, Limit, Limit]:
     """Return the fallen-state limits, each (index into the state ``x = [q; v]``, value) or
     None: (height index, min height), (pitch joint index, max |pitch|) and, for a floating
@@ -61,14 +71,8 @@ def fall_limits(spec: SystemSpec, state_names) -> tuple[Limit, Limit, Limit]:
     a floating base's height is its ``z``."""
     s, names = spec.sampling, list(state_names)
     floating = f"q:{ROOT}:z" in names
-    height_name = f"q:{ROOT}:z" if floating else f"q:{s.height_joint}"
-    height = (
-        (names.index(height_name), s.min_base_height)
-        if (floating or s.placement == "ground")
-        and height_name in names
-        and s.min_base_height is not None
-        else None
-    )
+    i = height_index(spec, names)
+    height = (i, s.min_base_height) if i is not None and s.min_base_height is not None else None
     p = spec.reward.max_base_pitch
     pitch_name = f"q:{s.pitch_joint}"
     pitch = (names.index(pitch_name), p) if p is not None and pitch_name in names else None
@@ -113,13 +117,10 @@ class SystemEnv(gym.Env):
         self.action_space = gym.spaces.Box(-self.u_limit, self.u_limit, dtype=np.float64)
         big = float(np.finfo(np.float32).max)
         self.observation_space = gym.spaces.Box(-big, big, (self.sim.nx,), np.float64)
-        s = self.system.sampling
         joints = self.sim.joint_names
         self._v_bound = 10.0 * velocity_span(self.system, names) + 1e-9
         self._quat = names.index(f"q:{ROOT}:qx") if self.sim.floating else None
-        height = f"q:{ROOT}:z" if self.sim.floating else f"q:{s.height_joint}"
-        placed = self.sim.floating or s.placement == "ground"
-        self._height = names.index(height) if placed and height in names else None
+        self._height = height_index(self.system, names)
         self._fall = fall_limits(self.system, names)
         m = self.sim.model
         self._radius = np.array(
