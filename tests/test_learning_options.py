@@ -215,3 +215,13 @@ def test_onpolicy_dataset_holds_consecutive_mppi_transitions_on_the_truth():
     assert len(data) == 10 and data.meta["sampler"] == "onpolicy"
     assert data.meta["mode_contacts"] == [list(m.contacts) for m in spec.modes]
     assert len(window_starts(torch.tensor(data.x), torch.tensor(data.x_next), 5)) == 2
+
+
+def test_the_mbrl_study_leaves_out_systems_marked_mbrl_false():
+    """bench mbrl's default systems have a reward and [study] mbrl = true: solo12's standing
+    task ([study] mbrl = false) is left out, the four paper systems are in."""
+    from graybox.bench.mbrl import mbrl_systems
+
+    systems = mbrl_systems()
+    assert "solo12" not in systems and load_spec(REPO / "models" / "solo12.toml").reward.terms
+    assert {"reacher", "cart_elastic_wall", "hopper", "half_cheetah"} <= set(systems)

@@ -31,7 +31,7 @@ from graybox.bench.summary import RunSummary
 from graybox.control.online import OnlineConfig, model_choices
 from graybox.control.run_folder import CSV, resume_state, run_online, write_csv
 from graybox.errors import UsageError
-from graybox.spec import SystemSpec, load_spec, spec_path
+from graybox.spec import SystemSpec, load_spec, spec_path, system_names
 
 OVERRIDABLE = (
     "episodes",
@@ -75,6 +75,13 @@ def study_config(spec: SystemSpec, seed: int, **overrides) -> OnlineConfig:
         rollout_horizon=st.rollout_horizon,
     )
     return dataclasses.replace(config, **given)
+
+
+def mbrl_systems() -> list[str]:
+    """Return the MBRL study's default systems: the bundled ones with a ``[reward]`` whose
+    ``[study] mbrl`` is true."""
+    specs = [load_spec(spec_path(s)) for s in system_names()]
+    return [s.name for s in specs if s.reward.terms and s.study.mbrl]
 
 
 def _applies(model: str, spec: SystemSpec) -> bool:

@@ -228,19 +228,16 @@ def run_gating(args: argparse.Namespace) -> int:
 
 
 def run_mbrl(args: argparse.Namespace) -> int:
-    from graybox.bench.mbrl import OVERRIDABLE, mbrl_study
+    from graybox.bench.mbrl import OVERRIDABLE, mbrl_study, mbrl_systems
 
     if args.seeds < 1:
         raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
     if args.workers is not None and args.workers < 1:
         raise UsageError(f"--workers must be >= 1, got {args.workers}")
     from graybox.kinds import default_kinds
-    from graybox.spec import load_spec, spec_path, system_names
 
     overrides = {k: getattr(args, k) for k in OVERRIDABLE}
-    specs = [load_spec(spec_path(s)) for s in system_names()]
-    tasks = [s.name for s in specs if s.reward.terms and s.study.mbrl]  # the MBRL study's
-    systems = _names(args.systems) if args.systems else tasks
+    systems = _names(args.systems) if args.systems else mbrl_systems()
     models = _names(args.models) if args.models else [*default_kinds(), "truth"]
     s = mbrl_study(
         args.out,
