@@ -17,14 +17,11 @@ _USER_NATIVE = cache_root() / "native"  # the user's extension builds (see tmp_c
 
 @cache
 def load_robot(source: str):
-    """Return a session-cached Robot for an example-robot-data name or a project URDF stem."""
+    """Return a session-cached Robot for an example-robot-data name or a project URDF stem
+    (graybox's own lookup: a name before a bundled file, so solo12 is the floating original)."""
     from graybox.robot import Robot
-    from graybox.robot.sources import EXAMPLE_ROBOTS
 
-    path = URDF / f"{source}.urdf"
-    if source in EXAMPLE_ROBOTS or not path.is_file():  # solo12: the floating original
-        return Robot.from_urdf(source)
-    return Robot.from_urdf(path)
+    return Robot.from_urdf(source)
 
 
 @pytest.fixture

@@ -26,7 +26,7 @@ def test_the_api_snippets_run():
         "collect(spec, 48, seed=0), collect(spec, 48, seed=1)",
     )
     small = small.replace("seed=0)\n", "seed=0, config=CONFIG, progress=False)\n", 1)
-    assert small != second
+    assert "collect(spec, 48, seed=0)" in small and "config=CONFIG" in small
     ns = {"CONFIG": FitConfig(epochs=2)}
     exec(small, ns)
     assert ns["result"].report.models["nmoe"].test_rmse > 0
@@ -42,7 +42,8 @@ def test_the_exit_code_table_is_the_clis():
 
 
 def test_the_module_table_names_existing_packages():
-    names = re.findall(r"^\| `(graybox(?:\.\w+)?)`", README, re.M)
-    assert len(names) >= 10
+    rows = re.findall(r"^\| `graybox\..*$", README, re.M)  # the module table's rows
+    names = [n for row in rows for n in re.findall(r"`(graybox(?:\.\w+)?)`", row.split("|")[1])]
+    assert len(names) >= 12
     for name in names:
         importlib.import_module(name)

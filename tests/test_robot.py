@@ -23,9 +23,7 @@ from graybox.symbolic.modes import check_mode, enumerate_modes
 def test_example_robot_data_names_load(name, nq, nv):
     """Each example-robot-data name loads with its natural root joint (the name, not the
     bundled urdf/solo12.urdf, which is a file and loads fixed unless told)."""
-    from graybox.robot import Robot
-
-    robot = Robot.from_urdf(name)
+    robot = load_robot(name)
     assert (robot.nq, robot.nv) == (nq, nv)
 
 
