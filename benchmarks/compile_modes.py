@@ -17,7 +17,8 @@ reused and peak memory is that process's and its compiler's):
   default above LOOP_THRESHOLD operations).
 
 Prints one row per configuration: operations, seconds (symbolic, C generation and compile),
-peak RSS of the build process and of the C compiler, and the ratio against ``paper``.
+peak RSS of the build process and of the C compiler, and the cold-build ratio against
+``paper-eager`` (the previous build).
 """
 
 from __future__ import annotations
@@ -25,7 +26,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -37,7 +37,7 @@ FEET = ("FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT")
 CHILD = r"""
 import json, resource, sys, time
 import graybox.symbolic.dynamics as dyn
-from graybox.kinds.white_box import WhiteBox, spec_robot
+from graybox.kinds.white_box import mode_steps, spec_parameters, spec_robot
 from graybox.nn.step_bank import combined_step
 from graybox.robot import Robot
 from graybox.spec.from_urdf import spec_from_urdf
@@ -52,7 +52,6 @@ spec = spec_from_urdf(robot_name, FEET, actuated, 0.01)
 if config.startswith("paper"):
     spec = with_whitebox(spec, "paper")
 robot = spec_robot(spec)
-from graybox.kinds.white_box import mode_steps, spec_parameters
 steps = mode_steps(spec, robot, spec_parameters(spec, robot))
 merged = combined_step(steps) if len(steps) > 1 else steps[0]
 t_sym = time.perf_counter() - t0
@@ -73,8 +72,8 @@ print(json.dumps({"config": config, "ops": len(ops), "sx_ops": count, "symbolic_
 def build(robot: str, config: str) -> dict:
     with tempfile.TemporaryDirectory() as cache:
         env = {**os.environ, "GRAYBOX_CACHE": cache}
-        # the extension is compiled once per pin/casadi version, not per robot: reuse it
-        shutil.copytree(cache_root() / "native", Path(cache) / "native")
+        # the extension is compiled once per pin/casadi version, not per robot: share it
+        (Path(cache) / "native").symlink_to(cache_root() / "native", target_is_directory=True)
         res = subprocess.run(
             [sys.executable, "-c", CHILD, robot, config], env=env, capture_output=True, text=True
         )
