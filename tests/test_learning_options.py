@@ -125,7 +125,7 @@ class CountingController:
     def act(self, x):
         return np.zeros(self.nu)
 
-    def set_dynamics(self, dynamics, fuse=True):
+    def set_dynamics(self, dynamics):
         self.set.append(dynamics)
 
 

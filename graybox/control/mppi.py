@@ -118,23 +118,22 @@ class Controller:
         u_limit: the planned inputs' limits [N·m or N], shape (nu,): ``input_scale`` times the
             actuator limits.
         seed: seed of the noise draws.
-        plan: the dynamics the MPPI instance was given (None: not replaceable).
+        plan: the dynamics the MPPI instance was given (replaceable: :meth:`set_dynamics`).
+        fuse: whether a model plans with its ``planner()`` (see :func:`make_controller`).
     """
 
     def __init__(
-        self, mppi: MPPI, u_limit: np.ndarray, *, seed: int, plan: PlanDynamics | None = None
+        self, mppi: MPPI, u_limit: np.ndarray, *, seed: int, plan: PlanDynamics, fuse: bool
     ):
         self.mppi = mppi
         self.u_limit = np.array(u_limit, dtype=float)
         self._rng = np.random.default_rng(seed)
-        self._plan = plan
+        self._plan, self._fuse = plan, fuse
 
-    def set_dynamics(self, dynamics, fuse: bool = True) -> None:
+    def set_dynamics(self, dynamics) -> None:
         """Plan with ``dynamics`` from the next step on (e.g. the model after a refit: a fused
-        planner is a snapshot and must be rebuilt)."""
-        if self._plan is None:
-            raise TypeError("this controller's dynamics cannot be replaced")
-        self._plan.fn = model_dynamics(dynamics, fuse)
+        planner is a snapshot and must be rebuilt), fused as the controller was built."""
+        self._plan.fn = model_dynamics(dynamics, self._fuse)
 
     def reset(self) -> None:
         """Forget the nominal input sequence (start of an episode): all zeros."""
@@ -278,4 +277,4 @@ def make_controller(
         u_scale=scale,
         U_init=torch.zeros(T, nu, dtype=dtype, device=device),
     )
-    return Controller(mppi, limit, seed=seed, plan=plan)
+    return Controller(mppi, limit, seed=seed, plan=plan, fuse=fuse)
