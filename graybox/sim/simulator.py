@@ -16,6 +16,13 @@ through ``qfrc_applied = J^T n F`` between ``mj_step1`` and ``mj_step2``:
 the paper's white-box wall equation; MuJoCo's own soft contact (``solref = [-k, -b]``)
 does not give it, because MuJoCo scales its reference acceleration by the constraint's
 impedance and effective mass.
+
+The unmodelled drive effects of ``[effects.unmodelled]`` (ripple, Stribeck friction, droop,
+gear loss, dead zone: :mod:`graybox.sim.unmodelled`) enter the same way, at every substep:
+the actuator applies the (delayed) command as usual and ``qfrc_applied`` adds, on each
+actuated joint, the effects' torque at the substep's ``(q, v)`` minus the drive's own. An
+input delay of N periods applies the command of N steps before (:class:`InputDelay`);
+:meth:`Simulator.set_state` starts a trajectory whose first command was held before it.
 """
 
 from __future__ import annotations
@@ -26,6 +33,7 @@ import numpy as np
 from graybox.errors import ShapeError
 from graybox.sim.build import build_model
 from graybox.sim.floating import Q_NAMES, ROOT, V_NAMES, from_mujoco, to_mujoco
+from graybox.sim.unmodelled import InputDelay, UnmodelledDrive
 from graybox.spec import SystemSpec
 
 
@@ -58,6 +66,7 @@ class Simulator:
         self.state_names = state_names(self.joint_names, self.floating)
         self.input_names = spec.actuated_joints
         self._gear = np.array([a.gear for a in spec.actuators])
+        self._init_drive(spec, effects)
         self._frame_bodies = built.frame_bodies
         self._geom_frame = np.full(self.model.ngeom, -1, dtype=int)
         for i, geoms in enumerate(built.frame_geoms):
@@ -87,8 +96,25 @@ class Simulator:
         """State dimension nq + nv."""
         return self.nq + self.nv
 
-    def set_state(self, x: np.ndarray) -> None:
-        """Set ``x = [q; v]``, shape (nq + nv,); resets time, controls and applied forces."""
+    def _init_drive(self, spec: SystemSpec, effects: bool) -> None:
+        """Set up the unmodelled drive effects and the input delay (none without effects)."""
+        table = spec.effects.unmodelled
+        self.input_delay = InputDelay(table.input_delay if effects else 0, self.nu)
+        self._drive = None
+        if effects and any(table.of(j).active for j in spec.actuated_joints):
+            self._drive = UnmodelledDrive.of(table, spec.actuated_joints)
+            ids = [self.model.joint(j).id for j in spec.actuated_joints]
+            self._drive_q = self.model.jnt_qposadr[ids].copy()
+            self._drive_v = self.model.jnt_dofadr[ids].copy()
+            self._drive_limit = np.array([a.limit for a in spec.actuators])
+            self._drive_gain = spec.effects.actuator_gain
+
+    def set_state(self, x: np.ndarray, past_inputs: np.ndarray | None = None) -> None:
+        """Set ``x = [q; v]``, shape (nq + nv,); resets time, controls and applied forces.
+
+        This starts a trajectory: with an input delay of N periods, ``past_inputs`` (shape
+        (N, nu), oldest first) are the commands before it; None holds the first command.
+        """
         x = np.asarray(x, dtype=float)
         if x.shape != (self.nx,):
             raise ShapeError("state", f"({self.nx},)", str(x.shape))
@@ -101,6 +127,7 @@ class Simulator:
         d.qacc_warmstart[:] = 0.0
         d.ctrl[:] = 0.0
         d.qfrc_applied[:] = 0.0
+        self.input_delay.reset(past_inputs)
 
     def get_state(self) -> np.ndarray:
         """Return a copy of the state ``[q; v]``, shape (nq + nv,) (Pinocchio's convention
@@ -111,21 +138,31 @@ class Simulator:
     def step(self, u: np.ndarray) -> np.ndarray:
         """Apply input ``u`` (shape (nu,), [N·m] or [N]) for ``dt``; return the next state.
 
-        The contact set seen during the step is kept as a bit mask in ``last_mask``
+        With ``[effects.unmodelled] input_delay = N`` the drive applies the command of N steps
+        before (this one is kept for later). The contact set seen during the step is kept as a
+        bit mask in ``last_mask``
         (bit i: ``spec.contact_frames[i]``); :meth:`last_mode` maps it to a mode index.
         """
         u = np.asarray(u, dtype=float)
         if u.shape != (self.nu,):
             raise ShapeError("input", f"({self.nu},)", str(u.shape))
         m, d = self.model, self.data
-        d.ctrl[:] = u / self._gear
+        applied = self.input_delay.push(u)
+        d.ctrl[:] = applied / self._gear
+        tau = None  # the drives' torques before the unmodelled effects
+        if self._drive is not None:
+            tau = self._drive_gain * np.clip(applied, -self._drive_limit, self._drive_limit)
         mask = 0
         for _ in range(self.spec.simulation.substeps):
-            if self._wall is None:
+            if self._wall is None and tau is None:
                 mujoco.mj_step(m, d)
             else:
                 mujoco.mj_step1(m, d)
-                mask |= self._apply_wall()
+                d.qfrc_applied[:] = 0.0
+                if self._wall is not None:
+                    mask |= self._apply_wall()
+                if tau is not None:
+                    self._apply_drive(tau)
                 mujoco.mj_step2(m, d)
             if d.ncon:
                 mask |= self._contact_mask()
@@ -177,12 +214,17 @@ class Simulator:
         vn = float(n @ (self._jacp @ self.data.qvel))
         return pen, vn
 
+    def _apply_drive(self, tau: np.ndarray) -> None:
+        """Add the unmodelled drive effects at the substep's (q, v) to qfrc_applied."""
+        d = self.data
+        q, v = d.qpos[self._drive_q], d.qvel[self._drive_v]
+        d.qfrc_applied[self._drive_v] += self._drive.extra_torque(q, v, tau)
+
     def _apply_wall(self) -> int:
-        """Set qfrc_applied to the wall force; needs mj_step1's kinematics."""
+        """Add the wall force to qfrc_applied; needs mj_step1's kinematics."""
         frame, _, n, _, k, b = self._wall
         pen, vn = self._wall_penetration()
         if pen <= 0.0:
-            self.data.qfrc_applied[:] = 0.0
             return 0
-        self.data.qfrc_applied[:] = self._jacp.T @ (n * (k * pen - b * vn))
+        self.data.qfrc_applied[:] += self._jacp.T @ (n * (k * pen - b * vn))
         return 1 << frame

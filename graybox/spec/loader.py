@@ -34,6 +34,7 @@ from graybox.spec.schema import (
     WallSpec,
 )
 from graybox.spec.toml_table import Table
+from graybox.spec.unmodelled_loader import parse_unmodelled
 from graybox.spec.whitebox_loader import parse_whitebox
 
 GATING_STUDIES = ("phase", "effects")
@@ -199,6 +200,7 @@ def _effects(t: Table, joints: tuple[str, ...]) -> EffectsSpec:
         actuator_gain=t.get("actuator_gain", T.pos, "a number > 0", 1.0),
         stiffness=t.get("stiffness", per_joint, "a number >= 0 or a table", zero),
         springref=t.get("springref", _signed_per_joint(joints), "a number or a table", zero),
+        unmodelled=parse_unmodelled(t.table("unmodelled"), joints),
     )
     t.done()
     return effects

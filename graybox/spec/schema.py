@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from types import MappingProxyType
 from typing import Any
 
+from graybox.spec.unmodelled_schema import UnmodelledSpec
 from graybox.spec.whitebox_schema import WhiteBoxSpec
 
 Range = tuple[float, float]
@@ -82,6 +83,8 @@ class EffectsSpec:
         contact_solimp: MuJoCo contact solimp (5 numbers).
         contact_friction: sliding friction coefficient of the contact geoms.
         actuator_gain: factor on the applied actuator force (1: exact).
+        unmodelled: ``[effects.unmodelled]``, drive effects outside every white box's class
+            (torque ripple, Stribeck friction, droop, gear loss, dead zone, input delay).
     """
 
     damping: Mapping[str, float]
@@ -93,6 +96,7 @@ class EffectsSpec:
     actuator_gain: float
     stiffness: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
     springref: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
+    unmodelled: UnmodelledSpec = field(default_factory=UnmodelledSpec)
 
 
 @dataclass(frozen=True)
