@@ -39,6 +39,7 @@ from graybox.envs.system_env import SystemEnv
 from graybox.errors import GrayboxError, UsageError
 from graybox.fit import default_fit_config, fit
 from graybox.nn import Normalizer
+from graybox.nn.manifold import state_rmse
 from graybox.spec.schema import INITIAL_SAMPLERS, SystemSpec
 
 TRUTH = "truth"
@@ -149,13 +150,15 @@ def run_settings(spec: SystemSpec, kind: str, config: OnlineConfig) -> dict:
     }
 
 
-def one_step_rmse(dynamics, data: Dataset) -> float:
-    """Return the one-step RMSE [state units] of ``dynamics`` on ``data`` (NaN if empty)."""
+def one_step_rmse(dynamics, data: Dataset, blocks=()) -> float:
+    """Return the one-step RMSE [state units] of ``dynamics`` on ``data`` (NaN if empty), the
+    same :func:`graybox.nn.manifold.state_rmse` as the test metrics (``blocks``: the state's
+    unit blocks, so a quaternion's sign does not count)."""
     if len(data) == 0:
         return float("nan")
     with torch.no_grad():
         pred = dynamics(torch.tensor(data.x), torch.tensor(data.u))
-    return float((pred.double() - torch.tensor(data.x_next)).pow(2).mean().sqrt())
+    return state_rmse(pred.double(), torch.tensor(data.x_next), blocks)
 
 
 class Learner:
@@ -330,7 +333,7 @@ def _episode(spec, env, dynamics, learner, state: OnlineState, config, episode, 
     )
     t_episode = time.perf_counter() - t0 - fit_time[0]
     data = result["data"]
-    rmse = one_step_rmse(dynamics, data)
+    rmse = one_step_rmse(dynamics, data, env.unit_blocks)
     state.buffer = data if state.buffer is None else D.concat(state.buffer, data)
     t1 = time.perf_counter()
     if learner is not None:

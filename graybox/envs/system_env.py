@@ -106,11 +106,9 @@ class SystemEnv(gym.Env):
         env = self.system.env
         self.sim = Simulator(self.system)
         names = self.sim.state_names
-        self.reward_fn = Reward(
-            self.system,
-            self.sim.state_names,
-            Robot.from_urdf(self.system.urdf, root_joint=self.system.root_joint).model,
-        )
+        robot = Robot.from_urdf(self.system.urdf, root_joint=self.system.root_joint)
+        self.unit_blocks = robot.unit_blocks  # for graybox.nn.manifold.state_rmse
+        self.reward_fn = Reward(self.system, self.sim.state_names, robot.model)
         self.max_episode_steps = int(max_episode_steps or env.episode_steps)
         self.init_noise = float(env.init_noise if init_noise is None else init_noise)
         self.u_limit = np.array([a.limit for a in self.system.actuators])

@@ -18,7 +18,7 @@ from scipy.optimize import linear_sum_assignment
 
 from graybox.nn.expert import Expert
 from graybox.nn.losses import target_scale
-from graybox.nn.manifold import align_signs
+from graybox.nn.manifold import align_signs, state_rmse
 
 
 @dataclass(frozen=True)
@@ -142,15 +142,17 @@ def evaluate(
     dtype, device = model_dtype(model), model_device(model)
     x, u, x_next = x.to(device, dtype), u.to(device, dtype), x_next.to(device, dtype)
     labels = mode.to(device).long() if mode is not None else None
-    err = align_signs(predict(model, x, u), x_next, model.unit_blocks) - x_next  # q ~ -q
+    pred, blocks = predict(model, x, u), model.unit_blocks
+    err = align_signs(pred, x_next, blocks) - x_next  # q ~ -q
     scale = target_scale(model)
     unit = err / scale.to(err.dtype) if scale is not None else err
     per_mode, counts = {}, {}
     if labels is not None:
         for m in sorted(int(m) for m in labels.unique() if m >= 0):
-            per_mode[m], counts[m] = _rmse(err[labels == m]), int((labels == m).sum())
+            at = labels == m
+            per_mode[m], counts[m] = state_rmse(pred[at], x_next[at], blocks), int(at.sum())
     return Metrics(
-        rmse=_rmse(err),
+        rmse=state_rmse(pred, x_next, blocks),
         rmse_normalized=_rmse(unit),
         rmse_per_dim=tuple(err.pow(2).mean(0).sqrt().tolist()),
         rmse_per_mode=per_mode,

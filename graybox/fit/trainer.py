@@ -26,7 +26,9 @@ from graybox.fit.checkpoint import load, save_atomic
 from graybox.fit.config import EpochRecord, FitConfig
 from graybox.fit.evaluate import model_device, model_dtype, predict
 from graybox.fit.rollout import rollout_loss, window_starts
+from graybox.fit.split import validation_split
 from graybox.nn.expert import Expert
+from graybox.nn.manifold import state_rmse
 
 CHECKPOINT_FORMAT = 1
 
@@ -95,12 +97,12 @@ class Trainer:
         self.mode = tensors[3].to(device).long() if len(tensors) == 4 else None
         n = self.x.shape[0]
         self.generator = torch.Generator().manual_seed(config.seed)
-        perm = torch.randperm(n, generator=self.generator)
         n_val = int(round(config.val_fraction * n)) if config.val_fraction > 0 else 0
         if n - n_val < 1 or (config.val_fraction > 0 and n_val < 1):
             raise DataError(f"{n} samples cannot be split with val_fraction={config.val_fraction}")
-        self.train_idx = perm[n_val:].to(device)
-        self.monitor_idx = perm[:n_val].to(device) if n_val else self.train_idx
+        train_idx, val_idx = validation_split(self.x, self.x_next, n_val, self.generator)
+        self.train_idx = train_idx.to(device)
+        self.monitor_idx = val_idx.to(device) if n_val else self.train_idx
         self.optimizer = _optimizer(model, config)
         plateau = config.lr_schedule
         self.scheduler = (
@@ -133,7 +135,7 @@ class Trainer:
         for chunk in idx.split(4096):
             value += float(model.loss(*self._batch(chunk), self.config.label_weight)) * len(chunk)
         x, u, x_next, _ = self._batch(idx)
-        rmse = float((predict(model, x, u) - x_next).pow(2).mean().sqrt())
+        rmse = state_rmse(predict(model, x, u), x_next, model.unit_blocks)
         return value / len(idx), rmse
 
     def start(self) -> TrainState:

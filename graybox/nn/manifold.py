@@ -49,6 +49,25 @@ def align_signs(
     return pred
 
 
+def state_rmse(
+    pred: torch.Tensor, target: torch.Tensor, blocks: Sequence[tuple[int, int]] = ()
+) -> float:
+    """Return sqrt(mean squared next-state error) over samples and dims, each predicted
+    quaternion first flipped to the target's sign (:func:`align_signs`); NaN if empty.
+
+    The one RMSE of graybox: test metrics, validation (epoch selection) and MBRL's model
+    error all use it, so a floating base is scored the same way everywhere.
+
+    Args:
+        pred, target: states, shape (N, nx) (any leading shape works).
+        blocks: the state's unit blocks, (start, length) each.
+    """
+    if pred.numel() == 0:
+        return float("nan")
+    err = align_signs(pred, target.to(pred.dtype), blocks) - target.to(pred.dtype)
+    return float(err.pow(2).mean().sqrt())
+
+
 def set_unit_blocks(model: torch.nn.Module, blocks: Sequence[tuple[int, int]]) -> None:
     """Give ``model`` and every module inside it that projects its output the state's unit
     blocks (modules with a ``unit_blocks`` attribute)."""

@@ -40,6 +40,7 @@ from graybox.spec.schema import (
 )
 from graybox.spec.whitebox_schema import PRIOR_START, TermSpec, WhiteBoxSpec
 from graybox.symbolic.modes import enumerate_modes
+from graybox.vocabulary import WhiteBoxVariant
 
 _EMPTY = MappingProxyType({})
 PRIORS = {"armature": (0.0, 0.1), "damping": (0.0, 1.0), "friction": (0.0, 1.0)}
@@ -52,12 +53,10 @@ def default_whitebox(actuated: Sequence[str], contacts: Sequence[str], dt: float
         term: TermSpec(MappingProxyType(dict.fromkeys(actuated, PRIOR_START * hi)), True, (lo, hi))
         for term, (lo, hi) in PRIORS.items()
     }
-    return WhiteBoxSpec(
-        contact_model="compliant",
-        integrator="semi_implicit",
+    return WhiteBoxSpec.of(
+        WhiteBoxVariant.GRAYBOX,
         substeps=max(1, math.ceil(dt / MAX_SUBSTEP - 1e-9)),
         drives=MappingProxyType(drives),
-        joint_limits=True,
         gate_features=bool(contacts),
     )
 

@@ -320,7 +320,7 @@ class SystemSpec:
     reward: RewardSpec
     env: EnvSpec = field(default_factory=EnvSpec)
     study: StudySpec = field(default_factory=StudySpec)
-    whitebox: WhiteBoxSpec = field(default_factory=WhiteBoxSpec)
+    whitebox: WhiteBoxSpec = field(default_factory=WhiteBoxSpec.paper)
     root_joint: str | None = None
 
     @property

@@ -26,36 +26,46 @@ from graybox.spec.whitebox_schema import (
     DRIVE_TERMS,
     INTEGRATORS,
     PRIOR_START,
+    VARIANT_DEFAULTS,
     TermSpec,
     WhiteBoxSpec,
 )
+from graybox.vocabulary import ContactModel, WhiteBoxVariant, choices
 
 
 def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:
-    """Return the ``[whitebox]`` table's spec (the paper's white box if the table is empty)."""
+    """Return the ``[whitebox]`` table's spec: the paper's white box if the table is empty;
+    otherwise ``variant``'s defaults (graybox's if unsaid) with the table's settings."""
     if not t.data:
         return WhiteBoxSpec.paper()
-    d = WhiteBoxSpec()
-    contact_model = _choice(t, "contact_model", CONTACT_MODELS, "compliant")
-    integrator = _choice(t, "integrator", INTEGRATORS, "semi_implicit")
-    spec = WhiteBoxSpec(
+    variant = WhiteBoxVariant(
+        _choice(t, "variant", choices(WhiteBoxVariant), WhiteBoxVariant.GRAYBOX)
+    )
+    d = VARIANT_DEFAULTS[variant]
+    contact_model = _choice(t, "contact_model", CONTACT_MODELS, d["contact_model"])
+    gate_default = d["gate_features"]
+    if gate_default is None:
+        gate_default = contact_model == ContactModel.COMPLIANT
+    scalars = WhiteBoxSpec.paper()  # the scalar terms' defaults are every variant's
+    spec = WhiteBoxSpec.of(
+        variant,
         contact_model=contact_model,
-        integrator=integrator,
-        substeps=t.get("substeps", T.int_, "an integer >= 1", 1),
+        integrator=_choice(t, "integrator", INTEGRATORS, d["integrator"]),
+        substeps=t.get("substeps", T.int_, "an integer >= 1", d["substeps"]),
         drives=_drives(t.table("drives"), joints),
-        joint_limits=t.get("joint_limits", T.bool_, "a boolean", True),
-        gate_features=t.get("gate_features", T.bool_, "a boolean", contact_model == "compliant"),
-        **_limits(t.table("limits"), d),
-        **_contact(t.table("contact"), d),
+        joint_limits=t.get("joint_limits", T.bool_, "a boolean", d["joint_limits"]),
+        gate_features=t.get("gate_features", T.bool_, "a boolean", gate_default),
+        **_limits(t.table("limits"), scalars),
+        **_contact(t.table("contact"), scalars),
     )
     t.done()
     return spec
 
 
-def _choice(t: Table, name: str, choices: tuple[str, ...], default: str) -> str:
-    value = t.get(name, T.str_, f"one of {', '.join(choices)}", default)
-    if value not in choices:
-        t.fail(name, f"expected one of {', '.join(choices)}, got {value!r}")
+def _choice(t: Table, name: str, legal: tuple[str, ...], default: str) -> str:
+    value = t.get(name, T.str_, f"one of {', '.join(legal)}", default)
+    if value not in legal:
+        t.fail(name, f"expected one of {', '.join(legal)}, got {value!r}")
     return value
 
 

@@ -7,9 +7,11 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-CONTACT_MODELS = ("projected", "compliant")
-INTEGRATORS = ("euler", "semi_implicit")
-DRIVE_TERMS = ("armature", "damping", "friction", "stiffness", "rest")
+from graybox.vocabulary import ContactModel, DriveTerm, Integrator, WhiteBoxVariant, choices
+
+CONTACT_MODELS = choices(ContactModel)
+INTEGRATORS = choices(Integrator)
+DRIVE_TERMS = choices(DriveTerm)
 
 
 @dataclass(frozen=True)
@@ -37,14 +39,43 @@ class TermSpec:
 PRIOR_START = 0.01  # an unknown term starts at 1 % of its prior's upper bound
 
 
+# Each variant's defaults, written once: what a ``[whitebox]`` table (or
+# :meth:`WhiteBoxSpec.of`) leaves unsaid. ``gate_features`` None: on with compliant contact.
+VARIANT_DEFAULTS: Mapping[WhiteBoxVariant, Mapping] = MappingProxyType(
+    {
+        WhiteBoxVariant.PAPER: MappingProxyType(
+            {
+                "contact_model": ContactModel.PROJECTED,
+                "integrator": Integrator.EULER,
+                "substeps": 1,
+                "joint_limits": False,
+                "gate_features": False,
+            }
+        ),
+        WhiteBoxVariant.GRAYBOX: MappingProxyType(
+            {
+                "contact_model": ContactModel.COMPLIANT,
+                "integrator": Integrator.SEMI_IMPLICIT,
+                "substeps": 1,
+                "joint_limits": True,
+                "gate_features": None,
+            }
+        ),
+    }
+)
+
+
 @dataclass(frozen=True)
 class WhiteBoxSpec:
     """The white box (``[whitebox]``): what physics the model has beyond the rigid body.
 
-    Without the table a spec gets the paper's white box (:meth:`paper`): the per-mode
-    contact-projected dynamics, one explicit Euler step, no drives, no limits.
+    Build one with :meth:`of` (a variant's defaults plus overrides) or :meth:`paper`. Without
+    the table a spec gets the paper's white box: the per-mode contact-projected dynamics, one
+    explicit Euler step, no drives, no limits. A table without ``variant`` starts from
+    graybox's (:data:`VARIANT_DEFAULTS`).
 
     Attributes:
+        variant: the defaults it started from ("paper" or "graybox").
         contact_model: "projected" (the paper's: each mode's frames held rigidly, N_c and
             Lambda_c) or "compliant" (ground contact decided by geometry: one white box for
             every mode).
@@ -63,11 +94,13 @@ class WhiteBoxSpec:
             velocities (computed by forward kinematics) beside (x, u).
     """
 
-    contact_model: str = "projected"
-    integrator: str = "euler"
-    substeps: int = 1
+    variant: WhiteBoxVariant
+    contact_model: ContactModel
+    integrator: Integrator
+    substeps: int
+    joint_limits: bool
+    gate_features: bool
     drives: Mapping[str, TermSpec] = field(default_factory=lambda: MappingProxyType({}))
-    joint_limits: bool = False
     limit_joints: tuple[str, ...] | None = None
     limit_ranges: Mapping[str, tuple[float, float]] = field(
         default_factory=lambda: MappingProxyType({})
@@ -88,20 +121,31 @@ class WhiteBoxSpec:
         default_factory=lambda: TermSpec(MappingProxyType({"": 1.0}), True)
     )
     contact_radius: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
-    gate_features: bool = False
+
+    @classmethod
+    def of(cls, variant: WhiteBoxVariant | str, **overrides) -> WhiteBoxSpec:
+        """Return ``variant``'s white box (:data:`VARIANT_DEFAULTS`) with ``overrides``."""
+        variant = WhiteBoxVariant(variant)
+        settings = {**VARIANT_DEFAULTS[variant], **overrides}
+        settings["contact_model"] = ContactModel(settings["contact_model"])
+        settings["integrator"] = Integrator(settings["integrator"])
+        if settings["gate_features"] is None:
+            settings["gate_features"] = settings["contact_model"] is ContactModel.COMPLIANT
+        return cls(variant=variant, **settings)
 
     @classmethod
     def paper(cls) -> WhiteBoxSpec:
         """The paper's white box: projected contact, one Euler step, nothing added."""
-        return cls()
+        return cls.of(WhiteBoxVariant.PAPER)
 
     def summary(self) -> dict:
-        """Return the configuration as plain data (for reports)."""
-        if self.is_paper:
-            return {"variant": "paper"}
+        """Return the configuration as plain data (for reports): the variant it started from,
+        whether it is exactly the paper's, and the settings."""
         return {
-            "contact_model": self.contact_model,
-            "integrator": self.integrator,
+            "variant": str(self.variant),
+            "is_paper": self.is_paper,
+            "contact_model": str(self.contact_model),
+            "integrator": str(self.integrator),
             "substeps": self.substeps,
             "joint_limits": self.joint_limits,
             "gate_features": self.gate_features,
@@ -110,5 +154,5 @@ class WhiteBoxSpec:
 
     @property
     def is_paper(self) -> bool:
-        """Whether this is the paper's configuration."""
+        """Whether this is exactly the paper's configuration (its variant, nothing changed)."""
         return self == WhiteBoxSpec.paper()

@@ -38,6 +38,8 @@ from dataclasses import dataclass
 
 import casadi as cs
 
+from graybox.vocabulary import Integrator, choices
+
 FRICTION_SMOOTHING = 0.01  # v_s [rad/s or m/s] of the smoothed Coulomb friction (see above)
 Value = float | str  # a known number, or the name of a ParameterSet entry (trainable)
 
@@ -129,7 +131,7 @@ class Physics:
         )
 
 
-INTEGRATORS = ("euler", "semi_implicit")
+INTEGRATORS = choices(Integrator)
 
 
 def drive_torque(drives: Sequence[Drive], q, v, value, nv: int):

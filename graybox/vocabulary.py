@@ -1,0 +1,63 @@
+"""graybox's vocabulary: every option with a few legal values, defined once.
+
+Each is a :class:`enum.StrEnum`, so a member equals its string (``Integrator.EULER ==
+"euler"``), a spec or a CLI argument parses by value, and the legal values of parsers, CLI
+choices and error texts come from :func:`choices`; they cannot drift apart.
+"""
+
+from __future__ import annotations
+
+from enum import StrEnum
+
+
+class WhiteBoxVariant(StrEnum):
+    """Which white box's defaults a ``[whitebox]`` table starts from."""
+
+    PAPER = "paper"  # Ahn & Sentis: projected contact, one explicit Euler step, nothing added
+    GRAYBOX = "graybox"  # compliant contact, semi-implicit, the URDF's limits, contact features
+
+
+class ContactModel(StrEnum):
+    """How the white box treats contact."""
+
+    PROJECTED = "projected"  # each mode's frames held rigidly (N_c, Lambda_c)
+    COMPLIANT = "compliant"  # ground contact decided by geometry, one white box for all modes
+
+
+class Integrator(StrEnum):
+    """How the white box integrates over a substep."""
+
+    EULER = "euler"  # explicit: q uses the old v (the paper's)
+    SEMI_IMPLICIT = "semi_implicit"  # q uses the new v (MuJoCo's)
+
+
+class DriveTerm(StrEnum):
+    """The drive coefficients of an actuated joint."""
+
+    ARMATURE = "armature"
+    DAMPING = "damping"
+    FRICTION = "friction"
+    STIFFNESS = "stiffness"
+    REST = "rest"
+
+
+class Residual(StrEnum):
+    """Where NMOE's network enters the white box (``[networks.nmoe] residual``, ``--residual``)."""
+
+    STATE = "state"  # the paper's eq. 1: g f_MLP(x, u) + (1 - g) f_WB(x, u), whole states mixed
+    ACTUATOR = "actuator"  # a per-joint network's torque added to each actuated joint's input
+
+
+def choices(enum: type[StrEnum]) -> tuple[str, ...]:
+    """Return the legal values of ``enum`` as plain strings, in definition order."""
+    return tuple(m.value for m in enum)
+
+
+def parse(enum: type[StrEnum], value: object, what: str) -> StrEnum:
+    """Return ``enum(value)``; raise ValueError naming ``what`` and the legal values."""
+    try:
+        return enum(value)
+    except ValueError:
+        raise ValueError(
+            f"{what}: expected one of {', '.join(choices(enum))}, got {value!r}"
+        ) from None
