@@ -42,6 +42,9 @@ class FitConfig:
             the last write (0: after every epoch); it is always written when the fit ends.
         seed: seeds the validation split and the minibatch shuffling (a torch.Generator).
             Weight initialisation is the builders' ``seed``, not this one.
+        white_box_fallback: after the fit, switch the model's residual off (its white boxes
+            alone) unless it lowers the validation RMSE (:mod:`graybox.fit.fallback`; needs
+            ``val_fraction`` > 0).
     """
 
     epochs: int = 200
@@ -58,6 +61,7 @@ class FitConfig:
     rollout_weight: float = 1.0
     checkpoint_seconds: float = 0.0
     seed: int = 0
+    white_box_fallback: bool = True
 
     def __post_init__(self):
         if self.rollout_horizon < 1 or self.rollout_weight < 0:
@@ -102,6 +106,8 @@ class FitResult:
         theta_trajectory: per WhiteBoxExpert (module path), physical parameter values before
             training and after each epoch, shape (epochs + 1, n_theta).
         message: a human-readable line on how the fit ended.
+        residual: "kept" or "off" (:func:`graybox.fit.fallback.choose_residual`), None for
+            a model without a residual or a fit without a validation split.
     """
 
     history: list[EpochRecord]
@@ -112,6 +118,7 @@ class FitResult:
     seconds: float
     theta_trajectory: dict[str, np.ndarray]
     message: str = ""
+    residual: str | None = None
 
 
 def default_fit_config(n_train: int, seed: int, max_steps: int | None = None) -> FitConfig:

@@ -22,6 +22,7 @@ from tqdm.std import tqdm  # tqdm.auto warns in kernels without ipywidgets
 from graybox.errors import DataError
 from graybox.fit.checkpoint import BEST, LAST, save_atomic
 from graybox.fit.config import EpochRecord, FitConfig, FitResult
+from graybox.fit.fallback import choose_residual
 from graybox.fit.trainer import Trainer, TrainState
 from graybox.nn.expert import Expert
 
@@ -93,6 +94,8 @@ def fit(
     resumed = resume and last is not None and last.is_file()
     state = trainer.restore(last) if resumed else trainer.start()
     before = state.seconds
+    # a resumed fit that had ended trains nothing: its time is the checkpoint's, unchanged
+    finished = resumed and (trainer.converged(state) or state.epoch >= config.epochs)
 
     def elapsed() -> float:
         return before + time.perf_counter() - start
@@ -103,8 +106,11 @@ def fit(
     if last is not None and reason != "interrupted" and state.epoch != saved:
         trainer.save(state, last, elapsed())
     model.load_state_dict(state.best_weights)
+    residual = None
+    if config.white_box_fallback and config.val_fraction > 0 and reason != "interrupted":
+        residual = choose_residual(model, lambda: trainer.monitor()[1])
     if checkpoint_dir is not None:
-        save_atomic(copy.copy(state.best_weights), Path(checkpoint_dir) / BEST)
+        save_atomic(copy.copy(model.state_dict()), Path(checkpoint_dir) / BEST)
     message = _message(reason, state)
     if reason == "nan":
         warnings.warn(message, FitWarning, stacklevel=2)
@@ -117,9 +123,10 @@ def fit(
         best_val_loss=state.best_val,
         initial_val_loss=state.initial_val,
         stopped_reason=reason,
-        seconds=elapsed(),
+        seconds=before if finished else elapsed(),
         theta_trajectory=trajectory,
         message=message,
+        residual=residual,
     )
 
 

@@ -9,6 +9,7 @@ from graybox.kinds.context import BuildContext, WarmStart, contact_top_gate
 from graybox.kinds.registry import ModelKind, register
 from graybox.nn import builders
 from graybox.nn.expert import Expert
+from graybox.vocabulary import Residual, choices
 
 # NMOE's cooperative gates start trusting the white box (g_wb ~ 0.9): early in training the
 # experts then differ by their physics, which is what lets h find the contact modes before
@@ -19,9 +20,23 @@ WHITE_BOX_PRIOR: float | None = 0.9
 def build(ctx: BuildContext) -> Expert:
     """Return an untrained NMOE over the spec's modes. When the spec gives the gates
     features they see them; with the white box's contact forces h is the factorized
-    ContactGate."""
+    ContactGate. Its ``residual`` option says where the network enters (:class:`Residual`)."""
     experts = ctx.white.experts(len(ctx.spec.modes))
     features = ctx.features(experts[0])
+    top_gate = contact_top_gate(ctx.spec, features, ctx.nx + ctx.nu)
+    if ctx.options["residual"] == Residual.ACTUATOR:
+        q_index, v_index = actuated_indices(ctx.white.robot, ctx.spec.actuated_joints)
+        return builders.actuator_nmoe(
+            experts,
+            ctx.normalizer,
+            q_index,
+            v_index,
+            ctx.options["actuator_hidden"],
+            ctx.gate_hidden,
+            seed=ctx.seed,
+            features=features,
+            top_gate=top_gate,
+        ).double()
     return builders.nmoe(
         experts,
         ctx.nx,
@@ -32,8 +47,15 @@ def build(ctx: BuildContext) -> Expert:
         seed=ctx.seed,
         white_box_prior=WHITE_BOX_PRIOR,
         features=features,
-        top_gate=contact_top_gate(ctx.spec, features, ctx.nx + ctx.nu),
+        top_gate=top_gate,
     ).double()
+
+
+def actuated_indices(robot, actuated) -> tuple[list[int], list[int]]:
+    """Return each actuated joint's position and velocity index in x = [q; v]."""
+    model = robot.model
+    joints = [model.joints[model.getJointId(name)] for name in actuated]
+    return [j.idx_q for j in joints], [model.nq + j.idx_v for j in joints]
 
 
 def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
@@ -63,7 +85,8 @@ KIND = register(
         label="NMOE",
         uses_white_box=True,
         build=build,
-        options={"hidden": (32,)},
+        options={"hidden": (32,), "residual": Residual.STATE.value, "actuator_hidden": (32, 32)},
+        choices={"residual": choices(Residual)},
         warm_start=warm_start_from_mwb,
         reuses=("mwb",),
         color="C3",

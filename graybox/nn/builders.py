@@ -17,6 +17,7 @@ import torch
 from torch import nn
 
 from graybox.errors import GrayboxError
+from graybox.nn.actuator import ActuatorNetwork, ActuatorResidual
 from graybox.nn.gate import Gate
 from graybox.nn.mixtures import CompetitiveMixture, CooperativeMixture
 from graybox.nn.mlp import MLPExpert
@@ -93,6 +94,27 @@ def nmoe(
             else Gate(nx + nu, len(modes), gate_hidden, norm, features=features)
         )
         return CompetitiveMixture(modes, top)
+
+
+def actuator_nmoe(
+    white_boxes: Sequence[WhiteBoxExpert],
+    normalizer: Normalizer,
+    q_index: Sequence[int],
+    v_index: Sequence[int],
+    hidden: Sequence[int] = (32, 32),
+    gate_hidden: int = 16,
+    seed: int | None = None,
+    features: nn.Module | None = None,
+    top_gate: Callable[[Normalizer], nn.Module] | None = None,
+) -> ActuatorResidual:
+    """Return NMOE with the actuator residual: the competitive mixture of the modes' white
+    boxes (as :func:`mwb`), its inputs corrected by one :class:`ActuatorNetwork` shared by
+    every mode (an actuator is the same in every contact mode)."""
+    nx, nu = normalizer.nx, normalizer.nu
+    inner = mwb(white_boxes, nx, nu, normalizer, gate_hidden, seed, features, top_gate)
+    with seeded(seed):
+        net = ActuatorNetwork(q_index, v_index, copy.deepcopy(normalizer), hidden)
+    return ActuatorResidual(inner, net)
 
 
 def bb(

@@ -71,12 +71,38 @@ class CooperativeMixture(Mixture):
     """o(x) = sum_j g_j(x) f_j(x) (paper eq. 1), trained on o's error (the default objective).
 
     In an NMOE the experts are [black-box MLP, white-box] in that order: g_1 is the
-    black-box share, g_2 the white-box share.
+    black-box share, g_2 the white-box share. :meth:`set_residual` (False) pins g to the
+    white boxes, the fall-back when validation says the network does not help; the switch
+    is the buffer ``gain`` (1: g as trained, 0: the white boxes alone), saved with the model.
     """
+
+    def __init__(self, experts: Sequence[Expert], gate: Gate):
+        super().__init__(experts, gate)
+        self.register_buffer("gain", torch.ones((), dtype=torch.float64))
+
+    def _load_from_state_dict(self, state_dict, prefix, *args, **kwargs):
+        state_dict.setdefault(prefix + "gain", torch.ones((), dtype=torch.float64))  # old runs
+        super()._load_from_state_dict(state_dict, prefix, *args, **kwargs)
+
+    def responsibilities(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
+        """Return g (B, K); with the residual off, all weight on the white boxes."""
+        g = self.gate(x, u)
+        if self.residual_on():
+            return g
+        white = torch.tensor([e.is_white_box() for e in self.experts], dtype=g.dtype)
+        return (white / white.sum().clamp_min(1)).to(g.device).expand_as(g)
+
+    def set_residual(self, on: bool) -> None:
+        """Let g mix the experts as trained (True) or pin it to the white boxes (False)."""
+        self.gain.fill_(1.0 if on else 0.0)
+
+    def residual_on(self) -> bool:
+        """Return whether the black-box experts take part."""
+        return float(self.gain) != 0.0
 
     def fusion_parts(self) -> FusionParts | None:
         """Return [MLP, white box] and the gate's network for a fused planner, else None."""
-        if len(self.experts) != 2:
+        if len(self.experts) != 2 or not self.residual_on():
             return None
         black, white = (e.fusion_parts() for e in self.experts)
         if black is None or white is None or black.mlp is None or white.white is None:

@@ -18,7 +18,13 @@ from graybox.spec.schema import (
     SystemSpec,
     WallSpec,
 )
-from graybox.spec.variants import WHITEBOX_VARIANTS, with_whitebox
+from graybox.spec.variants import (
+    RESIDUALS,
+    WHITEBOX_VARIANTS,
+    residual_of,
+    with_residual,
+    with_whitebox,
+)
 from graybox.spec.whitebox_schema import TermSpec, WhiteBoxSpec
 
 __all__ = [
@@ -39,6 +45,9 @@ __all__ = [
     "SystemSpec",
     "UnknownSystem",
     "WHITEBOX_VARIANTS",
+    "RESIDUALS",
+    "residual_of",
+    "with_residual",
     "WallSpec",
     "load_spec",
     "resolve_spec",

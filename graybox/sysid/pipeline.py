@@ -20,6 +20,7 @@ from graybox._version import __version__
 from graybox.data import ops as D
 from graybox.data.dataset import Dataset
 from graybox.fit import FitConfig, FitResult, Metrics, default_fit_config, evaluate
+from graybox.kinds.options import kind_options
 from graybox.kinds.physics import true_values as simulator_truth
 from graybox.kinds.white_box import RAIL_ANGLE
 from graybox.nn import Expert, Normalizer
@@ -207,6 +208,11 @@ def model_report(
         white_box_share={names[i]: v for i, v in shares.items()} if shares else None,
         parameters=params,
         warm_start=", ".join(K.get(kind).reuses) if K.get(kind).warm_start else None,
+        residual=(
+            {"structure": kind_options(spec, kind).get("residual"), "network": fitted.residual}
+            if fitted.residual is not None
+            else None
+        ),
     )
 
 

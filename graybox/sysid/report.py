@@ -7,14 +7,18 @@ file edge (:mod:`graybox.sysid.files`) writes:
      "backend": "c" | "torch", "modes": [mode names], "models": {kind: {...}},
      "interrupted": kind (only if Ctrl-C stopped a fit), "dropped_nonfinite": int,
      "normalized_quaternions": int (train and test rows whose quaternion was normalized),
-     "label_weight": float, "whitebox": {"variant": "paper"} or {contact_model, integrator,
-     substeps, joint_limits, gate_features, drives: {term: learned | known}}}
+     "label_weight": float, "whitebox": {variant: "paper" | "graybox", is_paper: bool,
+     contact_model, integrator, substeps, joint_limits, gate_features,
+     drives: {term: learned | known}}}
 
 with per kind: test_rmse, test_rmse_normalized, test_rmse_per_mode {mode: float},
 fit_seconds, n_params, epochs, best_epoch, stopped_reason, val_rmse [per epoch], and where
 they apply gate_accuracy, gate_accuracy_permuted, white_box_share_per_mode, white_box_share,
 parameters {name: {nominal, initial, identified, true, relative_error_initial, ...}},
-warm_start, and test_rmse_<name> for each further test set (e.g. test_rmse_onpolicy).
+warm_start, residual {structure: "state" | "actuator", network: "kept" | "off"} (a model with
+a network beside its white box: "off" when validation said the network does not help and
+the white box alone was kept, see graybox.fit.fallback), and test_rmse_<name> for each
+further test set (e.g. test_rmse_onpolicy).
 """
 
 from __future__ import annotations
@@ -79,6 +83,7 @@ class ModelReport:
     parameters: dict[str, ParameterRow] | None = None
     warm_start: str | None = None
     other_tests: dict[str, float] = field(default_factory=dict)
+    residual: dict[str, str | None] | None = None
 
     def to_dict(self) -> dict:
         out = {
@@ -104,6 +109,8 @@ class ModelReport:
             out["parameters"] = {k: row.to_dict() for k, row in self.parameters.items()}
         if self.warm_start is not None:
             out["warm_start"] = self.warm_start
+        if self.residual is not None:
+            out["residual"] = dict(self.residual)
         for name, value in self.other_tests.items():
             out[f"test_rmse_{name}"] = value
         return out

@@ -1,0 +1,69 @@
+"""The validation split: random rows for independent samples, whole windows for trajectories.
+
+Neighbouring transitions of a trajectory are nearly copies of each other. Held out row by
+row, every validation sample has its twin in the training split, and a network that
+memorises the training data looks as good on validation as on training: the epoch chosen,
+and the white-box fall-back (:mod:`graybox.fit.fallback`), would then both be blind to
+overfitting. Where the data are trajectories (consecutive transitions linked by
+``x_next[i] == x[i+1]``, as a log or an MBRL buffer is), the split therefore holds out whole
+windows of consecutive transitions instead.
+
+Windows are :data:`WINDOW` transitions long (shorter only at a trajectory's end), and a
+random selection of them, drawn with the fit's generator, makes up ``fraction`` of the data.
+Independently drawn transitions keep the random-row split, bit for bit as before.
+"""
+
+from __future__ import annotations
+
+import torch
+
+WINDOW = 32  # transitions per held-out window of a trajectory
+TRAJECTORY_SHARE = 0.5  # data count as trajectories when this share of rows is linked
+
+
+def linked_share(x: torch.Tensor, x_next: torch.Tensor) -> float:
+    """Return the share of transitions i whose successor i+1 starts where i ends."""
+    if x.shape[0] < 2:
+        return 0.0
+    return float(torch.all(x_next[:-1] == x[1:], dim=-1).double().mean())
+
+
+def window_ids(x: torch.Tensor, x_next: torch.Tensor, window: int = WINDOW) -> torch.Tensor:
+    """Return each transition's window number (N,): windows of ``window`` consecutive linked
+    transitions, a new one at every break of the chain."""
+    n = x.shape[0]
+    linked = torch.all(x_next[:-1] == x[1:], dim=-1).cpu()
+    ids = torch.zeros(n, dtype=torch.long)
+    current, length = 0, 1
+    for i in range(1, n):
+        if not bool(linked[i - 1]) or length >= window:
+            current, length = current + 1, 0
+        ids[i] = current
+        length += 1
+    return ids
+
+
+def validation_split(
+    x: torch.Tensor, x_next: torch.Tensor, n_val: int, generator: torch.Generator
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Return (train rows, validation rows) with about ``n_val`` validation rows.
+
+    Random rows (one ``randperm`` of the generator, as before) unless the data are
+    trajectories; then whole windows (see the module docstring). The generator is advanced
+    by the same draw either way, so the minibatches that follow do not depend on the choice.
+    """
+    n = x.shape[0]
+    perm = torch.randperm(n, generator=generator)
+    if n_val == 0 or linked_share(x, x_next) < TRAJECTORY_SHARE:
+        return perm[n_val:], perm[:n_val]
+    ids = window_ids(x, x_next)
+    order = torch.randperm(
+        int(ids.max()) + 1, generator=torch.Generator().manual_seed(int(perm[0]))
+    )
+    sizes = torch.bincount(ids)
+    taken = order[: int(torch.searchsorted(sizes[order].cumsum(0), n_val)) + 1]
+    held = torch.isin(ids, taken)
+    if bool(held.all()):  # one window holds everything: keep the last row for training
+        held[-1] = False
+    rows = torch.arange(n)
+    return rows[~held], rows[held]

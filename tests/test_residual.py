@@ -1,0 +1,190 @@
+"""The residual structures, the validation split and the white-box fall-back."""
+
+from __future__ import annotations
+
+import pytest
+import torch
+from torch import nn
+
+from graybox.fit.fallback import choose_residual, residual_modules
+from graybox.fit.split import validation_split, window_ids
+from graybox.nn import CooperativeMixture, Gate, MLPExpert, Normalizer
+from graybox.nn.actuator import ActuatorNetwork, ActuatorResidual
+from graybox.nn.expert import Expert
+
+
+class LinearPhysics(Expert):
+    """A stand-in white box: x_next = A x + B u (exact, differentiable)."""
+
+    def __init__(self, nx: int, nu: int, seed: int = 0):
+        super().__init__()
+        g = torch.Generator().manual_seed(seed)
+        self.nx, self.nu = nx, nu
+        self.a = nn.Parameter(
+            torch.eye(nx, dtype=torch.float64)
+            + 0.01 * torch.randn(nx, nx, generator=g, dtype=torch.float64)
+        )
+        self.b = nn.Parameter(0.1 * torch.randn(nx, nu, generator=g, dtype=torch.float64))
+
+    def forward(self, x, u):
+        return x @ self.a.T + u.to(x.dtype) @ self.b.T
+
+    def is_white_box(self) -> bool:
+        return True
+
+
+def _normalizer(nx: int, nu: int) -> Normalizer:
+    g = torch.Generator().manual_seed(1)
+    x = torch.randn(64, nx, generator=g, dtype=torch.float64)
+    u = torch.randn(64, nu, generator=g, dtype=torch.float64)
+    return Normalizer.fit(x, u, x + 0.1 * torch.randn(64, nx, generator=g, dtype=torch.float64))
+
+
+def _actuator(nx=4, nu=2) -> ActuatorResidual:
+    net = ActuatorNetwork([0, 1], [2, 3], _normalizer(nx, nu)).double()
+    return ActuatorResidual(LinearPhysics(nx, nu), net)
+
+
+def test_untrained_actuator_residual_is_its_white_box():
+    """The actuator network's last layer starts at zero: the model equals its physics."""
+    model = _actuator()
+    x, u = torch.randn(8, 4, dtype=torch.float64), torch.randn(8, 2, dtype=torch.float64)
+    assert torch.equal(model(x, u), model.inner(x, u))
+
+
+def test_actuator_residual_adds_the_network_torque_to_the_input():
+    """x_next = f_WB(x, u + du(x, u)) with du_j from joint j's own signals."""
+    model = _actuator()
+    with torch.no_grad():
+        for p in model.net.parameters():
+            p.copy_(torch.randn_like(p))
+    x, u = torch.randn(8, 4, dtype=torch.float64), torch.randn(8, 2, dtype=torch.float64)
+    with torch.no_grad():
+        du = model.net(x, u)
+        assert torch.allclose(model(x, u), model.inner(x, u + du), atol=1e-14)
+    assert float(du.abs().max()) > 0
+
+
+def test_actuator_network_sees_only_its_joint():
+    """Joint j's torque depends on (q_j, v_j, u_j) and not on another joint's signals."""
+    model = _actuator()
+    with torch.no_grad():
+        for p in model.net.parameters():
+            p.copy_(torch.randn_like(p))
+    x, u = torch.randn(1, 4, dtype=torch.float64), torch.randn(1, 2, dtype=torch.float64)
+    jac_x, jac_u = torch.autograd.functional.jacobian(model.net, (x, u))
+    jac_x, jac_u = jac_x[0, :, 0].detach(), jac_u[0, :, 0].detach()  # (nu, nx), (nu, nu)
+    assert float(jac_x[0, 1].abs()) == 0 and float(jac_x[0, 3].abs()) == 0
+    assert float(jac_x[1, 0].abs()) == 0 and float(jac_u[1, 0].abs()) == 0
+    assert float(jac_x[0, 0].abs()) > 0 and float(jac_u[0, 0].abs()) > 0
+
+
+def test_actuator_residual_gradcheck():
+    """The composed model passes torch.autograd.gradcheck in float64 (inputs and weights)."""
+    model = _actuator()
+    with torch.no_grad():
+        for p in model.net.parameters():
+            p.copy_(0.3 * torch.randn_like(p))
+    x = torch.randn(3, 4, dtype=torch.float64, requires_grad=True)
+    u = torch.randn(3, 2, dtype=torch.float64, requires_grad=True)
+    assert torch.autograd.gradcheck(model, (x, u))
+
+
+def test_gain_zero_switches_the_actuator_network_off():
+    """set_residual(False) leaves the white box alone, and the switch is in the state_dict."""
+    model = _actuator()
+    with torch.no_grad():
+        model.net.mlp[-1].bias.fill_(1.0)
+    x, u = torch.randn(5, 4, dtype=torch.float64), torch.randn(5, 2, dtype=torch.float64)
+    with torch.no_grad():
+        assert not torch.equal(model(x, u), model.inner(x, u))
+    model.set_residual(False)
+    assert torch.equal(model(x, u), model.inner(x, u))
+    restored = _actuator()
+    restored.load_state_dict(model.state_dict())
+    assert not restored.residual_on()
+
+
+def _cooperative(nx=4, nu=2) -> CooperativeMixture:
+    norm = _normalizer(nx, nu)
+    return CooperativeMixture(
+        [MLPExpert(nx, nu, normalizer=norm).double(), LinearPhysics(nx, nu)],
+        Gate(nx + nu, 2, 8, norm).double(),
+    )
+
+
+def test_cooperative_fallback_pins_g_to_the_white_box():
+    """With its residual off, a cooperative mixture outputs its white box exactly."""
+    mix = _cooperative()
+    x, u = torch.randn(5, 4, dtype=torch.float64), torch.randn(5, 2, dtype=torch.float64)
+    mix.set_residual(False)
+    assert torch.allclose(mix(x, u), mix.experts[1](x, u), atol=1e-15)
+    assert torch.equal(mix.white_box_share(x, u), torch.ones(5, dtype=torch.float64))
+    assert mix.fusion_parts() is None  # the fused planner would ignore the switch
+
+
+def test_old_state_dicts_without_the_switch_load():
+    """A state_dict saved before the switch existed loads, with the residual on."""
+    mix = _cooperative()
+    state = {k: v for k, v in mix.state_dict().items() if k != "gain"}
+    fresh = _cooperative()
+    fresh.set_residual(False)
+    fresh.load_state_dict(state)
+    assert fresh.residual_on()
+
+
+@pytest.mark.parametrize(("with_net", "expected"), [(0.5, "kept"), (2.0, "off")])
+def test_choose_residual_keeps_the_better_on_validation(with_net, expected):
+    """The residual stays only where it lowers the validation score; else it is off."""
+    model = _actuator()
+
+    def score():
+        return with_net if model.residual_on() else 1.0
+
+    assert choose_residual(model, score) == expected
+    assert model.residual_on() == (expected == "kept")
+
+
+def test_models_without_a_residual_are_left_alone():
+    """A model with nothing to switch gets None."""
+    model = LinearPhysics(4, 2)
+    assert residual_modules(model) == []
+    assert choose_residual(model, lambda: 0.0) is None
+
+
+def _trajectories(n_traj: int, length: int, nx: int = 3) -> tuple[torch.Tensor, torch.Tensor]:
+    g = torch.Generator().manual_seed(0)
+    xs, nexts = [], []
+    for _ in range(n_traj):
+        states = torch.randn(length + 1, nx, generator=g, dtype=torch.float64).cumsum(0)
+        xs.append(states[:-1]), nexts.append(states[1:])
+    return torch.cat(xs), torch.cat(nexts)
+
+
+def test_independent_samples_keep_the_random_row_split():
+    """For unlinked transitions the split is the generator's randperm, as before."""
+    g = torch.Generator().manual_seed(0)
+    x, x_next = torch.randn(100, 3, generator=g), torch.randn(100, 3, generator=g)
+    train, val = validation_split(x, x_next, 20, torch.Generator().manual_seed(7))
+    perm = torch.randperm(100, generator=torch.Generator().manual_seed(7))
+    assert torch.equal(train, perm[20:]) and torch.equal(val, perm[:20])
+
+
+def test_trajectories_hold_out_whole_windows():
+    """Linked transitions are held out as whole windows: no validation row's neighbour
+    inside its window is a training row, and the split covers every row once."""
+    x, x_next = _trajectories(6, 100)
+    train, val = validation_split(x, x_next, 120, torch.Generator().manual_seed(3))
+    assert sorted(torch.cat([train, val]).tolist()) == list(range(600))
+    ids = window_ids(x, x_next)
+    held = set(val.tolist())
+    for w in set(ids[val].tolist()):
+        assert set(torch.nonzero(ids == w).flatten().tolist()) <= held
+    assert 100 <= len(val) <= 160
+
+
+def test_windows_break_at_trajectory_ends():
+    """A window never spans two trajectories."""
+    x, x_next = _trajectories(3, 10)
+    ids = window_ids(x, x_next, window=32)
+    assert ids.tolist() == [0] * 10 + [1] * 10 + [2] * 10
