@@ -8,6 +8,7 @@ The runs are tiny (32 samples, 2 epochs): these tests check the export, not the 
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import io
 from pathlib import Path
 
@@ -18,7 +19,8 @@ import torch
 from torch import nn
 
 from graybox.cli import main
-from graybox.data import load_npz
+from graybox.data import collect, load_npz
+from graybox.data import ops as D
 from graybox.export import (
     TOLERANCE,
     NoCasadiForm,
@@ -30,12 +32,15 @@ from graybox.export import (
 )
 from graybox.export import registry as R
 from graybox.export.layers import sequential
+from graybox.kinds import assemble
 from graybox.nn import Normalizer, builders
 from graybox.nn.expert import Expert
 from graybox.nn.manifold import set_unit_blocks
 from graybox.nn.mlp import MLPExpert
+from graybox.spec import load_spec
 from graybox.sysid.load import load
 
+MODELS = Path(__file__).resolve().parents[1] / "models"
 TINY = ["--n-train", "32", "--n-test", "32", "--epochs", "2", "--no-plots", "--no-progress"]
 REACHER_KINDS = ("nmoe", "bb", "mbb", "mwb", "ls")
 CART_KINDS = ("nmoe", "mbb", "mwb")
@@ -142,6 +147,54 @@ def test_a_two_mode_system_exports(cart_run, kind, tmp_path):
         np.testing.assert_allclose(
             casadi_jacobians(fn, test.x[i], test.u[i]), ref, rtol=1e-7, atol=1e-9
         )
+
+
+def assembled(spec, kind: str, n: int = 16):
+    """Return an untrained ``kind`` of ``spec`` (a normalizer fitted on n simulated samples)
+    and those samples: the exporters' oracle needs no fit."""
+    data = collect(spec, n, seed=0)
+    normalizer = Normalizer.fit(*D.tensors(data)[:3])
+    return assemble(spec, "c", 0).build(kind, normalizer).eval(), data
+
+
+def finite_differences(model: Expert, x: np.ndarray, u: np.ndarray, h: float = 1e-6):
+    """Return d x_next / d [x; u] of the torch model by central differences."""
+    z, nx = np.concatenate([x, u]), len(x)
+
+    def f(z):
+        with torch.no_grad():
+            return model(torch.as_tensor(z[None, :nx]), torch.as_tensor(z[None, nx:]))[0].numpy()
+
+    return np.stack([(f(z + h * e) - f(z - h * e)) / (2 * h) for e in np.eye(len(z))], 1)
+
+
+def test_compliant_contact_with_contact_gate_exports():
+    """The hopper's NMOE (one compliant step for every mode, its contact forces the gates'
+    features, the factorized ContactGate) equals torch; its CasADi Jacobian equals finite
+    differences of the torch model (torch's autograd stops at the gate features)."""
+    model, data = assembled(load_spec(MODELS / "hopper.toml"), "nmoe")
+    fn = to_casadi(model)
+    assert max_deviation(fn, model, data.x, data.u) <= TOLERANCE
+    for i in range(3):
+        ref = finite_differences(model, data.x[i], data.u[i])
+        got = casadi_jacobians(fn, data.x[i], data.u[i])
+        np.testing.assert_allclose(got, ref, atol=1e-6 * np.abs(ref).max())
+
+
+def test_geometric_gate_features_export():
+    """With the contact frames' geometry as gate features (the cart, ``gate_features``), the
+    export equals torch, values and autograd Jacobians."""
+    spec = load_spec(MODELS / "cart_elastic_wall.toml")
+    spec = dataclasses.replace(
+        spec, whitebox=dataclasses.replace(spec.whitebox, gate_features=True)
+    )
+    model, data = assembled(spec, "nmoe")
+    assert type(model.gate.features).__name__ == "GeometricFeatures"
+    fn = to_casadi(model)
+    assert max_deviation(fn, model, data.x, data.u) <= TOLERANCE
+    for i in range(3):
+        ref = torch_jacobians(model, data.x[i], data.u[i])
+        np.testing.assert_allclose(casadi_jacobians(fn, data.x[i], data.u[i]), ref, atol=1e-9)
 
 
 def test_an_export_runs_in_an_optimizer(reacher_run, tmp_path):
