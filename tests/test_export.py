@@ -38,6 +38,7 @@ from graybox.nn.expert import Expert
 from graybox.nn.manifold import set_unit_blocks
 from graybox.nn.mlp import MLPExpert
 from graybox.spec import load_spec
+from graybox.spec.variants import with_residual
 from graybox.sysid.load import load
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
@@ -195,6 +196,27 @@ def test_geometric_gate_features_export():
     for i in range(3):
         ref = torch_jacobians(model, data.x[i], data.u[i])
         np.testing.assert_allclose(casadi_jacobians(fn, data.x[i], data.u[i]), ref, atol=1e-9)
+
+
+def test_the_actuator_residual_exports():
+    """NMOE with the actuator residual (a per-joint network's torque added to u before the
+    white box) equals torch, values and autograd Jacobians, with the network trained-like
+    (random weights) and switched off (gain 0)."""
+    model, data = assembled(with_residual(load_spec(MODELS / "reacher.toml"), "actuator"), "nmoe")
+    assert type(model).__name__ == "ActuatorResidual"
+    g = torch.Generator().manual_seed(0)
+    with torch.no_grad():
+        for p in model.net.parameters():
+            p.copy_(0.5 * torch.randn(p.shape, generator=g, dtype=p.dtype))
+    for on in (True, False):
+        model.set_residual(on)
+        fn = to_casadi(model)
+        assert max_deviation(fn, model, data.x, data.u) <= TOLERANCE
+        ref = torch_jacobians(model, data.x[0], data.u[0])
+        np.testing.assert_allclose(casadi_jacobians(fn, data.x[0], data.u[0]), ref, atol=1e-9)
+    x, u = (torch.as_tensor(a, dtype=torch.float64) for a in (data.x, data.u))
+    with torch.no_grad():
+        assert model.net(x, u).abs().max() > 1e-3 * model.net.normalizer.u_std.min()
 
 
 def test_an_export_runs_in_an_optimizer(reacher_run, tmp_path):
