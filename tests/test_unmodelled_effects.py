@@ -185,7 +185,7 @@ def spec_file(tmp_path: Path, old: str, new: str) -> Path:
         ("ripple = [1.4, 8]", "ripple = [1.4, 0]", "effects.unmodelled.wrist_1_joint.ripple"),
         ("ripple = [1.4, 8]", "ripple = [1.4, 2.5]", "effects.unmodelled.wrist_1_joint.ripple"),
         (
-            "stribeck = [1.4, 0.2]",
+            "stribeck = [1.4, 0.4]",
             "stribeck = [1.4, 0.0]",
             "effects.unmodelled.wrist_1_joint.stribeck",
         ),
