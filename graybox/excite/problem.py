@@ -1,0 +1,124 @@
+"""The excitation design problem on its design grid: the criterion, its gradient, the limits.
+
+Criteria (:class:`Criterion`), on the stacked base regressor ``W`` (rows: samples x joints):
+``cond``: ``log(sigma_max / sigma_min)``; ``logdet``: ``-log det(W^T W / rows)``, D-optimality.
+The gradient is exact in the Fourier coefficients, with forward differences of the regressor
+in q and v (:func:`graybox.excite.regressor.regressor_derivatives`). The constraints keep the
+position and velocity (linear in the coefficients) and the nominal model's inverse-dynamics
+effort ``u = Y(q, v, a) theta_nominal`` (Pinocchio's RNEA, through the regressor so that its
+derivatives come with it) within the limits at every design sample.
+"""
+
+from __future__ import annotations
+
+from enum import StrEnum
+
+import numpy as np
+
+from graybox.excite.regressor import regressor, regressor_derivatives
+
+
+class Criterion(StrEnum):
+    """What the design minimizes."""
+
+    CONDITION = "cond"  # log condition number of the stacked base regressor
+    LOG_DET = "logdet"  # -log det of the information matrix W^T W / rows (D-optimal)
+
+
+def criteria(stacked_base: np.ndarray) -> tuple[float, float]:
+    """Return (condition number, log det(W^T W / rows)) of a stacked base regressor.
+
+    Both come from the eigenvalues of the small information matrix ``W^T W`` (p x p) rather
+    than an SVD of the tall W: exact to ~1e-16 cond^2, and far cheaper where BLAS threads
+    compete for cores.
+    """
+    lam = np.linalg.eigvalsh(stacked_base.T @ stacked_base / len(stacked_base))
+    if lam[0] <= 0:
+        return float("inf"), float("-inf")
+    return float(np.sqrt(lam[-1] / lam[0])), float(np.sum(np.log(lam)))
+
+
+class Problem:
+    """The design problem on the design grid: trajectory, criterion and limit constraints."""
+
+    def __init__(self, layout, basis, limits, base, criterion, times):
+        self.layout, self.basis, self.limits, self.criterion = layout, basis, limits, criterion
+        self.bq, self.bv, self.ba = basis.matrices(times)
+        self.cols = list(base.independent)
+        self.theta = layout.parameters()
+        self.n, self.m = len(layout.joints), basis.size
+        self._key, self._value = None, None
+
+    def states(self, x: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Return (q, v, a) on the design grid, each (N, n), of flat coefficients x."""
+        c = x.reshape(self.n, self.m)
+        return self.bq @ c.T, self.bv @ c.T, self.ba @ c.T
+
+    def effort(self, x: np.ndarray) -> np.ndarray:
+        return regressor(self.layout, *self.states(x)) @ self.theta
+
+    def objective(self, x: np.ndarray) -> tuple[float, np.ndarray]:
+        return self._evaluate(x)[:2]
+
+    def constraints(self, x: np.ndarray) -> np.ndarray:
+        return self._evaluate(x)[2]
+
+    def jacobian(self, x: np.ndarray) -> np.ndarray:
+        return self._evaluate(x)[3]
+
+    def _evaluate(self, x: np.ndarray):
+        """Return (f, df/dx, c, dc/dx), cached for the last x (SLSQP asks for each apart)."""
+        key = x.tobytes()
+        if key != self._key:
+            self._key, self._value = key, self._compute(x)
+        return self._value
+
+    def _compute(self, x: np.ndarray):
+        q, v, a = self.states(x)
+        y, dq, dv, da = regressor_derivatives(self.layout, q, v, a)
+        w = y[..., self.cols].reshape(-1, len(self.cols))
+        f, g = _criterion(self.criterion, w)
+        g = g.reshape(len(q), self.n, len(self.cols))
+        grad = sum(
+            np.einsum("ij,im->jm", np.einsum("irc,ijrc->ij", g, d[..., self.cols]), b)
+            for d, b in ((dq, self.bq), (dv, self.bv), (da, self.ba))
+        )
+        u = y @ self.theta
+        du = sum(
+            np.einsum("ijr,im->irjm", d @ self.theta, b)
+            for d, b in ((dq, self.bq), (dv, self.bv), (da, self.ba))
+        )
+        du = du.reshape(-1, self.n * self.m)
+        eye = np.eye(self.n)
+        jq = np.einsum("im,jk->ijkm", self.bq, eye).reshape(-1, self.n * self.m)
+        jv = np.einsum("im,jk->ijkm", self.bv, eye).reshape(-1, self.n * self.m)
+        lim = self.limits
+        c = np.concatenate(
+            [
+                (lim.upper - q).ravel(),
+                (q - lim.lower).ravel(),
+                (lim.velocity - v).ravel(),
+                (lim.velocity + v).ravel(),
+                (lim.effort - u).ravel(),
+                (lim.effort + u).ravel(),
+            ]
+        )
+        jac = np.vstack([-jq, jq, -jv, jv, -du, du])
+        return f, grad.ravel(), c, jac
+
+
+def _criterion(criterion: Criterion, w: np.ndarray) -> tuple[float, np.ndarray]:
+    """Return the criterion of a stacked base regressor w and its gradient dF/dw."""
+    if criterion is Criterion.LOG_DET:
+        info = w.T @ w
+        sign, logdet = np.linalg.slogdet(info / len(w))
+        if sign <= 0:
+            return 1e3, np.zeros_like(w)
+        return -float(logdet), -2.0 * w @ np.linalg.inv(info)
+    # sigma_i^2 = lam_i, eigenvalues of W^T W; d sigma_i = u_i^T dW v_i with u_i = W v_i / sigma_i
+    lam, vec = np.linalg.eigh(w.T @ w)
+    if lam[0] <= 1e-24 * lam[-1]:
+        return float(np.log(1e12)), np.zeros_like(w)
+    top, low = vec[:, -1], vec[:, 0]
+    grad = np.outer(w @ top, top) / lam[-1] - np.outer(w @ low, low) / lam[0]
+    return float(0.5 * np.log(lam[-1] / lam[0])), grad
