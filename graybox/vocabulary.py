@@ -45,6 +45,7 @@ class Residual(StrEnum):
     """Where NMOE's network enters the white box (``[networks.nmoe] residual``, ``--residual``)."""
 
     STATE = "state"  # the paper's eq. 1: g f_MLP(x, u) + (1 - g) f_WB(x, u), whole states mixed
+    FORCE = "force"  # a network's generalized force, integrated by the white box's step
     ACTUATOR = "actuator"  # a per-joint network's torque added to each actuated joint's input
 
 

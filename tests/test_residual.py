@@ -188,3 +188,67 @@ def test_windows_break_at_trajectory_ends():
     x, x_next = _trajectories(3, 10)
     ids = window_ids(x, x_next, window=32)
     assert ids.tolist() == [0] * 10 + [1] * 10 + [2] * 10
+
+
+def test_generalized_force_step_matches_pinocchio_aba():
+    """Robot.step(generalized_force=True) integrates v' = v + dt ABA(q, v, S^T u + F)."""
+    import numpy as np
+    import pinocchio as pin
+    from conftest import load_robot
+
+    robot = load_robot("double_pendulum")
+    actuated = [robot.joint_names[0]]
+    step = robot.step(0.01, actuated, generalized_force=True)
+    model, data = robot.model, robot.model.createData()
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        q, v = pin.randomConfiguration(model), rng.normal(size=model.nv)
+        u, force = rng.normal(size=1), rng.normal(size=model.nv)
+        tau = force.copy()
+        tau[model.joints[model.getJointId(actuated[0])].idx_v] += u[0]
+        v_next = v + 0.01 * pin.aba(model, data, q, v, tau)
+        x_next = np.asarray(step(np.r_[q, v], np.r_[u, force], np.zeros(0))).ravel()
+        assert np.allclose(x_next[model.nq :], v_next, atol=1e-10)
+        assert np.allclose(x_next[: model.nq], pin.integrate(model, q, 0.01 * v), atol=1e-10)
+
+
+def _force_model(nx=4, nu=2, nv=2):
+    from graybox.nn.force import ForceWhiteBox, GeneralizedForce
+
+    force = GeneralizedForce(_normalizer(nx, nu), torch.ones(nv, dtype=torch.float64)).double()
+    return ForceWhiteBox(LinearPhysics(nx, nu + nv), force)
+
+
+def test_untrained_force_residual_is_its_white_box():
+    """The force network starts at zero: the model is its white box with F = 0."""
+    model = _force_model()
+    x, u = torch.randn(6, 4, dtype=torch.float64), torch.randn(6, 2, dtype=torch.float64)
+    with torch.no_grad():
+        expected = model.white(x, torch.cat([u, torch.zeros(6, 2, dtype=torch.float64)], 1))
+        assert torch.equal(model(x, u), expected)
+
+
+def test_force_is_computed_once_per_forward():
+    """Inside one scope every mode gets the same u_ext tensor; outside, each call its own."""
+    model = _force_model()
+    x, u = torch.randn(6, 4, dtype=torch.float64), torch.randn(6, 2, dtype=torch.float64)
+    with model.force.scope(x, u):
+        first = model.force.extended(x, u)
+        assert model.force.extended(x, u) is first
+    assert model.force.extended(x, u) is not first
+    with torch.no_grad():
+        model.force.mlp[-1].bias.add_(1.0)
+        assert not torch.equal(model.force.extended(x, u), first)
+    model.force.set_residual(False)
+    assert torch.equal(model.force.extended(x, u)[:, 2:], torch.zeros(6, 2, dtype=torch.float64))
+
+
+def test_force_residual_gradcheck():
+    """The force residual's model passes gradcheck in float64."""
+    model = _force_model()
+    with torch.no_grad():
+        for p in model.force.parameters():
+            p.copy_(0.3 * torch.randn_like(p))
+    x = torch.randn(3, 4, dtype=torch.float64, requires_grad=True)
+    u = torch.randn(3, 2, dtype=torch.float64, requires_grad=True)
+    assert torch.autograd.gradcheck(model, (x, u))

@@ -71,6 +71,16 @@ class Assembly:
         return white
 
     @cached_property
+    def white_force(self) -> WhiteBox:
+        """The white box over u = [efforts; generalized force] (the force residual's), with
+        the same theta0 as :attr:`white`."""
+        white = WhiteBox.build(
+            self.spec, self.robot, self.backend, params=self.params, generalized_force=True
+        )
+        white.theta0 = self.white.theta0
+        return white
+
+    @cached_property
     def _geometry(self):
         return geometry_op(self.spec, self.robot, self.params, self.backend)
 
@@ -108,6 +118,7 @@ class Assembly:
             self.gate_hidden,
             self.white if k.uses_white_box else None,
             self.features,
+            (lambda: self.white_force) if k.uses_white_box else None,
         )
         model = k.build(ctx)
         set_unit_blocks(model, self.robot.unit_blocks)  # e.g. a floating base's quaternion

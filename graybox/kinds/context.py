@@ -31,6 +31,8 @@ class BuildContext:
         features: ``features(white-box expert or None) -> module or None``: the gates'
             features (the white box's contact forces, or the geometry) following that expert
             (None: the nominal robot), None for a spec without them.
+        force_white: ``force_white()``: the white box whose steps also take a generalized
+            force (compiled on first call; the force residual's), None for kinds without one.
     """
 
     spec: SystemSpec
@@ -40,6 +42,7 @@ class BuildContext:
     gate_hidden: int
     white: WhiteBox | None = None
     features: Callable[[torch.Tensor | None], Any] = lambda theta: None
+    force_white: Callable[[], WhiteBox] | None = None
 
     @property
     def nx(self) -> int:

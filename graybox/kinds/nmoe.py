@@ -3,6 +3,7 @@ mixtures [MLP, white box] (paper, section 3)."""
 
 from __future__ import annotations
 
+import pinocchio as pin
 import torch
 
 from graybox.kinds.context import BuildContext, WarmStart, contact_top_gate
@@ -37,6 +38,8 @@ def build(ctx: BuildContext) -> Expert:
             features=features,
             top_gate=top_gate,
         ).double()
+    if ctx.options["residual"] == Residual.FORCE:
+        return _force_nmoe(ctx, experts, features, top_gate)
     return builders.nmoe(
         experts,
         ctx.nx,
@@ -49,6 +52,34 @@ def build(ctx: BuildContext) -> Expert:
         features=features,
         top_gate=top_gate,
     ).double()
+
+
+def _force_nmoe(ctx: BuildContext, experts, features, top_gate) -> Expert:
+    """NMOE with the force residual: its white boxes take a generalized force too; they share
+    theta with ``experts`` (whose step the gates' features evaluate)."""
+    extended = ctx.force_white().experts(len(ctx.spec.modes))
+    for wb in extended:
+        wb.theta = experts[0].theta  # one robot, one set of physical parameters
+    return builders.force_nmoe(
+        extended,
+        ctx.normalizer,
+        force_scale(ctx.white.robot, ctx.normalizer, ctx.spec.simulation.dt),
+        ctx.options["force_hidden"],
+        ctx.gate_hidden,
+        seed=ctx.seed,
+        features=features,
+        top_gate=top_gate,
+    ).double()
+
+
+def force_scale(robot, normalizer, dt: float) -> torch.Tensor:
+    """Return per velocity coordinate the force that changes it by one training dv_std in one
+    sample interval: the nominal mass matrix's diagonal (at the neutral configuration) times
+    dv_std / dt, shape (nv,)."""
+    model = robot.model
+    mass = pin.crba(model, model.createData(), pin.neutral(model))
+    dv_std = normalizer.dx_std[model.nq :].detach().cpu().double()
+    return torch.as_tensor(mass.diagonal().copy()) * dv_std / dt
 
 
 def actuated_indices(robot, actuated) -> tuple[list[int], list[int]]:
@@ -85,7 +116,12 @@ KIND = register(
         label="NMOE",
         uses_white_box=True,
         build=build,
-        options={"hidden": (32,), "residual": Residual.STATE.value, "actuator_hidden": (32, 32)},
+        options={
+            "hidden": (32,),
+            "residual": Residual.STATE.value,
+            "actuator_hidden": (32, 32),
+            "force_hidden": (64, 64),
+        },
         choices={"residual": choices(Residual)},
         warm_start=warm_start_from_mwb,
         reuses=("mwb",),

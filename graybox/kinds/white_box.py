@@ -77,10 +77,14 @@ def _wall(spec: SystemSpec, params: ParameterSet) -> CompliantContact:
     )
 
 
-def mode_steps(spec: SystemSpec, robot: Robot, params: ParameterSet) -> tuple[cs.Function, ...]:
+def mode_steps(
+    spec: SystemSpec, robot: Robot, params: ParameterSet, generalized_force: bool = False
+) -> tuple[cs.Function, ...]:
     """Return the casadi steps ``(x, u, theta) -> x_next``: one per spec mode, in spec order,
-    or one for every mode with compliant ground contact."""
+    or one for every mode with compliant ground contact (``generalized_force``: u is
+    [efforts; F], see ``Robot.step``)."""
     physics = spec_physics(spec, robot, params.names)
+    suffix = "_force" if generalized_force else ""
     if uses_ground(spec):
         return (
             robot.step(
@@ -88,8 +92,9 @@ def mode_steps(spec: SystemSpec, robot: Robot, params: ParameterSet) -> tuple[cs
                 spec.actuated_joints,
                 params=params,
                 physics=physics,
-                name=_identifier(f"{spec.name}_compliant"),
+                name=_identifier(f"{spec.name}_compliant{suffix}"),
                 contact_forces=spec.whitebox.gate_features,
+                generalized_force=generalized_force,
             ),
         )
     steps = []
@@ -103,8 +108,9 @@ def mode_steps(spec: SystemSpec, robot: Robot, params: ParameterSet) -> tuple[cs
                 spec.simulation.dt,
                 spec.actuated_joints,
                 params=params,
-                name=_identifier(f"{spec.name}_{mode.name}"),
+                name=_identifier(f"{spec.name}_{mode.name}{suffix}"),
                 physics=physics,
+                generalized_force=generalized_force,
                 **kwargs,
             )
         )
@@ -138,10 +144,12 @@ class WhiteBox:
         backend: str,
         theta0: torch.Tensor | None = None,
         params: ParameterSet | None = None,
+        generalized_force: bool = False,
     ) -> WhiteBox:
-        """Return the spec's white box with ops of ``backend``; theta0 defaults to nominal."""
+        """Return the spec's white box with ops of ``backend``; theta0 defaults to nominal
+        (``generalized_force``: steps over u = [efforts; F], see ``Robot.step``)."""
         params = params if params is not None else spec_parameters(spec, robot)
-        steps = mode_steps(spec, robot, params)
+        steps = mode_steps(spec, robot, params, generalized_force)
         theta = theta0 if theta0 is not None else torch.as_tensor(params.theta_nominal)
         # one op per mode, compiled only if a model calls it (the merged op serves the modes)
         return cls(robot, params, steps, [LazyOp(s, backend) for s in steps], theta)

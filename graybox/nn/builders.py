@@ -18,6 +18,7 @@ from torch import nn
 
 from graybox.errors import GrayboxError
 from graybox.nn.actuator import ActuatorNetwork, ActuatorResidual
+from graybox.nn.force import ForceResidual, ForceWhiteBox, GeneralizedForce
 from graybox.nn.gate import Gate
 from graybox.nn.mixtures import CompetitiveMixture, CooperativeMixture
 from graybox.nn.mlp import MLPExpert
@@ -115,6 +116,28 @@ def actuator_nmoe(
     with seeded(seed):
         net = ActuatorNetwork(q_index, v_index, copy.deepcopy(normalizer), hidden)
     return ActuatorResidual(inner, net)
+
+
+def force_nmoe(
+    white_boxes: Sequence[WhiteBoxExpert],
+    normalizer: Normalizer,
+    force_scale: torch.Tensor,
+    hidden: Sequence[int] = (64, 64),
+    gate_hidden: int = 16,
+    seed: int | None = None,
+    features: nn.Module | None = None,
+    top_gate: Callable[[Normalizer], nn.Module] | None = None,
+) -> ForceResidual:
+    """Return NMOE with the force residual: the competitive mixture (as :func:`mwb`) of the
+    modes' white boxes over u = [efforts; F], F one :class:`GeneralizedForce` shared by every
+    mode (``white_boxes``: built with ``generalized_force=True``)."""
+    nx, nu = normalizer.nx, normalizer.nu
+    norm = copy.deepcopy(normalizer)
+    with seeded(seed):
+        force = GeneralizedForce(norm, force_scale, hidden)
+    experts = [ForceWhiteBox(wb, force) for wb in white_boxes]
+    inner = mwb(experts, nx, nu, normalizer, gate_hidden, seed, features, top_gate)
+    return ForceResidual(inner, force)
 
 
 def bb(

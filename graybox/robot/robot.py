@@ -219,13 +219,16 @@ class Robot:
         name: str = "step",
         physics: Physics | None = None,
         contact_forces: bool = False,
+        generalized_force: bool = False,
     ) -> cs.Function:
         """Return ``step(x, u, theta) -> x_next``, x = [q; v], u the actuated joints' efforts.
 
         ``physics`` adds drives, joint limits, compliant ground contact, substeps and the
         integrator (``graybox.symbolic.physics``); None is the paper's explicit Euler step of
         the rigid body. ``contact_forces`` (with compliant ground contact) appends each ground
-        frame's largest normal force over the step [N] to the output.
+        frame's largest normal force over the step [N] to the output. ``generalized_force``
+        makes u = [efforts; F] with F (nv,) a generalized force added to S^T efforts, held
+        over the step like the efforts (graybox.nn.force).
         """
         physics = physics if physics is not None else Physics()
         if physics.integrator not in INTEGRATORS or physics.substeps < 1:
@@ -244,6 +247,8 @@ class Robot:
                 raise GrayboxError(f"actuated joint {joint!r} must have one degree of freedom")
         ddq_of = self._ddq_builder(contact, params, rows, compliant, damping, physics)
         st = selection_matrix(self._model, actuated)
+        if generalized_force:
+            st = np.hstack([st, np.eye(self.nv)])
         n_forces = len(physics.ground.frames) if contact_forces and physics.ground else 0
         return step_function(
             name,
