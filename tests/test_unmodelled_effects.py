@@ -143,6 +143,18 @@ def test_a_lone_transition_holds_its_command_through_the_delay(rng):
     np.testing.assert_allclose(rollout(late, x0, [u]), rollout(plain, x0, [u]), atol=0)
 
 
+def test_rollout_samples_see_the_delay_and_uniform_samples_do_not():
+    """collect's rollout sampler (one trajectory here) sees a delay after its first step;
+    its uniform sampler (lone transitions) gives the undelayed data."""
+    spec = spec_of("ur5")
+    for sampler, differ in (("rollout", True), ("uniform", False)):
+        late = collect(delayed(spec, 1), 8, seed=3, sampler=sampler)
+        plain = collect(spec, 8, seed=3, sampler=sampler)
+        np.testing.assert_array_equal(late.u, plain.u)
+        np.testing.assert_allclose(late.x_next[0], plain.x_next[0], atol=0)
+        assert (not np.allclose(late.x_next[1:], plain.x_next[1:])) == differ
+
+
 def test_past_inputs_of_the_wrong_shape_raise_shape_error():
     """set_state refuses past inputs that are not (N, nu), naming the argument."""
     sim = Simulator(delayed(spec_of("ur5"), 2))
