@@ -17,6 +17,8 @@ import numpy as np
 
 from graybox.excite.regressor import regressor, regressor_derivatives
 
+SMOOTHING = 8.0  # p of the p-norms that smooth the largest and smallest eigenvalue
+
 
 class Criterion(StrEnum):
     """What the design minimizes."""
@@ -115,10 +117,22 @@ def _criterion(criterion: Criterion, w: np.ndarray) -> tuple[float, np.ndarray]:
         if sign <= 0:
             return 1e3, np.zeros_like(w)
         return -float(logdet), -2.0 * w @ np.linalg.inv(info)
-    # sigma_i^2 = lam_i, eigenvalues of W^T W; d sigma_i = u_i^T dW v_i with u_i = W v_i / sigma_i
+    # sigma_i^2 = lam_i, the eigenvalues of W^T W, with d lam_i = 2 (W v_i)^T dW v_i. The max
+    # and min are smoothed by p-norms (log-sum-exp of log lam), an upper bound of log cond that
+    # lets SLSQP move several near-smallest eigenvalues at once instead of stalling where they
+    # cross.
     lam, vec = np.linalg.eigh(w.T @ w)
     if lam[0] <= 1e-24 * lam[-1]:
         return float(np.log(1e12)), np.zeros_like(w)
-    top, low = vec[:, -1], vec[:, 0]
-    grad = np.outer(w @ top, top) / lam[-1] - np.outer(w @ low, low) / lam[0]
-    return float(0.5 * np.log(lam[-1] / lam[0])), grad
+    log_lam = np.log(lam)
+    hi, lo = _softmax(SMOOTHING * log_lam), _softmax(-SMOOTHING * log_lam)
+    f = 0.5 * (hi[0] + lo[0]) / SMOOTHING
+    c = 0.5 * (hi[1] - lo[1]) / lam  # d f / d lam_i
+    return float(f), 2.0 * (w @ vec) * c @ vec.T
+
+
+def _softmax(x: np.ndarray) -> tuple[float, np.ndarray]:
+    """Return (log sum exp x, its gradient softmax x)."""
+    top = np.max(x)
+    e = np.exp(x - top)
+    return float(top + np.log(e.sum())), e / e.sum()
