@@ -11,7 +11,8 @@ import shutil
 import sys
 from pathlib import Path
 
-from graybox.cli.run_settings import check_resume, file_digest, write_settings
+from graybox.cli.run_settings import check_resume, write_settings
+from graybox.cli.sysid_logs import files_digest
 from graybox.errors import GrayboxError
 
 # What a sysid run folder holds; --overwrite deletes only folders that hold one of these.
@@ -23,7 +24,7 @@ def _say(line: str) -> None:
 
 
 def _spec(args):
-    from graybox.data.dataset import load_npz
+    from graybox.data.log_load import data_dt
     from graybox.spec import resolve_spec
     from graybox.spec.from_urdf import spec_from_urdf
 
@@ -35,7 +36,7 @@ def _spec(args):
         raise GrayboxError("give a SPEC file, or --urdf with --contacts/--actuated/--data")
     if not args.data:
         raise GrayboxError("--urdf needs --data: there is no simulator for a robot without a spec")
-    dt = args.dt or load_npz(args.data).meta.get("dt")
+    dt = args.dt or data_dt(args.data)
     if not dt:
         raise GrayboxError("--dt is required: the data's meta has no dt")
     contacts = tuple(c for c in args.contacts.split(",") if c)
@@ -78,20 +79,21 @@ def _prepare_out(args, out: Path) -> None:
 def _load_files(args, spec, out: Path):
     """Return (train, test, dropped) from --data/--test or a resumed run's data (None where
     it will be simulated), checked against the spec."""
+    from graybox.cli.sysid_logs import load_data
     from graybox.data import ops as D
     from graybox.data.dataset import load_npz
 
     train = test = None
     dropped = 0
     if args.data:
-        train, dropped = D.finite(load_npz(args.data), args.data, args.drop_nonfinite)
+        train, dropped = load_data(args, spec, args.data)
         train = D.align_modes(train, spec, args.data)
         train = D.take(train, args.n_train, args.seed, log=_say)
     elif args.resume and (out / "data" / "train.npz").is_file():
         train = load_npz(out / "data" / "train.npz")
         _say(f"resuming with the run's {len(train)} training transitions")
     if args.test:
-        test, more = D.finite(load_npz(args.test), args.test, args.drop_nonfinite)
+        test, more = load_data(args, spec, args.test, train)
         test, dropped = D.align_modes(test, spec, args.test), dropped + more
     elif args.resume and (out / "data" / "test.npz").is_file():
         test = load_npz(out / "data" / "test.npz")
@@ -145,8 +147,8 @@ def _settings(args, spec, kinds) -> dict:
         "backend": args.backend,
         "label_weight": args.label_weight,
         "epochs": args.epochs,
-        "data": file_digest(args.data),
-        "test": file_digest(args.test),
+        "data": files_digest(args.data),
+        "test": files_digest(args.test),
     }
 
 

@@ -28,10 +28,11 @@ quaternion: ``v = Rᵀ ṗ`` and ``ω = 2 vec(q̄ ⊗ q̇)``.
 
 from __future__ import annotations
 
+import functools
 from enum import StrEnum
 
 import numpy as np
-import scipy.interpolate
+import scipy.ndimage
 import scipy.signal
 
 from graybox.errors import UsageError
@@ -41,7 +42,6 @@ class VelocityEstimator(StrEnum):
     """How velocities are estimated from positions."""
 
     SAVGOL = "savgol"  # Savitzky–Golay, a window chosen by choose_window, order SAVGOL_ORDER
-    SPLINE = "spline"  # smoothing spline, smoothing by generalized cross validation
     CENTRAL = "central"  # central differences
 
 
@@ -61,12 +61,13 @@ def choose_window(
     """
     best, best_err = windows[0], np.inf
     for w in windows:
-        c0 = scipy.signal.savgol_coeffs(w, order)[w // 2]
+        centre = _end_weights(w, 0, order)[w // 2]
         total, count = 0.0, 0
         for q in series:
             if len(q) < 3 * w:
                 continue
-            r = (q - scipy.signal.savgol_filter(q, w, order, axis=0))[w:-w] / (1.0 - c0)
+            smooth = scipy.ndimage.correlate1d(q, centre, axis=0, mode="nearest")
+            r = (q - smooth)[w:-w] / (1.0 - centre[w // 2])
             total, count = total + float(np.sum(r * r)), count + r.size
         if count and total / count < best_err:
             best, best_err = w, total / count
@@ -101,19 +102,30 @@ def derivative(
     if method is VelocityEstimator.SAVGOL:
         w = min(window, n if n % 2 else n - 1)
         if w > SAVGOL_ORDER:
-            return scipy.signal.savgol_filter(
-                y, w, SAVGOL_ORDER, deriv=order, delta=dt, axis=0, mode="interp"
-            )
+            return _savgol(y, w, order, dt)
         method = VelocityEstimator.CENTRAL  # too short for the polynomial
-    if method is VelocityEstimator.SPLINE and n >= 5:
-        t = np.arange(n) * dt
-        out = np.empty_like(y)
-        for j in range(y.shape[1]):
-            out[:, j] = scipy.interpolate.make_smoothing_spline(t, y[:, j]).derivative(order)(t)
-        return out
     edge = 2 if n >= 3 else 1
     out = np.gradient(y, dt, axis=0, edge_order=edge)
     return out if order == 1 else np.gradient(out, dt, axis=0, edge_order=edge)
+
+
+def _savgol(y: np.ndarray, w: int, deriv: int, dt: float) -> np.ndarray:
+    """``savgol_filter(..., mode="interp")``, its ends from cached weights: scipy refits the
+    end polynomials on every call, which dominates for many short episodes."""
+    weights = _end_weights(w, deriv) / dt**deriv
+    out = scipy.ndimage.correlate1d(y, weights[w // 2], axis=0, mode="nearest")
+    h = w // 2
+    out[:h] = weights[:h] @ y[:w]
+    out[-h:] = weights[-h:] @ y[-w:]
+    return out
+
+
+@functools.cache
+def _end_weights(w: int, deriv: int, order: int = SAVGOL_ORDER) -> np.ndarray:
+    """Row i: the weights of a window's w samples for the derivative (unit spacing) at its
+    position i; the middle row is the filter's."""
+    rows = [scipy.signal.savgol_coeffs(w, order, deriv=deriv, pos=i, use="dot") for i in range(w)]
+    return np.stack(rows)
 
 
 def _method(method) -> VelocityEstimator:

@@ -264,7 +264,8 @@ def _episodes(path: str, labels: np.ndarray, rows: np.ndarray):
     off = np.flatnonzero(whole != labels)
     if off.size:
         raise DataError(
-            f"{path}: row {rows[off[0]]}, column 'episode': {labels[off[0]]!r} is not an integer"
+            f"{path}: row {rows[off[0]]}, column 'episode': {float(labels[off[0]])!r} is not an "
+            "integer"
         )
     values, first = np.unique(whole.astype(np.int64), return_index=True)
     return [(int(v), np.flatnonzero(whole == v)) for v in values[np.argsort(first)]]
@@ -280,8 +281,8 @@ def _check_times(traj: Trajectory) -> None:
     if back.size:
         i = back[0] + 1
         raise DataError(
-            f"{traj.source}: row {traj.rows[i]}: t = {traj.t[i]!r} s does not increase "
-            f"(the row before has t = {traj.t[i - 1]!r} s)"
+            f"{traj.source}: row {traj.rows[i]}: t = {float(traj.t[i])!r} s does not increase "
+            f"(the row before has t = {float(traj.t[i - 1])!r} s)"
         )
 
 

@@ -167,7 +167,7 @@ def _from_logs(files: list[str], columns: LogColumns, options: LogOptions) -> Da
     floating = columns.floating
     grid = [P.resample(tr, dt, floating=floating, positions=options.positions) for tr in pieces]
     window = options.window
-    if window is None and options.velocity is VelocityEstimator.SAVGOL:
+    if window is None and options.velocity == VelocityEstimator.SAVGOL:
         window = choose_window([tr.q for tr in grid if tr.v is None])
     ready = [_with_velocities(tr, dt, floating, options.velocity, window) for tr in grid]
     delay = options.input_delay

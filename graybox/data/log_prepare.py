@@ -156,19 +156,32 @@ def select_delay(trajectories: list[Trajectory], max_delay: int = MAX_AUTO_DELAY
     ``[x_k, u_{k-d}, 1]``. Every delay is scored on the same targets (``k >= max_delay``);
     blocks of :data:`DELAY_BLOCK` samples alternate three to train, one held out.
     """
-    errors = []
-    for d in range(max_delay + 1):
-        x, u, x_next = transitions(trajectories, d, first=max_delay)
-        errors.append(_linear_heldout_error(x, u, x_next))
-    return DelayChoice(int(np.argmin(errors)), tuple(errors))
-
-
-def _linear_heldout_error(x: np.ndarray, u: np.ndarray, x_next: np.ndarray) -> float:
-    y = x_next - x
-    y = y / np.maximum(y.std(axis=0), 1e-12)
-    features = np.concatenate([x, u, np.ones((len(x), 1))], axis=1)
+    x, _, x_next = transitions(trajectories, 0, first=max_delay)
+    y = _standard(x_next - x, centre=False)
     held = (np.arange(len(x)) // DELAY_BLOCK) % 4 == 3
     if held.all() or not held.any():
         held = np.arange(len(x)) % 4 == 3
-    a, *_ = np.linalg.lstsq(features[~held], y[~held], rcond=None)
-    return float(np.mean((features[held] @ a - y[held]) ** 2))
+    a = np.concatenate([_standard(x), np.ones((len(x), 1))], axis=1)
+    # The state columns and targets are the same for every delay: their blocks of the
+    # normal equations are computed once, the input's for each delay.
+    a_train, y_train = a[~held], y[~held]
+    gram_aa, rhs_a = a_train.T @ a_train, a_train.T @ y_train
+    errors = []
+    for d in range(max_delay + 1):
+        b = _standard(transitions(trajectories, d, first=max_delay)[1])
+        b_train = b[~held]
+        gram = np.block(
+            [[gram_aa, a_train.T @ b_train], [b_train.T @ a_train, b_train.T @ b_train]]
+        )
+        rhs = np.concatenate([rhs_a, b_train.T @ y_train])
+        ridge = 1e-9 * np.trace(gram) / len(gram)
+        coef = np.linalg.solve(gram + ridge * np.eye(len(gram)), rhs)
+        pred = np.concatenate([a[held], b[held]], axis=1) @ coef
+        errors.append(float(np.mean((pred - y[held]) ** 2)))
+    return DelayChoice(int(np.argmin(errors)), tuple(errors))
+
+
+def _standard(z: np.ndarray, centre: bool = True) -> np.ndarray:
+    """Return the columns of ``z`` scaled to unit standard deviation (and centred)."""
+    z = z - z.mean(axis=0) if centre else z
+    return z / np.maximum(z.std(axis=0), 1e-12)

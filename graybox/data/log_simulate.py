@@ -51,7 +51,7 @@ def simulate_log(
     applies ``u_{k-delay}`` over period k (zeros before the first). With ``oversample``
     m > 1 the state is available every dt/m, and a row's timestamp (and logged state) is
     off its nominal ``k dt`` by a whole number of those fine steps, drawn from
-    N(0, jitter²) and clipped to less than half a period (the first row is not early).
+    N(0, jitter²) and clipped to less than half a period (the first row is on time).
 
     Returns:
         The episodes, with true velocities ``v`` (graybox's convention).
@@ -73,7 +73,7 @@ def simulate_log(
         reach = (m - 1) // 2
         offset = np.clip(np.round(rng.normal(0.0, jitter, steps + 1) / (dt / m)), -reach, reach)
         offset = offset.astype(int) if jitter > 0 else np.zeros(steps + 1, dtype=int)
-        offset[0] = max(offset[0], 0)
+        offset[0] = 0
         index = m * np.arange(steps + 1) + offset
         x = fine[index]
         t = index * (dt / m)

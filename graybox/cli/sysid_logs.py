@@ -1,0 +1,78 @@
+"""`graybox sysid --data/--test`: the files a user gives, as the pipeline's transitions.
+
+Argument handling only; the work is :func:`graybox.data.log_load.load_transitions`.
+"""
+
+from __future__ import annotations
+
+import sys
+
+from graybox.cli.run_settings import file_digest
+
+
+def _say(line: str) -> None:
+    print(line, file=sys.stderr)
+
+
+def log_options(args, spec, train=None):
+    """Return the :class:`~graybox.data.log_load.LogOptions` of ``args`` for ``spec``; a test
+    log takes the input delay the training data used (``train.meta``) unless it is given."""
+    from graybox.data.derivatives import VelocityEstimator
+    from graybox.data.log_load import LogOptions, parse_input_delay
+
+    delay = parse_input_delay(getattr(args, "input_delay", "0"))
+    if train is not None and delay == "auto" and "input_delay_steps" in train.meta:
+        delay = int(train.meta["input_delay_steps"])
+    dt = args.dt if args.dt else spec.simulation.dt
+    return LogOptions(
+        dt=float(dt),
+        dt_label="--dt" if args.dt else f"{spec.name}'s dt",
+        input_delay=delay,
+        velocity=VelocityEstimator(getattr(args, "velocity", None) or LogOptions.velocity),
+        drop_nonfinite=args.drop_nonfinite,
+    )
+
+
+def load_data(args, spec, paths: str, train=None):
+    """Return (transitions of ``paths`` for ``spec``, rows dropped as non-finite).
+
+    Raises:
+        GrayboxError: a file that cannot be used (one line naming it and the column or row).
+    """
+    from graybox.data import ops as D
+    from graybox.data.log_load import load_transitions
+    from graybox.sim import Simulator
+
+    sim = Simulator(spec, effects=False)
+    options = log_options(args, spec, train)
+    data = load_transitions(paths, sim.state_names, sim.input_names, options)
+    data, dropped = D.finite(data, paths, args.drop_nonfinite)
+    log = data.meta.get("log")
+    if log:
+        dropped += log["dropped_nonfinite_rows"]
+        how = "logged" if log["velocities"] == "logged" else _estimated(log)
+        auto = f" (auto; held-out errors {_errors(log)})" if log["delay_errors"] else ""
+        _say(
+            f"{paths}: {log['rows']} rows in {log['pieces']} episode piece(s) -> {len(data)} "
+            f"transitions at dt {data.meta['dt']:g} s; velocities {how}; input delay "
+            f"{data.meta['input_delay_steps']} period(s){auto}"
+        )
+    return data, dropped
+
+
+def _estimated(log: dict) -> str:
+    window = log.get("savgol_window")
+    return f"{log['velocities']}" + (f" (window {window})" if window else "")
+
+
+def _errors(log: dict) -> str:
+    return ", ".join(f"{d}: {e:.3g}" for d, e in enumerate(log["delay_errors"]))
+
+
+def files_digest(paths: str | None) -> str | None:
+    """Return :func:`file_digest` of one file, or those of several, comma-joined."""
+    from graybox.data.log_load import split_paths
+
+    if not paths:
+        return None
+    return ",".join(file_digest(p) for p in split_paths(paths))

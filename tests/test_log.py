@@ -1,0 +1,302 @@
+"""Trajectory logs: read, resampled, differentiated and delayed into transitions, checked
+against MuJoCo (graybox's simulator), Pinocchio and closed forms; bad logs give one line."""
+
+from __future__ import annotations
+
+import contextlib
+import io
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from graybox.cli import main
+from graybox.data import collect, save_npz
+from graybox.data import log_prepare as P
+from graybox.data.derivatives import (
+    VelocityEstimator,
+    accelerations,
+    choose_window,
+    derivative,
+    velocities,
+)
+from graybox.data.log import LogColumns, Trajectory, read_log, write_log
+from graybox.data.log_load import LogOptions, load_transitions
+from graybox.data.log_simulate import corrupt, fine_spec, simulate_log
+from graybox.errors import DataError
+from graybox.sim import Simulator
+from graybox.spec import resolve_spec
+
+REACHER = resolve_spec("reacher")
+SIM = Simulator(REACHER)
+NAMES, INPUTS = SIM.state_names, SIM.input_names
+COLUMNS = LogColumns.of(NAMES, INPUTS)
+DT = REACHER.simulation.dt
+
+
+def load(path, **options):
+    """Return load_transitions of the reacher's log ``path``."""
+    return load_transitions(path, NAMES, INPUTS, LogOptions(**options))
+
+
+def step_error(data) -> float:
+    """Largest |simulator(x, u) - x_next| over the transitions."""
+    worst = 0.0
+    for x, u, x_next in zip(data.x, data.u, data.x_next):
+        SIM.set_state(x)
+        worst = max(worst, float(np.abs(SIM.step(u) - x_next).max()))
+    return worst
+
+
+@pytest.mark.parametrize("suffix", [".csv", ".npz"])
+def test_clean_log_reproduces_the_simulator(tmp_path, suffix):
+    """A clean log with velocities, as CSV or NPZ, gives exactly the simulator's transitions."""
+    path = tmp_path / f"clean{suffix}"
+    write_log(path, simulate_log(REACHER, 3, 30, seed=0), COLUMNS)
+    data = load(path, dt=DT)
+    assert len(data) == 3 * 30 and data.meta["input_delay_steps"] == 0
+    assert data.meta["state_names"] == list(NAMES) and data.meta["dt"] == DT
+    assert step_error(data) < 1e-12
+
+
+def test_delayed_log_reproduces_the_simulator_with_its_delay(tmp_path):
+    """With delay 2, (x_k, u_{k-2}) -> x_{k+1} are the simulator's transitions."""
+    path = tmp_path / "d2.csv"
+    write_log(path, simulate_log(REACHER, 2, 30, seed=1, delay=2), COLUMNS)
+    assert step_error(load(path, input_delay=2)) < 1e-12
+    assert step_error(load(path, input_delay=0)) > 1e-3
+
+
+def test_jittered_timestamps_are_resampled_onto_the_grid():
+    """Rows off the grid by whole MuJoCo steps (up to 4 ms of 10): the held inputs are the
+    commands exactly, and cubic positions are 10 times closer to the on-grid truth than the
+    rows are, and closer than linear interpolation."""
+    fine = {"oversample": 5, "seed": 2}
+    truth = simulate_log(REACHER, 5, 100, **fine)
+    jittered = simulate_log(REACHER, 5, 100, jitter=0.003, **fine)  # same draws, other times
+    raw = np.concatenate([(j.q - t.q).ravel() for j, t in zip(jittered, truth)])
+    rms = {"rows": float(np.sqrt(np.mean(raw**2)))}
+    for method in P.PositionInterpolation:
+        errors = []
+        for j, t in zip(jittered, truth):
+            on_grid = P.resample(j, DT, positions=method)
+            n = min(len(on_grid), len(t))
+            np.testing.assert_array_equal(on_grid.u[:n], t.u[:n])
+            errors.append((on_grid.q[:n] - t.q[:n]).ravel())
+        rms[method] = float(np.sqrt(np.mean(np.concatenate(errors) ** 2)))
+    assert rms["cubic"] < 0.1 * rms["rows"] and rms["cubic"] < rms["linear"]
+
+
+def test_gaps_split_episodes():
+    """A dropout longer than MAX_GAP_PERIODS periods splits an episode; no transition
+    crosses it."""
+    tr = simulate_log(REACHER, 1, 40, seed=3)[0]
+    keep = np.r_[0:20, 30:41]
+    pieces = P.split_gaps(tr.part(keep), DT)
+    assert [len(p) for p in pieces] == [20, 11]
+    x, _, x_next = P.transitions(pieces, 0)
+    assert len(x) == 19 + 10 and step_error_arrays(x, tr.u[keep][np.r_[0:19, 20:30]], x_next)
+
+
+def step_error_arrays(x, u, x_next) -> bool:
+    """Whether every (x, u) steps to x_next in the simulator (1e-12)."""
+    for a, b, c in zip(x, u, x_next):
+        SIM.set_state(a)
+        if np.abs(SIM.step(b) - c).max() > 1e-12:
+            return False
+    return True
+
+
+def test_savgol_velocities_of_a_quantized_log():
+    """16-bit encoders plus noise: Savitzky–Golay velocities with the cross-validated window
+    are within 10 % (RMS) of the velocities' spread at dt 0.01 s, and beat central
+    differences at 500 Hz with 1e-3 rad noise."""
+    for spec, noise, versus_central in (
+        (REACHER, 2e-4, False),
+        (fine_spec(REACHER, 5), 1e-3, True),
+    ):
+        dt = spec.simulation.dt
+        truth = simulate_log(spec, 4, 300, seed=4)
+        noisy = corrupt(truth, seed=5, noise=noise)
+        window = choose_window([tr.q for tr in noisy])
+        err = {m: [] for m in ("savgol", "central")}
+        for tr, nz in zip(truth, noisy):
+            err["savgol"].append(velocities(nz.q, dt, window=window) - tr.v)
+            err["central"].append(velocities(nz.q, dt, method="central") - tr.v)
+        rms = {m: float(np.sqrt(np.mean(np.concatenate(e) ** 2))) for m, e in err.items()}
+        spread = float(np.concatenate([tr.v for tr in truth]).std())
+        assert rms["savgol"] < 0.1 * spread
+        if versus_central:
+            assert rms["savgol"] < rms["central"]
+
+
+def test_window_grows_with_noise(rng):
+    """The cross-validated window is longer for noisier samples of the same motion."""
+    t = np.arange(2000) * 1e-3
+    q = np.sin(2 * np.pi * 10.0 * t)[:, None]
+    windows = [choose_window([q + rng.normal(0, s, q.shape)]) for s in (1e-6, 1e-4, 1e-2)]
+    assert windows[0] < windows[1] < windows[2]
+
+
+@pytest.mark.parametrize("method", list(VelocityEstimator))
+def test_derivatives_of_a_smooth_signal(method):
+    """Each estimator's first and second derivatives of sin(ωt) match the closed form."""
+    dt, w = 1e-3, 3.0
+    t = np.arange(1500) * dt
+    q = np.stack([np.sin(w * t), np.cos(w * t)], axis=1)
+    v = derivative(q, dt, method=method, window=7)
+    a = accelerations(q, dt, method=method, window=7)
+    inner = slice(10, -10)
+    np.testing.assert_allclose(
+        v[inner], w * np.stack([np.cos(w * t), -np.sin(w * t)], 1)[inner], atol=1e-4
+    )
+    np.testing.assert_allclose(a[inner], -(w**2) * q[inner], atol=2e-3)
+
+
+def test_floating_base_twist_matches_pinocchio(rng):
+    """A free-flyer moving with a constant body twist (pin.integrate): the estimated twist,
+    in graybox's base-frame convention, is that twist."""
+    pin = pytest.importorskip("pinocchio")
+    model = pin.Model()
+    model.addJoint(0, pin.JointModelFreeFlyer(), pin.SE3.Identity(), "root_joint")
+    twist = rng.normal(0, 1.0, 6)
+    dt = 1e-3
+    q = [pin.neutral(model)]
+    for _ in range(400):
+        q.append(pin.integrate(model, q[-1], twist * dt))
+    v = velocities(np.array(q), dt, floating=True)
+    np.testing.assert_allclose(v[5:-5], np.tile(twist, (len(q) - 10, 1)), atol=1e-6)
+
+
+@pytest.mark.parametrize("delay", [0, 1])
+def test_auto_finds_the_input_delay(tmp_path, delay):
+    """A quantized, noisy log without velocities: `auto` finds the simulated delay."""
+    path = tmp_path / "noisy.csv"
+    truth = simulate_log(REACHER, 6, 150, seed=6, delay=delay)
+    write_log(path, corrupt(truth, seed=7, noise=2e-4, input_noise=0.01), COLUMNS)
+    data = load(path, input_delay="auto")
+    assert data.meta["input_delay_steps"] == delay
+    assert data.meta["log"]["velocities"] == "savgol"
+    assert "v:joint0" not in path.read_text().splitlines()[0]
+
+
+def test_several_files_and_transition_npz(tmp_path):
+    """Several logs are one dataset; NPZ transitions (today's format) load as before."""
+    a, b = tmp_path / "a.csv", tmp_path / "b.npz"
+    write_log(a, simulate_log(REACHER, 1, 20, seed=8), COLUMNS)
+    write_log(b, simulate_log(REACHER, 2, 10, seed=9), COLUMNS)
+    assert len(load(f"{a},{b}")) == 20 + 2 * 10
+    npz = tmp_path / "transitions.npz"
+    data = collect(REACHER, 12, seed=0)
+    save_npz(npz, data)
+    again = load(str(npz))
+    np.testing.assert_array_equal(again.x_next, data.x_next)
+    assert again.meta["spec_hash"] == data.meta["spec_hash"]
+
+
+def run_cli(argv):
+    """Return (exit code, stdout, stderr) of ``graybox <argv>`` in-process."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        code = main(argv)
+    return code, out.getvalue(), err.getvalue()
+
+
+def write_csv(path: Path, header: str, rows: list[str]) -> Path:
+    """Write a CSV log by hand."""
+    path.write_text(header + "\n" + "\n".join(rows) + "\n")
+    return path
+
+
+HEADER = "t,q:joint0,q:joint1,u:joint0,u:joint1"
+GOOD = [f"{0.01 * k:.2f},0.1,0.2,0.0,0.0" for k in range(5)]
+BAD_LOGS = {
+    "missing column": (
+        "t,q:joint0,u:joint0,u:joint1",
+        [f"{0.01 * k:.2f},0.1,0,0" for k in range(5)],
+        ["missing columns: q:joint1"],
+    ),
+    "unknown column": (
+        HEADER + ",temp,i:joint0",
+        [r + ",1,2" for r in GOOD],
+        ["unknown columns: temp, i:joint0"],
+    ),
+    "non-numeric cell": (
+        HEADER,
+        GOOD[:2] + ["0.02,abc,0.2,0,0"] + GOOD[3:],
+        ["row 3", "'q:joint0'", "'abc'"],
+    ),
+    "single-row episode": (
+        HEADER + ",episode",
+        [r + ",0" for r in GOOD] + ["0.05,0,0,0,0,1"],
+        ["episode 1", "one row", "row 6"],
+    ),
+    "NaN rows": (
+        HEADER,
+        GOOD[:1] + ["0.01,nan,0.2,0,0", "0.02,,0.2,0,0"] + GOOD[3:],
+        ["2 row(s)", "2, 3", "--drop-nonfinite"],
+    ),
+    "time goes back": (
+        HEADER,
+        GOOD[:3] + ["0.01,0,0,0,0"] + GOOD[4:],
+        ["row 4", "does not increase"],
+    ),
+    "period disagrees": (
+        HEADER,
+        [f"{0.02 * k:.2f},0,0,0,0" for k in range(5)],
+        ["period", "0.02", "reacher's dt"],
+    ),
+}
+
+
+@pytest.mark.parametrize("name", BAD_LOGS)
+def test_bad_logs_give_one_line_and_exit_2(tmp_path, name):
+    """Each bad log exits 2 with one line naming the column or row."""
+    header, rows, fragments = BAD_LOGS[name]
+    path = write_csv(tmp_path / "bad.csv", header, rows)
+    argv = ["sysid", "reacher", "--data", str(path), "--out", str(tmp_path / "o"), "--no-progress"]
+    code, _, err = run_cli(argv)
+    lines = err.strip().splitlines()
+    assert code == 2 and len(lines) == 1 and "Traceback" not in err, err
+    for fragment in fragments:
+        assert fragment in lines[0], lines[0]
+
+
+def test_nonfinite_rows_dropped_on_request(tmp_path):
+    """--drop-nonfinite's library option drops NaN rows of a log and counts them."""
+    header, rows, _ = BAD_LOGS["NaN rows"]
+    path = write_csv(tmp_path / "nan.csv", header, rows)
+    episodes, dropped = read_log(path, COLUMNS, drop_nonfinite=True)
+    assert dropped == 2 and [list(tr.rows) for tr in episodes] == [[1, 4, 5]]
+    with pytest.raises(DataError, match="2 row"):
+        read_log(path, COLUMNS)
+
+
+def test_sysid_fits_from_logs_with_auto_delay(tmp_path):
+    """`graybox sysid reacher --data LOG --test LOG --input-delay auto` fits, finding delay 1."""
+    train, test = tmp_path / "train.csv", tmp_path / "test.csv"
+    write_log(train, corrupt(simulate_log(REACHER, 4, 100, seed=10, delay=1), seed=11), COLUMNS)
+    write_log(test, simulate_log(REACHER, 1, 60, seed=12, delay=1), COLUMNS)
+    argv = ["sysid", "reacher", "--data", str(train), "--test", str(test), "--models", "bb"]
+    argv += ["--epochs", "1", "--n-train", "64", "--input-delay", "auto"]
+    code, _, err = run_cli([*argv, "--out", str(tmp_path / "o"), "--no-progress", "--no-plots"])
+    assert code == 0, err
+    assert "input delay 1 period(s) (auto" in err and (tmp_path / "o" / "report.json").is_file()
+    assert "61 rows in 1 episode piece(s) -> 59 transitions" in err  # the test log, delay 1
+
+
+def test_cli_velocity_choices_are_the_vocabulary():
+    """The CLI's --velocity choices are VelocityEstimator's values, and auto's range is
+    MAX_AUTO_DELAY's."""
+    from graybox.cli.sysid import VELOCITY_ESTIMATORS
+
+    assert VELOCITY_ESTIMATORS == tuple(m.value for m in VelocityEstimator)
+    assert P.MAX_AUTO_DELAY == 4  # the --input-delay help says 0..4
+
+
+def test_trajectory_copies_its_arrays():
+    """A Trajectory holds copies: changing the caller's arrays does not change it."""
+    q = np.zeros((3, 2))
+    tr = Trajectory(np.arange(3.0), q, np.zeros((3, 2)), None, np.arange(1, 4), "x")
+    q[0, 0] = 1.0
+    assert tr.q[0, 0] == 0.0
