@@ -25,6 +25,7 @@ class Criterion(StrEnum):
 
     CONDITION = "cond"  # log condition number of the stacked base regressor
     LOG_DET = "logdet"  # -log det of the information matrix W^T W / rows (D-optimal)
+    MIN_EIGENVALUE = "eigmin"  # -log of its smallest eigenvalue (E-optimal)
 
 
 def criteria(stacked_base: np.ndarray) -> tuple[float, float]:
@@ -126,8 +127,12 @@ def _criterion(criterion: Criterion, w: np.ndarray) -> tuple[float, np.ndarray]:
         return float(np.log(1e12)), np.zeros_like(w)
     log_lam = np.log(lam)
     hi, lo = _softmax(SMOOTHING * log_lam), _softmax(-SMOOTHING * log_lam)
-    f = 0.5 * (hi[0] + lo[0]) / SMOOTHING
-    c = 0.5 * (hi[1] - lo[1]) / lam  # d f / d lam_i
+    if criterion is Criterion.MIN_EIGENVALUE:  # -log lam_min of W^T W / rows, smoothed
+        f = lo[0] / SMOOTHING + np.log(len(w))
+        c = -lo[1] / lam
+    else:
+        f = 0.5 * (hi[0] + lo[0]) / SMOOTHING
+        c = 0.5 * (hi[1] - lo[1]) / lam  # d f / d lam_i
     return float(f), 2.0 * (w @ vec) * c @ vec.T
 
 
