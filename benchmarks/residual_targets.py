@@ -16,120 +16,178 @@ with the numbers.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import dataclasses
 import json
 from pathlib import Path
+from types import MappingProxyType
 
 import numpy as np
 
-from graybox.data import collect
+from graybox.data import collect, load_npz, save_npz
 from graybox.fit import default_fit_config
-from graybox.kinds import check_kinds
-from graybox.spec import load_spec, spec_path, with_residual
+from graybox.kinds import check_kinds, get
+from graybox.kinds.options import kind_options
+from graybox.kinds.registry import ModelKind, registered
+from graybox.spec import load_spec, spec_path
 from graybox.sysid.files import write_json_atomic
 from graybox.sysid.pipeline import identify
 
 OUT_OF_CLASS_AT = {2048: 0.5, 256: 0.8}  # NMOE <= ratio x MWB on an out-of-class truth
 
 
-def run_one(system, residual, n_train, n_test, seed, out: Path, black_boxes: bool) -> dict:
-    """Return the report of one identification (from its JSON if it was run before)."""
-    spec = with_residual(load_spec(spec_path(system)), residual)
-    path = out / f"{system}-{spec.hash}-{residual}-n{n_train}-seed{seed}.json"
+def residual_kind(residual: str) -> ModelKind:
+    """Return NMOE with ``residual`` as a kind of its own, ``nmoe_<residual>`` (a plug-in of
+    this script only), so one run fits every residual on one MWB warm start."""
+    base = get("nmoe")
+
+    def build(ctx):
+        options = {**kind_options(ctx.spec, "nmoe"), "residual": residual}
+        return base.build(dataclasses.replace(ctx, options=MappingProxyType(options)))
+
+    return ModelKind(
+        name=f"nmoe_{residual}",
+        label=f"NMOE-{residual}",
+        uses_white_box=True,
+        build=build,
+        options={**base.options, "residual": residual},
+        warm_start=base.warm_start,
+        reuses=base.reuses,
+    )
+
+
+def run_one(system, residuals, n_train, n_test, seed, out: Path) -> dict:
+    """Return the report of one identification (from its JSON if it was run before): MWB,
+    NMOE with each residual (kinds ``nmoe_<residual>``), BB and MBB."""
+    spec = load_spec(spec_path(system))
+    path = out / f"{system}-{spec.hash}-n{n_train}-seed{seed}.json"
     if path.is_file():
         return json.loads(path.read_text())
-    kinds = ["mwb", "nmoe"] + (["bb", "mbb"] if black_boxes else [])
     train = collect(spec, n_train, seed=seed)
     test = collect(spec, n_test, seed=10_000 + seed)
-    config = dataclasses.replace(default_fit_config(n_train, seed))
-    report = identify(spec, train, test, check_kinds(kinds), seed=seed, config=config)
-    payload = report.report.to_dict()
+    tests = {"onpolicy": onpolicy(spec, out)} if spec.reward.terms and ONPOLICY else {}
+    config = default_fit_config(n_train, seed)
+    plugins = [residual_kind(r) for r in residuals]
+    with contextlib.ExitStack() as stack:
+        for kind in plugins:
+            stack.enter_context(registered(kind))
+        kinds = ["mwb", *(k.name for k in plugins), "bb", "mbb"]
+        result = identify(
+            spec,
+            train,
+            test,
+            check_kinds(kinds),
+            seed=seed,
+            config=config,
+            progress=False,
+            tests=tests,
+        )
+    payload = result.report.to_dict()
     write_json_atomic(path, payload)
     return payload
 
 
+ONPOLICY = True
+ONPOLICY_EPISODES = 4
+
+
+def onpolicy(spec, out: Path):
+    """Return the system's on-policy test set (MPPI on the truth), collected once."""
+    from graybox.control.onpolicy import onpolicy_dataset
+
+    path = out / "test_sets" / f"{spec.name}-{spec.hash}-onpolicy.npz"
+    if path.is_file():
+        return load_npz(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    st = spec.study
+    data = onpolicy_dataset(
+        spec,
+        ONPOLICY_EPISODES,
+        seed=2_000_003,
+        episode_steps=st.episode_steps,
+        horizon=st.horizon,
+        samples=st.samples,
+    )
+    save_npz(path, data)
+    return data
+
+
 def _median(reports: list[dict], kind: str, metric: str = "test_rmse") -> float:
-    values = [r["models"][kind][metric] for r in reports if kind in r["models"]]
+    values = [r["models"][kind][metric] for r in reports if metric in r["models"].get(kind, {})]
     return float(np.median(values)) if values else float("nan")
 
 
 def _line(ok: bool, text: str) -> str:
-    return f"  [{'holds' if ok else 'FAILS'}] {text}"
+    return f"    [{'holds' if ok else 'FAILS'}] {text}"
 
 
-def summarize(results: dict, out_of_class: set[str]) -> list[str]:
-    """Return the table and the target lines of ``results[(system, residual, n)] = reports``."""
-    lines = []
-    for (system, residual, n), reports in sorted(results.items()):
-        nmoe, mwb = _median(reports, "nmoe"), _median(reports, "mwb")
-        kept = sum(
-            r["models"]["nmoe"].get("residual", {}).get("network") == "kept" for r in reports
-        )
-        secs = {k: _median(reports, k, "fit_seconds") for k in ("nmoe", "mwb")}
+def table(system: str, n: int, reports: list[dict], residuals) -> list[str]:
+    """Return the medians of every kind on each test set, the residual's fate and fit times."""
+    kinds = ["mwb", *(f"nmoe_{r}" for r in residuals), "bb", "mbb"]
+    lines = [f"{system}  n={n}  seeds={len(reports)}"]
+    for metric in ("test_rmse", "test_rmse_onpolicy"):
+        if np.isnan(_median(reports, "mwb", metric)):
+            continue
+        cells = "  ".join(f"{k} {_median(reports, k, metric):.4g}" for k in kinds)
+        lines.append(f"  {metric:<19} {cells}")
+    for r in residuals:
+        k = f"nmoe_{r}"
+        kept = sum(x["models"][k].get("residual", {}).get("network") == "kept" for x in reports)
         lines.append(
-            f"{system:<24} {residual:<9} n={n:<5} seeds={len(reports)}  NMOE {nmoe:.4g}  "
-            f"MWB {mwb:.4g}  NMOE/MWB {nmoe / mwb:.3f}  network kept {kept}/{len(reports)}  "
-            f"fit NMOE {secs['nmoe']:.1f} s, MWB {secs['mwb']:.1f} s"
-        )
-        black = [
-            _median(results[(system, r, n)], k)
-            for r in _residuals(results)
-            for k in ("bb", "mbb")
-            if (system, r, n) in results
-        ]
-        black = [b for b in black if np.isfinite(b)]
-        if black:
-            lines.append(
-                _line(
-                    nmoe <= 0.5 * min(black),
-                    f"NMOE <= 0.5 x min(BB, MBB): {nmoe:.4g} vs {min(black):.4g}",
-                )
-            )
-        if system in out_of_class and n in OUT_OF_CLASS_AT:
-            ratio = OUT_OF_CLASS_AT[n]
-            lines.append(
-                _line(nmoe <= ratio * mwb, f"NMOE <= {ratio} x MWB at {n}: {nmoe / mwb:.3f}")
-            )
-        elif system not in out_of_class:
-            lines.append(_line(nmoe <= mwb, f"in class: NMOE <= MWB: {nmoe:.4g} vs {mwb:.4g}"))
-        lines.append(
-            _line(
-                secs["nmoe"] <= 1.5 * secs["mwb"],
-                f"fit NMOE <= 1.5 x MWB: {secs['nmoe'] / secs['mwb']:.2f}",
-            )
+            f"  {k:<19} /MWB {_median(reports, k) / _median(reports, 'mwb'):.3f}  network kept "
+            f"{kept}/{len(reports)}  fit {_median(reports, k, 'fit_seconds'):.1f} s "
+            f"(MWB {_median(reports, 'mwb', 'fit_seconds'):.1f} s)"
         )
     return lines
 
 
-def _residuals(results: dict) -> list[str]:
-    return sorted({r for _, r, _ in results})
+def targets(system, n, reports, residual, out_of_class: bool) -> list[str]:
+    """Return the residual issue's target lines for NMOE with ``residual``."""
+    k = f"nmoe_{residual}"
+    nmoe, mwb = _median(reports, k), _median(reports, "mwb")
+    black = min(_median(reports, "bb"), _median(reports, "mbb"))
+    lines = [f"  targets of {k}:"]
+    lines.append(_line(nmoe <= 0.5 * black, f"<= 0.5 x min(BB, MBB): {nmoe:.4g} vs {black:.4g}"))
+    if out_of_class and n in OUT_OF_CLASS_AT:
+        ratio = OUT_OF_CLASS_AT[n]
+        lines.append(_line(nmoe <= ratio * mwb, f"<= {ratio} x MWB at {n}: {nmoe / mwb:.3f}"))
+    elif not out_of_class:
+        for metric in ("test_rmse", "test_rmse_onpolicy"):
+            a, b = _median(reports, k, metric), _median(reports, "mwb", metric)
+            if not np.isnan(b):
+                lines.append(_line(a <= b, f"in class, {metric}: <= MWB: {a:.4g} vs {b:.4g}"))
+    t_nmoe, t_mwb = _median(reports, k, "fit_seconds"), _median(reports, "mwb", "fit_seconds")
+    lines.append(_line(t_nmoe <= 1.5 * t_mwb, f"fit <= 1.5 x MWB's: {t_nmoe / t_mwb:.2f}"))
+    return lines
 
 
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--systems", default="hopper_actuators,half_cheetah_actuators,ur5_actuators")
-    p.add_argument("--in-class", default="", help="systems whose truth is in the white box's class")
+    p.add_argument("--in-class", default="", help="systems whose truth the white box can hold")
     p.add_argument("--sizes", default="256,2048")
     p.add_argument("--seeds", default="0,1,2")
-    p.add_argument("--residuals", default="state,actuator")
+    p.add_argument("--residuals", default="state,force,actuator")
     p.add_argument("--n-test", type=int, default=4096)
     p.add_argument("--out", default="results/residual_targets")
     args = p.parse_args(argv)
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    systems = [s for s in args.systems.split(",") if s]
-    in_class = [s for s in args.in_class.split(",") if s]
-    results: dict = {}
-    for system in systems + in_class:
+    residuals = [r for r in args.residuals.split(",") if r]
+    outside = [s for s in args.systems.split(",") if s]
+    inside = [s for s in args.in_class.split(",") if s]
+    lines = []
+    for system in outside + inside:
         for n in (int(v) for v in args.sizes.split(",")):
-            for i, residual in enumerate(args.residuals.split(",")):
-                reports = [
-                    run_one(system, residual, n, args.n_test, int(s), out, black_boxes=i == 0)
-                    for s in args.seeds.split(",")
-                ]
-                results[(system, residual, n)] = reports
-                print(f"done {system} {residual} n={n}", flush=True)
-    print("\n".join(summarize(results, set(systems))))
+            reports = [
+                run_one(system, residuals, n, args.n_test, int(s), out)
+                for s in args.seeds.split(",")
+            ]
+            print(f"done {system} n={n}", flush=True)
+            lines += table(system, n, reports, residuals)
+            for r in residuals:
+                lines += targets(system, n, reports, r, system in outside)
+    print("\n".join(lines))
 
 
 if __name__ == "__main__":

@@ -3,9 +3,12 @@ mixtures [MLP, white box] (paper, section 3)."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import pinocchio as pin
 import torch
 
+from graybox.fit import FitConfig
 from graybox.kinds.context import BuildContext, WarmStart, contact_top_gate
 from graybox.kinds.registry import ModelKind, register
 from graybox.nn import builders
@@ -107,7 +110,27 @@ def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
     with torch.no_grad():
         for wb in model.white_boxes().values():
             wb.theta.copy_(theta)
+    ws.config = refinement(ws.config)
     return seconds
+
+
+REFINE = 4  # NMOE after its warm start trains 1/REFINE of MWB's budget (epochs, patience)
+
+
+def refinement(config: FitConfig) -> FitConfig:
+    """Return the fit settings of NMOE after its warm start: it starts at MWB's optimum, so
+    what is left to learn is the network's share, with a quarter of the epochs and of the
+    patience (and of the plateau's patience). NMOE's fit then costs at most about 1.25 x
+    MWB's, warm start included."""
+    plateau = config.lr_schedule
+    if plateau is not None:
+        plateau = dataclasses.replace(plateau, patience=max(5, plateau.patience // REFINE))
+    return dataclasses.replace(
+        config,
+        epochs=max(1, config.epochs // REFINE),
+        patience=None if config.patience is None else max(10, config.patience // REFINE),
+        lr_schedule=plateau,
+    )
 
 
 KIND = register(
