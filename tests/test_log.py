@@ -288,7 +288,7 @@ def test_sysid_fits_from_logs_with_auto_delay(tmp_path):
 def test_cli_velocity_choices_are_the_vocabulary():
     """The CLI's --velocity choices are VelocityEstimator's values, and auto's range is
     MAX_AUTO_DELAY's."""
-    from graybox.cli.sysid import VELOCITY_ESTIMATORS
+    from graybox.cli.sysid_logs import VELOCITY_ESTIMATORS
 
     assert VELOCITY_ESTIMATORS == tuple(m.value for m in VelocityEstimator)
     assert P.MAX_AUTO_DELAY == 4  # the --input-delay help says 0..4
@@ -300,3 +300,15 @@ def test_trajectory_copies_its_arrays():
     tr = Trajectory(np.arange(3.0), q, np.zeros((3, 2)), None, np.arange(1, 4), "x")
     q[0, 0] = 1.0
     assert tr.q[0, 0] == 0.0
+
+
+@pytest.mark.parametrize("order", [1, 2])
+def test_savgol_matches_scipy(rng, order):
+    """derivative's Savitzky–Golay (ends from cached weights) equals scipy's mode="interp"."""
+    import scipy.signal
+
+    y = rng.normal(size=(40, 3))
+    for window in (5, 9):
+        ours = derivative(y, 0.01, order=order, window=window)
+        ref = scipy.signal.savgol_filter(y, window, 3, deriv=order, delta=0.01, axis=0)
+        np.testing.assert_allclose(ours, ref, rtol=1e-10, atol=1e-9 * np.abs(ref).max())

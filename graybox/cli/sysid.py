@@ -5,9 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-# graybox.data.derivatives.VelocityEstimator's values (a test checks they agree); not imported
-# here, so that building the parser does not import scipy and MuJoCo.
-VELOCITY_ESTIMATORS = ("savgol", "central")
+from graybox.cli.sysid_logs import add_data_arguments
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -22,26 +20,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "spec", nargs="?", help="system spec: a TOML file or a bundled system's name (hopper, ...)"
     )
-    p.add_argument(
-        "--data",
-        help="training data, FILE[,FILE...]: NPZ transitions (x, u, x_next[, mode]) or "
-        "trajectory logs (CSV, or NPZ, with t, q:<coord>, u:<joint>[, v:<coord>, episode])",
-    )
-    p.add_argument(
-        "--test",
-        help="test data, as --data (default: simulated, or 20%% of --data without a simulator)",
-    )
-    p.add_argument(
-        "--input-delay",
-        default="0",
-        help="logs: the input's delay in periods, N or auto (picked in 0..4 by held-out error)",
-    )
-    p.add_argument(
-        "--velocity",
-        choices=VELOCITY_ESTIMATORS,
-        default=VELOCITY_ESTIMATORS[0],
-        help="logs without v: columns: how velocities are estimated from positions",
-    )
+    add_data_arguments(p)  # --data, --test and how logs become transitions
     p.add_argument(
         "--models",
         default=None,
@@ -88,10 +67,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     own.add_argument("--contacts", default="", help="comma-separated contact frames")
     own.add_argument("--actuated", default="", help="comma-separated actuated joints (input order)")
     own.add_argument(
-        "--dt",
-        type=float,
-        default=None,
-        help="sample interval [s] (default: the data's meta, or a log's median period)",
+        "--dt", type=float, default=None, help="sample interval [s] (default: the data's meta)"
     )
     own.add_argument(
         "--root-joint",

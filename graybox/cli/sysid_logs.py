@@ -5,9 +5,39 @@ Argument handling only; the work is :func:`graybox.data.log_load.load_transition
 
 from __future__ import annotations
 
+import argparse
 import sys
 
 from graybox.cli.run_settings import file_digest
+
+# graybox.data.derivatives.VelocityEstimator's values (a test checks they agree); not imported
+# here, so that building the parser does not import scipy and MuJoCo.
+VELOCITY_ESTIMATORS = ("savgol", "central")
+
+
+def add_data_arguments(p: argparse.ArgumentParser) -> None:
+    """Add ``--data``, ``--test``, ``--input-delay`` and ``--velocity`` to ``p``."""
+    p.add_argument(
+        "--data",
+        help="training data, FILE[,FILE...]: NPZ transitions (x, u, x_next[, mode]) or "
+        "trajectory logs (CSV, or NPZ, with t, q:<coord>, u:<joint>[, v:<coord>, episode]), "
+        "resampled onto --dt (default: the spec's, or a log's median period)",
+    )
+    p.add_argument(
+        "--test",
+        help="test data, as --data (default: simulated, or 20%% of --data without a simulator)",
+    )
+    p.add_argument(
+        "--input-delay",
+        default="0",
+        help="logs: the input's delay in periods, N or auto (picked in 0..4 by held-out error)",
+    )
+    p.add_argument(
+        "--velocity",
+        choices=VELOCITY_ESTIMATORS,
+        default=VELOCITY_ESTIMATORS[0],
+        help="logs without v: columns: how velocities are estimated from positions",
+    )
 
 
 def _say(line: str) -> None:
@@ -40,12 +70,16 @@ def load_data(args, spec, paths: str, train=None):
         GrayboxError: a file that cannot be used (one line naming it and the column or row).
     """
     from graybox.data import ops as D
-    from graybox.data.log_load import load_transitions
-    from graybox.sim import Simulator
+    from graybox.data.log import is_log
+    from graybox.data.log_load import load_transitions, split_paths
 
-    sim = Simulator(spec, effects=False)
-    options = log_options(args, spec, train)
-    data = load_transitions(paths, sim.state_names, sim.input_names, options)
+    names: tuple = ((), ())  # transition files need no names
+    if any(is_log(p) for p in split_paths(paths)):
+        from graybox.sim import Simulator
+
+        sim = Simulator(spec, effects=False)
+        names = (sim.state_names, sim.input_names)
+    data = load_transitions(paths, *names, log_options(args, spec, train))
     data, dropped = D.finite(data, paths, args.drop_nonfinite)
     log = data.meta.get("log")
     if log:

@@ -1,25 +1,36 @@
 """Velocities and accelerations of sampled positions, for logs that hold positions only.
 
 Encoder positions are quantized and noisy; differentiating them amplifies the noise by
-about 1/dt per derivative. Three estimators, on a uniform grid of period ``dt``:
+about 1/dt per derivative. Two estimators, on a uniform grid of period ``dt``:
 
-- ``savgol`` (the default): a Savitzky–Golay filter (``scipy.signal.savgol_filter`` with
-  ``deriv=1`` or 2): a least-squares polynomial of order :data:`SAVGOL_ORDER` over a
-  centred window of :data:`SAVGOL_WINDOW` samples, differentiated at the window's centre;
-  the ends use the polynomial fitted to the first or last window (``mode="interp"``).
-- ``spline``: a smoothing cubic spline whose smoothing is chosen by generalized cross
-  validation (``scipy.interpolate.make_smoothing_spline``), differentiated.
+- ``savgol`` (the default): a Savitzky–Golay filter (as ``scipy.signal.savgol_filter``
+  with ``deriv=1`` or 2, ``mode="interp"``): a least-squares polynomial of order
+  :data:`SAVGOL_ORDER` over a centred window, differentiated at the window's centre; the
+  ends use the polynomial of the first or last window. The window (samples) is chosen per
+  log by :func:`choose_window`, leave-one-out cross validation of the same filter as a
+  smoother of the positions, among :data:`SAVGOL_WINDOWS`.
 - ``central``: central differences (``numpy.gradient``, second order at the ends).
 
-Default chosen by measurement (``benchmarks/log_prepare.py``, the reacher of
-``models/reacher.toml`` on random-input rollouts, 16-bit encoders (2π/65536 rad) plus
-N(0, (2e-4 rad)²) noise): see the table in that script's output, copied here:
+The default was chosen by measurement (``python benchmarks/log_prepare.py``): the reacher
+(``models/reacher.toml``) on random-input episodes, positions plus N(0, σ²) noise,
+quantized to 16-bit encoder counts (2π/65536 rad); velocity RMS error [rad/s]:
 
-===========  ===================  ===================  ===========
-estimator    dt = 0.01 s          dt = 0.002 s         time, 10k×6
-===========  ===================  ===================  ===========
-savgol       see VELOCITY_TABLE   see VELOCITY_TABLE
-===========  ===================  ===================  ===========
+=======  =======  =========  =======  =====  =====  =====  ======  ======
+dt [s]   σ [rad]  cv window  central  sg5    sg9    sg15   sg-cv   spline
+=======  =======  =========  =======  =====  =====  =====  ======  ======
+0.01     2e-4     5          0.870    0.738  1.288  1.800  0.738   1.569
+0.01     1e-3     5          0.873    0.744  1.289  1.800  0.744   1.569
+0.005    2e-4     5          0.483    0.421  0.695  0.912  0.421   1.061
+0.005    1e-3     5          0.504    0.461  0.699  0.913  0.461   1.061
+0.001    2e-4     7          0.225    0.260  0.212  0.250  0.212   1.035
+0.001    1e-3     15         0.747    0.977  0.400  0.293  0.293   1.091
+=======  =======  =========  =======  =====  =====  =====  ======  ======
+
+No fixed window is best everywhere (5 at 100 Hz, 15 at 1 kHz with 1e-3 rad noise); the
+cross-validated window (sg-cv) matched the best of these fixed ones in every row and beat
+central differences in every row. A smoothing spline with its smoothing chosen by generalized
+cross validation (``scipy.interpolate.make_smoothing_spline``) was worse in every row and
+about 100 times slower (23 s for 10,000 samples of 2 joints), so it is not offered.
 
 A floating base's twist (graybox's convention, :mod:`graybox.sim.floating`: linear and
 angular velocity in the base frame) comes from the derivatives of its position and of its

@@ -13,6 +13,9 @@ Steps, per episode (:class:`graybox.data.log.Trajectory`):
    transition from ``t_k`` to ``t_k + dt`` takes the command in force at its midpoint
    ``t_k + dt/2``, so a timestamp jitter below half a period never shifts a command by one.
    A log whose times already lie on the grid (within 1e-6 periods) is used as it is.
+   Measured (``benchmarks/log_prepare.py``, the reacher at dt 0.01 s, timestamps off the
+   grid by N(0, σ²)): position RMS error of 1.7e-4 rad cubic, 3.9e-4 linear, 3.1e-3 as
+   logged for σ = 0.3 ms; 4.7e-4, 1.2e-3 and 9.6e-3 for σ = 1 ms. Cubic is the default.
 4. **Velocities**, when the log has none: :func:`graybox.data.derivatives.velocities`.
 5. **Transitions** ``(x_k, u_{k-d}) -> x_{k+1}`` for an input delay of ``d`` periods
    (:func:`transitions`); ``auto`` picks ``d`` by :func:`select_delay`.
