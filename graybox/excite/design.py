@@ -9,11 +9,10 @@ derivatives come with it). SLSQP minimizes the criterion from ``starts`` random 
 trajectories; the gradient is exact in the coefficients and uses forward differences of the
 regressor in q and v (:func:`graybox.excite.regressor.regressor_derivatives`).
 
-Criteria (:class:`Criterion`), on the stacked base regressor ``W`` (rows: samples x joints):
-``cond``: ``log(sigma_max / sigma_min)``; ``logdet``: ``-log det(W^T W / rows)``, D-optimality.
-Both are reported for every design. The result is then checked on the output grid (every
-``dt``) and, where it overshoots a limit between design samples, its oscillation is shrunk
-about ``q0`` until it keeps every limit.
+The criteria (cond, logdet, eigmin, trace) are :class:`~graybox.excite.problem.Criterion`'s;
+every design reports its condition number and log det. The result is then checked on the
+output grid (every ``dt``) and, where it overshoots a limit between design samples, its
+oscillation is shrunk about ``q0`` until it keeps every limit.
 
 The reference is the median over ``random_trajectories`` random Fourier trajectories: normal
 coefficients with the rest constraints projected out, each joint's oscillation scaled to its

@@ -1,7 +1,10 @@
 """The excitation design problem on its design grid: the criterion, its gradient, the limits.
 
-Criteria (:class:`Criterion`), on the stacked base regressor ``W`` (rows: samples x joints):
-``cond``: ``log(sigma_max / sigma_min)``; ``logdet``: ``-log det(W^T W / rows)``, D-optimality.
+Criteria (:class:`Criterion`), on the stacked base regressor ``W`` (rows: samples x joints) and
+its information matrix ``M = W^T W / rows``: ``cond``: ``log(sigma_max / sigma_min)`` (the
+max and min smoothed by p-norms); ``logdet``: ``-log det M`` (D-optimal); ``eigmin``:
+``-log lambda_min(M)`` (E-optimal, smoothed); ``trace``: ``log tr M^-1`` (A-optimal: under
+white torque noise, the expected squared error of the base parameters is proportional to it).
 The gradient is exact in the Fourier coefficients, with forward differences of the regressor
 in q and v (:func:`graybox.excite.regressor.regressor_derivatives`). The constraints keep the
 position and velocity (linear in the coefficients) and the nominal model's inverse-dynamics
@@ -26,6 +29,7 @@ class Criterion(StrEnum):
     CONDITION = "cond"  # log condition number of the stacked base regressor
     LOG_DET = "logdet"  # -log det of the information matrix W^T W / rows (D-optimal)
     MIN_EIGENVALUE = "eigmin"  # -log of its smallest eigenvalue (E-optimal)
+    TRACE = "trace"  # log of the trace of its inverse (A-optimal: the mean parameter variance)
 
 
 def criteria(stacked_base: np.ndarray) -> tuple[float, float]:
@@ -130,6 +134,10 @@ def _criterion(criterion: Criterion, w: np.ndarray) -> tuple[float, np.ndarray]:
     if criterion is Criterion.MIN_EIGENVALUE:  # -log lam_min of W^T W / rows, smoothed
         f = lo[0] / SMOOTHING + np.log(len(w))
         c = -lo[1] / lam
+    elif criterion is Criterion.TRACE:  # log tr (W^T W / rows)^-1
+        inv = 1.0 / lam
+        f = np.log(inv.sum() * len(w))
+        c = -(inv**2) / inv.sum()
     else:
         f = 0.5 * (hi[0] + lo[0]) / SMOOTHING
         c = 0.5 * (hi[1] - lo[1]) / lam  # d f / d lam_i
