@@ -185,13 +185,14 @@ def test_cli_writes_the_trajectory_csv(tmp_path, capsys):
     [
         (["--harmonics", "0"], "--harmonics"),
         (["--duration", "0.5"], "--duration"),
+        (["--dt", "0.3"], "--dt"),
         (["--q-limits", "joint1=1:0"], "joint1"),
         (["--q-limits=1.4:1.7", "--effort-limits", "0.01"], "no feasible trajectory"),
     ],
 )
 def test_cli_bad_input_is_one_line_and_exit_2(tmp_path, capsys, extra, flag):
-    """Too short a duration, no harmonics, empty limits and infeasible limits: exit 2, one
-    line naming the problem."""
+    """Too short a duration, no harmonics, too coarse a dt, empty limits and infeasible
+    limits: exit 2, one line naming the problem."""
     assert _excite(tmp_path, *extra) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and flag in err[0]

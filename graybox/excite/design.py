@@ -30,7 +30,7 @@ import scipy.optimize
 
 from graybox.excite.baseline import random_coefficients, shrink_to_fit
 from graybox.excite.fourier import FourierBasis, check_sampling
-from graybox.excite.limits import Limits, rest_position
+from graybox.excite.limits import LimitError, Limits, rest_position
 from graybox.excite.problem import Criterion, Problem, criteria
 from graybox.excite.regressor import (
     BaseParameters,
@@ -143,7 +143,8 @@ def design_excitation(layout: Layout, limits: Limits, options: DesignOptions) ->
     Raises:
         UsageError: a basis the options cannot build (too short a duration, no harmonics,
             too coarse a dt).
-        LimitError: limits within which no position can even be held still.
+        LimitError: limits within which no position can even be held still, or no
+            trajectory found that keeps them on the output grid.
     """
     t0 = time.perf_counter()
     basis = options.basis()
@@ -167,6 +168,13 @@ def design_excitation(layout: Layout, limits: Limits, options: DesignOptions) ->
     times = options.output_times()
     coefficients = fit_output(layout, basis, limits, best_x.reshape(problem.n, problem.m), times)
     traj = trajectory(layout, basis, coefficients, times)
+    usage = limits.usage(traj.q, traj.v, traj.u)
+    if max(usage.values()) > 1.0 + 1e-9:  # only if even the offset alone breaks a limit
+        worst = max(usage, key=usage.get)
+        raise LimitError(
+            f"no trajectory found within the {worst} limits (it uses {usage[worst]:.2f} x "
+            "the limit); widen the limits or try another --seed"
+        )
     cond, logdet = trajectory_criteria(layout, base, traj)
     reference = [
         trajectory_criteria(
@@ -180,7 +188,7 @@ def design_excitation(layout: Layout, limits: Limits, options: DesignOptions) ->
         log_det=logdet,
         random_condition_numbers=np.array([r[0] for r in reference]),
         random_log_dets=np.array([r[1] for r in reference]),
-        usage=limits.usage(traj.q, traj.v, traj.u),
+        usage=usage,
         base=base,
         seconds=time.perf_counter() - t0,
         criterion=options.criterion,
