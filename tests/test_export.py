@@ -219,6 +219,28 @@ def test_the_actuator_residual_exports():
         assert model.net(x, u).abs().max() > 1e-3 * model.net.normalizer.u_std.min()
 
 
+def test_the_force_residual_exports():
+    """NMOE with the force residual (a network's generalized force integrated by every mode's
+    white box) equals torch, values and autograd Jacobians, on and switched off."""
+    model, data = assembled(with_residual(load_spec(MODELS / "reacher.toml"), "force"), "nmoe")
+    (force,) = {
+        id(m): m for m in model.modules() if type(m).__name__ == "GeneralizedForce"
+    }.values()
+    g = torch.Generator().manual_seed(0)
+    with torch.no_grad():
+        for p in force.parameters():
+            p.copy_(0.5 * torch.randn(p.shape, generator=g, dtype=p.dtype))
+    for on in (True, False):
+        force.set_residual(on)
+        fn = to_casadi(model)
+        assert max_deviation(fn, model, data.x, data.u) <= TOLERANCE
+        ref = torch_jacobians(model, data.x[0], data.u[0])
+        np.testing.assert_allclose(casadi_jacobians(fn, data.x[0], data.u[0]), ref, atol=1e-9)
+    x, u = (torch.as_tensor(a, dtype=torch.float64) for a in (data.x, data.u))
+    with torch.no_grad():
+        assert force(x, u).abs().max() > 1e-3 * force.force_scale.min()
+
+
 def test_an_export_runs_in_an_optimizer(reacher_run, tmp_path):
     """IPOPT, through Opti, solves a two-step control problem on the exported NMOE, and its
     answer satisfies the dynamics as the torch model computes them."""

@@ -46,6 +46,7 @@ class ExportContext:
         self.sym = cs.SX.sym if symbolic == "sx" else cs.MX.sym
         self._names = {id(m): name or "model" for name, m in root.named_modules()}
         self._steps: dict[tuple, tuple] = {}
+        self._shared: dict[tuple, tuple] = {}
 
     def where(self, module) -> str:
         """Return ``module``'s path in the model ("model" for the root, "?" if not in it)."""
@@ -64,6 +65,14 @@ class ExportContext:
             values = [constant(a) if isinstance(a, torch.Tensor) else a for a in args]
             self._steps[key] = (fn.call(values)[0], fn, args)
         return self._steps[key][0]
+
+    def shared(self, module, build, *args):
+        """Return ``build()``, built once per ``module`` and symbolic ``args``: a part that
+        several experts share (one network's output fed to every mode's white box)."""
+        key = (id(module), *(id(a) for a in args))
+        if key not in self._shared:
+            self._shared[key] = (build(), module, args)
+        return self._shared[key][0]
 
 
 def _key(arg) -> tuple:

@@ -10,7 +10,7 @@ import numpy as np
 import torch
 
 # the exporters register themselves on import
-from graybox.export import experts, gates, layers, mixtures, residuals  # noqa: F401
+from graybox.export import experts, force, gates, layers, mixtures, residuals  # noqa: F401
 from graybox.export.context import ExportContext, Symbolic
 from graybox.export.registry import export
 from graybox.nn.expert import Expert
