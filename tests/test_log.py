@@ -312,3 +312,17 @@ def test_savgol_matches_scipy(rng, order):
         ours = derivative(y, 0.01, order=order, window=window)
         ref = scipy.signal.savgol_filter(y, window, 3, deriv=order, delta=0.01, axis=0)
         np.testing.assert_allclose(ours, ref, rtol=1e-10, atol=1e-9 * np.abs(ref).max())
+
+
+def test_select_delay_on_a_linear_system_with_short_episodes(rng):
+    """x_{k+1} = A x_k + B u_{k-2}: the proxy picks 2, episodes shorter than the delays
+    tried included."""
+    a, b = np.array([[1.0, 0.01], [-0.1, 0.98]]), np.array([[0.0], [0.05]])
+    episodes = []
+    for n in (3, 2, 150, 200):
+        u = rng.uniform(-1, 1, (n, 1))
+        x = np.zeros((n, 2))
+        for k in range(n - 1):
+            x[k + 1] = a @ x[k] + b @ (u[k - 2] if k >= 2 else np.zeros(1))
+        episodes.append(Trajectory(DT * np.arange(n), x[:, :1], u, x[:, 1:], np.arange(n), "s"))
+    assert P.select_delay(episodes).steps == 2

@@ -7,6 +7,7 @@ Steps, per episode (:class:`graybox.data.log.Trajectory`):
    median rounded to 4 significant digits is used.
 2. **Gaps.** An episode is split where a time step exceeds :data:`MAX_GAP_PERIODS` periods:
    interpolating across a dropout would invent motion. Pieces of one sample are dropped.
+   (A row dropped for NaN, ``--drop-nonfinite``, leaves a shorter gap that is interpolated.)
 3. **Resampling** onto ``t0 + k dt``. Positions (and logged velocities) are interpolated,
    cubic by default (:class:`PositionInterpolation`; a floating base's quaternion is made
    sign-continuous, interpolated and renormalized). Inputs are held (zero-order hold): the
@@ -171,7 +172,9 @@ def select_delay(trajectories: list[Trajectory], max_delay: int = MAX_AUTO_DELAY
     gram_aa, rhs_a = a_train.T @ a_train, a_train.T @ y_train
     errors = []
     for d in range(max_delay + 1):
-        b = _standard(transitions(trajectories, d, first=max_delay)[1])
+        b = _standard(
+            np.concatenate([tr.u[np.arange(max_delay, len(tr) - 1) - d] for tr in trajectories])
+        )
         b_train = b[~held]
         gram = np.block(
             [[gram_aa, a_train.T @ b_train], [b_train.T @ a_train, b_train.T @ b_train]]
