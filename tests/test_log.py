@@ -326,3 +326,23 @@ def test_select_delay_on_a_linear_system_with_short_episodes(rng):
             x[k + 1] = a @ x[k] + b @ (u[k - 2] if k >= 2 else np.zeros(1))
         episodes.append(Trajectory(DT * np.arange(n), x[:, :1], u, x[:, 1:], np.arange(n), "s"))
     assert P.select_delay(episodes).steps == 2
+
+
+def test_floating_base_log_reproduces_the_simulator(tmp_path):
+    """A floating base's log (pose columns q:root_joint:x ... qw): with its velocities it
+    gives the simulator's transitions; without, the estimated base twist is close."""
+    spec = resolve_spec("solo12")
+    sim = Simulator(spec)
+    columns = LogColumns.of(sim.state_names, sim.input_names)
+    assert columns.floating and columns.q[3] == "q:root_joint:qx"
+    episodes = simulate_log(spec, 2, 30, seed=13)
+    write_log(tmp_path / "solo.csv", episodes, columns)
+    data = load_transitions(tmp_path / "solo.csv", sim.state_names, sim.input_names)
+    for x, u, x_next in zip(data.x, data.u, data.x_next):
+        sim.set_state(x)
+        assert np.abs(sim.step(u) - x_next).max() < 1e-9
+    write_log(tmp_path / "solo_q.csv", corrupt(episodes, seed=14, floating=True), columns)
+    estimated = load_transitions(tmp_path / "solo_q.csv", sim.state_names, sim.input_names)
+    base = slice(sim.nq, sim.nq + 6)
+    err = np.sqrt(np.mean((estimated.x[:, base] - data.x[:, base]) ** 2))
+    assert err < 0.25 * data.x[:, base].std()
