@@ -115,15 +115,58 @@ def test_non_finite_data_is_rejected():
         fit(model(linear_data(n=20)), (x, u, x_next, mode), CONFIG, progress=False)
 
 
-def test_resuming_a_converged_fit_trains_no_more(tmp_path):
-    """fit(resume=True) on a converged checkpoint returns at once with the same history."""
-    gen = torch.Generator().manual_seed(0)
-    x, u = torch.randn(64, 2, generator=gen), torch.randn(64, 1, generator=gen)
-    x_next = x + 0.1 * u
-    model = MLPExpert(2, 1, (8,), normalizer=Normalizer.fit(x, u, x_next))
-    config = FitConfig(epochs=400, patience=3, seed=0, lr=1e-2)
-    first = fit(model, (x, u, x_next), config, progress=False, checkpoint_dir=tmp_path)
-    assert first.stopped_reason == "converged"
-    again = fit(model, (x, u, x_next), config, progress=False, checkpoint_dir=tmp_path, resume=True)
+def seeded_mlp(x, u, x_next, seed=0) -> MLPExpert:
+    """An MLPExpert whose initial weights come from ``seed``, not from torch's global RNG,
+    whose state depends on the tests that ran before."""
+    with torch.random.fork_rng():
+        torch.manual_seed(seed)
+        return MLPExpert(2, 1, (8,), normalizer=Normalizer.fit(x, u, x_next))
+
+
+# 3: a global RNG state from which the unseeded MLP of this test never converged in 400
+# epochs (1 of 100 states: the cause of its rare failure in a full `make test`)
+@pytest.mark.parametrize("global_seed", [0, 3])
+def test_resuming_a_converged_fit_trains_no_more(tmp_path, global_seed):
+    """fit(resume=True) on a converged checkpoint returns at once with the same history,
+    whatever state earlier tests left torch's global RNG in."""
+    with torch.random.fork_rng():
+        torch.manual_seed(global_seed)  # what earlier tests may leave: it must not matter
+        gen = torch.Generator().manual_seed(0)
+        x, u = torch.randn(64, 2, generator=gen), torch.randn(64, 1, generator=gen)
+        x_next = x + 0.1 * u
+        model = seeded_mlp(x, u, x_next)
+        config = FitConfig(epochs=400, patience=3, seed=0, lr=1e-2)
+        first = fit(model, (x, u, x_next), config, progress=False, checkpoint_dir=tmp_path)
+        assert first.stopped_reason == "converged"
+        again = fit(
+            model, (x, u, x_next), config, progress=False, checkpoint_dir=tmp_path, resume=True
+        )
     assert again.stopped_reason == "converged"
-    assert len(again.history) == len(first.history)
+    assert strip_time(again.history) == strip_time(first.history)
+
+
+class SlowClock:
+    """A stand-in for the time module whose perf_counter advances 100 s per call."""
+
+    def __init__(self):
+        self.now = 0.0
+
+    def perf_counter(self) -> float:
+        self.now += 100.0
+        return self.now
+
+
+@pytest.mark.parametrize("patience", [None, 2])  # ends with max_epochs, or converged
+def test_resuming_a_finished_fit_adds_no_time(tmp_path, monkeypatch, patience):
+    """Resuming a finished fit reports the first call's seconds (those in last.pt), however
+    long the resumed call takes."""
+    from graybox.fit import loop
+
+    data = linear_data()
+    config = dataclasses.replace(CONFIG, patience=patience, lr=1e-9 if patience else CONFIG.lr)
+    first = fit(model(data), data, config, progress=False, checkpoint_dir=tmp_path)
+    assert first.seconds == load_checkpoint(tmp_path / "last.pt")["seconds"] > 0
+    monkeypatch.setattr(loop, "time", SlowClock())
+    again = fit(model(data), data, config, progress=False, checkpoint_dir=tmp_path, resume=True)
+    assert again.stopped_reason == first.stopped_reason
+    assert again.seconds == first.seconds

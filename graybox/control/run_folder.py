@@ -31,6 +31,7 @@ from graybox.fit import load_checkpoint, save_atomic
 from graybox.spec.schema import SystemSpec
 
 CHECKPOINT, BUFFER, CSV, PLOT = "checkpoint.pt", "buffer.npz", "episodes.csv", "learning_curve.png"
+RUN_FILES = (CHECKPOINT, BUFFER, CSV, PLOT)  # what a run writes into its folder
 FORMAT = 2
 
 
@@ -55,10 +56,12 @@ class RunFolder:
         """Return the run to resume, None for a new one.
 
         Raises:
-            GrayboxError: the folder holds a run of other settings (named).
+            GrayboxError: the folder holds a run of other settings (named), or files of no
+                run (named: nothing is written into a folder of other files).
         """
         saved = self.checkpoint()
         if saved is None:
+            self._check_foreign()
             return None
         if not isinstance(saved, dict) or saved.get("settings") != settings:
             old = saved.get("settings") or {} if isinstance(saved, dict) else {}
@@ -72,6 +75,24 @@ class RunFolder:
         if saved["n_buffer"]:
             buffer = D.subset(load_npz(self.out / BUFFER), np.arange(saved["n_buffer"]))
         return OnlineState(settings, list(saved["rows"]), buffer, saved["model"])
+
+    def _check_foreign(self) -> None:
+        """Raise GrayboxError if the folder, holding no checkpoint, holds other files than a
+        run's own (a first save cut short leaves some of them: those are overwritten)."""
+        if not self.out.is_dir():
+            return
+        temps = tuple(f".{name}." for name in RUN_FILES)  # atomic_write's, left by a kill
+        foreign = sorted(
+            p.name
+            for p in self.out.iterdir()
+            if p.name not in RUN_FILES and not p.name.startswith(temps)
+        )
+        if foreign:
+            more = f" and {len(foreign) - 1} more" if len(foreign) > 1 else ""
+            raise GrayboxError(
+                f"{self.out} is not a graybox MBRL run folder (no {CHECKPOINT}; it holds "
+                f"{foreign[0]!r}{more}): refusing to write into it; use an empty or a new folder"
+            )
 
     def save(self, state: OnlineState) -> None:
         """Write the buffer, then the checkpoint (the resume point), then the CSV and plot."""

@@ -27,5 +27,9 @@ def load(path: str | Path) -> dict:
         raise GrayboxError(f"no checkpoint at {path}")
     try:
         return torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # a truncated or foreign file
-        raise GrayboxError(f"cannot read checkpoint {path}: {exc}") from exc
+    except Exception as exc:  # a truncated or foreign file: zip, pickle and OS errors vary
+        reason = " ".join(str(exc).split()[:12]) or type(exc).__name__  # one line
+        raise GrayboxError(
+            f"cannot read checkpoint {path}: truncated, or not a file graybox saved "
+            f"(torch: {reason})"
+        ) from exc

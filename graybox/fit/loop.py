@@ -103,8 +103,12 @@ def fit(
     reason, saved = _train(trainer, state, config, last, elapsed, progress, callback, desc)
     # last.pt holds a completed epoch (an interrupted epoch's partial updates are discarded);
     # a fit that ended normally writes its final state if the throttle skipped it.
-    if last is not None and reason != "interrupted" and state.epoch != saved:
-        trainer.save(state, last, elapsed())
+    if last is not None and reason != "interrupted" and state.epoch != saved[0]:
+        saved = (state.epoch, elapsed())
+        trainer.save(state, last, saved[1])
+    # a checkpointed fit's time is the one its last.pt holds: resuming a finished fit (which
+    # trains nothing) reports the same time, and counts neither the restore nor the writes
+    seconds = saved[1] if last is not None and reason != "interrupted" else elapsed()
     model.load_state_dict(state.best_weights)
     residual = None
     if config.white_box_fallback and config.val_fraction > 0 and reason != "interrupted":
@@ -123,7 +127,7 @@ def fit(
         best_val_loss=state.best_val,
         initial_val_loss=state.initial_val,
         stopped_reason=reason,
-        seconds=before if finished else elapsed(),
+        seconds=seconds,
         theta_trajectory=trajectory,
         message=message,
         residual=residual,
@@ -139,10 +143,10 @@ def _train(
     progress: bool,
     callback,
     desc: str,
-) -> tuple[str, int]:
+) -> tuple[str, tuple[int, float]]:
     """Run epochs until a stop; return the reason ("converged", "max_epochs", "nan",
-    "interrupted") and the last epoch written to ``last``."""
-    saved = state.epoch
+    "interrupted") and (epoch, seconds) last written to ``last`` (at first: the state's)."""
+    saved = state.epoch, state.seconds
     if trainer.converged(state):  # resumed from a fit that had converged: nothing left to do
         return "converged", saved
     last_saved = -float("inf")  # the first epoch is always written
@@ -163,8 +167,9 @@ def _train(
             bar.update(1)
             bar.set_postfix(loss=f"{record.train_loss:.3g}", val_rmse=f"{record.val_rmse:.3g}")
             if last is not None and time.perf_counter() - last_saved >= config.checkpoint_seconds:
-                trainer.save(state, last, elapsed())
-                last_saved, saved = time.perf_counter(), state.epoch
+                saved = state.epoch, elapsed()
+                trainer.save(state, last, saved[1])
+                last_saved = time.perf_counter()
             if callback is not None:
                 callback(state.epoch, record)
             if trainer.converged(state):

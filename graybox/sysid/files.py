@@ -54,6 +54,15 @@ def save_model(path: Path, kind: str, model: torch.nn.Module, recipe: dict) -> N
     )
 
 
+def run_recipe(spec, run: Path) -> dict:
+    """Copy what rebuilds ``spec``'s models into ``run/spec/`` and return the recipe that
+    names the copy (see :mod:`graybox.sysid.spec_copy`), for :func:`save_model`."""
+    from graybox.sysid.load import recipe
+    from graybox.sysid.spec_copy import write_copy
+
+    return {**recipe(spec), "copy": write_copy(spec, run)}
+
+
 def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> None:
     """Write the URDF with identified masses and lengths through yourdfpy.
 

@@ -26,6 +26,7 @@ def recipe(spec: SystemSpec) -> dict:
         }
     return {
         "urdf": spec.urdf,
+        "spec_hash": spec.hash,
         "contacts": list(spec.contact_frames),
         "actuated": list(spec.actuated_joints),
         "dt": spec.simulation.dt,
@@ -70,20 +71,22 @@ class FittedModel:
         return model_device(self.module)
 
     def __call__(self, x, u):
+        """Return x_next for x and u; integer inputs are cast to the model's float dtype (a
+        torch tensor's x_next is then of that dtype, a float tensor's of its own)."""
+        from graybox.fit import model_dtype
+
         is_numpy = not isinstance(x, torch.Tensor)
-        xt = torch.as_tensor(
-            np.asarray(x) if is_numpy else x, dtype=torch.float64, device=self.device
-        )
-        ut = torch.as_tensor(
-            np.asarray(u) if is_numpy else u, dtype=torch.float64, device=self.device
-        )
+        dtype = model_dtype(self.module)
+        xt, ut = (_as_input(v, name, dtype, self.device) for v, name in ((x, "x"), (u, "u")))
         single = xt.ndim == 1
         if single:
             xt, ut = xt[None], ut[None]
         with torch.no_grad():
             out = self.module(xt, ut)
         out = out[0] if single else out
-        return out.cpu().numpy() if is_numpy else out.to(x.dtype)
+        if is_numpy:
+            return out.cpu().numpy()
+        return out.to(x.dtype) if x.is_floating_point() else out
 
     def parameters(self) -> dict[str, float]:
         """Return the identified physical parameters by name (empty without a white box)."""
@@ -109,12 +112,16 @@ def load(
     path = path if path.is_file() else path / "models" / f"{kind}.pt"
     if not path.is_file():
         raise GrayboxError(f"no fitted model at {path}")
-    try:
-        state = torch.load(path, map_location="cpu", weights_only=True)
-    except Exception as exc:  # a corrupt or foreign file: pickle and zip errors vary
-        raise GrayboxError(f"cannot read the fitted model {path}: {exc}") from None
-    spec = spec_of(state["recipe"])
-    device = torch.device(device)
+    from graybox.sysid.spec_copy import check_hash, locate
+
+    state = _read_model(path)
+    device = _device(device)
+    # the run's copy of the spec (hash-checked), else the original, checked by the spec's hash
+    run_dir = path.parent.parent if path.parent.name == "models" else None
+    recipe, copied = locate(state["recipe"], run_dir, path)
+    spec = spec_of(recipe)
+    if not copied:
+        check_hash(spec, recipe, path)
     backend = backend or ("c" if device.type == "cpu" else "torch")
     # theta and the weights come from the file: start at the URDF's values, seed 0
     assembly = K.assemble(spec, backend, 0, initial_error=0.0)
@@ -127,3 +134,53 @@ def load(
             f"networks change since the run?): {str(exc).splitlines()[0]}"
         ) from None
     return FittedModel(module.to(device).eval(), state["kind"], spec)
+
+
+MODEL_KEYS = ("kind", "recipe", "nx", "nu", "state_dict")  # what save_model writes
+
+
+def _read_model(path: Path) -> dict:
+    """Return a saved model's payload; GrayboxError (one line) for anything else."""
+    try:
+        state = torch.load(path, map_location="cpu", weights_only=True)
+    except Exception as exc:  # a truncated or foreign file: zip, pickle and OS errors vary
+        reason = " ".join(str(exc).split()[:12]) or type(exc).__name__
+        raise GrayboxError(
+            f"cannot read the fitted model {path}: truncated, or not a file graybox saved "
+            f"(torch: {reason})"
+        ) from None
+    if not isinstance(state, dict) or any(k not in state for k in MODEL_KEYS):
+        raise GrayboxError(
+            f"{path} is not a saved model (a fit checkpoint such as checkpoints/<kind>/last.pt "
+            "or best.pt?): load the run folder or its models/<kind>.pt"
+        )
+    return state
+
+
+def _device(device: str | torch.device) -> torch.device:
+    """Return ``device`` if tensors can be made there; GrayboxError naming it otherwise."""
+    try:
+        device = torch.device(device)
+        torch.empty(0, device=device)
+    except Exception as exc:  # torch raises RuntimeError, AssertionError, NotImplementedError
+        reason = " ".join(str(exc).split()[:12]) or type(exc).__name__
+        raise GrayboxError(
+            f"device={str(device)!r} is not available here ({reason}); CUDA available: "
+            f"{torch.cuda.is_available()}; use device='cpu'"
+        ) from None
+    if device.type == "meta":
+        raise GrayboxError("device='meta' holds no data: use 'cpu' or 'cuda'")
+    return device
+
+
+def _as_input(value, name: str, dtype: torch.dtype, device: torch.device) -> torch.Tensor:
+    """Return ``value`` (numpy array, list or tensor of real numbers) as a tensor of
+    ``dtype`` on ``device``; integers and booleans are cast, anything else is refused."""
+    if not isinstance(value, torch.Tensor):
+        array = np.asarray(value)
+        if array.dtype.kind not in "biuf":
+            raise GrayboxError(f"{name}: expected real numbers, got an array of {array.dtype}")
+        value = torch.from_numpy(np.ascontiguousarray(array))
+    elif value.is_complex():
+        raise GrayboxError(f"{name}: expected real numbers, got a tensor of {value.dtype}")
+    return value.to(device=device, dtype=dtype)
