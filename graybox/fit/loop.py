@@ -94,8 +94,6 @@ def fit(
     resumed = resume and last is not None and last.is_file()
     state = trainer.restore(last) if resumed else trainer.start()
     before = state.seconds
-    # a resumed fit that had ended trains nothing: its time is the checkpoint's, unchanged
-    finished = resumed and (trainer.converged(state) or state.epoch >= config.epochs)
 
     def elapsed() -> float:
         return before + time.perf_counter() - start
