@@ -1,11 +1,14 @@
 """From a spec's ``[whitebox]`` table to the white box's physics and trainable coefficients.
 
 A learned coefficient is a ParameterSet entry (``damping:<joint>``, ``contact:stiffness``,
-``limit:damping``, ...) starting at the spec's value; a known one is a number in the step.
+``limit:damping``, ``contact:radius:<frame>``, ...) starting at the spec's value (a radius: its
+estimate, ``graybox.robot.contact_radius``); a known one is a number in the step.
 """
 
 from __future__ import annotations
 
+import functools
+import logging
 import math
 from pathlib import Path
 
@@ -14,6 +17,8 @@ from graybox.robot import Robot
 from graybox.spec.schema import SystemSpec
 from graybox.spec.whitebox_schema import TermSpec
 from graybox.symbolic.physics import Drive, GroundContact, JointLimit, Physics
+
+_log = logging.getLogger(__name__)
 
 SCALARS = (
     ("limit", "stiffness"),
@@ -52,6 +57,16 @@ def learned_entries(spec: SystemSpec, robot: Robot) -> tuple[dict, dict]:
         term = _scalar_term(spec, kind, name)
         if active and term.learn:
             scalars[f"{kind}:{name}"] = term.value
+    if uses_ground(spec) and wb.contact_radius_learn:
+        for frame, radius in zip(spec.contact_frames, contact_radii(spec)):
+            if radius > 0:  # a point contact (0) stays one: the entry is log-parameterized
+                scalars[radius_entry(frame)] = radius
+            else:
+                _log.warning(
+                    "contact frame %r: radius 0 (a point contact) is not learned; give it a "
+                    "start > 0 to learn it (--contact-radius)",
+                    frame,
+                )
     return drives, scalars
 
 
@@ -74,9 +89,13 @@ def spec_physics(spec: SystemSpec, robot: Robot, names: tuple[str, ...]) -> Phys
     limits = joint_limits(spec, robot) if wb.joint_limits else ()
     ground = None
     if uses_ground(spec):
+        radii = tuple(
+            radius_entry(f) if radius_entry(f) in names else r
+            for f, r in zip(spec.contact_frames, contact_radii(spec))
+        )
         ground = GroundContact(
             tuple(spec.contact_frames),
-            contact_radii(spec),
+            radii,
             value("contact:stiffness", wb.contact_stiffness),
             value("contact:damping", wb.contact_damping),
             value("contact:friction", wb.contact_friction),
@@ -123,34 +142,40 @@ def joint_limits(spec: SystemSpec, robot: Robot) -> tuple[JointLimit, ...]:
 
 
 def contact_radii(spec: SystemSpec) -> tuple[float, ...]:
-    """Return each contact frame's sphere radius: the spec's, else the URDF's collision sphere
-    on that frame's link (0 without one)."""
-    given = spec.whitebox.contact_radius
-    urdf = _urdf_spheres(spec.urdf)
-    return tuple(float(given.get(f, urdf.get(f, 0.0))) for f in spec.contact_frames)
+    """Return each contact frame's sphere radius [m]: the spec's (its key "": every frame's),
+    else estimated from the URDF's geometry (``graybox.robot.contact_radius``: its collision
+    sphere, a fit to its meshes, 0 for primitives, else a default).
 
-
-def _urdf_spheres(path: str) -> dict[str, float]:
-    """Return {link: radius of its largest collision sphere} read with yourdfpy."""
-    import yourdfpy
-
-    urdf = yourdfpy.URDF.load(
-        str(Path(path)),
-        load_meshes=False,
-        build_scene_graph=False,
-        build_collision_scene_graph=False,
-        load_collision_meshes=False,
+    Raises:
+        SpecError: the spec's radius table names a frame that is not a contact frame.
+    """
+    given = dict(spec.whitebox.contact_radius)
+    unknown = sorted(set(given) - {"", *spec.contact_frames})
+    if unknown:
+        raise SpecError(
+            spec.path or spec.name,
+            "whitebox.contact.radius",
+            f"{unknown[0]!r} is not a contact frame "
+            f"(contact frames: {', '.join(spec.contact_frames) or 'none'})",
+        )
+    every = given.pop("", None)
+    given = {f: given.get(f, every) for f in spec.contact_frames if given.get(f, every) is not None}
+    return _estimated(
+        str(Path(spec.urdf)), tuple(spec.contact_frames), tuple(given.items()), spec.root_joint
     )
-    out = {}
-    for link in urdf.robot.links:
-        radii = [
-            c.geometry.sphere.radius
-            for c in link.collisions
-            if c.geometry is not None and c.geometry.sphere is not None
-        ]
-        if radii:
-            out[link.name] = float(max(radii))
-    return out
+
+
+@functools.lru_cache(maxsize=32)
+def _estimated(urdf: str, frames: tuple, given: tuple, root_joint: str | None):
+    """The estimates, once per URDF and choice (reading meshes takes a while)."""
+    from graybox.robot.contact_radius import estimate_radii
+
+    return tuple(e.radius for e in estimate_radii(urdf, frames, dict(given), root_joint))
+
+
+def radius_entry(frame: str) -> str:
+    """Return the ParameterSet entry of a contact frame's trainable radius."""
+    return f"contact:radius:{frame}"
 
 
 def _tangents(robot: Robot, spec: SystemSpec) -> tuple[tuple[float, float, float], ...]:

@@ -24,6 +24,8 @@ Entries, their physical value and their theta (so that every theta is physically
   theta = log(value). ``rest:<joint>``: the spring's rest position, theta itself.
 - ``contact:<name>``, ``limit:<name>``: the compliant ground contact's and joint limits'
   stiffness, damping and friction coefficient; positive, theta = log(value).
+  ``contact:radius:<frame>`` [m]: a contact frame's sphere radius (where its contact begins);
+  positive, theta = log(value).
 - ``<name>`` for extra scalars (e.g. a wall's stiffness), positive; theta = log(value).
 
 Kinds: :data:`LOG_KINDS` are positive (theta is the log); the others are theta itself.

@@ -12,15 +12,18 @@ TOML; this builds the equivalent :class:`SystemSpec` with these defaults:
   paper's Hopper/HalfCheetah sizes, NMOE MLP [32], BB [256, 256], MBB [128]);
 - the white box: graybox's (:func:`default_whitebox`): drives with unknown armature, damping
   and Coulomb friction on every actuated joint (learned from 1 % of their priors' tops), the
-  URDF's joint limits, compliant ground contact at the contact frames (a floor at z = 0),
+  URDF's joint limits, compliant ground contact at the contact frames (a floor at z = 0) with
+  each frame's sphere radius learned, starting at ``--contact-radius`` or its estimate from the
+  URDF's geometry (``graybox.robot.contact_radius``: a collision sphere, a fit to the meshes),
   semi-implicit integration in substeps of at most 2 ms, gates that see the contacts;
 - no simulator: effects, sampling, MPPI and reward are empty placeholders.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from types import MappingProxyType
 
@@ -47,8 +50,14 @@ PRIORS = {"armature": (0.0, 0.1), "damping": (0.0, 1.0), "friction": (0.0, 1.0)}
 MAX_SUBSTEP = 0.002  # [s]
 
 
-def default_whitebox(actuated: Sequence[str], contacts: Sequence[str], dt: float) -> WhiteBoxSpec:
-    """Return graybox's white box for a robot known only by its URDF (see the module doc)."""
+def default_whitebox(
+    actuated: Sequence[str],
+    contacts: Sequence[str],
+    dt: float,
+    radius: Mapping[str, float] | None = None,
+) -> WhiteBoxSpec:
+    """Return graybox's white box for a robot known only by its URDF (see the module doc);
+    ``radius``: the user's contact radii by frame (the key "": every frame) [m]."""
     drives = {
         term: TermSpec(MappingProxyType(dict.fromkeys(actuated, PRIOR_START * hi)), True, (lo, hi))
         for term, (lo, hi) in PRIORS.items()
@@ -58,7 +67,41 @@ def default_whitebox(actuated: Sequence[str], contacts: Sequence[str], dt: float
         substeps=max(1, math.ceil(dt / MAX_SUBSTEP - 1e-9)),
         drives=MappingProxyType(drives),
         gate_features=bool(contacts),
+        contact_radius=MappingProxyType(dict(radius or {})),
+        contact_radius_learn=True,
     )
+
+
+def parse_contact_radius(text: str | None, contacts: Sequence[str]) -> dict[str, float]:
+    """Return ``--contact-radius``'s radii [m]: "R" (every contact frame: the key "") or
+    "frame=R,frame=R" (the others keep their estimates); {} without it.
+
+    Raises:
+        GrayboxError: a value that is not a number > 0, or a frame not among the contacts.
+    """
+    if not text:
+        return {}
+    out = {}
+    for item in (i.strip() for i in text.split(",")):
+        frame, sep, number = item.rpartition("=") if "=" in item else ("", "", item)
+        frame = frame.strip()
+        if sep and frame not in contacts:
+            raise GrayboxError(
+                f"--contact-radius: {frame!r} is not a contact frame "
+                f"(--contacts: {', '.join(contacts) or 'none'})"
+            )
+        try:
+            value = float(number)
+        except ValueError:
+            value = float("nan")
+        if not (math.isfinite(value) and value > 0):
+            raise GrayboxError(
+                f"--contact-radius: {item!r}: expected a radius [m] > 0 (R or frame=R,...)"
+            )
+        if frame in out or (not sep and len(text.split(",")) > 1):
+            raise GrayboxError(f"--contact-radius: {item!r}: one R, or each frame once")
+        out[frame] = value
+    return out
 
 
 MAX_DEFAULT_FRAMES = 4  # every subset of up to this many contact frames is a default mode
@@ -139,6 +182,21 @@ def check_names(
             raise GrayboxError(f"--actuated: joint {joint!r} must have one degree of freedom")
 
 
+def with_contact_radius(spec: SystemSpec, text: str | None) -> SystemSpec:
+    """Return ``spec`` with ``--contact-radius``'s radii over its own (``text`` None: itself);
+    whether the radius is learned stays the spec's."""
+    radius = parse_contact_radius(text, spec.contact_frames)
+    if not radius:
+        return spec
+    merged = {} if "" in radius else dict(spec.whitebox.contact_radius)
+    merged.update(radius)
+    whitebox = dataclasses.replace(spec.whitebox, contact_radius=MappingProxyType(merged))
+    key = ";".join(f"{f}={r!r}" for f, r in sorted(radius.items()))
+    return dataclasses.replace(
+        spec, whitebox=whitebox, hash=content_hash(spec.hash, f"contact_radius={key}", length=16)
+    )
+
+
 def spec_from_urdf(
     urdf: str | Path,
     contacts: Sequence[str],
@@ -147,6 +205,7 @@ def spec_from_urdf(
     name: str | None = None,
     root_joint: str = "auto",
     modes: str | None = None,
+    contact_radius: str | None = None,
 ) -> SystemSpec:
     """Return a SystemSpec with graybox's defaults for a URDF (see the module docstring).
 
@@ -155,6 +214,8 @@ def spec_from_urdf(
         root_joint: "auto" (a named robot's own: solo12 and go1 float; a file is fixed),
             "fixed" or "free_flyer".
         modes: the contact modes, as ``--modes`` takes them (:func:`parse_modes`).
+        contact_radius: the contact frames' start radii, as ``--contact-radius`` takes them
+            (:func:`parse_contact_radius`; default: estimated from the URDF).
     """
     from graybox.robot.sources import resolve
 
@@ -164,6 +225,7 @@ def spec_from_urdf(
         raise GrayboxError(f"dt must be positive, got {dt}")
     check_names(path, contacts, actuated, root)
     mode_specs = parse_modes(modes, contacts)
+    radius = parse_contact_radius(contact_radius, contacts)
     return SystemSpec(
         name=name or path.stem,
         path="",
@@ -174,6 +236,7 @@ def spec_from_urdf(
             str(dt),
             str(root),
             ";".join(m.name for m in mode_specs),
+            *([";".join(f"{f}={r!r}" for f, r in sorted(radius.items()))] if radius else []),
             length=16,
         ),
         urdf=str(path),
@@ -193,6 +256,6 @@ def spec_from_urdf(
         networks=NetworkSpec("elu", (16,), _EMPTY),
         mppi=MPPISpec(64, 64, 0.01, 0.1),
         reward=RewardSpec((), ()),
-        whitebox=default_whitebox(actuated, contacts, dt),
+        whitebox=default_whitebox(actuated, contacts, dt, radius),
         root_joint=root,
     )

@@ -96,17 +96,33 @@ def _contact(t: Table, d: WhiteBoxSpec) -> dict:
         "contact_stiffness": _scalar(t, "stiffness", d.contact_stiffness),
         "contact_damping": _scalar(t, "damping", d.contact_damping),
         "contact_friction": _scalar(t, "friction", d.contact_friction),
-        "contact_radius": t.get(
-            "radius", _radii, "a table frame -> radius [m] >= 0", MappingProxyType({})
-        ),
     }
+    spec["contact_radius"], spec["contact_radius_learn"] = _radius(t)
     t.done()
     return spec
 
 
+def _radius(t: Table) -> tuple[MappingProxyType, bool]:
+    """The contact radius: a number or a table frame -> radius [m] (known), or ``{ value =
+    <either>, learn = true }`` / ``{ learn = true }`` (learned from those values or the
+    estimates of ``graybox.robot.contact_radius``)."""
+    expected = "a radius [m] >= 0 or a table frame -> radius"
+    raw = t.raw("radius") if "radius" in t.data else {}
+    if isinstance(raw, dict) and ("learn" in raw or "value" in raw):
+        sub = Table(t.path, raw, t.key("radius"))
+        values = sub.get("value", _radii, expected, MappingProxyType({}))
+        learn = sub.get("learn", T.bool_, "a boolean", True)
+        sub.done()
+        if learn and any(r <= 0 for r in values.values()):
+            sub.fail("value", "a learned radius starts > 0 (it is log-parameterized)")
+        return values, learn
+    return t.get("radius", _radii, expected, MappingProxyType({})), False
+
+
 def _radii(v: Any) -> MappingProxyType:
+    """A table frame -> radius, or one radius for every frame (the key "")."""
     if not isinstance(v, dict):
-        raise TypeError
+        return MappingProxyType({"": T.nonneg(v)})
     return MappingProxyType({T.str_(k): T.nonneg(r) for k, r in v.items()})
 
 

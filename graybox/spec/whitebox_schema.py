@@ -89,7 +89,10 @@ class WhiteBoxSpec:
         limit_stiffness, limit_damping: the limits' k [1/s^2] and b [1/s].
         contact_stiffness, contact_damping, contact_friction: the ground's k [1/s^2], b [1/s]
             and mu (compliant contact).
-        contact_radius: frame -> sphere radius [m] (default: the URDF's collision sphere).
+        contact_radius: frame -> sphere radius [m] (the key "": every frame; default:
+            estimated from the URDF's geometry, ``graybox.robot.contact_radius``).
+        contact_radius_learn: whether each frame's radius is a trainable entry
+            ``contact:radius:<frame>`` starting at its value (or estimate).
         gate_features: whether the gates see the contact frames' heights and normal
             velocities (computed by forward kinematics) beside (x, u).
     """
@@ -121,6 +124,7 @@ class WhiteBoxSpec:
         default_factory=lambda: TermSpec(MappingProxyType({"": 1.0}), True)
     )
     contact_radius: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
+    contact_radius_learn: bool = False
 
     @classmethod
     def of(cls, variant: WhiteBoxVariant | str, **overrides) -> WhiteBoxSpec:

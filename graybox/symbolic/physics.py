@@ -26,6 +26,7 @@ a number (a known value) or an expression of the trainable theta.
   measured on the Hopper it predicts MuJoCo's contact labels 96 % of the time).
 - Ground contact geometry: each contact frame is a sphere of radius ``r``; its signed distance
   to the plane ``n . p = offset`` is ``phi = n . p - offset - r``, its penetration ``-phi``.
+  ``r`` is a Value too: a trainable ``contact:radius:<frame>`` moves where contact begins.
 
 The defaults of ``k`` and ``b`` (``[whitebox]`` specs) are MuJoCo's default solref (time
 constant 0.02 s, damping ratio 1) at d = 0.95: k = 1 / (d tc)^2 * d = 2632, b = 2 / (d tc) = 105.
@@ -80,7 +81,8 @@ class GroundContact:
     """The ground plane ``normal . p = offset`` and the contact frames that touch it.
 
     Attributes:
-        frames: contact frame names; radius: each frame's sphere radius [m].
+        frames: contact frame names; radius: each frame's sphere radius [m], a number or an
+            entry name.
         stiffness: k [1/s^2]; damping: b [1/s]; friction: mu; each a number or entry name.
         normal, offset: the plane.
         tangents: the directions friction acts along (default: two orthogonal to the normal;
@@ -88,7 +90,7 @@ class GroundContact:
     """
 
     frames: tuple[str, ...]
-    radius: tuple[float, ...]
+    radius: tuple[Value, ...]
     stiffness: Value
     damping: Value
     friction: Value
@@ -145,14 +147,14 @@ def drive_torque(drives: Sequence[Drive], q, v, value, nv: int):
     return tau
 
 
-def ground_geometry(ground: GroundContact, positions, velocities):
+def ground_geometry(ground: GroundContact, positions, velocities, value=float):
     """Return (signed distances phi (n,), normal velocities (n,)) of the contact frames, from
-    their world positions and velocities (3 each, stacked)."""
+    their world positions and velocities (3 each, stacked); ``value`` evaluates a radius."""
     n = cs.DM(ground.normal)
     phi, vn = [], []
     for i, r in enumerate(ground.radius):
         p, pdot = positions[3 * i : 3 * i + 3], velocities[3 * i : 3 * i + 3]
-        phi.append(n.T @ p - ground.offset - r)
+        phi.append(n.T @ p - ground.offset - value(r))
         vn.append(n.T @ pdot)
     return cs.vertcat(*phi), cs.vertcat(*vn)
 
@@ -248,7 +250,7 @@ def _soft_ground(g: GroundContact, out, v, a0, frame_ids, ground_ids, value, rec
         jac, jdv = out["J"][6 * i : 6 * i + 3, :], out["Jdot_v"][6 * i : 6 * i + 3]
         minv_jt = out["Minv_Jt"][:, 6 * i : 6 * i + 3]  # M^-1 J^T, linear rows
         inv_a = jac @ minv_jt  # J M^-1 J^T (3 x 3)
-        pen = g.offset + g.radius[c] - n.T @ out["frame_pos"][3 * i : 3 * i + 3]
+        pen = g.offset + value(g.radius[c]) - n.T @ out["frame_pos"][3 * i : 3 * i + 3]
         edges = [n + sign * mu * cs.DM(t) for t in g.friction_directions() for sign in (1, -1)]
         force, f_normal = 0, 0
         for e in edges:
