@@ -14,6 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 import pinocchio as pin
 
+from graybox.errors import GrayboxError
+from graybox.robot.parameter_choice import body_names
 from graybox.robot.robot import Robot, _random_configuration
 from graybox.symbolic.contact import DEFAULT_DAMPING
 from graybox.symbolic.modes import enumerate_modes
@@ -29,6 +31,51 @@ TOLERANCES = {
     "Minv_Jt": 1e-9,
     "contact": 1e-7,
 }
+
+NO_INERTIA = 1e-12  # a mass-matrix diagonal below this fraction of the largest: no inertia
+
+
+class UnphysicalRobot(GrayboxError):
+    """A robot whose dynamics are undefined (no joints, a negative mass or inertia, a joint
+    that moves nothing): there is nothing to verify. Names the URDF and the link."""
+
+    def __init__(self, source: str, message: str):
+        self.source = source
+        super().__init__(f"{source}: {message}")
+
+
+def check_inertias(robot: Robot) -> None:
+    """Raise UnphysicalRobot unless every link's inertia is physical and every joint moves some.
+
+    A URDF without ``<inertial>`` elements gives M = 0 and ABA NaN on both sides of every
+    comparison, which would otherwise pass with "0.000" errors.
+    """
+    model, source = robot.model, str(robot.urdf_path or robot.name)
+    if model.nv == 0:
+        raise UnphysicalRobot(source, "the robot has no joints: it has no dynamics to verify")
+    links = body_names(model)
+    for j in range(1, model.njoints):
+        inertia = model.inertias[j]
+        if inertia.mass < 0:
+            raise UnphysicalRobot(
+                source, f"link {links[j]!r} has a negative mass, {inertia.mass:g}"
+            )
+        smallest = float(np.linalg.eigvalsh(inertia.inertia)[0])
+        if smallest < -NO_INERTIA * max(1.0, float(np.abs(inertia.inertia).max())):
+            raise UnphysicalRobot(
+                source,
+                f"link {links[j]!r} has a rotational inertia that is not positive "
+                f"semi-definite (smallest eigenvalue {smallest:g})",
+            )
+    diagonal = np.diag(pin.crba(model, model.createData(), pin.neutral(model)))
+    for j in range(1, model.njoints):
+        dofs = diagonal[model.joints[j].idx_v : model.joints[j].idx_v + model.joints[j].nv]
+        if np.any(dofs <= NO_INERTIA * diagonal.max()):
+            raise UnphysicalRobot(
+                source,
+                f"joint {model.names[j]!r} moves no mass: link {links[j]!r} and the links it "
+                "carries have no inertia (no <inertial> in the URDF?)",
+            )
 
 
 @dataclass(frozen=True)
@@ -85,7 +132,12 @@ def kkt_reference(model, data, q, v, tau, frame_ids, rows, damping=DEFAULT_DAMPI
 def verify_robot(
     robot: Robot, contacts: Sequence[str] = (), n: int = 20, seed: int = 0
 ) -> list[Check]:
-    """Return one Check per quantity (and per contact mode) over ``n`` random states."""
+    """Return one Check per quantity (and per contact mode) over ``n`` random states.
+
+    Raises:
+        UnphysicalRobot: no joints, or a link's inertia that leaves the dynamics undefined.
+    """
+    check_inertias(robot)
     model, data = robot.model, robot.model.createData()
     ids = [robot.frame_id(c) for c in contacts]
     fn = robot.rigid_body(ids)
@@ -95,8 +147,9 @@ def verify_robot(
     errors: dict[tuple[str, str], float] = {}
     rng = np.random.default_rng(seed)
 
-    def record(quantity, mode, err):
-        errors[(quantity, mode)] = max(errors.get((quantity, mode), 0.0), err)
+    def record(quantity, mode, err):  # a NaN is kept: it fails the check
+        old = errors.get((quantity, mode), 0.0)
+        errors[(quantity, mode)] = err if np.isnan(err) or err > old else old
 
     for _ in range(n):
         q, v, tau = random_state(model, rng)

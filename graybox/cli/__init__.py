@@ -33,8 +33,12 @@ class OneLineParser(argparse.ArgumentParser):
         self.exit(2, f"{self.prog}: error: {' '.join(message.split())}\n")
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """Return the parser with every subcommand registered."""
+def build_parser(only: str | None = None) -> argparse.ArgumentParser:
+    """Return the parser with every subcommand registered, or only the one named ``only``.
+
+    Registering one subcommand imports only its module: a usage error of that command then
+    costs none of the imports the other commands' options need.
+    """
     import importlib
     import importlib.util
 
@@ -42,7 +46,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument("--version", action="version", version=f"graybox {__version__}")
     parser.add_argument("--debug", action="store_true", help="show tracebacks on errors")
     sub = parser.add_subparsers(dest="command", required=True)
-    for name in SUBCOMMANDS:
+    for name in SUBCOMMANDS if only not in SUBCOMMANDS else (only,):
         if importlib.util.find_spec(f"graybox.cli.{name.replace('-', '_')}") is not None:
             importlib.import_module(f"graybox.cli.{name.replace('-', '_')}").register(sub)
     return parser
@@ -71,7 +75,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     input (a GrayboxError, or argparse's usage errors, printed as one line), 3 when ``graybox
     verify`` finds an error above its tolerance, 130 on Ctrl-C.
     """
-    parser = build_parser()
+    argv = list(sys.argv[1:] if argv is None else argv)
+    parser = build_parser(next((a for a in argv if not a.startswith("-")), None))
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # --help, --version, or a usage error (already printed)

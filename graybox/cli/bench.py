@@ -156,15 +156,33 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--n-test", type=int, default=4096, help="test samples (4096, the paper's)")
 
 
-def _names(text: str) -> list[str]:
-    return [s.strip() for s in text.split(",") if s.strip()]
+def _names(text: str | None, flag: str) -> list[str] | None:
+    """Return the items of a comma-separated option (None when it is not given).
+
+    Raises:
+        UsageError: the option is given but empty (``--models ''``): leave it out instead.
+    """
+    if text is None:
+        return None
+    names = [s.strip() for s in text.split(",") if s.strip()]
+    if not names:
+        raise UsageError(f"{flag} is empty: give comma-separated values, or leave it out")
+    return names
 
 
-def _numbers(text: str, what: str, conv=int) -> list:
+def _numbers(text: str | None, flag: str, conv=int) -> list | None:
     try:
-        return [conv(s) for s in _names(text)]
+        return None if text is None else [conv(s) for s in _names(text, flag)]
     except ValueError:
-        raise UsageError(f"{what}: expected comma-separated numbers, got {text!r}") from None
+        raise UsageError(f"{flag}: expected comma-separated numbers, got {text!r}") from None
+
+
+def _check_counts(args: argparse.Namespace) -> None:
+    """Refuse a count below 1 (before any heavy import: it answers in under a second)."""
+    for name in ("seeds", "workers", "epochs", "n_test", "n_train"):
+        value = getattr(args, name, None)
+        if value is not None and value < 1:
+            raise UsageError(f"--{name.replace('_', '-')} must be >= 1, got {value}")
 
 
 def _log(line: str) -> None:
@@ -172,20 +190,18 @@ def _log(line: str) -> None:
 
 
 def run_data_efficiency(args: argparse.Namespace) -> int:
+    _check_counts(args)
+    systems, kinds = _names(args.systems, "--systems"), _names(args.models, "--models")
+    sizes = _numbers(args.sizes, "--sizes")
     from graybox.bench.run import data_efficiency
-
-    if args.seeds < 1:
-        raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
     from graybox.kinds import default_kinds
 
-    systems = _names(args.systems) if args.systems else None
-    kinds = _names(args.models) if args.models else list(default_kinds())
     s = data_efficiency(
         args.out,
         systems,
-        _numbers(args.sizes, "--sizes"),
+        sizes,
         list(range(args.seeds)),
-        kinds,
+        kinds if kinds is not None else list(default_kinds()),
         address=args.address,
         workers=args.workers,
         epochs=args.epochs,
@@ -202,20 +218,20 @@ def run_data_efficiency(args: argparse.Namespace) -> int:
 
 
 def run_gating(args: argparse.Namespace) -> int:
+    _check_counts(args)
+    levels, parts = _numbers(args.levels, "--levels", float), _names(args.parts, "--parts")
     from graybox.bench.run import gating
 
-    if args.seeds < 1:
-        raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
     s = gating(
         args.out,
         list(range(args.seeds)),
         n_train=args.n_train,
-        levels=_numbers(args.levels, "--levels", float) if args.levels else None,
+        levels=levels,
         address=args.address,
         workers=args.workers,
         epochs=args.epochs,
         n_test=args.n_test,
-        parts=_names(args.parts),
+        parts=parts,
         progress=not args.no_progress,
         log=_log,
         whitebox=args.whitebox,
@@ -228,21 +244,16 @@ def run_gating(args: argparse.Namespace) -> int:
 
 
 def run_mbrl(args: argparse.Namespace) -> int:
+    _check_counts(args)
+    systems, models = _names(args.systems, "--systems"), _names(args.models, "--models")
     from graybox.bench.mbrl import OVERRIDABLE, mbrl_study, mbrl_systems
-
-    if args.seeds < 1:
-        raise UsageError(f"--seeds must be >= 1, got {args.seeds}")
-    if args.workers is not None and args.workers < 1:
-        raise UsageError(f"--workers must be >= 1, got {args.workers}")
     from graybox.kinds import default_kinds
 
     overrides = {k: getattr(args, k) for k in OVERRIDABLE}
-    systems = _names(args.systems) if args.systems else mbrl_systems()
-    models = _names(args.models) if args.models else [*default_kinds(), "truth"]
     s = mbrl_study(
         args.out,
-        systems,
-        models,
+        systems if systems is not None else mbrl_systems(),
+        models if models is not None else [*default_kinds(), "truth"],
         list(range(args.seeds)),
         address=args.address,
         workers=args.workers,

@@ -42,11 +42,13 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Collect and save; every failure is a GrayboxError (exit code 2)."""
+    if not 1 <= args.n <= MAX_N:  # before the heavy imports: refused in under a second
+        raise UsageError(f"--n must be between 1 and {MAX_N}, got {args.n}")
+    if args.seed < 0:
+        raise UsageError(f"--seed must be >= 0, got {args.seed}")
     from graybox.data import SAMPLERS, collect, save_npz
     from graybox.spec import resolve_spec
 
-    if not 1 <= args.n <= MAX_N:
-        raise UsageError(f"--n must be between 1 and {MAX_N}, got {args.n}")
     if args.sampler not in SAMPLERS:
         raise UsageError(f"unknown --sampler {args.sampler!r}; choose {' or '.join(SAMPLERS)}")
     out = check_out(args.out, overwrite=args.overwrite)

@@ -68,16 +68,9 @@ def register(subparsers) -> None:
 
 def run(args: argparse.Namespace) -> int:
     """Run or resume the loop; every failure is a GrayboxError (exit code 2)."""
-    from graybox.control.online import OnlineConfig, model_choices
-    from graybox.control.run_folder import run_online
     from graybox.errors import UsageError
-    from graybox.spec import resolve_spec
 
-    if args.model not in model_choices():
-        raise UsageError(
-            f"unknown --model {args.model!r}; choose one of {', '.join(model_choices())}"
-        )
-    for name in (
+    for name in (  # before the heavy imports: a count below 1 is refused in under a second
         "episodes",
         "initial",
         "episode_steps",
@@ -89,6 +82,16 @@ def run(args: argparse.Namespace) -> int:
         value = getattr(args, name)
         if value is not None and value < 1:
             raise UsageError(f"--{name.replace('_', '-')} must be >= 1, got {value}")
+    if args.seed < 0:
+        raise UsageError(f"--seed must be >= 0, got {args.seed}")
+    from graybox.control.online import OnlineConfig, model_choices
+    from graybox.control.run_folder import run_online
+    from graybox.spec import resolve_spec
+
+    if args.model not in model_choices():
+        raise UsageError(
+            f"unknown --model {args.model!r}; choose one of {', '.join(model_choices())}"
+        )
     spec = resolve_spec(args.spec)
     config = OnlineConfig(
         episodes=args.episodes,
@@ -113,8 +116,9 @@ def run(args: argparse.Namespace) -> int:
     )
     last = rows[-1] if rows else None
     if last is not None:
+        episodes = f"{len(rows)} episode{'' if len(rows) == 1 else 's'}"
         print(
-            f"{spec.name} {args.model}: {len(rows)} episodes, last return "
+            f"{spec.name} {args.model}: {episodes}, last return "
             f"{last['return']:.3g}; wrote {args.out}/episodes.csv",
             file=sys.stderr,
         )

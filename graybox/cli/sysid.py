@@ -62,6 +62,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--epochs", type=int, default=None, help="maximum epochs (default: by size)")
     p.add_argument("--no-progress", action="store_true", help="no progress bars")
     p.add_argument("--no-plots", action="store_true", help="skip the figures")
+    _add_own_robot_arguments(p)
+    p.set_defaults(handler=run)
+
+
+def _add_own_robot_arguments(p: argparse.ArgumentParser) -> None:
+    """Add the options of a robot given by its URDF instead of a spec."""
     own = p.add_argument_group("a robot without a spec file")
     own.add_argument("--urdf", help="URDF of the robot (instead of SPEC)")
     own.add_argument("--contacts", default="", help="comma-separated contact frames")
@@ -79,7 +85,6 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=None,
         help="contact modes, e.g. a+b,a,b,free (default: every subset of up to 4 frames)",
     )
-    p.set_defaults(handler=run)
 
 
 def run(args: argparse.Namespace) -> int:

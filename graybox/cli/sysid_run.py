@@ -6,18 +6,19 @@ settings) before anything is created or deleted, so a rejected run leaves ``--ou
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
+import math
+import shutil
 import sys
 from pathlib import Path
 
 from graybox.cli.run_settings import check_resume, write_settings
+from graybox.cli.sysid_args import check_args
 from graybox.cli.sysid_logs import files_digest
-from graybox.errors import GrayboxError
-from graybox.folder_lock import LOCK_NAME, clear_folder, folder_lock
+from graybox.errors import GrayboxError, UsageError
 
 # What a sysid run folder holds; --overwrite deletes only folders that hold one of these.
-RUN_MARKERS = ("report.json", "checkpoints", "models", "data", "run.json", LOCK_NAME)
+RUN_MARKERS = ("report.json", "checkpoints", "models", "data", "run.json")
 
 
 def _say(line: str) -> None:
@@ -69,7 +70,7 @@ def _check_out(args, spec) -> Path:
 def _prepare_out(args, out: Path) -> None:
     """Replace (--overwrite) or create --out, once every input has been checked."""
     if out.exists() and args.overwrite and any(out.iterdir()):
-        clear_folder(out)  # all but the lock file this run holds
+        shutil.rmtree(out)
     try:
         (out / "models").mkdir(parents=True, exist_ok=True)
         (out / "data").mkdir(exist_ok=True)
@@ -125,14 +126,31 @@ def _simulate(args, spec, simulated: bool, out: Path, train, test):
 
 
 def _check_args(args, simulated: bool) -> None:
-    if args.epochs is not None and args.epochs < 1:
-        raise GrayboxError(f"--epochs must be positive, got {args.epochs}")
-    if args.n_train is not None and args.n_train < 1:
-        raise GrayboxError(f"--n-train must be positive, got {args.n_train}")
-    if args.n_test < 1:
-        raise GrayboxError(f"--n-test must be positive, got {args.n_test}")
+    """Check the arguments that need the spec (those that need none ran first, see
+    graybox.cli.sysid_args)."""
+    from graybox.data import SAMPLERS
+
+    if args.sampler not in SAMPLERS:
+        raise UsageError(f"unknown --sampler {args.sampler!r}; choose {' or '.join(SAMPLERS)}")
     if not simulated and not args.data:
         raise GrayboxError("no --data and no simulator")
+
+
+def _check_data(args, spec, nx: int, train, test) -> None:
+    """Refuse given transitions that do not fit the spec (widths, mode labels, dt) or that
+    disagree with ``--dt``, before anything is written."""
+    from graybox.data import ops as D
+
+    for data, flag, what in ((train, "--data", "train"), (test, "--test", "test")):
+        if data is None:
+            continue
+        dt = data.meta.get("dt")
+        if args.dt and dt and not math.isclose(float(dt), args.dt, rel_tol=1e-9):
+            raise UsageError(
+                f"--dt {args.dt:g} s disagrees with the {flag} transitions' dt, {float(dt):g} s "
+                "(transitions are not resampled): drop --dt or give the data's"
+            )
+        D.check_widths(data, spec, nx, what)
 
 
 def _settings(args, spec, kinds) -> dict:
@@ -155,28 +173,24 @@ def _settings(args, spec, kinds) -> dict:
 
 def execute(args, out=sys.stdout) -> int:
     """Run `graybox sysid`; return the exit code (130 if a fit was interrupted)."""
-    with contextlib.ExitStack() as held:  # holds --out's lock, once taken, to the end
-        return _execute(args, out, held)
-
-
-def _execute(args, out, held: contextlib.ExitStack) -> int:
-    """Check every input, then lock --out (a second run on it exits 2) and run."""
+    names = check_args(args)  # before the heavy imports: a typo is refused in under 1 s
     from graybox import kinds as K
     from graybox.fit import default_fit_config
+    from graybox.kinds.spec_names import check_spec_names
     from graybox.spec import with_whitebox
     from graybox.sysid.pipeline import identify
 
     spec, simulated = _spec(args)
     spec = with_whitebox(spec, args.whitebox)
-    names = [k.strip() for k in args.models.split(",") if k.strip()] if args.models else None
     kinds = K.check_kinds(names if names is not None else K.default_kinds(spec), spec)
     _check_args(args, simulated)
+    robot = check_spec_names(spec)  # names the dotted key of a joint or link the URDF lacks
     out_dir = _check_out(args, spec)
     settings = _settings(args, spec, kinds)
     if args.resume:
         check_resume(out_dir / "run.json", settings)
     train, test, dropped = _load_files(args, spec, out_dir)
-    held.enter_context(folder_lock(out_dir))
+    _check_data(args, spec, robot.nq + robot.nv, train, test)
     _prepare_out(args, out_dir)
     write_settings(out_dir / "run.json", settings)
     train, test = _simulate(args, spec, simulated, out_dir, train, test)
@@ -220,12 +234,12 @@ def _execute(args, out, held: contextlib.ExitStack) -> int:
 def _write_outputs(args, spec, result, out_dir: Path) -> list[str]:
     """Write report.json, models, identified.urdf and plots; return what was written."""
     from graybox.sysid import plots
-    from graybox.sysid.files import run_recipe, save_model, write_identified_urdf, write_json_atomic
+    from graybox.sysid.files import save_model, write_identified_urdf, write_json_atomic
+    from graybox.sysid.load import recipe
 
     report = result.report
-    recipe = run_recipe(spec, out_dir) if result.models else None  # copies the spec to out/spec
     for kind, model in result.models.items():
-        save_model(out_dir / "models" / f"{kind}.pt", kind, model, recipe)
+        save_model(out_dir / "models" / f"{kind}.pt", kind, model, recipe(spec))
     written = ["report.json", f"models/ ({', '.join(result.models) or 'none'})"]
     names = set(result.assembly.params.names) if result.assembly is not None else set()
     wb_kind = next(

@@ -262,7 +262,7 @@ def _start(spec, kind, config, store, env, log) -> tuple[OnlineState, Learner | 
         if kind != TRUTH:
             learner = Learner(spec, kind, config, Normalizer(env.sim.nx, env.sim.nu))
             learner.model.load_state_dict(state.model)
-        log(f"resuming after episode {len(state.rows) - 1}")
+        log(f"resuming: {len(state.rows)} of {config.episodes} episodes done")
         return state, learner
     state = OnlineState(settings)
     if kind == TRUTH:

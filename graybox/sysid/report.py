@@ -158,29 +158,37 @@ MAX_MODE_COLUMNS = 8
 
 
 def format_table(report: SysidReport) -> str:
-    """Return the per-model results as an aligned text table (per-mode columns for the modes
-    that have labelled test samples, at most :data:`MAX_MODE_COLUMNS` of them)."""
+    """Return the per-model results as an aligned text table.
+
+    A robot of several modes gets a column per mode that has labelled test samples (at most
+    :data:`MAX_MODE_COLUMNS`, each headed by the mode's whole name) and the gate accuracy; a
+    one-mode robot gets neither (its gate has nothing to choose).
+    """
+    several = len(report.modes) > 1
     labelled = [
         m for m in report.modes if any(m in e.test_rmse_per_mode for e in report.models.values())
     ]
-    modes = labelled if len(labelled) <= MAX_MODE_COLUMNS else []
-    head = (
-        f"{'model':<6} {'test RMSE':>10} {'params':>8} {'fit [s]':>8} {'epochs':>6}  "
-        + " ".join(f"{m[:9]:>9}" for m in modes)
-        + "  gate acc."
-    )
+    modes = labelled if several and len(labelled) <= MAX_MODE_COLUMNS else []
+    widths = [max(9, len(m)) for m in modes]
+    head = f"{'model':<6} {'test RMSE':>10} {'params':>8} {'fit [s]':>8} {'epochs':>6}"
+    if modes:
+        head += "  " + " ".join(f"{m:>{w}}" for m, w in zip(modes, widths))
+    if several:
+        head += "  gate acc."
     lines = [
         f"{report.system}: {report.n_train} training samples, {report.n_test} test "
-        f"samples, seed {report.seed} (per-mode: test RMSE)",
+        f"samples, seed {report.seed}" + (" (per-mode: test RMSE)" if modes else ""),
         head,
     ]
     for kind, e in report.models.items():
-        per_mode = " ".join(f"{e.test_rmse_per_mode.get(m, float('nan')):>9.4g}" for m in modes)
-        gate = f"{e.gate_accuracy:.3f}" if e.gate_accuracy is not None else "-"
-        lines.append(
-            f"{kind:<6} {e.test_rmse:>10.4g} {e.n_params:>8} "
-            f"{e.fit_seconds:>8.1f} {e.epochs:>6}  {per_mode}  {gate:>9}"
-        )
+        line = f"{kind:<6} {e.test_rmse:>10.4g} {e.n_params:>8} {e.fit_seconds:>8.1f} {e.epochs:>6}"
+        if modes:
+            rmse = [e.test_rmse_per_mode.get(m, float("nan")) for m in modes]
+            line += "  " + " ".join(f"{r:>{w}.4g}" for r, w in zip(rmse, widths))
+        if several:
+            gate = f"{e.gate_accuracy:.3f}" if e.gate_accuracy is not None else "-"
+            line += f"  {gate:>9}"
+        lines.append(line)
     for kind, e in report.models.items():
         for name, row in (e.parameters or {}).items():
             extra = (
