@@ -6,9 +6,9 @@ settings) before anything is created or deleted, so a rejected run leaves ``--ou
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import math
-import shutil
 import sys
 from pathlib import Path
 
@@ -16,9 +16,10 @@ from graybox.cli.run_settings import check_resume, write_settings
 from graybox.cli.sysid_args import check_args
 from graybox.cli.sysid_logs import files_digest
 from graybox.errors import GrayboxError, UsageError
+from graybox.folder_lock import LOCK_NAME, clear_folder, folder_lock
 
 # What a sysid run folder holds; --overwrite deletes only folders that hold one of these.
-RUN_MARKERS = ("report.json", "checkpoints", "models", "data", "run.json")
+RUN_MARKERS = ("report.json", "checkpoints", "models", "data", "run.json", LOCK_NAME)
 
 
 def _say(line: str) -> None:
@@ -70,7 +71,7 @@ def _check_out(args, spec) -> Path:
 def _prepare_out(args, out: Path) -> None:
     """Replace (--overwrite) or create --out, once every input has been checked."""
     if out.exists() and args.overwrite and any(out.iterdir()):
-        shutil.rmtree(out)
+        clear_folder(out)  # all but the lock file this run holds
     try:
         (out / "models").mkdir(parents=True, exist_ok=True)
         (out / "data").mkdir(exist_ok=True)
@@ -173,6 +174,12 @@ def _settings(args, spec, kinds) -> dict:
 
 def execute(args, out=sys.stdout) -> int:
     """Run `graybox sysid`; return the exit code (130 if a fit was interrupted)."""
+    with contextlib.ExitStack() as held:  # holds --out's lock, once taken, to the end
+        return _execute(args, out, held)
+
+
+def _execute(args, out, held: contextlib.ExitStack) -> int:
+    """Check every input, then lock --out (a second run on it exits 2) and run."""
     names = check_args(args)  # before the heavy imports: a typo is refused in under 1 s
     from graybox import kinds as K
     from graybox.fit import default_fit_config
@@ -191,6 +198,7 @@ def execute(args, out=sys.stdout) -> int:
         check_resume(out_dir / "run.json", settings)
     train, test, dropped = _load_files(args, spec, out_dir)
     _check_data(args, spec, robot.nq + robot.nv, train, test)
+    held.enter_context(folder_lock(out_dir))
     _prepare_out(args, out_dir)
     write_settings(out_dir / "run.json", settings)
     train, test = _simulate(args, spec, simulated, out_dir, train, test)
@@ -234,12 +242,12 @@ def execute(args, out=sys.stdout) -> int:
 def _write_outputs(args, spec, result, out_dir: Path) -> list[str]:
     """Write report.json, models, identified.urdf and plots; return what was written."""
     from graybox.sysid import plots
-    from graybox.sysid.files import save_model, write_identified_urdf, write_json_atomic
-    from graybox.sysid.load import recipe
+    from graybox.sysid.files import run_recipe, save_model, write_identified_urdf, write_json_atomic
 
     report = result.report
+    recipe = run_recipe(spec, out_dir) if result.models else None  # copies the spec to out/spec
     for kind, model in result.models.items():
-        save_model(out_dir / "models" / f"{kind}.pt", kind, model, recipe(spec))
+        save_model(out_dir / "models" / f"{kind}.pt", kind, model, recipe)
     written = ["report.json", f"models/ ({', '.join(result.models) or 'none'})"]
     names = set(result.assembly.params.names) if result.assembly is not None else set()
     wb_kind = next(
