@@ -153,6 +153,9 @@ def test_cli_contact_radius_bad_values_exit_2(urdf, tmp_path, capsys):
         assert main([*base, "--contact-radius", bad]) == 2
         err = capsys.readouterr().err
         assert "--contact-radius" in err and named in err
+    spec_file = ["sysid", "cart_elastic_wall", "--contact-radius", "0.01", "--out", base[-1]]
+    assert main(spec_file) == 2
+    assert "--contact-radius is for --urdf" in capsys.readouterr().err
 
 
 def _contact_table(radius):
@@ -193,3 +196,22 @@ def test_radius_table_with_an_unknown_frame_is_refused(urdf):
     wb = dataclasses.replace(spec.whitebox, contact_radius=MappingProxyType({"heel": 0.01}))
     with pytest.raises(SpecError, match="'heel' is not a contact frame"):
         contact_radii(dataclasses.replace(spec, whitebox=wb))
+
+
+def test_estimated_radii_are_learned_and_spheres_kept_known(urdf):
+    """A mesh-fitted radius is learned (from >= 1 mm) even without learn; a given one only with."""
+    import dataclasses
+    from types import MappingProxyType
+
+    from graybox.kinds.physics import MIN_LEARNED_RADIUS, learned_radii
+
+    spec = spec_from_urdf(urdf, ["foot", "sole"], ["slider_x", "slider"], 0.01, modes="free")
+    known = dataclasses.replace(
+        spec.whitebox, contact_radius_learn=False, contact_radius=MappingProxyType({"sole": 0.004})
+    )
+    radii = learned_radii(dataclasses.replace(spec, whitebox=known))
+    assert list(radii) == ["foot"] and radii["foot"] == pytest.approx(BALL, rel=0.05)
+    learn = dataclasses.replace(known, contact_radius_learn=True)
+    assert learned_radii(dataclasses.replace(spec, whitebox=learn))["sole"] == 0.004
+    free = dataclasses.replace(spec.whitebox, contact_radius=MappingProxyType({}))
+    assert learned_radii(dataclasses.replace(spec, whitebox=free))["sole"] == MIN_LEARNED_RADIUS

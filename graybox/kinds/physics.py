@@ -57,16 +57,8 @@ def learned_entries(spec: SystemSpec, robot: Robot) -> tuple[dict, dict]:
         term = _scalar_term(spec, kind, name)
         if active and term.learn:
             scalars[f"{kind}:{name}"] = term.value
-    if uses_ground(spec) and wb.contact_radius_learn:
-        for frame, radius in zip(spec.contact_frames, contact_radii(spec)):
-            if radius > 0:  # a point contact (0) stays one: the entry is log-parameterized
-                scalars[radius_entry(frame)] = radius
-            else:
-                _log.warning(
-                    "contact frame %r: radius 0 (a point contact) is not learned; give it a "
-                    "start > 0 to learn it (--contact-radius)",
-                    frame,
-                )
+    if uses_ground(spec):
+        scalars.update({radius_entry(f): r for f, r in learned_radii(spec).items()})
     return drives, scalars
 
 
@@ -149,6 +141,36 @@ def contact_radii(spec: SystemSpec) -> tuple[float, ...]:
     Raises:
         SpecError: the spec's radius table names a frame that is not a contact frame.
     """
+    return tuple(e.radius for e in _estimates(spec))
+
+
+def learned_radii(spec: SystemSpec) -> dict[str, float]:
+    """Return {contact frame: start [m]} of the trainable radii: every frame's with
+    ``contact_radius_learn`` (but a point contact's, 0), and always an estimated one (a mesh
+    fit or the default, from at least :data:`MIN_LEARNED_RADIUS`): the URDF beside a saved
+    run has no meshes, so a model rebuilt from it gets the radius back from its theta."""
+    from graybox.robot.contact_radius import RadiusSource
+
+    out = {}
+    for e in _estimates(spec):
+        if e.source in (RadiusSource.MESH_FIT, RadiusSource.DEFAULT):
+            out[e.frame] = max(e.radius, MIN_LEARNED_RADIUS)
+        elif spec.whitebox.contact_radius_learn and e.radius > 0:
+            out[e.frame] = e.radius
+        elif spec.whitebox.contact_radius_learn:
+            _log.warning(
+                "contact frame %r: radius 0 (a point contact) is not learned; give it a "
+                "start > 0 to learn it (--contact-radius)",
+                e.frame,
+            )
+    return out
+
+
+MIN_LEARNED_RADIUS = 1e-3  # [m] the least start of an estimated radius (log-parameterized)
+
+
+def _estimates(spec: SystemSpec):
+    """The contact frames' RadiusEstimates (see :func:`contact_radii`)."""
     given = dict(spec.whitebox.contact_radius)
     unknown = sorted(set(given) - {"", *spec.contact_frames})
     if unknown:
@@ -170,7 +192,7 @@ def _estimated(urdf: str, frames: tuple, given: tuple, root_joint: str | None):
     """The estimates, once per URDF and choice (reading meshes takes a while)."""
     from graybox.robot.contact_radius import estimate_radii
 
-    return tuple(e.radius for e in estimate_radii(urdf, frames, dict(given), root_joint))
+    return estimate_radii(urdf, frames, dict(given), root_joint)
 
 
 def radius_entry(frame: str) -> str:

@@ -131,12 +131,14 @@ def estimate_radii(
     frames: Sequence[str],
     given: Mapping[str, float],
     root_joint: str | None = None,
+    spheres: bool = True,
 ) -> tuple[RadiusEstimate, ...]:
     """Return each contact frame's radius (see the module docstring), logging its source.
 
     Args:
         urdf: the URDF file; frames: contact frame names (Pinocchio frames of its model).
         given: the user's radii by frame [m]; root_joint: as ``Robot.from_urdf``.
+        spheres: False ignores the collision spheres (to check the mesh fit against them).
     """
     import pinocchio as pin
 
@@ -161,8 +163,8 @@ def estimate_radii(
                 continue
             pose = data.oMf[i]
             points.append(geo.vertices @ pose.rotation.T + pose.translation - origin)
-            primitives = primitives or geo.primitives or bool(geo.spheres)
-        own = links.get(name, LinkGeometry()).spheres
+            primitives = primitives or geo.primitives or (spheres and bool(geo.spheres))
+        own = links.get(name, LinkGeometry()).spheres if spheres else ()
         est = choose_radius(name, given.get(name), own, np.vstack(points), primitives)
         _log.info("contact frame %r: radius %.4g m (%s)", name, est.radius, est.source)
         if est.radius > LARGE_RADIUS:

@@ -21,7 +21,6 @@ TOML; this builds the equivalent :class:`SystemSpec` with these defaults:
 
 from __future__ import annotations
 
-import dataclasses
 import math
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -182,21 +181,6 @@ def check_names(
             raise GrayboxError(f"--actuated: joint {joint!r} must have one degree of freedom")
 
 
-def with_contact_radius(spec: SystemSpec, text: str | None) -> SystemSpec:
-    """Return ``spec`` with ``--contact-radius``'s radii over its own (``text`` None: itself);
-    whether the radius is learned stays the spec's."""
-    radius = parse_contact_radius(text, spec.contact_frames)
-    if not radius:
-        return spec
-    merged = {} if "" in radius else dict(spec.whitebox.contact_radius)
-    merged.update(radius)
-    whitebox = dataclasses.replace(spec.whitebox, contact_radius=MappingProxyType(merged))
-    key = ";".join(f"{f}={r!r}" for f, r in sorted(radius.items()))
-    return dataclasses.replace(
-        spec, whitebox=whitebox, hash=content_hash(spec.hash, f"contact_radius={key}", length=16)
-    )
-
-
 def spec_from_urdf(
     urdf: str | Path,
     contacts: Sequence[str],
@@ -215,7 +199,9 @@ def spec_from_urdf(
             "fixed" or "free_flyer".
         modes: the contact modes, as ``--modes`` takes them (:func:`parse_modes`).
         contact_radius: the contact frames' start radii, as ``--contact-radius`` takes them
-            (:func:`parse_contact_radius`; default: estimated from the URDF).
+            (:func:`parse_contact_radius`; default: estimated from the URDF). Not in the
+            spec's hash: the radius is learned, and a model rebuilt without it (a saved
+            run's recipe) gets it back from its theta.
     """
     from graybox.robot.sources import resolve
 
@@ -236,7 +222,6 @@ def spec_from_urdf(
             str(dt),
             str(root),
             ";".join(m.name for m in mode_specs),
-            *([";".join(f"{f}={r!r}" for f, r in sorted(radius.items()))] if radius else []),
             length=16,
         ),
         urdf=str(path),
