@@ -10,14 +10,15 @@ Run: .venv/bin/python benchmarks/export_mpc.py [--run runs/reacher-mpc] [--kinds
    ``casadi.Function.load``.
 3. For each kind, closes the loop on the MuJoCo truth (``graybox.sim.Simulator``, with the
    spec's unmodelled friction and armature): every 10 ms, Opti minimizes the squared joint-angle
-   error to the reference over the horizon (plus small velocity and input terms) subject to
+   error to the reference over the horizon (plus a small input term) subject to
    x_{k+1} = f(x_k, u_k) with the exported f and the actuators' limits, solved by IPOPT from
    the previous solution shifted; the first input is applied.
 
 Prints each kind's export line, a few rows of the NMOE loop, and a table: tracking RMSE of the
-joint angles [rad], the exported model's one-step error along the loop (against MuJoCo), and
-IPOPT's time [ms] and iterations per step. "zero input" is the reference's own RMS error with
-the arm left at rest.
+joint angles [rad] (all steps, and after the first SETTLE seconds), the exported model's
+one-step error along the loop (against MuJoCo), and IPOPT's wall time [ms] (the first solve,
+which builds its functions, apart) and iterations per step. "zero input" is the reference's
+own RMS error with the arm left at rest.
 """
 
 from __future__ import annotations
@@ -32,6 +33,8 @@ import numpy as np
 from graybox.cli import main as graybox
 from graybox.sim import Simulator
 from graybox.sysid.load import load
+
+SETTLE = 0.25  # [s] the tracking error is also reported after this start
 
 
 def reference(t: np.ndarray) -> np.ndarray:
@@ -50,9 +53,7 @@ def build_mpc(fn: cs.Function, horizon: int, limit: np.ndarray, nq: int):
         opti.subject_to(xs[:, k + 1] == fn(xs[:, k], us[:, k]))
         opti.subject_to(opti.bounded(-limit, us[:, k], limit))
     scaled = us / cs.repmat(cs.DM(limit), 1, horizon)
-    opti.minimize(
-        cs.sumsqr(xs[:nq, 1:] - ref) + 1e-3 * cs.sumsqr(xs[nq:, 1:]) + 1e-3 * cs.sumsqr(scaled)
-    )
+    opti.minimize(cs.sumsqr(xs[:nq, 1:] - ref) + 1e-4 * cs.sumsqr(scaled))
     opti.solver(
         "ipopt",
         {"print_time": False, "expand": True},
@@ -98,10 +99,13 @@ def closed_loop(fn: cs.Function, spec, steps: int, horizon: int, show: bool) -> 
                 f"  t {dt * (step + 1):4.2f} s  q_ref {r.round(3)}  q {x[:nq].round(3)}  "
                 f"u {u.round(4)} N m"
             )
+    settled = int(round(SETTLE / dt))  # the start, where every model's inputs saturate
     return {
         "rmse": float(np.sqrt(np.mean(np.square(errors)))),
+        "settled": float(np.sqrt(np.mean(np.square(errors[settled:])))),
         "model": float(np.median(model_errors)),
-        "ms": 1e3 * np.array(seconds),
+        "first_ms": 1e3 * seconds[0],  # includes building IPOPT's functions
+        "ms": 1e3 * np.array(seconds[1:]),
         "iter": np.array(iterations),
         "failures": failures,
     }
@@ -136,17 +140,18 @@ def main() -> None:
     at_rest = float(np.sqrt(np.mean(np.square(reference(t)))))
     print(f"\nReacher, {args.steps} steps of {spec.simulation.dt * 1e3:.0f} ms on MuJoCo")
     print(
-        "| model | tracking RMSE [rad] | one-step error vs MuJoCo (median) | "
-        "IPOPT ms (median / max) | iterations (median) | not converged |"
+        f"| model | tracking RMSE [rad] | after {SETTLE} s | one-step error vs MuJoCo (median) | "
+        "first solve ms | IPOPT ms (median / max) | iterations (median) | not converged |"
     )
-    print("| --- | --- | --- | --- | --- | --- |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for kind, s in rows:
         print(
-            f"| {kind} | {s['rmse']:.4f} | {s['model']:.2e} | "
+            f"| {kind} | {s['rmse']:.4f} | {s['settled']:.1e} | {s['model']:.2e} | "
+            f"{s['first_ms']:.0f} | "
             f"{np.median(s['ms']):.1f} / {s['ms'].max():.1f} | {int(np.median(s['iter']))} | "
             f"{s['failures']} |"
         )
-    print(f"| zero input | {at_rest:.4f} | | | | |")
+    print(f"| zero input | {at_rest:.4f} | | | | | | |")
 
 
 if __name__ == "__main__":
