@@ -252,3 +252,19 @@ def test_force_residual_gradcheck():
     x = torch.randn(3, 4, dtype=torch.float64, requires_grad=True)
     u = torch.randn(3, 2, dtype=torch.float64, requires_grad=True)
     assert torch.autograd.gradcheck(model, (x, u))
+
+
+def test_the_fallback_can_revert_to_the_warm_start():
+    """When the warm start (residual off) scores best, the model goes back to it exactly."""
+    model = _actuator()
+    start = {k: v.clone() for k, v in model.state_dict().items()}
+    with torch.no_grad():
+        model.inner.a.add_(0.5)  # the "fit" moved the physics away
+        model.net.mlp[-1].bias.fill_(1.0)
+
+    def score():
+        moved = float((model.inner.a.detach() - start["inner.a"]).abs().max()) > 0
+        return 2.0 if moved else 1.0  # the warm start's physics is the better one
+
+    assert choose_residual(model, score, start) == "reverted"
+    assert torch.equal(model.inner.a, start["inner.a"]) and not model.residual_on()

@@ -106,8 +106,8 @@ class FitResult:
         theta_trajectory: per WhiteBoxExpert (module path), physical parameter values before
             training and after each epoch, shape (epochs + 1, n_theta).
         message: a human-readable line on how the fit ended.
-        residual: "kept" or "off" (:func:`graybox.fit.fallback.choose_residual`), None for
-            a model without a residual or a fit without a validation split.
+        residual: "kept", "off" or "reverted" (:func:`graybox.fit.fallback.choose_residual`),
+            None for a model without a residual or a fit without a validation split.
     """
 
     history: list[EpochRecord]

@@ -67,3 +67,12 @@ def validation_split(
         held[-1] = False
     rows = torch.arange(n)
     return rows[~held], rows[held]
+
+
+def fit_split(x: torch.Tensor, x_next: torch.Tensor, val_fraction: float, seed: int):
+    """Return (train rows, validation rows) exactly as a fit with this ``val_fraction`` and
+    ``seed`` splits (:class:`graybox.fit.trainer.Trainer`), for work done before the fit."""
+    n = x.shape[0]
+    n_val = int(round(val_fraction * n)) if val_fraction > 0 else 0
+    train, val = validation_split(x, x_next, n_val, torch.Generator().manual_seed(seed))
+    return (train, val) if n_val else (train, train)

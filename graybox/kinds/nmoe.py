@@ -9,10 +9,12 @@ import pinocchio as pin
 import torch
 
 from graybox.fit import FitConfig
+from graybox.fit.split import fit_split
 from graybox.kinds.context import BuildContext, WarmStart, contact_top_gate
 from graybox.kinds.registry import ModelKind, register
 from graybox.nn import builders
 from graybox.nn.expert import Expert
+from graybox.nn.losses import target_scale
 from graybox.vocabulary import Residual, choices
 
 # NMOE's cooperative gates start trusting the white box (g_wb ~ 0.9): early in training the
@@ -110,8 +112,22 @@ def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
     with torch.no_grad():
         for wb in model.white_boxes().values():
             wb.theta.copy_(theta)
+    _pretrain(model, ws)
     ws.config = refinement(ws.config)
     return seconds
+
+
+def _pretrain(model: Expert, ws: WarmStart) -> None:
+    """Start a force or actuator network by regression (graybox.nn.pretrain) on the fit's
+    own training rows (its validation rows stay unseen, for the fall-back)."""
+    pretrain = getattr(model, "pretrain", None)
+    if pretrain is None:
+        return
+    x, u, x_next = ws.train[:3]
+    rows, _ = fit_split(x, x_next, ws.config.val_fraction, ws.config.seed)
+    dtype = next(p.dtype for p in model.parameters())
+    x, u, x_next = (t[rows].to(dtype) for t in (x, u, x_next))
+    pretrain(x, u, x_next, target_scale(model))
 
 
 REFINE = 4  # NMOE after its warm start trains 1/REFINE of MWB's budget (epochs, patience)

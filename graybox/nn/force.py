@@ -33,6 +33,7 @@ from graybox.errors import ShapeError
 from graybox.nn.expert import Expert
 from graybox.nn.mlp import perceptron
 from graybox.nn.normalizer import Normalizer
+from graybox.nn.pretrain import input_targets, regress
 
 
 class GeneralizedForce(nn.Module):
@@ -162,3 +163,19 @@ class ForceResidual(Expert):
     def mode_responsibilities(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor | None:
         """Return the inner mixture's h."""
         return self.inner.mode_responsibilities(x, u)
+
+    def pretrain(self, x, u, x_next, dx_std: torch.Tensor) -> float:
+        """Fit the force to the generalized forces that would have closed the white box's
+        error (:mod:`graybox.nn.pretrain`); return the regression's final error."""
+        force, u = self.force, u.to(x.dtype)
+
+        def step(e):
+            force._held = (x, u, torch.cat([u, e], dim=-1))
+            try:
+                return self.inner(x, u)
+            finally:
+                force._held = None
+
+        scale = force.force_scale.to(x.dtype)
+        target = input_targets(step, force.nv, x_next, dx_std, scale)
+        return regress(lambda: force(x, u), target, scale, list(force.mlp.parameters()))
