@@ -150,12 +150,12 @@ def test_a_two_mode_system_exports(cart_run, kind, tmp_path):
         )
 
 
-def assembled(spec, kind: str, n: int = 16):
+def assembled(spec, kind: str, n: int = 16, backend: str = "c"):
     """Return an untrained ``kind`` of ``spec`` (a normalizer fitted on n simulated samples)
     and those samples: the exporters' oracle needs no fit."""
     data = collect(spec, n, seed=0)
     normalizer = Normalizer.fit(*D.tensors(data)[:3])
-    return assemble(spec, "c", 0).build(kind, normalizer).eval(), data
+    return assemble(spec, backend, 0).build(kind, normalizer).eval(), data
 
 
 def finite_differences(model: Expert, x: np.ndarray, u: np.ndarray, h: float = 1e-6):
@@ -180,6 +180,18 @@ def test_compliant_contact_with_contact_gate_exports():
         ref = finite_differences(model, data.x[i], data.u[i])
         got = casadi_jacobians(fn, data.x[i], data.u[i])
         np.testing.assert_allclose(got, ref, atol=1e-6 * np.abs(ref).max())
+
+
+def test_a_floating_base_exports():
+    """solo12's NMOE (a free-flyer's quaternion projected by every MLP and mixture, 16 contact
+    modes on one compliant step) equals torch, and its quaternion is unit."""
+    model, data = assembled(load_spec(MODELS / "solo12.toml"), "nmoe", backend="torch")
+    ((start, n),) = model.unit_blocks
+    assert n == 4
+    fn = to_casadi(model)
+    assert max_deviation(fn, model, data.x, data.u) <= TOLERANCE
+    quaternions = evaluate(fn, data.x, data.u)[:, start : start + n]
+    np.testing.assert_allclose(np.linalg.norm(quaternions, axis=1), 1.0, atol=1e-12)
 
 
 def test_geometric_gate_features_export():
