@@ -339,7 +339,8 @@ def test_ctrl_c_keeps_report_and_checkpoint(tmp_path, monkeypatch):
     monkeypatch.setattr(fitting, "fit", fit_until_ctrl_c)
     out = tmp_path / "o"
     code, _, err = run_cli(
-        ["sysid", CART, "--out", str(out), *TINY, "--epochs", "5", "--models", "nmoe,bb"]
+        # NMOE after its warm start trains a quarter of the epochs: 8 -> 2, so epoch 2 is its
+        ["sysid", CART, "--out", str(out), *TINY, "--epochs", "8", "--models", "nmoe,bb"]
     )
     assert code == 130
     assert "interrupted during nmoe" in err
