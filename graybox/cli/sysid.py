@@ -54,6 +54,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         "one Euler step)",
     )
     p.add_argument(
+        "--contact-radius",
+        default=None,
+        help="--urdf: the contact frames' sphere radius [m], R (every frame) or frame=R,...; "
+        "the start of the learned radius instead of its estimate from the URDF's geometry",
+    )
+    p.add_argument(
         "--label-weight",
         type=float,
         default=0.0,

@@ -33,6 +33,10 @@ def _spec(args):
 
     if args.spec and args.urdf:
         raise GrayboxError("give either SPEC or --urdf, not both")
+    if args.spec and args.contact_radius:
+        raise GrayboxError(
+            "--contact-radius is for --urdf: a spec file sets [whitebox.contact] radius"
+        )
     if args.spec:
         return resolve_spec(args.spec), True
     if not args.urdf:
@@ -45,7 +49,13 @@ def _spec(args):
     contacts = tuple(c for c in args.contacts.split(",") if c)
     actuated = tuple(a for a in args.actuated.split(",") if a)
     spec = spec_from_urdf(
-        args.urdf, contacts, actuated, float(dt), root_joint=args.root_joint, modes=args.modes
+        args.urdf,
+        contacts,
+        actuated,
+        float(dt),
+        root_joint=args.root_joint,
+        modes=args.modes,
+        contact_radius=args.contact_radius,
     )
     return spec, False
 
