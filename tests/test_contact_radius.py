@@ -215,3 +215,14 @@ def test_estimated_radii_are_learned_and_spheres_kept_known(urdf):
     assert learned_radii(dataclasses.replace(spec, whitebox=learn))["sole"] == 0.004
     free = dataclasses.replace(spec.whitebox, contact_radius=MappingProxyType({}))
     assert learned_radii(dataclasses.replace(spec, whitebox=free))["sole"] == MIN_LEARNED_RADIUS
+
+
+def test_missing_mesh_file_falls_back_to_the_default(tmp_path, caplog):
+    """A URDF whose mesh file is missing (a run folder's copy) gets the default and warnings."""
+    from graybox.robot.contact_radius import DEFAULT_RADIUS
+
+    path = tmp_path / "no_mesh.urdf"
+    path.write_text(URDF.format(mesh="missing.stl", ball=BALL))
+    (est,) = estimate_radii(path, ["foot"], {})
+    assert (est.radius, est.source) == (DEFAULT_RADIUS, RadiusSource.DEFAULT)
+    assert any("missing.stl" in r.getMessage() for r in caplog.records)

@@ -222,7 +222,7 @@ def _mesh_vertices(robot, elements) -> list[np.ndarray]:
         path = robot._filename_handler(mesh.filename)
         try:
             loaded = trimesh.load(path, force="mesh")
-        except (OSError, ValueError) as exc:
+        except Exception as exc:  # noqa: BLE001  trimesh raises many kinds on unreadable files
             _log.warning("mesh %s: cannot read it (%s); ignored for the contact radius", path, exc)
             continue
         v = np.asarray(loaded.vertices, dtype=float)
