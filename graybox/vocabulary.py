@@ -49,6 +49,22 @@ class Residual(StrEnum):
     ACTUATOR = "actuator"  # a per-joint network's torque added to each actuated joint's input
 
 
+class Symbolic(StrEnum):
+    """CasADi's expression type of an exported model (``graybox export --symbolic``)."""
+
+    SX = "sx"  # scalar expressions: fastest for small networks
+    MX = "mx"  # matrix expressions: compact for large ones
+
+
+class ExcitationCriterion(StrEnum):
+    """What ``graybox excite``'s design minimizes."""
+
+    CONDITION = "cond"  # log condition number of the stacked base regressor
+    LOG_DET = "logdet"  # -log det of the information matrix W^T W / rows (D-optimal)
+    MIN_EIGENVALUE = "eigmin"  # -log of its smallest eigenvalue (E-optimal)
+    TRACE = "trace"  # log of the trace of its inverse (A-optimal: the mean parameter variance)
+
+
 def choices(enum: type[StrEnum]) -> tuple[str, ...]:
     """Return the legal values of ``enum`` as plain strings, in definition order."""
     return tuple(m.value for m in enum)

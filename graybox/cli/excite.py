@@ -11,7 +11,7 @@ from graybox.vocabulary import choices
 
 def register(subparsers) -> None:
     """Add the ``excite`` subcommand."""
-    from graybox.excite.problem import Criterion
+    from graybox.vocabulary import ExcitationCriterion as Criterion
 
     p = subparsers.add_parser(
         "excite",

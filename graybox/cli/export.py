@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import argparse
 
+from graybox.vocabulary import Symbolic, choices
+
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from graybox.export.context import SYMBOLICS
-
     p = sub.add_parser(
         "export",
         help="write a fitted model as a casadi.Function (x, u) -> x_next",
@@ -22,7 +22,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--casadi", required=True, metavar="FILE", help="the file to write")
     p.add_argument(
         "--symbolic",
-        choices=SYMBOLICS,
+        choices=choices(Symbolic),
         default="sx",
         help="scalar (sx, the default: fastest for small networks) or matrix (mx) expressions",
     )

@@ -14,22 +14,15 @@ derivatives come with it) within the limits at every design sample.
 
 from __future__ import annotations
 
-from enum import StrEnum
-
 import numpy as np
 
 from graybox.excite.regressor import regressor, regressor_derivatives
+from graybox.vocabulary import ExcitationCriterion
 
 SMOOTHING = 8.0  # p of the p-norms that smooth the largest and smallest eigenvalue
 
 
-class Criterion(StrEnum):
-    """What the design minimizes."""
-
-    CONDITION = "cond"  # log condition number of the stacked base regressor
-    LOG_DET = "logdet"  # -log det of the information matrix W^T W / rows (D-optimal)
-    MIN_EIGENVALUE = "eigmin"  # -log of its smallest eigenvalue (E-optimal)
-    TRACE = "trace"  # log of the trace of its inverse (A-optimal: the mean parameter variance)
+Criterion = ExcitationCriterion  # what the design minimizes (graybox.vocabulary)
 
 
 def criteria(stacked_base: np.ndarray) -> tuple[float, float]:

@@ -3,16 +3,14 @@ parts for error messages, and one evaluation per white-box step."""
 
 from __future__ import annotations
 
-from typing import Literal, get_args
-
 import casadi as cs
 import numpy as np
 import torch
 
 from graybox.errors import GrayboxError, UsageError
+from graybox.vocabulary import Symbolic, choices
 
-Symbolic = Literal["sx", "mx"]
-SYMBOLICS: tuple[str, ...] = get_args(Symbolic)
+SYMBOLICS: tuple[str, ...] = choices(Symbolic)
 
 
 def check_symbolic(symbolic: str) -> str:
