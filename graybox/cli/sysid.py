@@ -6,6 +6,7 @@ import argparse
 import sys
 
 from graybox.cli.sysid_logs import add_data_arguments
+from graybox.vocabulary import Residual, choices
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -52,6 +53,15 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="the white box: the spec's [whitebox] (graybox's: drives, limits, "
         "compliant contact, substeps) or the paper's (per-mode projected contact, "
         "one Euler step)",
+    )
+    p.add_argument(
+        "--residual",
+        choices=("spec", *choices(Residual)),
+        default="spec",
+        help="where NMOE's network enters: the spec's [networks.nmoe] residual, 'state' (the "
+        "paper's eq. 1: whole next states mixed by g), 'force' (a generalized force the white "
+        "box integrates) or 'actuator' (a per-joint network's torque added to each actuated "
+        "joint's input)",
     )
     p.add_argument(
         "--contact-radius",

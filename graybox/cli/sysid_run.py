@@ -194,11 +194,11 @@ def _execute(args, out, held: contextlib.ExitStack) -> int:
     from graybox import kinds as K
     from graybox.fit import default_fit_config
     from graybox.kinds.spec_names import check_spec_names
-    from graybox.spec import with_whitebox
+    from graybox.spec import with_residual, with_whitebox
     from graybox.sysid.pipeline import identify
 
     spec, simulated = _spec(args)
-    spec = with_whitebox(spec, args.whitebox)
+    spec = with_residual(with_whitebox(spec, args.whitebox), args.residual)
     kinds = K.check_kinds(names if names is not None else K.default_kinds(spec), spec)
     _check_args(args, simulated)
     robot = check_spec_names(spec)  # names the dotted key of a joint or link the URDF lacks

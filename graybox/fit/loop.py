@@ -93,7 +93,6 @@ def fit(
     last = Path(checkpoint_dir) / LAST if checkpoint_dir is not None else None
     resumed = resume and last is not None and last.is_file()
     state = trainer.restore(last) if resumed else trainer.start()
-    start_weights = None if resumed else state.best_weights  # the warm start, for the fall-back
     before = state.seconds
 
     def elapsed() -> float:
@@ -111,7 +110,7 @@ def fit(
     model.load_state_dict(state.best_weights)
     residual = None
     if config.white_box_fallback and config.val_fraction > 0 and reason != "interrupted":
-        residual = choose_residual(model, lambda: trainer.monitor()[1], start_weights)
+        residual = choose_residual(model, lambda: trainer.monitor()[1], state.start_weights)
     if checkpoint_dir is not None:
         save_atomic(copy.copy(model.state_dict()), Path(checkpoint_dir) / BEST)
     message = _message(reason, state)

@@ -48,6 +48,8 @@ class TrainState:
             after each epoch.
         best_weights: the model state_dict of ``best_epoch``.
         seconds: wall time spent in earlier calls of a resumed fit [s].
+        start_weights: the model state_dict before any epoch (the warm start: the white-box
+            fall-back may go back to it, :mod:`graybox.fit.fallback`).
     """
 
     best_val: float
@@ -59,6 +61,7 @@ class TrainState:
     best_epoch: int = 0
     bad_epochs: int = 0
     seconds: float = 0.0
+    start_weights: dict[str, torch.Tensor] | None = None
 
 
 def _snapshot(model: Expert) -> dict[str, torch.Tensor]:
@@ -141,11 +144,13 @@ class Trainer:
     def start(self) -> TrainState:
         """Return the state before any epoch (the initial monitored loss and weights)."""
         initial, _ = self.monitor()
+        weights = _snapshot(self.model)
         return TrainState(
             best_val=initial,
             initial_val=initial,
             trajectory={k: [wb.physical().tolist()] for k, wb in self.white_boxes.items()},
-            best_weights=_snapshot(self.model),
+            best_weights=weights,
+            start_weights=weights,
         )
 
     def train_epoch(self) -> float | None:
@@ -233,6 +238,7 @@ class Trainer:
             "bad_epochs": state.bad_epochs,
             "initial_val": state.initial_val,
             "best_state": state.best_weights,
+            "start_state": state.start_weights,
             "seconds": seconds,
         }
         save_atomic(payload, path)
@@ -255,4 +261,5 @@ class Trainer:
             best_epoch=saved["best_epoch"],
             bad_epochs=saved["bad_epochs"],
             seconds=float(saved.get("seconds", 0.0)),
+            start_weights=saved.get("start_state"),
         )

@@ -13,7 +13,7 @@ from graybox.nn import Expert, Normalizer
 from graybox.spec import load_spec
 from graybox.spec.from_urdf import spec_from_urdf
 from graybox.spec.schema import SystemSpec
-from graybox.spec.variants import with_whitebox
+from graybox.spec.variants import residual_of, with_residual, with_whitebox
 
 
 def recipe(spec: SystemSpec) -> dict:
@@ -23,6 +23,7 @@ def recipe(spec: SystemSpec) -> dict:
             "spec": str(Path(spec.path).resolve()),
             "spec_hash": spec.hash,
             "whitebox": "paper" if spec.whitebox.is_paper else "spec",
+            "residual": residual_of(spec),
         }
     return {
         "urdf": spec.urdf,
@@ -33,6 +34,7 @@ def recipe(spec: SystemSpec) -> dict:
         "name": spec.name,
         "root_joint": spec.root_joint or "fixed",
         "modes": ",".join(m.name for m in spec.modes),
+        "residual": residual_of(spec),
     }
 
 
@@ -40,8 +42,9 @@ def spec_of(recipe: dict) -> SystemSpec:
     """Return the spec a recipe describes (recipes of older versions lack the white-box
     variant, the root joint and the modes: the defaults of then)."""
     if "spec" in recipe:
-        return with_whitebox(load_spec(recipe["spec"]), recipe.get("whitebox", "spec"))
-    return spec_from_urdf(
+        spec = with_whitebox(load_spec(recipe["spec"]), recipe.get("whitebox", "spec"))
+        return with_residual(spec, recipe.get("residual", "spec"))
+    spec = spec_from_urdf(
         recipe["urdf"],
         recipe["contacts"],
         recipe["actuated"],
@@ -50,6 +53,7 @@ def spec_of(recipe: dict) -> SystemSpec:
         root_joint=recipe.get("root_joint", "fixed"),
         modes=recipe.get("modes"),
     )
+    return with_residual(spec, recipe.get("residual", "spec"))
 
 
 class FittedModel:

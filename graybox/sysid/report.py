@@ -15,9 +15,10 @@ with per kind: test_rmse, test_rmse_normalized, test_rmse_per_mode {mode: float}
 fit_seconds, n_params, epochs, best_epoch, stopped_reason, val_rmse [per epoch], and where
 they apply gate_accuracy, gate_accuracy_permuted, white_box_share_per_mode, white_box_share,
 parameters {name: {nominal, initial, identified, true, relative_error_initial, ...}},
-warm_start, residual {structure: "state" | "actuator", network: "kept" | "off"} (a model with
-a network beside its white box: "off" when validation said the network does not help and
-the white box alone was kept, see graybox.fit.fallback), and test_rmse_<name> for each
+warm_start, residual {structure: "state" | "force" | "actuator", network: "kept" | "off" |
+"reverted"} (a model with a network beside its white box: "off" when validation said the
+network does not help and the white box alone was kept, "reverted" when its warm start,
+network off, scored best; see graybox.fit.fallback), and test_rmse_<name> for each
 further test set (e.g. test_rmse_onpolicy).
 """
 
@@ -157,6 +158,22 @@ class SysidReport:
 MAX_MODE_COLUMNS = 8
 
 
+def _residual_line(kind: str, residual: dict) -> str:
+    """Say where the model's network entered and whether validation kept it."""
+    where = residual.get("structure")
+    if residual.get("network") == "reverted":
+        return (
+            f"{kind}: its {where} network did not lower the validation RMSE: reverted to its "
+            "warm start (the white box alone, as MWB fitted it)"
+        )
+    if residual.get("network") == "off":
+        return (
+            f"{kind}: its {where} network did not lower the validation RMSE: switched off, "
+            "the white box alone is the model"
+        )
+    return f"{kind}: {where} residual, kept (it lowered the validation RMSE)"
+
+
 def format_table(report: SysidReport) -> str:
     """Return the per-model results as an aligned text table.
 
@@ -189,6 +206,9 @@ def format_table(report: SysidReport) -> str:
             gate = f"{e.gate_accuracy:.3f}" if e.gate_accuracy is not None else "-"
             line += f"  {gate:>9}"
         lines.append(line)
+    for kind, e in report.models.items():
+        if e.residual is not None:
+            lines.append(_residual_line(kind, e.residual))
     for kind, e in report.models.items():
         for name, row in (e.parameters or {}).items():
             extra = (
