@@ -65,6 +65,65 @@ class ExcitationCriterion(StrEnum):
     TRACE = "trace"  # log of the trace of its inverse (A-optimal: the mean parameter variance)
 
 
+class RootJoint(StrEnum):
+    """The root joint of a robot (``root_joint`` in a spec, ``--root-joint``)."""
+
+    AUTO = "auto"  # a named robot's own (solo12, go1: free_flyer); fixed for a file
+    FIXED = "fixed"  # the URDF's root link is welded to the world
+    FREE_FLYER = "free_flyer"  # a floating base: q starts with its position and a unit quaternion
+
+
+def parse_root_joint(value: object, what: str, natural: str | None = None) -> str | None:
+    """Return Pinocchio's root joint for ``value``: None (fixed) or "free_flyer".
+
+    Args:
+        value: a :class:`RootJoint` value, or None (fixed).
+        what: the argument or key named in the refusal.
+        natural: what "auto" means (a named robot's own root; None for a file).
+
+    Raises:
+        ValueError: ``value`` is none of :class:`RootJoint`'s values; the text names ``what``
+            and lists them.
+    """
+    if value is None:
+        return None
+    joint = parse(RootJoint, value, what)
+    if joint == RootJoint.AUTO:
+        return natural
+    return None if joint == RootJoint.FIXED else RootJoint.FREE_FLYER.value
+
+
+class Backend(StrEnum):
+    """Where the white-box op runs (``--backend``)."""
+
+    C = "c"  # the compiled CasADi extension: the CPU
+    TORCH = "torch"  # the op written in torch: any device
+
+
+class Sampler(StrEnum):
+    """How ``graybox collect`` draws transitions (``--sampler``, graybox.data.collect)."""
+
+    UNIFORM = "uniform"  # independent states and inputs from the spec's box (the paper's)
+    ROLLOUT = "rollout"  # transitions along random-input trajectories
+
+
+class InitialSampler(StrEnum):
+    """MBRL's random-input dataset (``[study] initial_sampler``, ``--initial-sampler``)."""
+
+    UNIFORM = "uniform"  # independent transitions from the spec's box
+    ENV = "env"  # random-input episodes from the task's start states
+
+
+class StopReason(StrEnum):
+    """Why a fit stopped (``FitResult.stopped_reason``)."""
+
+    CONVERGED = "converged"  # no validation improvement for ``patience`` epochs
+    MAX_EPOCHS = "max_epochs"  # every epoch ran
+    NAN = "nan"  # a non-finite loss
+    INTERRUPTED = "interrupted"  # Ctrl-C
+    LEAST_SQUARES = "least_squares"  # one linear least-squares solve (the LS kind): no epochs
+
+
 def choices(enum: type[StrEnum]) -> tuple[str, ...]:
     """Return the legal values of ``enum`` as plain strings, in definition order."""
     return tuple(m.value for m in enum)
@@ -78,3 +137,6 @@ def parse(enum: type[StrEnum], value: object, what: str) -> StrEnum:
         raise ValueError(
             f"{what}: expected one of {', '.join(choices(enum))}, got {value!r}"
         ) from None
+
+
+DRIVE_TERMS = choices(DriveTerm)  # as strings: Robot.parameters' drive terms, [whitebox.drives]

@@ -163,7 +163,7 @@ def test_unknown_sampler_is_refused_before_simulating(tmp_path):
     """--sampler bogus is exit 2 listing the samplers, and creates no run folder."""
     out = tmp_path / "run"
     code, _, err = run_cli(["sysid", HOPPER, "--out", out, *TINY, "--sampler", "bogus"])
-    assert_refused(code, err, "sysid", "--sampler 'bogus'", "uniform", "rollout")
+    assert_refused(code, err, "sysid", "--sampler", "'bogus'", "uniform", "rollout")
     assert not out.exists()
 
 

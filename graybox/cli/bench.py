@@ -6,7 +6,9 @@ import argparse
 import sys
 
 from graybox.errors import UsageError
-from graybox.spec.schema import INITIAL_SAMPLERS
+from graybox.vocabulary import InitialSampler, WhiteBoxVariant, choices
+
+WHITEBOX_CHOICES = ("spec", WhiteBoxVariant.PAPER.value)  # the specs' white boxes or the paper's
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -46,7 +48,7 @@ def _register_data_efficiency(studies) -> None:
     d.add_argument("--out", default="results/data_efficiency")
     d.add_argument(
         "--whitebox",
-        choices=["spec", "paper"],
+        choices=WHITEBOX_CHOICES,
         default="spec",
         help="graybox's white boxes (the specs') or the paper's configuration "
         "(per-mode projected contact, one Euler step); use its own --out",
@@ -87,7 +89,7 @@ def _register_gating(studies) -> None:
     g.add_argument("--out", default="results/gating")
     g.add_argument(
         "--whitebox",
-        choices=["spec", "paper"],
+        choices=WHITEBOX_CHOICES,
         default="spec",
         help="the specs' white boxes or the paper's configuration (use its own --out)",
     )
@@ -125,7 +127,7 @@ def _register_mbrl(studies) -> None:
         "rollout-horizon",
     ):
         small.add_argument(f"--{name}", type=int, default=None)
-    small.add_argument("--initial-sampler", choices=INITIAL_SAMPLERS, default=None)
+    small.add_argument("--initial-sampler", choices=choices(InitialSampler), default=None)
     m.set_defaults(handler=run_mbrl)
 
 

@@ -9,6 +9,7 @@ import sys
 import zipfile
 
 from graybox.errors import DataError, UsageError
+from graybox.vocabulary import Sampler, choices
 
 MAX_N = 10**9  # far beyond a day of simulation; larger counts are typos
 
@@ -33,7 +34,12 @@ def register(subparsers) -> None:
         help="output .npz file (an existing graybox dataset "
         "is replaced; any other existing file needs --overwrite)",
     )
-    p.add_argument("--sampler", default="uniform", help="uniform (paper; default) or rollout")
+    p.add_argument(
+        "--sampler",
+        choices=choices(Sampler),
+        default=Sampler.UNIFORM.value,
+        help="uniform (the paper's; default) or rollout",
+    )
     p.add_argument(
         "--overwrite", action="store_true", help="replace --out even if it is not a graybox dataset"
     )
@@ -46,11 +52,9 @@ def run(args: argparse.Namespace) -> int:
         raise UsageError(f"--n must be between 1 and {MAX_N}, got {args.n}")
     if args.seed < 0:
         raise UsageError(f"--seed must be >= 0, got {args.seed}")
-    from graybox.data import SAMPLERS, collect, save_npz
+    from graybox.data import collect, save_npz
     from graybox.spec import resolve_spec
 
-    if args.sampler not in SAMPLERS:
-        raise UsageError(f"unknown --sampler {args.sampler!r}; choose {' or '.join(SAMPLERS)}")
     out = check_out(args.out, overwrite=args.overwrite)
     spec = resolve_spec(args.spec)
     check_fits_in_memory(args.n, len(spec.actuated_joints))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from graybox.spec.schema import INITIAL_SAMPLERS
+from graybox.vocabulary import InitialSampler, choices
 
 
 def register(subparsers) -> None:
@@ -45,7 +45,7 @@ def register(subparsers) -> None:
     learn = p.add_argument_group("learning options (default: the paper's loop)")
     learn.add_argument(
         "--initial-sampler",
-        choices=INITIAL_SAMPLERS,
+        choices=choices(InitialSampler),
         default="uniform",
         help="initial data: uniform in the spec's ranges (the paper's) or random-input "
         "episodes from the task's start states",

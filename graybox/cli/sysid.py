@@ -6,7 +6,7 @@ import argparse
 import sys
 
 from graybox.cli.sysid_logs import add_data_arguments
-from graybox.vocabulary import Residual, choices
+from graybox.vocabulary import Backend, Residual, RootJoint, Sampler, WhiteBoxVariant, choices
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -35,7 +35,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="training samples (default 256 when simulating; all of --data)",
     )
     p.add_argument("--n-test", type=int, default=4096, help="simulated test samples (4096)")
-    p.add_argument("--sampler", default="uniform", help="simulation sampler: uniform|rollout")
+    p.add_argument(
+        "--sampler",
+        choices=choices(Sampler),
+        default=Sampler.UNIFORM.value,
+        help="simulation sampler",
+    )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--out", help="output folder (default runs/<system>-seed<seed>)")
     p.add_argument("--overwrite", action="store_true", help="allow an existing --out")
@@ -45,10 +50,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="continue an interrupted run in --out from its checkpoints and data",
     )
     p.add_argument("--drop-nonfinite", action="store_true", help="drop rows with NaN/inf")
-    p.add_argument("--backend", choices=["c", "torch"], default="c", help="white-box backend")
+    p.add_argument(
+        "--backend", choices=choices(Backend), default=Backend.C.value, help="white-box backend"
+    )
     p.add_argument(
         "--whitebox",
-        choices=["spec", "paper"],
+        choices=("spec", WhiteBoxVariant.PAPER.value),
         default="spec",
         help="the white box: the spec's [whitebox] (graybox's: drives, limits, "
         "compliant contact, substeps) or the paper's (per-mode projected contact, "
@@ -93,7 +100,8 @@ def _add_own_robot_arguments(p: argparse.ArgumentParser) -> None:
     )
     own.add_argument(
         "--root-joint",
-        default="auto",
+        choices=choices(RootJoint),
+        default=RootJoint.AUTO.value,
         help="auto (a named robot's own: solo12, go1 float; a file is fixed), fixed or free_flyer",
     )
     own.add_argument(

@@ -139,10 +139,6 @@ def _simulate(args, spec, simulated: bool, out: Path, train, test):
 def _check_args(args, simulated: bool) -> None:
     """Check the arguments that need the spec (those that need none ran first, see
     graybox.cli.sysid_args)."""
-    from graybox.data import SAMPLERS
-
-    if args.sampler not in SAMPLERS:
-        raise UsageError(f"unknown --sampler {args.sampler!r}; choose {' or '.join(SAMPLERS)}")
     if not simulated and not args.data:
         raise GrayboxError("no --data and no simulator")
 

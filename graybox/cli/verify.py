@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+from graybox.vocabulary import RootJoint, choices
+
 TOLERANCE_EXCEEDED = 3  # the exit code when a check fails (1 is reserved for internal errors)
 
 
@@ -19,8 +21,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("urdf", help="URDF file or example-robot-data name (e.g. solo12)")
     p.add_argument(
         "--root-joint",
-        choices=["fixed", "free_flyer", "auto"],
-        default="auto",
+        choices=choices(RootJoint),
+        default=RootJoint.AUTO.value,
         help="root joint (default: fixed for files, natural for named robots)",
     )
     p.add_argument("--contacts", default="", help="comma-separated contact frames")
@@ -37,8 +39,7 @@ def run(args: argparse.Namespace) -> int:
 
     if args.n <= 0:
         raise GrayboxError(f"--n must be positive, got {args.n}")
-    root = None if args.root_joint == "fixed" else args.root_joint
-    robot = Robot.from_urdf(args.urdf, root_joint=root)
+    robot = Robot.from_urdf(args.urdf, root_joint=args.root_joint)
     contacts = tuple(c for c in args.contacts.split(",") if c)
     checks = verify_robot(robot, contacts, n=args.n, seed=args.seed)
     print(f"{robot.name}: nq={robot.nq} nv={robot.nv}, {args.n} random states")

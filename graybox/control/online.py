@@ -40,7 +40,8 @@ from graybox.errors import GrayboxError, UsageError
 from graybox.fit import default_fit_config, fit
 from graybox.nn import Normalizer
 from graybox.nn.manifold import state_rmse
-from graybox.spec.schema import INITIAL_SAMPLERS, SystemSpec
+from graybox.spec.schema import SystemSpec
+from graybox.vocabulary import InitialSampler, StopReason, parse
 
 TRUTH = "truth"
 COLUMNS = (
@@ -110,11 +111,10 @@ class OnlineConfig:
             value, least = getattr(self, name), low.get(name, 1)
             if value is not None and not (isinstance(value, int) and value >= least):
                 raise UsageError(f"{name} must be an integer >= {least}, got {value!r}")
-        if self.initial_sampler not in INITIAL_SAMPLERS:
-            raise UsageError(
-                f"initial_sampler: expected one of {', '.join(INITIAL_SAMPLERS)}, got "
-                f"{self.initial_sampler!r}"
-            )
+        try:
+            parse(InitialSampler, self.initial_sampler, "initial_sampler")
+        except ValueError as exc:
+            raise UsageError(str(exc)) from None
 
 
 @dataclass
@@ -197,7 +197,7 @@ class Learner:
 def _stop_if_interrupted(result) -> None:
     """An interrupted fit (fit swallows Ctrl-C) interrupts the loop too, so that the episode
     is not recorded and a resumed run repeats it."""
-    if result.stopped_reason == "interrupted":
+    if result.stopped_reason == StopReason.INTERRUPTED:
         raise KeyboardInterrupt
 
 

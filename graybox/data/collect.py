@@ -27,8 +27,9 @@ from graybox.data.states import StateSampler
 from graybox.errors import UsageError
 from graybox.sim import Simulator
 from graybox.spec import SystemSpec
+from graybox.vocabulary import Sampler, choices
 
-SAMPLERS = ("uniform", "rollout")
+SAMPLERS = choices(Sampler)
 
 
 def collect(
@@ -59,7 +60,7 @@ def collect(
     if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 1:
         raise UsageError(f"the number of samples must be a positive integer, got {n!r}")
     if sampler not in SAMPLERS:
-        raise UsageError(f"unknown sampler {sampler!r}; choose one of {', '.join(SAMPLERS)}")
+        raise UsageError(f"sampler: expected one of {', '.join(SAMPLERS)}, got {sampler!r}")
     rng = np.random.default_rng(seed)
     sim = Simulator(spec, effects=effects)
     states = FloatingSampler(sim) if sim.floating else StateSampler(sim)
@@ -68,7 +69,7 @@ def collect(
     x_next = np.empty((n, sim.nx))
     mode = np.empty(n, dtype=np.int64)
     bar = _progress(n, spec.name, progress)
-    if sampler == "uniform":
+    if sampler == Sampler.UNIFORM:
         i = 0
         while i < n:
             x0, u0 = states.sample_state(rng), states.sample_input(rng)

@@ -101,7 +101,10 @@ class FitResult:
         best_epoch: epoch whose weights the model holds on return (0: the initial weights).
         best_val_loss: its monitored loss.
         initial_val_loss: the monitored loss before training.
-        stopped_reason: "converged" | "max_epochs" | "nan" | "interrupted".
+        stopped_reason: a :class:`~graybox.vocabulary.StopReason` (a string): "converged"
+            (no validation improvement for ``patience`` epochs), "max_epochs", "nan" (a
+            non-finite loss), "interrupted" (Ctrl-C), or "least_squares" (the LS kind: one
+            linear least-squares solve, no epochs).
         seconds: wall time of the fit [s], over all its calls when it was resumed.
         theta_trajectory: per WhiteBoxExpert (module path), physical parameter values before
             training and after each epoch, shape (epochs + 1, n_theta).

@@ -25,6 +25,7 @@ from graybox.fit.config import EpochRecord, FitConfig, FitResult
 from graybox.fit.fallback import choose_residual
 from graybox.fit.trainer import Trainer, TrainState
 from graybox.nn.expert import Expert
+from graybox.vocabulary import StopReason
 
 
 class FitWarning(UserWarning):
@@ -101,22 +102,22 @@ def fit(
     reason, saved = _train(trainer, state, config, last, elapsed, progress, callback, desc)
     # last.pt holds a completed epoch (an interrupted epoch's partial updates are discarded);
     # a fit that ended normally writes its final state if the throttle skipped it.
-    if last is not None and reason != "interrupted" and state.epoch != saved[0]:
+    if last is not None and reason != StopReason.INTERRUPTED and state.epoch != saved[0]:
         saved = (state.epoch, elapsed())
         trainer.save(state, last, saved[1])
     # a checkpointed fit's time is the one its last.pt holds: resuming a finished fit (which
     # trains nothing) reports the same time, and counts neither the restore nor the writes
-    seconds = saved[1] if last is not None and reason != "interrupted" else elapsed()
+    seconds = saved[1] if last is not None and reason != StopReason.INTERRUPTED else elapsed()
     model.load_state_dict(state.best_weights)
     residual = None
-    if config.white_box_fallback and config.val_fraction > 0 and reason != "interrupted":
+    if config.white_box_fallback and config.val_fraction > 0 and reason != StopReason.INTERRUPTED:
         residual = choose_residual(model, lambda: trainer.monitor()[1], state.start_weights)
     if checkpoint_dir is not None:
         save_atomic(copy.copy(model.state_dict()), Path(checkpoint_dir) / BEST)
     message = _message(reason, state)
-    if reason == "nan":
+    if reason == StopReason.NAN:
         warnings.warn(message, FitWarning, stacklevel=2)
-    elif progress and reason == "interrupted":
+    elif progress and reason == StopReason.INTERRUPTED:
         tqdm.write(message)
     trajectory = {k: np.array(v) for k, v in state.trajectory.items()}
     return FitResult(
@@ -141,12 +142,12 @@ def _train(
     progress: bool,
     callback,
     desc: str,
-) -> tuple[str, tuple[int, float]]:
+) -> tuple[StopReason, tuple[int, float]]:
     """Run epochs until a stop; return the reason ("converged", "max_epochs", "nan",
     "interrupted") and (epoch, seconds) last written to ``last`` (at first: the state's)."""
     saved = state.epoch, state.seconds
     if trainer.converged(state):  # resumed from a fit that had converged: nothing left to do
-        return "converged", saved
+        return StopReason.CONVERGED, saved
     last_saved = -float("inf")  # the first epoch is always written
     # disable=None: a bar on a terminal, none in logs (a bar per epoch would flood them)
     bar = tqdm(
@@ -161,7 +162,7 @@ def _train(
         while state.epoch < config.epochs:
             record = trainer.epoch(state)
             if record is None:
-                return "nan", saved
+                return StopReason.NAN, saved
             bar.update(1)
             bar.set_postfix(loss=f"{record.train_loss:.3g}", val_rmse=f"{record.val_rmse:.3g}")
             if last is not None and time.perf_counter() - last_saved >= config.checkpoint_seconds:
@@ -171,21 +172,21 @@ def _train(
             if callback is not None:
                 callback(state.epoch, record)
             if trainer.converged(state):
-                return "converged", saved
-        return "max_epochs", saved
+                return StopReason.CONVERGED, saved
+        return StopReason.MAX_EPOCHS, saved
     except KeyboardInterrupt:
-        return "interrupted", saved
+        return StopReason.INTERRUPTED, saved
     finally:
         bar.close()
 
 
-def _message(reason: str, state: TrainState) -> str:
+def _message(reason: StopReason, state: TrainState) -> str:
     done, best = state.epoch, state.best_epoch
-    if reason == "nan":
+    if reason == StopReason.NAN:
         return (
             f"fit stopped: non-finite loss or gradient in epoch {done + 1}; restored the "
             f"weights of epoch {best}. Lower the learning rate or enable grad_clip."
         )
-    if reason == "interrupted":
+    if reason == StopReason.INTERRUPTED:
         return f"fit interrupted after {done} epochs; restored the weights of epoch {best}."
     return f"fit {reason} after {done} epochs; best epoch {best} (loss {state.best_val:.4g})."

@@ -11,6 +11,7 @@ import torch
 from graybox.fit import FitConfig, FitResult
 from graybox.nn import Normalizer
 from graybox.spec.schema import SystemSpec
+from graybox.vocabulary import StopReason
 
 if TYPE_CHECKING:
     from graybox.kinds.white_box import WhiteBox
@@ -87,7 +88,7 @@ class WarmStart:
         from graybox.fit import fit
 
         result = fit(model, self.train, self.config, progress=self.progress, desc=desc)
-        if result.stopped_reason == "interrupted":
+        if result.stopped_reason == StopReason.INTERRUPTED:
             raise FitInterrupted
         return result
 

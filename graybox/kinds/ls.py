@@ -37,6 +37,7 @@ from graybox.nn.expert import Expert
 from graybox.spec.schema import SystemSpec
 from graybox.symbolic.physics import FRICTION_SMOOTHING, Drive
 from graybox.torchop import to_torch
+from graybox.vocabulary import StopReason
 
 DRIVE_COLUMNS = ("armature", "damping", "friction")
 RIDGE = 1e-6
@@ -105,7 +106,7 @@ def train(model: Expert, ws: WarmStart) -> FitResult:
         best_epoch=0,
         best_val_loss=float("nan"),
         initial_val_loss=float("nan"),
-        stopped_reason="least_squares",
+        stopped_reason=StopReason.LEAST_SQUARES,
         seconds=seconds,
         theta_trajectory={},
         message=f"least squares on {len(tau) // wb.params.model.nv} samples",

@@ -11,7 +11,8 @@ import pinocchio as pin
 
 from graybox.errors import GrayboxError
 from graybox.robot.inertia import pi_to_log_cholesky
-from graybox.robot.parameters import DRIVE_TERMS, ParameterSet
+from graybox.robot.parameters import ParameterSet
+from graybox.vocabulary import DRIVE_TERMS
 
 DUMMY_MASS_RATIO = 1e-4  # masses=True skips links lighter than this fraction of the heaviest
 

@@ -43,7 +43,6 @@ import pinocchio as pin
 
 from graybox.errors import GrayboxError
 from graybox.robot.inertia import body_scaled, log_cholesky_to_pi
-from graybox.vocabulary import DriveTerm, choices
 
 LOG_KINDS = (
     "mass",
@@ -57,7 +56,6 @@ LOG_KINDS = (
     "limit",
 )
 GEOMETRIC_KINDS = ("mass", "length", "inertia", "gravity", "scalar", "pi")
-DRIVE_TERMS = choices(DriveTerm)
 
 
 @dataclass(frozen=True, eq=False)

@@ -31,8 +31,7 @@ from graybox.symbolic.physics import (
     frame_kinematics,
     ground_geometry,
 )
-
-ROOT_JOINTS = {None: None, "fixed": None, "free_flyer": pin.JointModelFreeFlyer}
+from graybox.vocabulary import parse_root_joint
 
 
 class Robot:
@@ -56,23 +55,24 @@ class Robot:
 
         Args:
             source: a URDF file, or one of "double_pendulum", "ur5", "panda", "solo12", "go1".
-            root_joint: None (fixed base; planar robots are URDF chains and need nothing else)
-                or "free_flyer". "auto": the natural root of a named robot (solo12, go1 are
-                free-flyers), fixed for a file.
+            root_joint: a :class:`~graybox.vocabulary.RootJoint` value, or None (fixed).
+                "fixed": a fixed base (planar robots are URDF chains and need nothing else);
+                "free_flyer": a floating base; "auto": the natural root of a named robot
+                (solo12, go1 are free-flyers), fixed for a file.
 
         Raises:
             URDFError: the file does not exist or does not parse (one line, with urdfdom's
                 reason; urdfdom's own stderr output is captured, see ``parse_urdf``).
+            GrayboxError: ``root_joint`` is none of RootJoint's values (the text lists them).
         """
         from graybox.robot.sources import parse_urdf
 
         path, natural = resolve(source)
-        if root_joint == "auto":
-            root_joint = natural
-        if root_joint not in ROOT_JOINTS:
-            raise GrayboxError(f"root_joint must be None or 'free_flyer', got {root_joint!r}")
-        joint = ROOT_JOINTS[root_joint]
-        model, reason = parse_urdf(path, joint() if joint else None)
+        try:
+            root = parse_root_joint(root_joint, "root_joint", natural)
+        except ValueError as exc:
+            raise GrayboxError(str(exc)) from None
+        model, reason = parse_urdf(path, pin.JointModelFreeFlyer() if root else None)
         if model is None:
             raise URDFError(str(path), reason)
         return cls(model, path)

@@ -17,6 +17,7 @@ import pinocchio as pin
 
 from graybox.errors import URDFError
 from graybox.resources import bundled_urdfs
+from graybox.vocabulary import RootJoint
 
 _log = logging.getLogger(__name__)
 
@@ -34,9 +35,9 @@ EXAMPLE_ROBOTS: dict[str, KnownRobot] = {
     "double_pendulum": KnownRobot("double_pendulum_description/urdf/double_pendulum.urdf", None),
     "ur5": KnownRobot("ur_description/urdf/ur5_robot.urdf", None),
     "panda": KnownRobot("panda_description/urdf/panda.urdf", None),
-    "solo12": KnownRobot("solo_description/robots/solo12.urdf", "free_flyer"),
-    "go1": KnownRobot("go1_description/urdf/go1.urdf", "free_flyer"),
-    "talos": KnownRobot("talos_data/robots/talos_reduced.urdf", "free_flyer"),
+    "solo12": KnownRobot("solo_description/robots/solo12.urdf", RootJoint.FREE_FLYER),
+    "go1": KnownRobot("go1_description/urdf/go1.urdf", RootJoint.FREE_FLYER),
+    "talos": KnownRobot("talos_data/robots/talos_reduced.urdf", RootJoint.FREE_FLYER),
 }
 
 

@@ -16,6 +16,7 @@ import numpy as np
 from graybox.errors import FrameNotFound, URDFError
 from graybox.sim.floating import ROOT
 from graybox.spec import SystemSpec
+from graybox.vocabulary import RootJoint
 
 
 @dataclass(frozen=True)
@@ -59,7 +60,7 @@ def build_model(spec: SystemSpec, *, effects: bool = True) -> BuiltModel:
     mj.option.timestep = spec.simulation.timestep
     mj.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
 
-    if spec.root_joint == "free_flyer":  # Pinocchio's free-flyer root: a free joint first
+    if spec.root_joint == RootJoint.FREE_FLYER:  # Pinocchio's free-flyer root: a free joint first
         mj.worldbody.first_body().add_freejoint(name=ROOT)
     bodies = [b.name for b in mj.bodies]
     joints = [j.name for j in mj.joints]

@@ -35,6 +35,7 @@ from graybox.sim.build import build_model
 from graybox.sim.floating import Q_NAMES, ROOT, V_NAMES, from_mujoco, to_mujoco
 from graybox.sim.unmodelled import InputDelay, UnmodelledDrive
 from graybox.spec import SystemSpec
+from graybox.vocabulary import RootJoint
 
 
 def state_names(joints: tuple[str, ...], floating: bool) -> tuple[str, ...]:
@@ -62,7 +63,7 @@ class Simulator:
         self.data = mujoco.MjData(self.model)
         self.nq, self.nv, self.nu = self.model.nq, self.model.nv, self.model.nu
         self.joint_names = tuple(self.model.joint(i).name for i in range(self.model.njnt))
-        self.floating = spec.root_joint == "free_flyer"
+        self.floating = spec.root_joint == RootJoint.FREE_FLYER
         self.state_names = state_names(self.joint_names, self.floating)
         self.input_names = spec.actuated_joints
         self._gear = np.array([a.gear for a in spec.actuators])

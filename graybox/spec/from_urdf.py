@@ -42,7 +42,7 @@ from graybox.spec.schema import (
 )
 from graybox.spec.whitebox_schema import PRIOR_START, TermSpec, WhiteBoxSpec
 from graybox.symbolic.modes import enumerate_modes
-from graybox.vocabulary import WhiteBoxVariant
+from graybox.vocabulary import WhiteBoxVariant, parse_root_joint
 
 _EMPTY = MappingProxyType({})
 PRIORS = {"armature": (0.0, 0.1), "damping": (0.0, 1.0), "friction": (0.0, 1.0)}
@@ -104,17 +104,15 @@ def parse_contact_radius(text: str | None, contacts: Sequence[str]) -> dict[str,
 
 
 MAX_DEFAULT_FRAMES = 4  # every subset of up to this many contact frames is a default mode
-ROOT_JOINTS = ("auto", "fixed", "free_flyer")
 
 
 def root_joint_of(value: str, natural: str | None) -> str | None:
     """Return the root joint for ``--root-joint`` (``auto``: the named robot's own, or fixed
     for a file)."""
-    if value not in ROOT_JOINTS:
-        raise GrayboxError(f"--root-joint: expected one of {', '.join(ROOT_JOINTS)}, got {value!r}")
-    if value == "auto":
-        return natural
-    return None if value == "fixed" else value
+    try:
+        return parse_root_joint(value, "--root-joint", natural)
+    except ValueError as exc:
+        raise GrayboxError(str(exc)) from None
 
 
 def parse_modes(text: str | None, contacts: Sequence[str]) -> tuple[ModeSpec, ...]:

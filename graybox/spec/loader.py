@@ -17,7 +17,6 @@ from typing import Any
 from graybox.errors import SpecError
 from graybox.spec import toml_table as T
 from graybox.spec.schema import (
-    INITIAL_SAMPLERS,
     ActuatorSpec,
     EffectsSpec,
     EnvSpec,
@@ -36,6 +35,7 @@ from graybox.spec.schema import (
 from graybox.spec.toml_table import Table
 from graybox.spec.unmodelled_loader import parse_unmodelled
 from graybox.spec.whitebox_loader import parse_whitebox
+from graybox.vocabulary import InitialSampler, RootJoint, parse_root_joint
 
 GATING_STUDIES = ("phase", "effects")
 
@@ -76,7 +76,7 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
             'or "floating" (the tilt of the base\'s z axis)',
         )
     root_joint = _root_joint(root)
-    if (sampling.placement == "floating") != (root_joint == "free_flyer"):
+    if (sampling.placement == "floating") != (root_joint == RootJoint.FREE_FLYER):
         root.table("sampling").fail(
             "placement", '"floating" is the placement of root_joint = "free_flyer", and only it'
         )
@@ -106,14 +106,9 @@ def load_spec(path: str | os.PathLike) -> SystemSpec:
     return spec
 
 
-ROOT_JOINTS = ("fixed", "free_flyer")
-
-
 def _root_joint(t: Table) -> str | None:
-    value = t.get("root_joint", T.str_, f"one of {', '.join(ROOT_JOINTS)}", "fixed")
-    if value not in ROOT_JOINTS:
-        t.fail("root_joint", f"expected one of {', '.join(ROOT_JOINTS)}, got {value!r}")
-    return None if value == "fixed" else value
+    """Return the spec's root joint: None (fixed; "auto" for its URDF file) or "free_flyer"."""
+    return parse_root_joint(t.choice("root_joint", RootJoint, RootJoint.FIXED), "root_joint")
 
 
 def _read(path: str) -> tuple[bytes, dict]:
@@ -323,10 +318,7 @@ def _study(t: Table) -> StudySpec:
 
 
 def _initial_sampler(t: Table, default: str) -> str:
-    value = t.get("initial_sampler", T.str_, f"one of {', '.join(INITIAL_SAMPLERS)}", default)
-    if value not in INITIAL_SAMPLERS:
-        t.fail("initial_sampler", f"expected one of {', '.join(INITIAL_SAMPLERS)}, got {value!r}")
-    return value
+    return t.choice("initial_sampler", InitialSampler, default)
 
 
 def _sampling(t: Table, actuators: tuple[ActuatorSpec, ...]) -> SamplingSpec:

@@ -15,6 +15,7 @@ from typing import Any
 
 from graybox.spec.unmodelled_schema import UnmodelledSpec
 from graybox.spec.whitebox_schema import WhiteBoxSpec
+from graybox.vocabulary import InitialSampler, choices
 
 Range = tuple[float, float]
 
@@ -214,7 +215,7 @@ class EnvSpec:
     start: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
 
 
-INITIAL_SAMPLERS = ("uniform", "env")  # MBRL's random-input dataset (StudySpec, OnlineConfig)
+INITIAL_SAMPLERS = choices(InitialSampler)  # MBRL's random-input dataset (StudySpec, OnlineConfig)
 
 
 @dataclass(frozen=True)

@@ -10,10 +10,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
+from enum import StrEnum
 from types import MappingProxyType
 from typing import Any
 
 from graybox.errors import SpecError
+from graybox.vocabulary import choices
 
 MISSING = object()
 
@@ -50,6 +52,14 @@ class Table:
         except (TypeError, ValueError) as exc:
             detail = f" ({exc})" if str(exc) else ""
             self.fail(name, f"expected {expected}, got {value!r}{detail}")
+
+    def choice(self, name: str, enum: type[StrEnum], default: str) -> str:
+        """Return the value of ``name``, one of ``enum``'s (plain string), or ``default``."""
+        legal = choices(enum)
+        value = self.get(name, str_, f"one of {', '.join(legal)}", default)
+        if value not in legal:
+            self.fail(name, f"expected one of {', '.join(legal)}, got {value!r}")
+        return str(value)
 
     def table(self, name: str, required: bool = False) -> Table:
         value = self.raw(name, MISSING if required else {})

@@ -23,14 +23,13 @@ from graybox.spec import toml_table as T
 from graybox.spec.toml_table import Table
 from graybox.spec.whitebox_schema import (
     CONTACT_MODELS,
-    DRIVE_TERMS,
     INTEGRATORS,
     PRIOR_START,
     VARIANT_DEFAULTS,
     TermSpec,
     WhiteBoxSpec,
 )
-from graybox.vocabulary import ContactModel, WhiteBoxVariant, choices
+from graybox.vocabulary import DRIVE_TERMS, ContactModel, WhiteBoxVariant, choices
 
 
 def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:

@@ -7,11 +7,10 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-from graybox.vocabulary import ContactModel, DriveTerm, Integrator, WhiteBoxVariant, choices
+from graybox.vocabulary import ContactModel, Integrator, WhiteBoxVariant, choices
 
 CONTACT_MODELS = choices(ContactModel)
 INTEGRATORS = choices(Integrator)
-DRIVE_TERMS = choices(DriveTerm)
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,7 @@ from graybox.spec import load_spec
 from graybox.spec.from_urdf import spec_from_urdf
 from graybox.spec.schema import SystemSpec
 from graybox.spec.variants import residual_of, with_residual, with_whitebox
+from graybox.vocabulary import RootJoint
 
 
 def recipe(spec: SystemSpec) -> dict:
@@ -32,7 +33,7 @@ def recipe(spec: SystemSpec) -> dict:
         "actuated": list(spec.actuated_joints),
         "dt": spec.simulation.dt,
         "name": spec.name,
-        "root_joint": spec.root_joint or "fixed",
+        "root_joint": spec.root_joint or RootJoint.FIXED.value,
         "modes": ",".join(m.name for m in spec.modes),
         "residual": residual_of(spec),
     }
@@ -50,7 +51,7 @@ def spec_of(recipe: dict) -> SystemSpec:
         recipe["actuated"],
         recipe["dt"],
         recipe["name"],
-        root_joint=recipe.get("root_joint", "fixed"),
+        root_joint=recipe.get("root_joint", RootJoint.FIXED.value),
         modes=recipe.get("modes"),
     )
     return with_residual(spec, recipe.get("residual", "spec"))

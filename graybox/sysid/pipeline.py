@@ -26,6 +26,7 @@ from graybox.kinds.white_box import RAIL_ANGLE
 from graybox.nn import Expert, Normalizer
 from graybox.spec.schema import SystemSpec
 from graybox.sysid.report import ModelReport, ParameterRow, SysidReport
+from graybox.vocabulary import StopReason
 
 
 @dataclass
@@ -151,7 +152,7 @@ def _identify(
             f"{kind}: test RMSE {entry.test_rmse:.4g} in {seconds[kind]:.1f} s "
             f"({fitted.stopped_reason}, best epoch {fitted.best_epoch})"
         )
-        if fitted.stopped_reason == "interrupted":
+        if fitted.stopped_reason == StopReason.INTERRUPTED:
             result.interrupted, report.interrupted = True, kind
             break
     report.models = {k: report.models[k] for k in kinds if k in report.models}

@@ -8,8 +8,9 @@ from graybox.errors import GrayboxError
 from graybox.torchop.c_backend import COp
 from graybox.torchop.signature import Signature
 from graybox.torchop.torch_backend import TorchOp
+from graybox.vocabulary import Backend
 
-BACKENDS = {"c": COp, "torch": TorchOp}
+BACKENDS = {Backend.C.value: COp, Backend.TORCH.value: TorchOp}  # one op class per Backend
 
 
 def to_torch(fn: cs.Function, backend: str = "c") -> COp | TorchOp:
@@ -30,7 +31,7 @@ def to_torch(fn: cs.Function, backend: str = "c") -> COp | TorchOp:
         CompilerError: backend "c" without a working C compiler.
     """
     if backend not in BACKENDS:
-        raise GrayboxError(f"unknown backend {backend!r}; choose from {', '.join(BACKENDS)}")
+        raise GrayboxError(f"backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
     return BACKENDS[backend](fn)
 
 
@@ -45,7 +46,7 @@ class LazyOp:
 
     def __init__(self, fn: cs.Function, backend: str = "c"):
         if backend not in BACKENDS:
-            raise GrayboxError(f"unknown backend {backend!r}; choose from {', '.join(BACKENDS)}")
+            raise GrayboxError(f"backend: expected one of {', '.join(BACKENDS)}, got {backend!r}")
         self.fn, self.backend = fn, backend
         self.signature = Signature.of(fn)
         self._op = None
