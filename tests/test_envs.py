@@ -157,3 +157,27 @@ def test_episode_truncates_after_max_steps():
     env.reset(seed=0)
     flags = [env.step(np.zeros(1))[3] for _ in range(3)]
     assert flags == [False, False, True]
+
+
+def test_importing_registers_every_declared_id_without_parsing_a_spec():
+    """`import graybox.envs` registers exactly the ids the specs declare (as load_spec reads
+    them) without loading the spec parser, MuJoCo or torch; gymnasium.make then builds one."""
+    import json
+    import subprocess
+    import sys
+
+    from graybox.spec import load_spec, spec_path, system_names
+
+    script = (
+        "import json, sys\nimport graybox.envs\n"
+        "from gymnasium.envs.registration import registry\n"
+        "ids = sorted(i for i in registry if i.startswith('graybox/'))\n"
+        "heavy = [m for m in ('graybox.spec.loader', 'mujoco', 'torch') if m in sys.modules]\n"
+        "import gymnasium\nenv = gymnasium.make('graybox/Reacher-v0').unwrapped\n"
+        "print(json.dumps([ids, heavy, env.system.name]))"
+    )
+    done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    ids, heavy, made = json.loads(done.stdout.strip().splitlines()[-1])
+    declared = {load_spec(spec_path(n)).env.id for n in system_names()} - {None}
+    assert ids == sorted(declared) and heavy == [] and made == "reacher"

@@ -9,7 +9,7 @@ here, so a new system needs no code. In a source checkout the specs are the repo
 from __future__ import annotations
 
 from collections.abc import Iterable
-from functools import cache
+from functools import lru_cache
 from pathlib import Path
 
 from graybox.errors import UsageError
@@ -51,13 +51,23 @@ def resolve_spec(spec: SystemSpec | str | Path) -> SystemSpec:
 
 
 def system_names(folder: Path | None = None) -> tuple[str, ...]:
-    """Return the bundled systems, simplest first (fewest modes, then fewest joints)."""
+    """Return the bundled systems, simplest first (fewest modes, then fewest joints).
+
+    The order is cached per process, keyed by each file's path, modification time and size:
+    editing, adding or removing a spec orders the folder again.
+    """
     folder = Path(folder) if folder is not None else models_dir()
-    return _ordered(tuple(sorted(str(p) for p in folder.glob("*.toml"))))
+    return _ordered(tuple(_stamp(p) for p in sorted(folder.glob("*.toml"))))
 
 
-@cache
-def _ordered(paths: tuple[str, ...]) -> tuple[str, ...]:
-    specs = [load_spec(p) for p in paths]
+def _stamp(path: Path) -> tuple[str, int, int]:
+    """Return (path, mtime [ns], size [bytes]) of a spec file: what invalidates the cache."""
+    stat = path.stat()
+    return str(path), stat.st_mtime_ns, stat.st_size
+
+
+@lru_cache(maxsize=16)  # one entry per state of a folder
+def _ordered(stamps: tuple[tuple[str, int, int], ...]) -> tuple[str, ...]:
+    specs = [load_spec(path) for path, _, _ in stamps]
     specs.sort(key=lambda s: (len(s.modes), len(s.sampling.v), s.name))
     return tuple(s.name for s in specs)
