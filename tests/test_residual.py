@@ -268,3 +268,31 @@ def test_the_fallback_can_revert_to_the_warm_start():
 
     assert choose_residual(model, score, start) == "reverted"
     assert torch.equal(model.inner.a, start["inner.a"]) and not model.residual_on()
+
+
+def test_input_targets_recover_a_known_input():
+    """For a linear white box x_next = x + B e, e* recovers the e that made the data."""
+    from graybox.nn.pretrain import input_targets
+
+    g = torch.Generator().manual_seed(0)
+    b = torch.randn(4, 2, generator=g, dtype=torch.float64)
+    e_true = torch.randn(50, 2, generator=g, dtype=torch.float64)
+    x = torch.randn(50, 4, generator=g, dtype=torch.float64)
+    x_next = x + e_true @ b.T
+    ones = torch.ones(4, dtype=torch.float64)
+    e = input_targets(lambda e: x + e @ b.T, 2, x_next, ones, torch.ones(2), ridge=1e-9)
+    assert torch.allclose(e, e_true, atol=1e-6)
+
+
+def test_regression_keeps_the_best_held_out_step():
+    """The regression returns the held-out error of the parameters it keeps (early stop)."""
+    from graybox.nn.pretrain import HOLDOUT, regress
+
+    g = torch.Generator().manual_seed(1)
+    w = nn.Parameter(torch.zeros(1, dtype=torch.float64))
+    x = torch.linspace(-1, 1, 100, dtype=torch.float64)[:, None]
+    target = 3.0 * x + 0.01 * torch.randn(100, 1, generator=g, dtype=torch.float64)
+    best = regress(lambda: w * x, target, torch.ones(1), [w], steps=2000)
+    held = torch.arange(100) % HOLDOUT == 0
+    assert abs(float(w.detach()) - 3.0) < 0.05
+    assert best == pytest.approx(float(((w.detach() * x - target)[held] ** 2).mean()), rel=1e-9)

@@ -23,9 +23,11 @@ from collections.abc import Callable
 import torch
 from torch import nn
 
-RIDGE = 1e-2  # relative to the e-scale prior
+RIDGE = 1.0  # relative to the e-scale prior (measured: 1e-2 left the Hopper worse than MWB)
 STEPS = 2000  # regression steps (full batch, Adam)
 LR = 3e-3
+HOLDOUT = 5  # every 5th training row checks the regression (early stopping)
+CHECK = 50  # steps between checks
 
 
 def input_targets(
@@ -68,15 +70,27 @@ def regress(
     params: list[nn.Parameter],
     steps: int = STEPS,
 ) -> float:
-    """Fit ``predict()`` (B, k) to ``target`` in units of ``scale`` by full-batch Adam;
-    return the final mean squared error in those units."""
+    """Fit ``predict()`` (B, k) to ``target`` in units of ``scale`` by full-batch Adam, with
+    every HOLDOUT-th row held out: the parameters of the step with the lowest held-out error
+    (checked every CHECK steps) are kept, so noisy targets are not memorised. Return that
+    held-out mean squared error."""
     opt = torch.optim.Adam(params, lr=LR)
     scale = scale.to(target.dtype)
-    value = float("nan")
-    for _ in range(steps):
+    held = torch.zeros(target.shape[0], dtype=torch.bool)
+    held[::HOLDOUT] = True
+    best, kept = float("inf"), [p.detach().clone() for p in params]
+    for step in range(steps + 1):
         opt.zero_grad()
-        loss = ((predict() - target) / scale).pow(2).mean()
-        loss.backward()
+        err = ((predict() - target) / scale).pow(2)
+        if step % CHECK == 0:
+            value = float(err[held].mean().detach())
+            if value < best:
+                best, kept = value, [p.detach().clone() for p in params]
+        if step == steps:
+            break
+        err[~held].mean().backward()
         opt.step()
-        value = float(loss.detach())
-    return value
+    with torch.no_grad():
+        for p, v in zip(params, kept, strict=True):
+            p.copy_(v)
+    return best
