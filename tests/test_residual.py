@@ -292,7 +292,7 @@ def test_regression_keeps_the_best_held_out_step():
     w = nn.Parameter(torch.zeros(1, dtype=torch.float64))
     x = torch.linspace(-1, 1, 100, dtype=torch.float64)[:, None]
     target = 3.0 * x + 0.01 * torch.randn(100, 1, generator=g, dtype=torch.float64)
-    best = regress(lambda: w * x, target, torch.ones(1), [w], steps=2000)
+    best = regress(lambda: w * x, target, torch.ones(1), [w], steps=3000)
     held = torch.arange(100) % HOLDOUT == 0
-    assert abs(float(w.detach()) - 3.0) < 0.05
+    assert abs(float(w.detach()) - 3.0) < 0.02
     assert best == pytest.approx(float(((w.detach() * x - target)[held] ** 2).mean()), rel=1e-9)
