@@ -4,7 +4,7 @@ The names below are imported on first use, so that ``import graybox`` (and the C
 light: ``graybox.Robot``, ``graybox.to_torch``, ``graybox.load_spec``, ``graybox.collect``,
 ``graybox.identify``, ``graybox.fit``, ``graybox.evaluate``, ``graybox.load``, and every
 registered model kind by its label, ``graybox.NMOE``, ``graybox.BB``, ``graybox.MBB``,
-``graybox.MWB`` (``.from_spec``), or by name, ``graybox.kind("nmoe")``.
+``graybox.MWB``, ``graybox.LS`` (``.from_spec``), or by name, ``graybox.kind("nmoe")``.
 """
 
 from importlib import import_module
@@ -29,7 +29,7 @@ _LAZY = {
     "kind": "graybox.sysid.api",
 }
 
-__all__ = ["__version__", "GrayboxError", *_LAZY, "NMOE", "BB", "MBB", "MWB"]
+__all__ = ["__version__", "GrayboxError", *_LAZY, "NMOE", "BB", "MBB", "MWB", "LS"]
 
 
 def __getattr__(name: str):

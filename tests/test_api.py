@@ -6,9 +6,25 @@ import graybox
 
 
 def test_lazy_names_resolve():
-    """Every advertised top-level name resolves."""
-    for name in graybox.__all__:
-        assert getattr(graybox, name) is not None
+    """Every advertised top-level name resolves to what it names: a lazy name to the callable
+    of that name in its module (``graybox.fit``: the package, callable as its ``fit``), a
+    label to the registered kind with that label; ``__all__`` lists every kind's label."""
+    from importlib import import_module
+    from importlib.metadata import version
+
+    from graybox import errors, kinds
+
+    labels = {kinds.get(n).label.upper(): n for n in kinds.names()}
+    assert set(labels) <= set(graybox.__all__)
+    assert graybox.__version__ == version("graybox") and graybox.GrayboxError is errors.GrayboxError
+    for name in set(graybox.__all__) - {"__version__", "GrayboxError"}:
+        value = getattr(graybox, name)
+        if name in labels:
+            assert value.kind == labels[name], name
+            continue
+        module = import_module(graybox._LAZY[name])
+        assert value is getattr(module, name) or value is module, name  # graybox.fit: both
+        assert callable(value) and value.__name__.split(".")[-1] == name, name
 
 
 def test_model_kinds_from_spec_fit_and_evaluate():

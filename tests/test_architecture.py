@@ -88,16 +88,30 @@ def _assert_acyclic(edges: dict[str, set[str]]) -> None:
             visit(unit, [unit])
 
 
+def function_lines(node: ast.FunctionDef | ast.AsyncFunctionDef) -> int:
+    """Return a function's length in lines, from its first decorator to its last line."""
+    first = min([node.lineno, *(d.lineno for d in node.decorator_list)])
+    return node.end_lineno - first + 1
+
+
 def test_no_function_is_longer_than_80_lines():
-    """Every function and method of the package fits in 80 lines."""
+    """Every function and method of the package fits in 80 lines, its decorators included."""
     long = []
     for name, tree in _modules().items():
         for node in ast.walk(tree):
             if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
-                lines = node.end_lineno - node.lineno + 1
+                lines = function_lines(node)
                 if lines > MAX_FUNCTION_LINES:
                     long.append(f"{name}.{node.name}: {lines} lines")
     assert not long, long
+
+
+def test_function_length_counts_from_the_first_decorator():
+    """A decorated function's length starts at its first decorator line, not at its def."""
+    body = "\n".join(f"    x{i} = {i}" for i in range(3))
+    source = f"@first\n@second(\n    1,\n)\ndef f():\n{body}\n"
+    node = ast.parse(source).body[0]
+    assert function_lines(node) == len(source.splitlines()) == 8
 
 
 def test_library_code_names_no_bundled_system():
