@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import contextlib
 import io
+import json
 from pathlib import Path
 
 import numpy as np
@@ -283,6 +284,12 @@ def test_sysid_fits_from_logs_with_auto_delay(tmp_path):
     assert code == 0, err
     assert "input delay 1 period(s) (auto" in err and (tmp_path / "o" / "report.json").is_file()
     assert "61 rows in 1 episode piece(s) -> 59 transitions" in err  # the test log, delay 1
+    report = json.loads((tmp_path / "o" / "report.json").read_text())
+    assert report["input_delay_steps"] == 1
+    rollout = report["models"]["bb"]["rollout_rmse"]  # the held-out trajectory, open loop
+    assert set(rollout) == {"1", "10", "50"}
+    assert rollout["1"] == pytest.approx(report["models"]["bb"]["test_rmse"], rel=1e-9)
+    assert rollout["50"] > rollout["1"]  # errors compound along the trajectory
 
 
 def test_cli_velocity_choices_are_the_vocabulary():

@@ -7,6 +7,7 @@ collection, files and plots.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable, Sequence
@@ -20,6 +21,8 @@ from graybox._version import __version__
 from graybox.data import ops as D
 from graybox.data.dataset import Dataset
 from graybox.fit import FitConfig, FitResult, Metrics, default_fit_config, evaluate
+from graybox.fit.rollout_metrics import model_rollout_rmse
+from graybox.fit.split import TRAJECTORY_SHARE, linked_share
 from graybox.kinds.options import kind_options
 from graybox.kinds.physics import true_values as simulator_truth
 from graybox.kinds.white_box import RAIL_ANGLE
@@ -119,6 +122,7 @@ def _identify(
         spec.mode_names,
         whitebox=spec.whitebox.summary(),
         normalized_quaternions=fixed_train + fixed_test,
+        input_delay_steps=train.meta.get("input_delay_steps"),
     )
     result = SysidResult(report, assembly=assembly)
     seconds: dict[str, float] = {}
@@ -146,6 +150,9 @@ def _identify(
             true_params=_truth(assembly, kind, true_values),
         )
         entry = model_report(kind, model, fitted, metrics, spec, assembly, seconds[kind])
+        if linked_share(test_t[0], test_t[2]) >= TRAJECTORY_SHARE:  # trajectories: roll out
+            rollout = model_rollout_rmse(model, *test_t[:3])
+            entry = dataclasses.replace(entry, rollout_rmse={str(h): v for h, v in rollout.items()})
         report.models[kind] = entry
         result.models[kind], result.fits[kind] = model, fitted
         log(

@@ -7,6 +7,7 @@ file edge (:mod:`graybox.sysid.files`) writes:
      "backend": "c" | "torch", "modes": [mode names], "models": {kind: {...}},
      "interrupted": kind (only if Ctrl-C stopped a fit), "dropped_nonfinite": int,
      "normalized_quaternions": int (train and test rows whose quaternion was normalized),
+     "input_delay_steps": int (a log's input delay, when one was read or found),
      "label_weight": float, "whitebox": {variant: "paper" | "graybox", is_paper: bool,
      contact_model, integrator, substeps, joint_limits, gate_features,
      drives: {term: learned | known}}}
@@ -19,7 +20,9 @@ warm_start, residual {structure: "state" | "force" | "actuator", network: "kept"
 "reverted"} (a model with a network beside its white box: "off" when validation said the
 network does not help and the white box alone was kept, "reverted" when its warm start,
 network off, scored best; see graybox.fit.fallback), and test_rmse_<name> for each
-further test set (e.g. test_rmse_onpolicy).
+further test set (e.g. test_rmse_onpolicy), and, when the test set holds trajectories,
+rollout_rmse {"1", "10", "50": the open-loop RMSE after that many steps from logged states,
+graybox.fit.rollout_metrics}.
 """
 
 from __future__ import annotations
@@ -85,6 +88,7 @@ class ModelReport:
     warm_start: str | None = None
     other_tests: dict[str, float] = field(default_factory=dict)
     residual: dict[str, str | None] | None = None
+    rollout_rmse: dict[str, float] | None = None
 
     def to_dict(self) -> dict:
         out = {
@@ -112,6 +116,8 @@ class ModelReport:
             out["warm_start"] = self.warm_start
         if self.residual is not None:
             out["residual"] = dict(self.residual)
+        if self.rollout_rmse is not None:
+            out["rollout_rmse"] = dict(self.rollout_rmse)
         for name, value in self.other_tests.items():
             out[f"test_rmse_{name}"] = value
         return out
@@ -134,6 +140,7 @@ class SysidReport:
     label_weight: float = 0.0
     whitebox: dict = field(default_factory=dict)
     normalized_quaternions: int = 0
+    input_delay_steps: int | None = None
 
     def to_dict(self) -> dict:
         out = {
@@ -152,6 +159,8 @@ class SysidReport:
         out["label_weight"] = self.label_weight
         out["whitebox"] = dict(self.whitebox)
         out["normalized_quaternions"] = self.normalized_quaternions
+        if self.input_delay_steps is not None:
+            out["input_delay_steps"] = self.input_delay_steps
         return out
 
 
