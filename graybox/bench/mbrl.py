@@ -28,23 +28,13 @@ from pathlib import Path
 from graybox.bench import mbrl_figure
 from graybox.bench.figures import write_table
 from graybox.bench.summary import RunSummary
-from graybox.control.online import OnlineConfig, model_choices
+from graybox.control.config import STUDY_SETTINGS, OnlineConfig
+from graybox.control.online import model_choices
 from graybox.control.run_folder import CSV, resume_state, run_online, write_csv
 from graybox.errors import UsageError
 from graybox.spec import SystemSpec, load_spec, spec_path, system_names
 
-OVERRIDABLE = (
-    "episodes",
-    "episode_steps",
-    "horizon",
-    "samples",
-    "refit_steps",
-    "fit_steps",
-    "initial_samples",
-    "refit_every",
-    "rollout_horizon",
-    "initial_sampler",
-)
+OVERRIDABLE = STUDY_SETTINGS  # what a study's caller may override (OnlineConfig's fields)
 
 
 def run_name(system: str, model: str, seed: int) -> str:

@@ -5,8 +5,10 @@ from __future__ import annotations
 import argparse
 import sys
 
+from graybox.cli.settings_flags import add_setting_flags, check_setting_counts
+from graybox.control.config import CHOICES, STUDY_SETTINGS, OnlineConfig
 from graybox.errors import UsageError
-from graybox.vocabulary import InitialSampler, WhiteBoxVariant, choices
+from graybox.vocabulary import WhiteBoxVariant
 
 WHITEBOX_CHOICES = ("spec", WhiteBoxVariant.PAPER.value)  # the specs' white boxes or the paper's
 
@@ -115,19 +117,7 @@ def _register_mbrl(studies) -> None:
     m.add_argument("--out", default="results/mbrl")
     _ray_options(m)
     small = m.add_argument_group("overrides of the study's settings, for every system")
-    for name in (
-        "episodes",
-        "episode-steps",
-        "horizon",
-        "samples",
-        "refit-steps",
-        "fit-steps",
-        "initial-samples",
-        "refit-every",
-        "rollout-horizon",
-    ):
-        small.add_argument(f"--{name}", type=int, default=None)
-    small.add_argument("--initial-sampler", choices=choices(InitialSampler), default=None)
+    add_setting_flags(small, OnlineConfig, STUDY_SETTINGS, CHOICES, overrides=True)
     m.set_defaults(handler=run_mbrl)
 
 
@@ -248,10 +238,11 @@ def run_gating(args: argparse.Namespace) -> int:
 def run_mbrl(args: argparse.Namespace) -> int:
     _check_counts(args)
     systems, models = _names(args.systems, "--systems"), _names(args.models, "--models")
-    from graybox.bench.mbrl import OVERRIDABLE, mbrl_study, mbrl_systems
+    check_setting_counts(args, OnlineConfig, STUDY_SETTINGS)
+    from graybox.bench.mbrl import mbrl_study, mbrl_systems
     from graybox.kinds import default_kinds
 
-    overrides = {k: getattr(args, k) for k in OVERRIDABLE}
+    overrides = {k: getattr(args, k) for k in STUDY_SETTINGS}
     s = mbrl_study(
         args.out,
         systems if systems is not None else mbrl_systems(),

@@ -31,6 +31,7 @@ from typing import Protocol
 import torch
 
 from graybox import kinds as K
+from graybox.control.config import OnlineConfig
 from graybox.control.episode import episode_seed, random_episodes, run_episode
 from graybox.control.mppi import TruthDynamics, make_controller
 from graybox.data import Dataset, collect
@@ -41,7 +42,7 @@ from graybox.fit import default_fit_config, fit
 from graybox.nn import Normalizer
 from graybox.nn.manifold import state_rmse
 from graybox.spec.schema import SystemSpec
-from graybox.vocabulary import InitialSampler, StopReason, parse
+from graybox.vocabulary import StopReason
 
 TRUTH = "truth"
 COLUMNS = (
@@ -64,57 +65,6 @@ COLUMNS = (
 def model_choices() -> tuple[str, ...]:
     """Return what ``graybox mbrl --model`` accepts: the registered kinds and ``truth``."""
     return (*K.names(), TRUTH)
-
-
-@dataclass(frozen=True)
-class OnlineConfig:
-    """Settings of :func:`run_loop`.
-
-    Attributes:
-        episodes: episodes to run in total (a resumed run continues up to this many).
-        seed: seeds the initial data, model initialisation, fits, start states and MPPI noise.
-        initial_samples: size of the random-input dataset.
-        episode_steps: episode length (None: the spec's ``[env] episode_steps``).
-        horizon, samples: MPPI T and K (None: the spec's).
-        fit_steps: optimizer-step budget of the first fit (None: ``default_fit_config``'s).
-        refit_steps: optimizer-step budget of each warm-started refit.
-        backend: white-box op backend ("c" on the CPU).
-        initial_sampler: the random-input dataset: "uniform" (the paper's: states uniform in
-            the spec's ranges, :func:`graybox.data.collect`) or "env" (random-input episodes
-            from the task's start states, inputs within ``[mppi] input_scale`` of the limits:
-            :func:`graybox.control.episode.random_episodes`).
-        refit_every: also refit every this many steps within an episode, on the buffer and the
-            episode so far, and plan with the refitted model from then on (0: only after
-            each episode, the paper's).
-        rollout_horizon: the fits' multi-step loss horizon (:mod:`graybox.fit.rollout`;
-            1: the one-step loss only, the paper's).
-    """
-
-    episodes: int = 20
-    seed: int = 0
-    initial_samples: int = 256
-    episode_steps: int | None = None
-    horizon: int | None = None
-    samples: int | None = None
-    fit_steps: int | None = None
-    refit_steps: int = 2000
-    backend: str = "c"
-    initial_sampler: str = "uniform"
-    refit_every: int = 0
-    rollout_horizon: int = 1
-
-    def __post_init__(self):
-        """Refuse counts out of range and an unknown sampler, naming the field."""
-        counts = ("episodes", "initial_samples", "episode_steps", "horizon", "samples")
-        low = {"refit_every": 0}
-        for name in (*counts, "fit_steps", "refit_steps", "refit_every", "rollout_horizon"):
-            value, least = getattr(self, name), low.get(name, 1)
-            if value is not None and not (isinstance(value, int) and value >= least):
-                raise UsageError(f"{name} must be an integer >= {least}, got {value!r}")
-        try:
-            parse(InitialSampler, self.initial_sampler, "initial_sampler")
-        except ValueError as exc:
-            raise UsageError(str(exc)) from None
 
 
 @dataclass
