@@ -17,6 +17,7 @@ from graybox.cli.sysid_args import check_args
 from graybox.cli.sysid_logs import files_digest
 from graybox.errors import GrayboxError, UsageError
 from graybox.folder_lock import LOCK_NAME, clear_folder, folder_lock
+from graybox.vocabulary import Sampler
 
 # What a sysid run folder holds; --overwrite deletes only folders that hold one of these.
 RUN_MARKERS = ("report.json", "checkpoints", "models", "data", "run.json", LOCK_NAME)
@@ -128,7 +129,11 @@ def _simulate(args, spec, simulated: bool, out: Path, train, test):
     if test is None and simulated:
         _say(f"simulating {args.n_test} test transitions")
         test = collect(
-            spec, args.n_test, seed=args.seed + 1_000_003, sampler="uniform", progress=progress
+            spec,
+            args.n_test,
+            seed=args.seed + 1_000_003,
+            sampler=Sampler.UNIFORM,
+            progress=progress,
         )
         save_npz(out / "data" / "test.npz", test)
     elif test is None:

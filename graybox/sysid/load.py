@@ -14,7 +14,7 @@ from graybox.spec import load_spec
 from graybox.spec.from_urdf import spec_from_urdf
 from graybox.spec.schema import SystemSpec
 from graybox.spec.variants import residual_of, with_residual, with_whitebox
-from graybox.vocabulary import RootJoint
+from graybox.vocabulary import Backend, RootJoint
 
 
 def recipe(spec: SystemSpec) -> dict:
@@ -127,7 +127,7 @@ def load(
     spec = spec_of(recipe)
     if not copied:
         check_hash(spec, recipe, path)
-    backend = backend or ("c" if device.type == "cpu" else "torch")
+    backend = backend or (Backend.C if device.type == "cpu" else Backend.TORCH).value
     # theta and the weights come from the file: start at the URDF's values, seed 0
     assembly = K.assemble(spec, backend, 0, initial_error=0.0)
     module = assembly.build(state["kind"], Normalizer(state["nx"], state["nu"]))
