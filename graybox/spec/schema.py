@@ -15,7 +15,6 @@ from typing import Any
 
 from graybox.spec.unmodelled_schema import UnmodelledSpec
 from graybox.spec.whitebox_schema import WhiteBoxSpec
-from graybox.vocabulary import InitialSampler, choices
 
 Range = tuple[float, float]
 
@@ -213,9 +212,6 @@ class EnvSpec:
     episode_steps: int = 200
     init_noise: float = 0.01
     start: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
-
-
-INITIAL_SAMPLERS = choices(InitialSampler)  # MBRL's random-input dataset (StudySpec, OnlineConfig)
 
 
 @dataclass(frozen=True)
