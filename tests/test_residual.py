@@ -284,15 +284,40 @@ def test_input_targets_recover_a_known_input():
     assert torch.allclose(e, e_true, atol=1e-6)
 
 
-def test_regression_keeps_the_best_held_out_step():
-    """The regression returns the held-out error of the parameters it keeps (early stop)."""
+def test_regression_reports_the_held_out_rows():
+    """The regression fits the training rows and returns the held-out rows' error."""
     from graybox.nn.pretrain import HOLDOUT, regress
 
     g = torch.Generator().manual_seed(1)
     w = nn.Parameter(torch.zeros(1, dtype=torch.float64))
     x = torch.linspace(-1, 1, 100, dtype=torch.float64)[:, None]
     target = 3.0 * x + 0.01 * torch.randn(100, 1, generator=g, dtype=torch.float64)
-    best = regress(lambda: w * x, target, torch.ones(1), [w], steps=3000)
+    held_error = regress(lambda: w * x, target, torch.ones(1), [w], steps=3000)
     held = torch.arange(100) % HOLDOUT == 0
     assert abs(float(w.detach()) - 3.0) < 0.02
-    assert best == pytest.approx(float(((w.detach() * x - target)[held] ** 2).mean()), rel=1e-9)
+    assert held_error == pytest.approx(float(((w.detach() * x - target)[held] ** 2).mean()))
+
+
+def test_pretraining_never_worsens_the_held_out_rows():
+    """fit_inputs keeps the white box (e = 0) when no ridge's network beats it held out."""
+    from graybox.nn.pretrain import fit_inputs
+
+    g = torch.Generator().manual_seed(2)
+    x = torch.randn(60, 4, generator=g, dtype=torch.float64)
+    x_next = x + 0.1 * torch.randn(60, 4, generator=g, dtype=torch.float64)  # pure noise
+    net = nn.Linear(4, 2).double()
+    nn.init.zeros_(net.weight), nn.init.zeros_(net.bias)  # starts as the white box, as graybox's
+    b = torch.randn(4, 2, generator=g, dtype=torch.float64)
+    ones = torch.ones(4, dtype=torch.float64)
+    score = fit_inputs(
+        lambda e: x + e @ b.T,
+        lambda: net(x),
+        list(net.parameters()),
+        x_next,
+        ones,
+        torch.ones(2, dtype=torch.float64),
+    )
+    held = torch.arange(60) % 5 == 0
+    with torch.no_grad():  # the network kept is the one scored
+        assert score == pytest.approx(float((x_next - x - net(x) @ b.T)[held].pow(2).mean()))
+    assert score <= float((x_next - x)[held].pow(2).mean())

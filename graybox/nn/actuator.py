@@ -26,7 +26,7 @@ from graybox.errors import ShapeError
 from graybox.nn.expert import Expert
 from graybox.nn.mlp import perceptron
 from graybox.nn.normalizer import Normalizer
-from graybox.nn.pretrain import input_targets, regress
+from graybox.nn.pretrain import fit_inputs
 
 N_FEATURES = 5  # sin q_j, cos q_j, normalised q_j, v_j and u_j
 
@@ -133,11 +133,17 @@ class ActuatorResidual(Expert):
 
     def pretrain(self, x, u, x_next, dx_std: torch.Tensor) -> float:
         """Fit the network to the torques that would have closed the white box's error
-        (:mod:`graybox.nn.pretrain`); return the regression's final error [u_std units]."""
+        (:func:`graybox.nn.pretrain.fit_inputs`); return the held-out state error."""
         u = u.to(x.dtype)
         scale = self.net.normalizer.u_std.to(x.dtype)
-        target = input_targets(lambda e: self.inner(x, u + e), self.nu, x_next, dx_std, scale)
-        return regress(lambda: self.net(x, u), target, scale, list(self.net.parameters()))
+        return fit_inputs(
+            lambda e: self.inner(x, u + e),
+            lambda: self.net(x, u),
+            list(self.net.parameters()),
+            x_next,
+            dx_std,
+            scale,
+        )
 
     def set_residual(self, on: bool) -> None:
         """Switch the actuator network on (gain 1) or off (gain 0: the white box alone)."""

@@ -33,7 +33,7 @@ from graybox.errors import ShapeError
 from graybox.nn.expert import Expert
 from graybox.nn.mlp import perceptron
 from graybox.nn.normalizer import Normalizer
-from graybox.nn.pretrain import input_targets, regress
+from graybox.nn.pretrain import fit_inputs
 
 
 class GeneralizedForce(nn.Module):
@@ -166,7 +166,7 @@ class ForceResidual(Expert):
 
     def pretrain(self, x, u, x_next, dx_std: torch.Tensor) -> float:
         """Fit the force to the generalized forces that would have closed the white box's
-        error (:mod:`graybox.nn.pretrain`); return the regression's final error."""
+        error (:func:`graybox.nn.pretrain.fit_inputs`); return the held-out state error."""
         force, u = self.force, u.to(x.dtype)
 
         def step(e):
@@ -177,5 +177,5 @@ class ForceResidual(Expert):
                 force._held = None
 
         scale = force.force_scale.to(x.dtype)
-        target = input_targets(step, force.nv, x_next, dx_std, scale)
-        return regress(lambda: force(x, u), target, scale, list(force.mlp.parameters()))
+        params = list(force.mlp.parameters())
+        return fit_inputs(step, lambda: force(x, u), params, x_next, dx_std, scale)

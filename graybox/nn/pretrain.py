@@ -12,41 +12,35 @@ white box predict the logged next state, to first order:
 
 (one small batched solve; J from nx VJPs), then fits the network to e* by plain regression,
 which needs no white-box call at all. End-to-end training (the fit that follows) then only
-refines it. ``ridge`` keeps e* finite where J is rank-deficient (e.g. a joint at rest in a
-dead zone, or a floating base's force without contact).
+refines it. ``ridge`` keeps e* finite where J is weak or rank-deficient (a joint at rest in a
+dead zone, a floating base's force without contact), but it also shrinks e* where J is weak
+and the data hold a real effect. No single value served (measured, 256 samples: 1e-2 left the
+Hopper's actuator network worse than MWB, 1.35 against 0.78 after pretraining, because its
+contact errors turn into noisy torques; 1.0 shrank the UR5's wrist torques until nothing was
+learnt). :func:`fit_inputs` therefore tries each of :data:`RIDGES` and keeps the network
+whose white-box prediction is best on every HOLDOUT-th training row, which no regression saw.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import torch
 from torch import nn
 
-RIDGE = 1.0  # relative to the e-scale prior (measured: 1e-2 left the Hopper worse than MWB)
+RIDGES = (1e-2, 1e-1, 1.0)  # relative to the e-scale prior; the best on held-out rows is kept
 STEPS = 2000  # regression steps (full batch, Adam)
 LR = 3e-3
-HOLDOUT = 5  # every 5th training row checks the regression (early stopping)
-CHECK = 50  # steps between checks
+HOLDOUT = 5  # every 5th training row is held out: it chooses the ridge
+
+Step = Callable[[torch.Tensor], torch.Tensor]
 
 
-def input_targets(
-    step: Callable[[torch.Tensor], torch.Tensor],
-    n_inputs: int,
-    x_next: torch.Tensor,
-    dx_std: torch.Tensor,
-    e_scale: torch.Tensor,
-    ridge: float = RIDGE,
-) -> torch.Tensor:
-    """Return e* (B, k) for ``step(e) -> x_next_pred`` (B, nx) (see the module docstring).
-
-    Args:
-        step: the white box as a function of the extra inputs e (B, k), at fixed (x, u).
-        n_inputs: k.
-        x_next: the logged next states (B, nx).
-        dx_std: the error scale per state dimension (nx,).
-        e_scale: the prior scale of each input (k,).
-    """
+def input_jacobian(
+    step: Step, n_inputs: int, x_next: torch.Tensor, dx_std: torch.Tensor, e_scale: torch.Tensor
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Return (J in units of dx_std per e_scale (B, nx, k), the error at e = 0 in dx_std
+    units (B, nx, 1)) for ``step(e) -> x_next_pred`` (B, nx)."""
     b, nx = x_next.shape
     e = torch.zeros(b, n_inputs, dtype=x_next.dtype, requires_grad=True)
     with torch.enable_grad():
@@ -55,12 +49,69 @@ def input_targets(
         for i in range(nx):
             (g,) = torch.autograd.grad(pred[:, i].sum(), e, retain_graph=i < nx - 1)
             rows.append(g)
-    jac = torch.stack(rows, dim=1).detach() / dx_std[:, None].to(x_next.dtype)  # (B, nx, k)
-    jac = jac * e_scale.to(x_next.dtype)  # in units of e_scale
-    resid = ((x_next - pred.detach()) / dx_std.to(x_next.dtype)).unsqueeze(-1)  # (B, nx, 1)
-    gram = jac.transpose(1, 2) @ jac + ridge * torch.eye(n_inputs, dtype=x_next.dtype)
+    dx_std = dx_std.to(x_next.dtype)
+    jac = torch.stack(rows, dim=1).detach() / dx_std[:, None] * e_scale.to(x_next.dtype)
+    return jac, ((x_next - pred.detach()) / dx_std).unsqueeze(-1)
+
+
+def solve_inputs(jac: torch.Tensor, resid: torch.Tensor, e_scale, ridge: float) -> torch.Tensor:
+    """Return e* (B, k) of the ridge problem in the module docstring."""
+    k = jac.shape[-1]
+    gram = jac.transpose(1, 2) @ jac + ridge * torch.eye(k, dtype=jac.dtype)
     solved = torch.linalg.solve(gram, jac.transpose(1, 2) @ resid).squeeze(-1)
-    return solved * e_scale.to(x_next.dtype)
+    return solved * e_scale.to(jac.dtype)
+
+
+def input_targets(step: Step, n_inputs, x_next, dx_std, e_scale, ridge: float = 1.0):
+    """Return e* (B, k) for ``step(e) -> x_next_pred`` (B, nx) at one ``ridge``."""
+    jac, resid = input_jacobian(step, n_inputs, x_next, dx_std, e_scale)
+    return solve_inputs(jac, resid, e_scale, ridge)
+
+
+def held_rows(n: int) -> torch.Tensor:
+    """Return the mask of every HOLDOUT-th row (N,)."""
+    held = torch.zeros(n, dtype=torch.bool)
+    held[::HOLDOUT] = True
+    return held
+
+
+def fit_inputs(
+    step: Step,
+    predict: Callable[[], torch.Tensor],
+    params: Sequence[nn.Parameter],
+    x_next: torch.Tensor,
+    dx_std: torch.Tensor,
+    e_scale: torch.Tensor,
+    ridges: Sequence[float] = RIDGES,
+) -> float:
+    """Fit the network ``predict() -> e`` (B, k) to e* at each ridge (from the same start)
+    and keep the one whose white-box prediction ``step(predict())`` is best on the held-out
+    rows; return that held-out state error [dx_std units, mean square]. The start itself
+    (for graybox's networks e = 0: the white box) competes too, so pretraining never makes
+    the held-out rows worse.
+    """
+    jac, resid = input_jacobian(step, e_scale.numel(), x_next, dx_std, e_scale)
+    held = held_rows(x_next.shape[0])
+
+    def held_error() -> float:
+        with torch.no_grad():
+            err = (x_next - step(predict())) / dx_std.to(x_next.dtype)
+        return float(err[held].pow(2).mean())
+
+    start = [p.detach().clone() for p in params]
+    best_score, best = held_error(), start
+    for ridge in ridges:
+        with torch.no_grad():
+            for p, v in zip(params, start, strict=True):
+                p.copy_(v)
+        regress(predict, solve_inputs(jac, resid, e_scale, ridge), e_scale, list(params))
+        score = held_error()
+        if score < best_score:
+            best_score, best = score, [p.detach().clone() for p in params]
+    with torch.no_grad():
+        for p, v in zip(params, best, strict=True):
+            p.copy_(v)
+    return best_score
 
 
 def regress(
@@ -70,27 +121,17 @@ def regress(
     params: list[nn.Parameter],
     steps: int = STEPS,
 ) -> float:
-    """Fit ``predict()`` (B, k) to ``target`` in units of ``scale`` by full-batch Adam, with
-    every HOLDOUT-th row held out: the parameters of the step with the lowest held-out error
-    (checked every CHECK steps) are kept, so noisy targets are not memorised. Return that
-    held-out mean squared error."""
+    """Fit ``predict()`` (B, k) to ``target`` in units of ``scale`` by full-batch Adam on all
+    but every HOLDOUT-th row (those judge the ridge in :func:`fit_inputs`); return the
+    held-out rows' mean squared error at the end. (Early stopping on the targets' held-out
+    error was measured and dropped: on the UR5 it stopped at 0.039 after pretraining against
+    0.031 without it.)"""
     opt = torch.optim.Adam(params, lr=LR)
     scale = scale.to(target.dtype)
-    held = torch.zeros(target.shape[0], dtype=torch.bool)
-    held[::HOLDOUT] = True
-    best, kept = float("inf"), [p.detach().clone() for p in params]
-    for step in range(steps + 1):
+    held = held_rows(target.shape[0])
+    for _ in range(steps):
         opt.zero_grad()
-        err = ((predict() - target) / scale).pow(2)
-        if step % CHECK == 0:
-            value = float(err[held].mean().detach())
-            if value < best:
-                best, kept = value, [p.detach().clone() for p in params]
-        if step == steps:
-            break
-        err[~held].mean().backward()
+        ((predict() - target) / scale)[~held].pow(2).mean().backward()
         opt.step()
     with torch.no_grad():
-        for p, v in zip(params, kept, strict=True):
-            p.copy_(v)
-    return best
+        return float(((predict() - target) / scale)[held].pow(2).mean())
