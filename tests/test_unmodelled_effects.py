@@ -252,7 +252,7 @@ def test_new_specs_build_and_match_pinocchio(name, rng):
 @pytest.mark.parametrize("name", sorted(VARIANTS))
 def test_variants_are_their_base_plus_unmodelled_effects(name):
     """An out-of-class variant equals its bundled base spec but for [effects.unmodelled] (on
-    every actuated joint), its env id and its [study] mbrl flag."""
+    every actuated joint), its env id, its [study] mbrl flag and NMOE's residual."""
     variant, base = spec_of(name), spec_of(VARIANTS[name])
     assert set(variant.effects.unmodelled.joints) == set(variant.actuated_joints)
     assert all(j.active for j in variant.effects.unmodelled.joints.values())
@@ -267,5 +267,14 @@ def test_variants_are_their_base_plus_unmodelled_effects(name):
         effects=dataclasses.replace(variant.effects, unmodelled=base.effects.unmodelled),
         env=base.env,
         study=dataclasses.replace(variant.study, mbrl=base.study.mbrl),
+        networks=dataclasses.replace(
+            variant.networks,
+            kinds={
+                **variant.networks.kinds,
+                "nmoe": {
+                    k: v for k, v in variant.networks.kinds["nmoe"].items() if k != "residual"
+                },
+            },
+        ),
     )
     assert same == base
