@@ -3,14 +3,15 @@ and MBB, median over seeds, on 4096-sample uniform test sets (and the on-policy 
 system has a task).
 
 Run: .venv/bin/python benchmarks/residual_targets.py [--systems hopper_actuators,...]
-     [--sizes 256,2048] [--seeds 0,1,2] [--residuals state,actuator] [--n-test 4096]
-     [--out results/residual_targets]
+     [--in-class hopper,...] [--sizes 256,2048] [--seeds 0,1,2]
+     [--residuals state,force,actuator] [--n-test 4096] [--out results/residual_targets]
 
-Every (system, residual, size, seed) is graybox's default ``identify`` on uniform samples;
-the kinds are ``nmoe`` (with that residual) beside ``mwb`` (its warm start, reused), and,
-once per (system, size, seed), ``bb`` and ``mbb``. Reports are written as JSON under
-``--out`` and reused, so the script resumes. It prints one line per target: holds or fails,
-with the numbers.
+Every (system, size, seed) is one graybox ``identify`` on uniform samples with the kinds
+``mwb``, ``nmoe_<residual>`` for each residual (NMOE with that residual, registered by this
+script as a kind of its own, so all of them warm-start from the one MWB of the run), ``bb``
+and ``mbb``. Reports are written as JSON under ``--out`` and reused, so the script resumes.
+It prints the medians and one line per target of the residual issue: holds or FAILS, with
+the numbers (``--systems``: truths outside the white box's class; ``--in-class``: inside).
 """
 
 from __future__ import annotations
