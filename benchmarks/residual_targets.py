@@ -24,8 +24,9 @@ from pathlib import Path
 from types import MappingProxyType
 
 import numpy as np
+from sysid_targets import onpolicy  # the same on-policy test sets, one per spec
 
-from graybox.data import collect, load_npz, save_npz
+from graybox.data import collect
 from graybox.fit import default_fit_config
 from graybox.kinds import check_kinds, get
 from graybox.kinds.options import kind_options
@@ -89,28 +90,6 @@ def run_one(system, residuals, n_train, n_test, seed, out: Path) -> dict:
 
 
 ONPOLICY = True
-ONPOLICY_EPISODES = 4
-
-
-def onpolicy(spec, out: Path):
-    """Return the system's on-policy test set (MPPI on the truth), collected once."""
-    from graybox.control.onpolicy import onpolicy_dataset
-
-    path = out / "test_sets" / f"{spec.name}-{spec.hash}-onpolicy.npz"
-    if path.is_file():
-        return load_npz(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    st = spec.study
-    data = onpolicy_dataset(
-        spec,
-        ONPOLICY_EPISODES,
-        seed=2_000_003,
-        episode_steps=st.episode_steps,
-        horizon=st.horizon,
-        samples=st.samples,
-    )
-    save_npz(path, data)
-    return data
 
 
 def _median(reports: list[dict], kind: str, metric: str = "test_rmse") -> float:

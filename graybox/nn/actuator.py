@@ -27,6 +27,7 @@ from graybox.nn.expert import Expert
 from graybox.nn.mlp import perceptron
 from graybox.nn.normalizer import Normalizer
 from graybox.nn.pretrain import fit_inputs
+from graybox.nn.wrapper import InnerMixture
 
 N_FEATURES = 5  # sin q_j, cos q_j, normalised q_j, v_j and u_j
 
@@ -82,7 +83,7 @@ class ActuatorNetwork(nn.Module):
         return out * self.normalizer.u_std.to(out.dtype)
 
 
-class ActuatorResidual(Expert):
+class ActuatorResidual(InnerMixture):
     """A model whose inputs pass through an actuator network first (final).
 
     ``forward(x, u) = inner(x, u + gain * net(x, u))``; its objective is the inner model's
@@ -94,22 +95,11 @@ class ActuatorResidual(Expert):
     """
 
     def __init__(self, inner: Expert, net: ActuatorNetwork):
-        super().__init__()
         if net.nu != inner.nu:
             raise ShapeError("ActuatorResidual: net nu", str(inner.nu), str(net.nu))
-        self.nx, self.nu = inner.nx, inner.nu
-        self.inner, self.net = inner, net
+        super().__init__(inner)
+        self.net = net
         self.register_buffer("gain", torch.ones((), dtype=torch.float64))
-
-    @property
-    def gate(self):
-        """The inner model's top gate h (the warm start copies MWB's into it)."""
-        return self.inner.gate
-
-    @property
-    def experts(self):
-        """The inner model's mode experts (the gate metrics read them)."""
-        return self.inner.experts
 
     def corrected(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return u + gain * du, shape (B, nu)."""

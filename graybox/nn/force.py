@@ -34,6 +34,7 @@ from graybox.nn.expert import Expert
 from graybox.nn.mlp import perceptron
 from graybox.nn.normalizer import Normalizer
 from graybox.nn.pretrain import fit_inputs
+from graybox.nn.wrapper import InnerMixture
 
 
 class GeneralizedForce(nn.Module):
@@ -125,7 +126,7 @@ class ForceWhiteBox(Expert):
         return self.white(x, self.force.extended(x, u))
 
 
-class ForceResidual(Expert):
+class ForceResidual(InnerMixture):
     """The mixture of the modes' :class:`ForceWhiteBox` experts, with F computed once per
     forward (final). Its objective and gates are the inner mixture's.
 
@@ -135,19 +136,8 @@ class ForceResidual(Expert):
     """
 
     def __init__(self, inner: Expert, force: GeneralizedForce):
-        super().__init__()
-        self.nx, self.nu = inner.nx, inner.nu
-        self.inner, self.force = inner, force
-
-    @property
-    def gate(self):
-        """The inner mixture's top gate h (the warm start copies MWB's into it)."""
-        return self.inner.gate
-
-    @property
-    def experts(self):
-        """The inner mixture's mode experts (the gate metrics read them)."""
-        return self.inner.experts
+        super().__init__(inner)
+        self.force = force
 
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return x_next, shape (B, nx)."""
