@@ -139,7 +139,7 @@ def test_choose_residual_keeps_the_better_on_validation(with_net, expected):
     model = _actuator()
 
     def score():
-        return with_net if model.residual_on() else 1.0
+        return torch.full((10,), with_net if model.residual_on() else 1.0)
 
     assert choose_residual(model, score) == expected
     assert model.residual_on() == (expected == "kept")
@@ -149,7 +149,7 @@ def test_models_without_a_residual_are_left_alone():
     """A model with nothing to switch gets None."""
     model = LinearPhysics(4, 2)
     assert residual_modules(model) == []
-    assert choose_residual(model, lambda: 0.0) is None
+    assert choose_residual(model, lambda: torch.zeros(3)) is None
 
 
 def _trajectories(n_traj: int, length: int, nx: int = 3) -> tuple[torch.Tensor, torch.Tensor]:
@@ -264,7 +264,7 @@ def test_the_fallback_can_revert_to_the_warm_start():
 
     def score():
         moved = float((model.inner.a.detach() - start["inner.a"]).abs().max()) > 0
-        return 2.0 if moved else 1.0  # the warm start's physics is the better one
+        return torch.full((10,), 2.0 if moved else 1.0)  # the warm start's physics is better
 
     assert choose_residual(model, score, start) == "reverted"
     assert torch.equal(model.inner.a, start["inner.a"]) and not model.residual_on()
@@ -321,3 +321,21 @@ def test_pretraining_never_worsens_the_held_out_rows():
     with torch.no_grad():  # the network kept is the one scored
         assert score == pytest.approx(float((x_next - x - net(x) @ b.T)[held].pow(2).mean()))
     assert score <= float((x_next - x)[held].pow(2).mean())
+
+
+def test_a_gain_within_the_noise_does_not_keep_the_residual():
+    """A residual whose validation gain is below two standard errors is switched off, one
+    well above them is kept."""
+    from graybox.fit.fallback import better
+
+    g = torch.Generator().manual_seed(3)
+    base = torch.rand(50, generator=g, dtype=torch.float64)
+    noise = 0.2 * torch.randn(50, generator=g, dtype=torch.float64)
+    assert not better(base - 0.01 + noise, base)  # 1 % better on average, noisy
+    assert better(0.5 * base, base)  # halved everywhere
+    model = _actuator()
+
+    def errors():
+        return base - 0.01 + noise if model.residual_on() else base
+
+    assert choose_residual(model, errors) == "off" and not model.residual_on()

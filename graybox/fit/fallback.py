@@ -5,8 +5,9 @@ trajectories, whose neighbouring samples are nearly copies. After the fit (the e
 chosen on the validation split), the model is scored on that same split: as fitted; with
 every residual switched off (its white boxes alone, with the theta and gates the fit
 reached); and, when the fit's starting state is known, that state with the residual off (for
-NMOE: its MWB warm start itself). The residual stays only if it lowers the validation RMSE
-below both; otherwise the better of the other two is kept, and the fit's record says which
+NMOE: its MWB warm start itself). The residual stays only if it lowers the validation errors
+below both, by more than two standard errors of the paired per-sample differences;
+otherwise the better of the other two is kept, and the fit's record says which
 (``FitResult.residual``).
 
 A module takes part by having ``set_residual(on)`` and ``residual_on()`` (the cooperative
@@ -15,8 +16,10 @@ mixture's g, the actuator network's gain); models without any are left as they a
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
+import torch
 from torch import nn
 
 
@@ -31,15 +34,30 @@ def set_residual(model: nn.Module, on: bool) -> None:
         m.set_residual(on)
 
 
-def choose_residual(
-    model: nn.Module, score: Callable[[], float], start: dict | None = None
-) -> str | None:
-    """Keep the residual only if ``score()`` (the validation RMSE) is lowest with it.
+Z = 2.0  # the residual stays when its validation gain is this many standard errors
 
-    The candidates: the model as fitted ("kept"); the same with every residual off ("off");
-    and, given ``start`` (the state_dict the fit began from, i.e. the warm start), that
-    state with every residual off ("reverted": for an NMOE, exactly its MWB warm start). The
-    residual is kept only when it scores strictly lower than both others.
+
+def better(kept: torch.Tensor, other: torch.Tensor, z: float = Z) -> bool:
+    """Return whether per-sample errors ``kept`` beat ``other`` (same samples) by more than
+    ``z`` standard errors of their paired differences (plainly lower with one sample)."""
+    d = (other - kept).double()
+    if d.numel() < 2:
+        return bool(d.sum() > 0)
+    return bool(d.mean() > z * d.std() / math.sqrt(d.numel()))
+
+
+def choose_residual(
+    model: nn.Module, errors: Callable[[], torch.Tensor], start: dict | None = None
+) -> str | None:
+    """Keep the residual only if it lowers the validation errors significantly.
+
+    ``errors()`` gives the model's per-sample validation errors (N,). The candidates: the
+    model as fitted ("kept"); the same with every residual off ("off"); and, given ``start``
+    (the state_dict the fit began from, i.e. the warm start), that state with every residual
+    off ("reverted": for an NMOE, exactly its MWB warm start). The residual is kept only when
+    its errors are lower than both others' by more than :data:`Z` standard errors of the
+    paired differences: a small validation split (51 rows at 256 samples) otherwise lets a
+    network through that the test set finds worse (measured on the in-class HalfCheetah).
 
     Returns:
         None for a model without residuals; otherwise the candidate chosen, with the model
@@ -49,18 +67,19 @@ def choose_residual(
         return None
     fitted = {k: v.detach().clone() for k, v in model.state_dict().items()}
     set_residual(model, True)
-    scores = {"kept": score()}
+    found = {"kept": errors()}
     set_residual(model, False)
-    scores["off"] = score()
+    found["off"] = errors()
     if start is not None:
         model.load_state_dict(start)
         set_residual(model, False)
-        scores["reverted"] = score()
-    others = [v for k, v in scores.items() if k != "kept"]
-    if scores["kept"] < min(others):
+        found["reverted"] = errors()
+    if all(better(found["kept"], v) for k, v in found.items() if k != "kept"):
         choice = "kept"
+    elif "reverted" in found and float(found["reverted"].mean()) < float(found["off"].mean()):
+        choice = "reverted"
     else:
-        choice = "reverted" if scores.get("reverted", float("inf")) < scores["off"] else "off"
+        choice = "off"
     if choice != "reverted":
         model.load_state_dict(fitted)
     set_residual(model, choice == "kept")

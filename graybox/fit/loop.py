@@ -111,7 +111,7 @@ def fit(
     model.load_state_dict(state.best_weights)
     residual = None
     if config.white_box_fallback and config.val_fraction > 0 and reason != StopReason.INTERRUPTED:
-        residual = choose_residual(model, lambda: trainer.monitor()[1], state.start_weights)
+        residual = choose_residual(model, trainer.monitor_errors, state.start_weights)
     if checkpoint_dir is not None:
         save_atomic(copy.copy(model.state_dict()), Path(checkpoint_dir) / BEST)
     message = _message(reason, state)

@@ -28,7 +28,7 @@ from graybox.fit.evaluate import model_device, model_dtype, predict
 from graybox.fit.rollout import rollout_loss, window_starts
 from graybox.fit.split import validation_split
 from graybox.nn.expert import Expert
-from graybox.nn.manifold import state_rmse
+from graybox.nn.manifold import state_errors, state_rmse
 
 CHECKPOINT_FORMAT = 1
 
@@ -140,6 +140,13 @@ class Trainer:
         x, u, x_next, _ = self._batch(idx)
         rmse = state_rmse(predict(model, x, u), x_next, model.unit_blocks)
         return value / len(idx), rmse
+
+    @torch.no_grad()
+    def monitor_errors(self) -> torch.Tensor:
+        """Return each monitored sample's squared next-state error (N_val,), in eval mode
+        (:func:`graybox.nn.manifold.state_errors`)."""
+        x, u, x_next, _ = self._batch(self.monitor_idx)
+        return state_errors(predict(self.model, x, u), x_next, self.model.unit_blocks).cpu()
 
     def start(self) -> TrainState:
         """Return the state before any epoch (the initial monitored loss and weights)."""

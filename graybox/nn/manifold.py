@@ -64,8 +64,16 @@ def state_rmse(
     """
     if pred.numel() == 0:
         return float("nan")
+    return float(state_errors(pred, target, blocks).mean().sqrt())
+
+
+def state_errors(
+    pred: torch.Tensor, target: torch.Tensor, blocks: Sequence[tuple[int, int]] = ()
+) -> torch.Tensor:
+    """Return each sample's mean squared next-state error over its dims, shape (N,), the
+    quaternions sign-aligned (:func:`state_rmse` is the root of their mean)."""
     err = align_signs(pred, target.to(pred.dtype), blocks) - target.to(pred.dtype)
-    return float(err.pow(2).mean().sqrt())
+    return err.pow(2).mean(-1)
 
 
 def set_unit_blocks(model: torch.nn.Module, blocks: Sequence[tuple[int, int]]) -> None:
