@@ -339,3 +339,21 @@ def test_a_gain_within_the_noise_does_not_keep_the_residual():
         return base - 0.01 + noise if model.residual_on() else base
 
     assert choose_residual(model, errors) == "off" and not model.residual_on()
+
+
+def test_the_warm_start_stays_unless_the_fitted_white_box_is_clearly_better():
+    """Without a significant gain the fall-back prefers the warm start over the fitted
+    theta alone ("reverted" over "off")."""
+    model = _actuator()
+    start = {k: v.clone() for k, v in model.state_dict().items()}
+    g = torch.Generator().manual_seed(4)
+    base = torch.rand(50, generator=g, dtype=torch.float64)
+    noise = 0.2 * torch.randn(50, generator=g, dtype=torch.float64)
+    with torch.no_grad():
+        model.inner.a.add_(0.1)
+
+    def errors():
+        moved = float((model.inner.a.detach() - start["inner.a"]).abs().max()) > 0
+        return base - 0.01 + noise if moved else base  # the fit's theta: 1 % better, noisy
+
+    assert choose_residual(model, errors, start) == "reverted"

@@ -7,8 +7,8 @@ every residual switched off (its white boxes alone, with the theta and gates the
 reached); and, when the fit's starting state is known, that state with the residual off (for
 NMOE: its MWB warm start itself). The residual stays only if it lowers the validation errors
 below both, by more than two standard errors of the paired per-sample differences;
-otherwise the better of the other two is kept, and the fit's record says which
-(``FitResult.residual``).
+otherwise the warm start is kept, unless the fitted white box alone beats it by the same
+margin; the fit's record says which (``FitResult.residual``).
 
 A module takes part by having ``set_residual(on)`` and ``residual_on()`` (the cooperative
 mixture's g, the actuator network's gain); models without any are left as they are.
@@ -58,6 +58,9 @@ def choose_residual(
     its errors are lower than both others' by more than :data:`Z` standard errors of the
     paired differences: a small validation split (51 rows at 256 samples) otherwise lets a
     network through that the test set finds worse (measured on the in-class HalfCheetah).
+    Otherwise the warm start ("reverted") stays unless the fitted theta alone ("off") beats
+    it by the same margin (measured: the HalfCheetah's "off", chosen by the mean, was 4 %
+    worse than MWB on the test set).
 
     Returns:
         None for a model without residuals; otherwise the candidate chosen, with the model
@@ -76,8 +79,8 @@ def choose_residual(
         found["reverted"] = errors()
     if all(better(found["kept"], v) for k, v in found.items() if k != "kept"):
         choice = "kept"
-    elif "reverted" in found and float(found["reverted"].mean()) < float(found["off"].mean()):
-        choice = "reverted"
+    elif "reverted" in found and not better(found["off"], found["reverted"]):
+        choice = "reverted"  # the warm start unless the fitted theta is significantly better
     else:
         choice = "off"
     if choice != "reverted":
