@@ -16,6 +16,15 @@ SMALL = {
 }  # paper_figures
 
 
+def machine_roots() -> tuple[str, ...]:
+    """Return the folders of the machine running the tests that no output may name: the
+    checkout, the home folder and the temporary folder."""
+    import tempfile
+
+    roots = (REPO, Path.home(), Path(tempfile.gettempdir()))
+    return tuple(str(r).rstrip("/") + "/" for r in roots)
+
+
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=[p.stem for p in NOTEBOOKS])
 def test_notebook_runs(path, tmp_path, monkeypatch):
     """The notebook executes without error in a python3 kernel, from its own folder."""
@@ -59,5 +68,5 @@ def test_notebooks_are_committed_executed():
         text = "".join(
             str(o.get("text", "")) + str(o.get("data", {}).get("text/plain", "")) for o in outputs
         )
-        for root in ("/tmp/", "/root/", "/home/", "/work/"):
+        for root in machine_roots():
             assert root not in text, (path.name, root)
