@@ -272,7 +272,7 @@ def test_the_fallback_can_revert_to_the_warm_start():
 
 def test_input_targets_recover_a_known_input():
     """For a linear white box x_next = x + B e, e* recovers the e that made the data."""
-    from graybox.nn.pretrain import input_targets
+    from graybox.nn.pretrain import input_jacobian, solve_inputs
 
     g = torch.Generator().manual_seed(0)
     b = torch.randn(4, 2, generator=g, dtype=torch.float64)
@@ -280,7 +280,8 @@ def test_input_targets_recover_a_known_input():
     x = torch.randn(50, 4, generator=g, dtype=torch.float64)
     x_next = x + e_true @ b.T
     ones = torch.ones(4, dtype=torch.float64)
-    e = input_targets(lambda e: x + e @ b.T, 2, x_next, ones, torch.ones(2), ridge=1e-9)
+    jac, resid = input_jacobian(lambda e: x + e @ b.T, 2, x_next, ones, torch.ones(2))
+    e = solve_inputs(jac, resid, torch.ones(2), ridge=1e-9)
     assert torch.allclose(e, e_true, atol=1e-6)
 
 

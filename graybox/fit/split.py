@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import torch
 
+from graybox.errors import DataError
+
 WINDOW = 32  # transitions per held-out window of a trajectory
 TRAJECTORY_SHARE = 0.5  # data count as trajectories when this share of rows is linked
 
@@ -69,10 +71,17 @@ def validation_split(
     return rows[~held], rows[held]
 
 
-def fit_split(x: torch.Tensor, x_next: torch.Tensor, val_fraction: float, seed: int):
-    """Return (train rows, validation rows) exactly as a fit with this ``val_fraction`` and
-    ``seed`` splits (:class:`graybox.fit.trainer.Trainer`), for work done before the fit."""
+def fit_split(
+    x: torch.Tensor, x_next: torch.Tensor, val_fraction: float, generator: torch.Generator
+) -> tuple[torch.Tensor, torch.Tensor]:
+    """Return a fit's (train rows, monitored rows): ``val_fraction`` of the rows held out by
+    :func:`validation_split` with ``generator`` (the fit's own, seeded with its
+    ``FitConfig.seed``), the training rows themselves when ``val_fraction`` is 0. Work done
+    before a fit (a warm start's pretraining) passes a generator seeded alike to get the
+    same split."""
     n = x.shape[0]
     n_val = int(round(val_fraction * n)) if val_fraction > 0 else 0
-    train, val = validation_split(x, x_next, n_val, torch.Generator().manual_seed(seed))
+    if n - n_val < 1 or (val_fraction > 0 and n_val < 1):
+        raise DataError(f"{n} samples cannot be split with val_fraction={val_fraction}")
+    train, val = validation_split(x, x_next, n_val, generator)
     return (train, val) if n_val else (train, train)

@@ -21,12 +21,11 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from graybox.errors import DataError
 from graybox.fit.checkpoint import load, save_atomic
 from graybox.fit.config import EpochRecord, FitConfig
 from graybox.fit.evaluate import model_device, model_dtype, predict
 from graybox.fit.rollout import rollout_loss, window_starts
-from graybox.fit.split import validation_split
+from graybox.fit.split import fit_split
 from graybox.nn.expert import Expert
 from graybox.nn.manifold import state_errors, state_rmse
 
@@ -100,12 +99,8 @@ class Trainer:
         self.mode = tensors[3].to(device).long() if len(tensors) == 4 else None
         n = self.x.shape[0]
         self.generator = torch.Generator().manual_seed(config.seed)
-        n_val = int(round(config.val_fraction * n)) if config.val_fraction > 0 else 0
-        if n - n_val < 1 or (config.val_fraction > 0 and n_val < 1):
-            raise DataError(f"{n} samples cannot be split with val_fraction={config.val_fraction}")
-        train_idx, val_idx = validation_split(self.x, self.x_next, n_val, self.generator)
-        self.train_idx = train_idx.to(device)
-        self.monitor_idx = val_idx.to(device) if n_val else self.train_idx
+        train_idx, val_idx = fit_split(self.x, self.x_next, config.val_fraction, self.generator)
+        self.train_idx, self.monitor_idx = train_idx.to(device), val_idx.to(device)
         self.optimizer = _optimizer(model, config)
         plateau = config.lr_schedule
         self.scheduler = (

@@ -124,7 +124,8 @@ def _pretrain(model: Expert, ws: WarmStart) -> None:
     if pretrain is None:
         return
     x, u, x_next = ws.train[:3]
-    rows, _ = fit_split(x, x_next, ws.config.val_fraction, ws.config.seed)
+    seeded = torch.Generator().manual_seed(ws.config.seed)  # as the fit's (same split)
+    rows, _ = fit_split(x, x_next, ws.config.val_fraction, seeded)
     dtype = next(p.dtype for p in model.parameters())
     x, u, x_next = (t[rows].to(dtype) for t in (x, u, x_next))
     pretrain(x, u, x_next, target_scale(model))

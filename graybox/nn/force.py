@@ -111,7 +111,7 @@ class ForceWhiteBox(Expert):
 
     def __init__(self, white: Expert, force: GeneralizedForce):
         super().__init__()
-        if white.nu <= force.nv - 1 or white.nu - force.nv != force.normalizer.nu:
+        if white.nu - force.nv != force.normalizer.nu:
             raise ShapeError(
                 "ForceWhiteBox: white box inputs",
                 f"nu + nv = {force.normalizer.nu + force.nv}",

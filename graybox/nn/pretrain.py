@@ -62,12 +62,6 @@ def solve_inputs(jac: torch.Tensor, resid: torch.Tensor, e_scale, ridge: float) 
     return solved * e_scale.to(jac.dtype)
 
 
-def input_targets(step: Step, n_inputs, x_next, dx_std, e_scale, ridge: float = 1.0):
-    """Return e* (B, k) for ``step(e) -> x_next_pred`` (B, nx) at one ``ridge``."""
-    jac, resid = input_jacobian(step, n_inputs, x_next, dx_std, e_scale)
-    return solve_inputs(jac, resid, e_scale, ridge)
-
-
 def held_rows(n: int) -> torch.Tensor:
     """Return the mask of every HOLDOUT-th row (N,)."""
     held = torch.zeros(n, dtype=torch.bool)

@@ -22,14 +22,12 @@ from typing import Any
 from graybox.spec import toml_table as T
 from graybox.spec.toml_table import Table
 from graybox.spec.whitebox_schema import (
-    CONTACT_MODELS,
-    INTEGRATORS,
     PRIOR_START,
     VARIANT_DEFAULTS,
     TermSpec,
     WhiteBoxSpec,
 )
-from graybox.vocabulary import DRIVE_TERMS, ContactModel, WhiteBoxVariant, choices
+from graybox.vocabulary import DRIVE_TERMS, ContactModel, Integrator, WhiteBoxVariant
 
 
 def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:
@@ -37,11 +35,9 @@ def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:
     otherwise ``variant``'s defaults (graybox's if unsaid) with the table's settings."""
     if not t.data:
         return WhiteBoxSpec.paper()
-    variant = WhiteBoxVariant(
-        _choice(t, "variant", choices(WhiteBoxVariant), WhiteBoxVariant.GRAYBOX)
-    )
+    variant = WhiteBoxVariant(t.choice("variant", WhiteBoxVariant, WhiteBoxVariant.GRAYBOX))
     d = VARIANT_DEFAULTS[variant]
-    contact_model = _choice(t, "contact_model", CONTACT_MODELS, d["contact_model"])
+    contact_model = t.choice("contact_model", ContactModel, d["contact_model"])
     gate_default = d["gate_features"]
     if gate_default is None:
         gate_default = contact_model == ContactModel.COMPLIANT
@@ -49,7 +45,7 @@ def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:
     spec = WhiteBoxSpec.of(
         variant,
         contact_model=contact_model,
-        integrator=_choice(t, "integrator", INTEGRATORS, d["integrator"]),
+        integrator=t.choice("integrator", Integrator, d["integrator"]),
         substeps=t.get("substeps", T.int_, "an integer >= 1", d["substeps"]),
         drives=_drives(t.table("drives"), joints),
         joint_limits=t.get("joint_limits", T.bool_, "a boolean", d["joint_limits"]),
@@ -59,13 +55,6 @@ def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:
     )
     t.done()
     return spec
-
-
-def _choice(t: Table, name: str, legal: tuple[str, ...], default: str) -> str:
-    value = t.get(name, T.str_, f"one of {', '.join(legal)}", default)
-    if value not in legal:
-        t.fail(name, f"expected one of {', '.join(legal)}, got {value!r}")
-    return value
 
 
 def _drives(t: Table, joints: tuple[str, ...]) -> Mapping[str, TermSpec]:

@@ -7,10 +7,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-from graybox.vocabulary import ContactModel, Integrator, WhiteBoxVariant, choices
-
-CONTACT_MODELS = choices(ContactModel)
-INTEGRATORS = choices(Integrator)
+from graybox.vocabulary import ContactModel, Integrator, WhiteBoxVariant
 
 
 @dataclass(frozen=True)
