@@ -12,9 +12,9 @@ reused and peak memory is that process's and its compiler's):
 - ``paper``: the same white box as built now: only the merged op (per-mode ops are lazy and
   a multi-mode model never calls them);
 - ``compliant-unrolled``: graybox's compliant white box (one op for every mode), its 5
-  substeps unrolled into one SX expression (the pre-loop code: LOOP_THRESHOLD raised);
+  substeps unrolled into one SX expression (the pre-loop code: unroll_limit=inf);
 - ``compliant``: the same with the substeps as a loop calling one substep function (the
-  default above LOOP_THRESHOLD operations).
+  default above Physics.unroll_limit operations).
 
 Prints one row per configuration: operations, seconds (symbolic, C generation and compile),
 peak RSS of the build process and of the C compiler, and the cold-build ratio against
@@ -36,7 +36,6 @@ from graybox.cache import cache_root
 FEET = ("FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT")
 CHILD = r"""
 import json, resource, sys, time
-import graybox.symbolic.dynamics as dyn
 from graybox.kinds.white_box import mode_steps, spec_parameters, spec_robot
 from graybox.nn.step_bank import combined_step
 from graybox.robot import Robot
@@ -44,15 +43,14 @@ from graybox.spec.from_urdf import spec_from_urdf
 from graybox.spec.variants import with_whitebox
 from graybox.torchop import to_torch
 robot_name, config = sys.argv[1], sys.argv[2]
-if config == "compliant-unrolled":
-    dyn.LOOP_THRESHOLD = float("inf")
+unroll_limit = float("inf") if config == "compliant-unrolled" else None
 actuated = Robot.from_urdf(robot_name).joint_names[1:]
 t0 = time.perf_counter()
 spec = spec_from_urdf(robot_name, FEET, actuated, 0.01)
 if config.startswith("paper"):
     spec = with_whitebox(spec, "paper")
 robot = spec_robot(spec)
-steps = mode_steps(spec, robot, spec_parameters(spec, robot))
+steps = mode_steps(spec, robot, spec_parameters(spec, robot), unroll_limit=unroll_limit)
 merged = combined_step(steps) if len(steps) > 1 else steps[0]
 t_sym = time.perf_counter() - t0
 if config == "paper-eager":  # the previous build: every mode's op, then the merged one

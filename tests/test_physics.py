@@ -213,19 +213,17 @@ def test_a_limit_override_on_a_missing_joint_names_it(tmp_path):
         assemble(load_spec(path)).white  # noqa: B018 (building it raises)
 
 
-def test_a_looped_step_equals_the_unrolled_one_on_both_backends(monkeypatch):
-    """Above LOOP_THRESHOLD operations the substeps become an MX loop over one substep
-    function (small C for many contact frames); it must be the same step, with the same
-    gradients, on the c and torch backends."""
-    import graybox.symbolic.dynamics as dyn
+def test_a_looped_step_equals_the_unrolled_one_on_both_backends():
+    """Above its unroll limit the substeps become an MX loop over one substep function
+    (small C for many contact frames); it must be the same step, with the same gradients,
+    on the c and torch backends."""
     from graybox.kinds.white_box import mode_steps, spec_parameters, spec_robot
 
     spec = spec_of("hopper")
     robot = spec_robot(spec)
     params = spec_parameters(spec, robot)
     (unrolled,) = mode_steps(spec, robot, params)
-    monkeypatch.setattr(dyn, "LOOP_THRESHOLD", 0)
-    (looped,) = mode_steps(spec, robot, params)
+    (looped,) = mode_steps(spec, robot, params, unroll_limit=0)
     assert unrolled.is_a("SXFunction") and not looped.is_a("SXFunction")
     rng = np.random.default_rng(0)
     x = rng.normal(0, 0.3, (16, 12))

@@ -97,6 +97,34 @@ def test_bad_kind_options_name_the_key(tmp_path, old, new, key, fragment):
     assert err.value.key == key and fragment in str(err.value)
 
 
+@pytest.mark.parametrize("prior", [0.7, 0.0, 1.0])
+def test_nmoe_white_box_prior_is_a_checked_option(tmp_path, prior):
+    """``[networks.nmoe] white_box_prior`` sets where every cooperative gate starts (0: the
+    plain initialisation); 1 or more is refused with the dotted key."""
+    import torch
+
+    from graybox.data import collect
+    from graybox.data import ops as D
+    from graybox.nn import Normalizer
+
+    old = "nmoe = { hidden = [32] }"
+    spec = load_spec(spec_text("hopper", tmp_path, old, f"nmoe = {{ white_box_prior = {prior} }}"))
+    x, u, x_next = D.tensors(collect(spec, 64, seed=0))[:3]
+    built = assemble(spec)
+    if prior >= 1.0:
+        with pytest.raises(SpecError) as err:
+            built.build("nmoe", Normalizer.fit(x, u, x_next))
+        assert err.value.key == "networks.nmoe.white_box_prior"
+        return
+    model = built.build("nmoe", Normalizer.fit(x, u, x_next))
+    with torch.no_grad():
+        share = model.experts[0].gate(x.to(torch.float64), u.to(torch.float64))[:, 1]
+    if prior:
+        assert torch.allclose(share, torch.full_like(share, prior), atol=0.05)
+    else:  # the default initialisation: no bias towards either expert
+        assert 0.2 < float(share.mean()) < 0.8 and abs(float(share.mean()) - 0.7) > 0.05
+
+
 def test_mode_index_maps_contact_sets():
     """mode_index finds the mode with exactly the given contact set, else -1."""
     spec = load_spec(REPO / "models" / "hopper.toml")

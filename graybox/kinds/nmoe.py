@@ -8,6 +8,7 @@ import dataclasses
 import pinocchio as pin
 import torch
 
+from graybox.errors import SpecError
 from graybox.fit import FitConfig
 from graybox.fit.split import fit_split
 from graybox.kinds.context import BuildContext, WarmStart, contact_top_gate
@@ -16,11 +17,6 @@ from graybox.nn import builders
 from graybox.nn.expert import Expert
 from graybox.nn.losses import target_scale
 from graybox.vocabulary import Residual, choices
-
-# NMOE's cooperative gates start trusting the white box (g_wb ~ 0.9): early in training the
-# experts then differ by their physics, which is what lets h find the contact modes before
-# the MLPs can absorb the difference. None gives the plain initialisation.
-WHITE_BOX_PRIOR: float | None = 0.9
 
 
 def build(ctx: BuildContext) -> Expert:
@@ -53,10 +49,23 @@ def build(ctx: BuildContext) -> Expert:
         ctx.options["hidden"],
         ctx.gate_hidden,
         seed=ctx.seed,
-        white_box_prior=WHITE_BOX_PRIOR,
+        white_box_prior=white_box_prior(ctx),
         features=features,
         top_gate=top_gate,
     ).double()
+
+
+def white_box_prior(ctx: BuildContext) -> float | None:
+    """Return the option ``white_box_prior``: NMOE's cooperative gates start trusting the
+    white box (g_wb ~ 0.9 by default). Early in training the experts then differ by their
+    physics, which is what lets h find the contact modes before the MLPs can absorb the
+    difference. 0 gives the plain initialisation (None to the builder)."""
+    p = ctx.options["white_box_prior"]
+    if not 0.0 <= p < 1.0:
+        raise SpecError(
+            ctx.spec.path, "networks.nmoe.white_box_prior", f"expected 0 <= p < 1, got {p!r}"
+        )
+    return p or None
 
 
 def _force_nmoe(ctx: BuildContext, experts, features, top_gate) -> Expert:
@@ -158,6 +167,7 @@ KIND = register(
         build=build,
         options={
             "hidden": (32,),
+            "white_box_prior": 0.9,
             "residual": Residual.STATE.value,
             "actuator_hidden": (32, 32),
             "force_hidden": (64, 64),

@@ -10,6 +10,7 @@ Both add the spec's drives, joint limits, substeps and integrator (``graybox.kin
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -78,12 +79,20 @@ def _wall(spec: SystemSpec, params: ParameterSet) -> CompliantContact:
 
 
 def mode_steps(
-    spec: SystemSpec, robot: Robot, params: ParameterSet, generalized_force: bool = False
+    spec: SystemSpec,
+    robot: Robot,
+    params: ParameterSet,
+    generalized_force: bool = False,
+    *,
+    unroll_limit: float | None = None,
 ) -> tuple[cs.Function, ...]:
     """Return the casadi steps ``(x, u, theta) -> x_next``: one per spec mode, in spec order,
     or one for every mode with compliant ground contact (``generalized_force``: u is
-    [efforts; F], see ``Robot.step``)."""
+    [efforts; F], see ``Robot.step``). ``unroll_limit`` overrides
+    ``Physics.unroll_limit`` (a build choice: the same step, unrolled or looped)."""
     physics = spec_physics(spec, robot, params.names)
+    if unroll_limit is not None:
+        physics = dataclasses.replace(physics, unroll_limit=unroll_limit)
     suffix = "_force" if generalized_force else ""
     if uses_ground(spec):
         return (

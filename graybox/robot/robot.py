@@ -261,6 +261,7 @@ class Robot:
             physics.substeps,
             physics.integrator,
             n_forces,
+            unroll_limit=physics.unroll_limit,
         )
 
     def geometry(

@@ -103,6 +103,7 @@ def step_function(
     substeps: int = 1,
     integrator: str = "euler",
     contact_frames: int = 0,
+    unroll_limit: float = 40_000,
 ) -> cs.Function:
     """Return ``name(x, u, theta) -> x_next``: ``substeps`` steps of h = dt / substeps.
 
@@ -112,6 +113,8 @@ def step_function(
     With ``contact_frames`` > 0, ``ddq_of`` takes a fifth argument, a list receiving (frame,
     normal force) pairs, and the output is [x_next; the largest normal force of each ground
     frame over the substeps [N]] (the white box's own contact estimate, for the gates).
+    Above ``unroll_limit`` SX operations the substeps are an MX loop over one substep
+    (``graybox.symbolic.physics.Physics.unroll_limit``).
     """
     nq, nv = model.nq, model.nv
     x = cs.SX.sym("x", nq + nv)
@@ -132,20 +135,13 @@ def step_function(
     tau = cs.DM(actuated_st) @ u if actuated_st.shape[1] else cs.SX.zeros(nv)
     if substeps > 1:
         sub = _substep_function(name, nq, nv, contact_frames, u, theta, tau, substep)
-        if sub.n_instructions() * substeps > LOOP_THRESHOLD:
+        if sub.n_instructions() * substeps > unroll_limit:
             return _looped(name, sub, nq, nv, u, theta, substeps, contact_frames)
     q, v, forces = x[:nq], x[nq:], [0] * contact_frames
     for _ in range(substeps):
         q, v, forces = substep(q, v, tau, forces)
     out = cs.vertcat(q, v, *forces)
     return cs.Function(name, [x, u, theta], [cs.densify(out)], ["x", "u", "theta"], ["x_next"])
-
-
-# Above this many SX operations (one substep's times the substeps) the substeps are not
-# unrolled: the step becomes an MX loop calling one SX substep function, so the generated C
-# and its VJP hold one substep instead of all of them (solo12 with 4 feet and 5 substeps:
-# 109k operations unrolled). Below it the unrolled SX is kept (the Hopper's: 8.9k).
-LOOP_THRESHOLD = 40_000
 
 
 def _substep_function(name, nq, nv, n_forces, u, theta, tau, substep) -> cs.Function:

@@ -115,6 +115,11 @@ class Physics:
         limits: joint ranges enforced by compliant limits; limit_stiffness, limit_damping:
             their k [1/s^2] and b [1/s].
         ground: compliant ground contact (None: contacts are the modes' rigid constraints).
+        unroll_limit: above this many SX operations (one substep's times the substeps) the
+            substeps are not unrolled: the step becomes an MX loop calling one SX substep
+            function, so the generated C and its VJP hold one substep instead of all of them
+            (solo12 with 4 feet and 5 substeps: 109k operations unrolled). Below it the
+            unrolled SX is kept (the Hopper's: 8.9k). A build choice: both are the same step.
     """
 
     substeps: int = 1
@@ -124,6 +129,7 @@ class Physics:
     limit_stiffness: Value = 2500.0
     limit_damping: Value = 100.0
     ground: GroundContact | None = None
+    unroll_limit: float = 40_000
 
     @property
     def is_paper(self) -> bool:
