@@ -161,8 +161,9 @@ def initial_data(spec: SystemSpec, config: OnlineConfig) -> Dataset:
 
 
 def check_run(spec: SystemSpec, kind: str, config: OnlineConfig) -> None:
-    """Raise UsageError/GrayboxError for an unknown kind, counts below 1, or a spec that has
-    no reward to control for."""
+    """Raise UsageError for an unknown kind or one that cannot model ``spec``, GrayboxError
+    for a spec that has no reward to control for (``OnlineConfig`` refuses its own counts
+    when it is made)."""
     if kind not in model_choices():
         raise UsageError(f"unknown model {kind!r}; choose one of {', '.join(model_choices())}")
     reason = K.get(kind).applies(spec) if kind != TRUTH else None

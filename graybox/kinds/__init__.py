@@ -1,7 +1,8 @@
 """Model kinds: the registry, the white box of a spec, and the assembly of models on it.
 
 ``graybox.kinds.names()`` lists the kinds; ``assemble(spec, backend, seed).build(kind,
-normalizer)`` builds one. The paper's four kinds register here, one module each.
+normalizer)`` builds one. Every kind registers here, one module each: the paper's four (NMOE,
+BB, MBB, MWB) and LS, the classical least-squares baseline.
 """
 
 # Each module registers its kind; the import order is the kinds' order in reports and CLIs.

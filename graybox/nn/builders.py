@@ -1,4 +1,5 @@
-"""The paper's four model structures: NMOE and the BB, MBB and MWB baselines.
+"""The model structures: the paper's NMOE and its BB, MBB and MWB baselines, and NMOE with
+the force or actuator residual (graybox.nn.force, graybox.nn.actuator).
 
 Every builder copies the given Normalizer once and shares the copy between all experts and
 gates of the model it returns. Experts passed in (white-boxes) are used as they are, not

@@ -25,7 +25,6 @@ from graybox.fit.rollout_metrics import model_rollout_rmse
 from graybox.fit.split import TRAJECTORY_SHARE, linked_share
 from graybox.kinds.options import kind_options
 from graybox.kinds.physics import true_values as simulator_truth
-from graybox.kinds.white_box import RAIL_ANGLE
 from graybox.nn import Expert, Normalizer
 from graybox.spec.schema import SystemSpec
 from graybox.sysid.report import ModelReport, ParameterRow, SysidReport
@@ -242,9 +241,17 @@ def parameter_table(white_box, estimate) -> dict[str, ParameterRow]:
             }
         elif true is not None:
             errors = {"error_initial": abs(init - true), "error_identified": abs(ident - true)}
-        unit = "rad (rail incline = nominal incline + this)" if name == RAIL_ANGLE else None
+        unit = GRAVITY_TILT.get(name)
         table[name] = ParameterRow(float(params.nominal[i]), init, ident, true, unit=unit, **errors)
     return table
+
+
+# A tilt of gravity is an angle added to the nominal one (graybox.robot.parameters): the
+# Cart's rail incline, a base's mounting error; its truth may be 0 (errors are absolute).
+GRAVITY_TILT = {
+    "gravity:roll": "rad (gravity tilt about world x, added to the nominal)",
+    "gravity:pitch": "rad (gravity tilt about world y, added to the nominal)",
+}
 
 
 def n_trainable(model: Expert) -> int:
