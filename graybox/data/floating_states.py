@@ -23,6 +23,7 @@ import mujoco
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+from graybox.data.sampling_box import bounds, check_ranges, input_box
 from graybox.errors import SpecError
 from graybox.sim import Simulator
 from graybox.sim.floating import ROOT
@@ -40,29 +41,20 @@ class FloatingSampler:
         spec, s = sim.spec, sim.spec.sampling
         self.spec, self.nq, self.nv = spec, sim.nq, sim.nv
         joints = sim.joint_names[1:]
-        for table, key, names in ((s.q, "q", joints), (s.v, "v", (ROOT, *joints))):
-            unknown = sorted(set(table) - set(names))
-            if unknown:
-                raise SpecError(spec.path, f"sampling.{key}.{unknown[0]}", "not a joint")
-            needed = [j for j in names if j not in table]
-            if needed:
-                raise SpecError(spec.path, f"sampling.{key}", f"no range for joint {needed[0]!r}")
-        self.q_lo = np.array([s.q[j][0] for j in joints])
-        self.q_hi = np.array([s.q[j][1] for j in joints])
-        base_v = [s.v[ROOT]] * 6
-        self.v_lo = np.array([r[0] for r in base_v] + [s.v[j][0] for j in joints])
-        self.v_hi = np.array([r[1] for r in base_v] + [s.v[j][1] for j in joints])
-        centre = np.array([0.5 * (s.u[j][0] + s.u[j][1]) for j in spec.actuated_joints])
-        half = np.array([0.5 * (s.u[j][1] - s.u[j][0]) for j in spec.actuated_joints])
-        self.u_lo, self.u_hi = centre - s.input_scale * half, centre + s.input_scale * half
+        check_ranges(spec, s.q, "q", joints)
+        check_ranges(spec, s.v, "v", (ROOT, *joints))
+        self.q_lo, self.q_hi = bounds(s.q, joints)
+        v_lo, v_hi = bounds(s.v, joints)
+        base_lo, base_hi = s.v[ROOT]  # one range for the base's six velocities
+        self.v_lo = np.concatenate([np.full(6, base_lo), v_lo])
+        self.v_hi = np.concatenate([np.full(6, base_hi), v_hi])
+        self.u_lo, self.u_hi = input_box(spec)
         self.ground, self.i_height = True, 2  # the base height is q[2]
         self.tilt = s.base_tilt
         m = sim.model
         self._model, self._kin = m, mujoco.MjData(m)
-        self._bodies = list(sim._frame_bodies)
-        self._radius = np.array(
-            [float(m.geom_size[np.flatnonzero(m.geom_bodyid == b), 0].max()) for b in self._bodies]
-        )
+        self._bodies = list(sim.frame_bodies)
+        self._radius = sim.frame_radii()
         # the joint nearest each foot: the first joint of the nearest ancestor body with one
         self._knee = [self._nearest_joint(b) for b in self._bodies]
         frames = spec.contact_frames

@@ -29,6 +29,7 @@ import math
 import mujoco
 import numpy as np
 
+from graybox.data.sampling_box import bounds, check_ranges, input_box
 from graybox.errors import SpecError
 from graybox.sim import Simulator
 
@@ -49,21 +50,11 @@ class StateSampler:
         self.spec, self.nq, self.nv = spec, sim.nq, sim.nv
         joints = sim.joint_names
         solved = s.height_joint if s.placement == "ground" else None
-        for table, key in ((s.q, "q"), (s.v, "v")):
-            unknown = sorted(set(table) - set(joints))
-            if unknown:
-                raise SpecError(spec.path, f"sampling.{key}.{unknown[0]}", "not a joint")
-            needed = [j for j in joints if j not in table and not (key == "q" and j == solved)]
-            if needed:
-                raise SpecError(spec.path, f"sampling.{key}", f"no range for joint {needed[0]!r}")
-        self.q_lo = np.array([s.q.get(j, (0.0, 0.0))[0] for j in joints])
-        self.q_hi = np.array([s.q.get(j, (0.0, 0.0))[1] for j in joints])
-        self.v_lo = np.array([s.v[j][0] for j in joints])
-        self.v_hi = np.array([s.v[j][1] for j in joints])
-        centre = np.array([0.5 * (s.u[j][0] + s.u[j][1]) for j in spec.actuated_joints])
-        half = np.array([0.5 * (s.u[j][1] - s.u[j][0]) for j in spec.actuated_joints])
-        self.u_lo = centre - s.input_scale * half  # input_scale shrinks about the centre
-        self.u_hi = centre + s.input_scale * half
+        check_ranges(spec, s.q, "q", joints, solved)
+        check_ranges(spec, s.v, "v", joints)
+        self.q_lo, self.q_hi = bounds(s.q, joints)
+        self.v_lo, self.v_hi = bounds(s.v, joints)
+        self.u_lo, self.u_hi = input_box(spec)
         self.ground = s.placement == "ground"
         if self.ground:
             for key in ("height_joint", "pitch_joint"):
@@ -73,12 +64,8 @@ class StateSampler:
             self.i_pitch = joints.index(s.pitch_joint)
             m = sim.model
             self._model, self._kin = m, mujoco.MjData(m)
-            self._bodies = list(sim._frame_bodies)
-            radius = []
-            for body in self._bodies:
-                geoms = np.flatnonzero(m.geom_bodyid == body)
-                radius.append(float(m.geom_size[geoms, 0].max()) if geoms.size else 0.0)
-            self._radius = np.array(radius)
+            self._bodies = list(sim.frame_bodies)
+            self._radius = sim.frame_radii()
             self._targets = [
                 [spec.contact_frames.index(f) for f in mode.contacts] for mode in spec.modes
             ]

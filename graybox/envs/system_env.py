@@ -120,15 +120,7 @@ class SystemEnv(gym.Env):
         self._quat = names.index(f"q:{ROOT}:qx") if self.sim.floating else None
         self._height = height_index(self.system, names)
         self._fall = fall_limits(self.system, names)
-        m = self.sim.model
-        self._radius = np.array(
-            [
-                float(m.geom_size[g, 0].max())
-                if (g := np.flatnonzero(m.geom_bodyid == m.body(frame).id)).size
-                else 0.0
-                for frame in self.system.contact_frames
-            ]
-        )
+        self._radius = self.sim.frame_radii()
         self._start = np.zeros(self.sim.nx)
         if self._quat is not None:
             self._start[self._quat + 3] = 1.0  # level: the identity quaternion (x, y, z, w)

@@ -182,6 +182,21 @@ class Simulator:
             mask |= 1 << self._wall[0]
         return frozenset(f for i, f in enumerate(self.spec.contact_frames) if mask >> i & 1)
 
+    @property
+    def frame_bodies(self) -> tuple[int, ...]:
+        """The MuJoCo body id of each contact frame, in ``spec.contact_frames`` order."""
+        return tuple(self._frame_bodies)
+
+    def frame_radii(self) -> np.ndarray:
+        """Each contact frame's collision radius [m]: the largest first size of its body's
+        geoms (a sphere's radius), 0 for a body without geoms, shape (n_frames,)."""
+        m = self.model
+        radii = []
+        for body in self._frame_bodies:
+            geoms = np.flatnonzero(m.geom_bodyid == body)
+            radii.append(float(m.geom_size[geoms, 0].max()) if geoms.size else 0.0)
+        return np.array(radii)
+
     def frame_positions(self) -> np.ndarray:
         """World positions of the contact frames at the current q, shape (n_frames, 3)."""
         mujoco.mj_kinematics(self.model, self.data)
