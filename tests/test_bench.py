@@ -366,3 +366,16 @@ def test_mbrl_study_bad_arguments_exit_2(tmp_path, capsys, args):
     out = ["--out", str(tmp_path / "m"), "--no-progress"]
     assert main(["bench", "mbrl", *args, *out]) == 2
     assert capsys.readouterr().err.count("\n") == 1
+
+
+def test_applicable_leaves_out_kinds_that_cannot_model_a_system_and_says_so():
+    """LS cannot model the Hopper's contact modes: it is left out there, with one line, and
+    kept on the Reacher; a model in ``always`` applies everywhere."""
+    from graybox.bench.summary import applicable
+    from graybox.spec import load_spec, spec_path
+
+    specs = {s: load_spec(spec_path(s)) for s in ("reacher", "hopper")}
+    lines = []
+    out = applicable(["nmoe", "ls", "truth"], specs, lines.append, always=("truth",))
+    assert out == {"reacher": ["nmoe", "ls", "truth"], "hopper": ["nmoe", "truth"]}
+    assert lines == ["hopper: ls cannot model it: skipped"]

@@ -27,9 +27,9 @@ from pathlib import Path
 
 from graybox.bench import mbrl_figure
 from graybox.bench.figures import write_table
-from graybox.bench.summary import RunSummary
+from graybox.bench.summary import RunSummary, applicable
 from graybox.control.config import STUDY_SETTINGS, OnlineConfig
-from graybox.control.online import model_choices
+from graybox.control.online import TRUTH, model_choices
 from graybox.control.run_folder import CSV, resume_state, run_online, write_csv
 from graybox.errors import UsageError
 from graybox.spec import SystemSpec, load_spec, spec_path, system_names
@@ -72,13 +72,6 @@ def mbrl_systems() -> list[str]:
     ``[study] mbrl`` is true."""
     specs = [load_spec(spec_path(s)) for s in system_names()]
     return [s.name for s in specs if s.reward.terms and s.study.mbrl]
-
-
-def _applies(model: str, spec: SystemSpec) -> bool:
-    """Whether ``model`` can model ``spec`` (the truth always can)."""
-    from graybox import kinds
-
-    return model == "truth" or kinds.get(model).applies(spec) is None
 
 
 def _task(spec_file: str, model: str, out: str, config: OnlineConfig) -> list[dict]:
@@ -124,11 +117,7 @@ def mbrl_study(
     for system in systems:  # bad overrides: one error line before anything else
         study_config(specs[system], seeds[0], **overrides)
     calls, skipped = [], 0
-    mine = {s: [m for m in models if _applies(m, specs[s])] for s in systems}
-    for system in systems:
-        if len(mine[system]) < len(models):
-            left = ", ".join(m for m in models if m not in mine[system])
-            log(f"{system}: {left} cannot model it: skipped")
+    mine = applicable(models, specs, log, always=(TRUTH,))
     for seed in seeds:  # seed-major: an interrupted study has whole seeds of every system
         for system in systems:
             config = study_config(specs[system], seed, **overrides)

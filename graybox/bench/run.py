@@ -22,7 +22,7 @@ from graybox.bench import figures
 from graybox.bench.gating import phase_gating
 from graybox.bench.ray_pool import ray_session, run_tasks
 from graybox.bench.results import ResultsStore
-from graybox.bench.summary import RunSummary
+from graybox.bench.summary import RunSummary, applicable
 from graybox.bench.sweep import (
     TEST_SEED,
     TEST_SIZE,
@@ -35,7 +35,6 @@ from graybox.bench.sweep import (
 from graybox.data.dataset import load_npz, save_npz
 from graybox.errors import DataError, UsageError
 from graybox.kinds import check_kinds
-from graybox.kinds import get as get_kind
 from graybox.spec import load_spec, spec_path, system_names
 from graybox.sysid.files import write_json_atomic
 
@@ -80,11 +79,9 @@ def data_efficiency(
     store = ResultsStore(out / "results.csv")
     hashes = {s: spec.hash for s, spec in specs.items()}
     cells, total = [], 0
-    for system in systems:  # each system fits the kinds that can model it (ls: no contacts)
-        mine = [k for k in kinds if get_kind(k).applies(specs[system]) is None]
-        skipped = sorted(set(kinds) - set(mine))
-        if skipped:
-            log(f"{system}: {', '.join(skipped)} cannot model it: skipped")
+    applies = applicable(kinds, specs, log)  # each system fits the kinds that can model it
+    for system in systems:
+        mine = applies[system]
         if mine:
             cells += plan([system], sizes, seeds, mine, store.keys(), hashes=hashes, epochs=epochs)
         total += len(sizes) * len(seeds) * len(mine)
