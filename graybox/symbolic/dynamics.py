@@ -133,14 +133,17 @@ def step_function(
         return integrate(q, h * (v_next if integrator == "semi_implicit" else v)), v_next, forces
 
     tau = cs.DM(actuated_st) @ u if actuated_st.shape[1] else cs.SX.zeros(nv)
-    if substeps > 1:
+    if substeps > 1:  # trace one substep once, then unroll or loop its function
         sub = _substep_function(name, nq, nv, contact_frames, u, theta, tau, substep)
         if sub.n_instructions() * substeps > unroll_limit:
             return _looped(name, sub, nq, nv, u, theta, substeps, contact_frames)
-    q, v, forces = x[:nq], x[nq:], [0] * contact_frames
-    for _ in range(substeps):
-        q, v, forces = substep(q, v, tau, forces)
-    out = cs.vertcat(q, v, *forces)
+        q, v, f = x[:nq], x[nq:], cs.SX.zeros(contact_frames)
+        for _ in range(substeps):
+            q, v, f = sub(q, v, f, u, theta)  # an SX call inlines the substep's expression
+        out = cs.vertcat(q, v, f)
+    else:
+        q, v, forces = substep(x[:nq], x[nq:], tau, [0] * contact_frames)
+        out = cs.vertcat(q, v, *forces)
     return cs.Function(name, [x, u, theta], [cs.densify(out)], ["x", "u", "theta"], ["x_next"])
 
 
