@@ -36,7 +36,7 @@ from graybox.cache import cache_root
 FEET = ("FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT")
 CHILD = r"""
 import json, resource, sys, time
-from graybox.kinds.white_box import mode_steps, spec_parameters, spec_robot
+from graybox.kinds.white_box import spec_steps
 from graybox.nn.step_bank import combined_step
 from graybox.robot import Robot
 from graybox.spec.from_urdf import spec_from_urdf
@@ -49,8 +49,7 @@ t0 = time.perf_counter()
 spec = spec_from_urdf(robot_name, FEET, actuated, 0.01)
 if config.startswith("paper"):
     spec = with_whitebox(spec, "paper")
-robot = spec_robot(spec)
-steps = mode_steps(spec, robot, spec_parameters(spec, robot), unroll_limit=unroll_limit)
+robot, params, steps = spec_steps(spec, unroll_limit=unroll_limit)
 merged = combined_step(steps) if len(steps) > 1 else steps[0]
 t_sym = time.perf_counter() - t0
 if config == "paper-eager":  # the previous build: every mode's op, then the merged one

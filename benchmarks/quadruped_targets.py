@@ -33,17 +33,15 @@ SPEC = REPO / "models" / "solo12.toml"
 def nominal_errors(spec, test: Dataset) -> dict[str, float]:
     """Test RMSE of the URDF's nominal white boxes: the paper's in the labelled mode (torch
     backend: no C compile of 16 mode ops) and graybox's compliant one."""
-    from graybox.kinds.white_box import mode_steps, spec_parameters, spec_robot
+    from graybox.kinds.white_box import spec_steps
     from graybox.nn.manifold import align_signs
     from graybox.torchop import to_torch
 
     x, u, y = (torch.tensor(a) for a in (test.x, test.u, test.x_next))
     out = {}
     paper = with_whitebox(spec, "paper")
-    robot = spec_robot(paper)
-    params = spec_parameters(paper, robot)
+    robot, params, steps = spec_steps(paper)
     theta = torch.tensor(params.theta_nominal)
-    steps = mode_steps(paper, robot, params)
     pred = torch.full_like(y, float("nan"))
     for m, step in enumerate(steps):
         rows = torch.from_numpy(test.mode == m)
@@ -53,9 +51,7 @@ def nominal_errors(spec, test: Dataset) -> dict[str, float]:
     labelled = torch.from_numpy(test.mode >= 0)
     err = align_signs(pred[labelled], y[labelled], robot.unit_blocks) - y[labelled]
     out["nominal_labelled_mode"] = float(err.pow(2).mean().sqrt())
-    robot = spec_robot(spec)
-    params = spec_parameters(spec, robot)
-    (step,) = mode_steps(spec, robot, params)
+    robot, params, (step,) = spec_steps(spec)
     with torch.no_grad():
         pred = to_torch(step, "c")(x, u, torch.tensor(params.theta_nominal))[:, : y.shape[1]]
     out["nominal_compliant"] = float(

@@ -154,14 +154,12 @@ def main(argv=None) -> None:
 def spec_step(system: str, whitebox: str):
     """Return a spec's white-box step as its models evaluate it: the one compliant step, or
     every projected mode merged into one function (common subexpressions eliminated)."""
-    from graybox.kinds.white_box import mode_steps, spec_parameters, spec_robot
+    from graybox.kinds.white_box import spec_steps
     from graybox.nn.step_bank import combined_step
     from graybox.spec import load_spec, with_whitebox
 
     spec = with_whitebox(load_spec(REPO / "models" / f"{system}.toml"), whitebox)
-    robot = spec_robot(spec)
-    params = spec_parameters(spec, robot)
-    steps = mode_steps(spec, robot, params)
+    robot, params, steps = spec_steps(spec)
     merged = steps[0] if len(steps) == 1 else combined_step(steps)
     return spec, robot, params, steps, merged
 

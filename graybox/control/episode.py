@@ -26,6 +26,9 @@ class Policy(Protocol):
 
     def act(self, x: np.ndarray) -> np.ndarray: ...
 
+    def set_dynamics(self, dynamics) -> None:
+        """Plan with ``dynamics`` from the next ``act`` on (a refit during an episode)."""
+
 
 def episode_seed(seed: int, episode: int) -> int:
     """Return the seed of one episode's start state and MPPI noise."""
@@ -107,6 +110,9 @@ class RandomInputs:
     def act(self, x: np.ndarray) -> np.ndarray:
         """Return a random input, shape (nu,)."""
         return self._rng.uniform(-self.limit, self.limit)
+
+    def set_dynamics(self, dynamics) -> None:
+        """Nothing to replan: random inputs use no model."""
 
 
 def random_episodes(

@@ -126,6 +126,16 @@ def mode_steps(
     return tuple(steps)
 
 
+def spec_steps(
+    spec: SystemSpec, *, unroll_limit: float | None = None
+) -> tuple[Robot, ParameterSet, tuple[cs.Function, ...]]:
+    """Return the spec's robot, its parameter set and its white-box steps (:func:`mode_steps`),
+    the sequence every model's white box starts from (benchmarks and tools build it here)."""
+    robot = spec_robot(spec)
+    params = spec_parameters(spec, robot)
+    return robot, params, mode_steps(spec, robot, params, unroll_limit=unroll_limit)
+
+
 @dataclass
 class WhiteBox:
     """A spec's white-box side, compiled.
