@@ -46,32 +46,75 @@ def learning_curves(report, path: Path) -> None:
 
 
 def parameter_trajectories(fits: dict, report, path: Path) -> bool:
-    """Plot identified/true of each white-box parameter against the epoch (a dotted line at
-    the best epoch, whose values are reported); False if there are none."""
+    """Plot each white-box parameter against the epoch, one column per model; False if no
+    model has any.
+
+    A parameter with a known truth is drawn as value / true (top row, the dashed line is the
+    truth); one without (a real robot's, or a tilt whose truth is 0) as value / nominal
+    (bottom row), never on the truth's axis. Epoch 0 is where training began: after a warm
+    start (NMOE begins at MWB's optimum) that is not the initial guess, which a hollow
+    marker shows at epoch 0. The dotted line marks the best epoch, whose values are
+    reported. Every parameter has its own colour and line style; the legend is outside.
+    """
     plt = _pyplot()
     series = []
     for kind, fitted in fits.items():
         entry = report.models[kind].parameters
         if not entry or not fitted.theta_trajectory:
             continue
-        traj = next(iter(fitted.theta_trajectory.values()))
-        series.append((kind, list(entry), np.asarray(traj), entry, fitted.best_epoch))
+        traj = np.asarray(next(iter(fitted.theta_trajectory.values())))
+        series.append((kind, entry, traj, fitted.best_epoch, report.models[kind].warm_start))
     if not series:
         return False
-    fig, axes = plt.subplots(1, len(series), figsize=(6 * len(series), 4), squeeze=False)
-    for ax, (kind, names, traj, entry, best) in zip(axes[0], series):
-        for i, name in enumerate(names):
-            true = entry[name].true
-            ref = true if true not in (None, 0) else entry[name].nominal or 1.0
-            ax.plot(traj[:, i] / ref, label=name)
-        ax.axhline(1.0, color="k", lw=0.8, ls="--")
-        ax.axvline(best, color="k", lw=0.8, ls=":", label=f"best epoch ({best})")
-        ax.set(xlabel="epoch", ylabel="value / true", title=f"{kind}: parameters")
-        ax.legend(fontsize=7)
+    rows = _parameter_rows(series)
+    fig, axes = plt.subplots(
+        len(rows), len(series), figsize=(7.5 * len(series), 3.6 * len(rows)), squeeze=False
+    )
+    for col, (kind, entry, traj, best, warm) in enumerate(series):
+        styles = _styles(len(entry))
+        for row, (ylabel, has_truth) in enumerate(rows):
+            ax = axes[row][col]
+            shown = 0
+            for i, (name, r) in enumerate(entry.items()):
+                if (r.true not in (None, 0)) != has_truth:
+                    continue
+                ref = r.true if has_truth else (r.nominal or 1.0)
+                color, ls = styles[i]
+                ax.plot(traj[:, i] / ref, color=color, ls=ls, lw=1.2, label=name)
+                if warm:
+                    ax.plot(0, r.initial / ref, "o", color=color, mfc="none", ms=5)
+                shown += 1
+            ax.axhline(1.0, color="k", lw=0.8, ls="--")
+            ax.axvline(best, color="k", lw=0.8, ls=":", label=f"best epoch ({best})")
+            start = f"0: after the warm start from {warm}; o: initial guess" if warm else "0: start"
+            ax.set(xlabel=f"epoch ({start})", ylabel=ylabel, title=f"{kind}: {shown} parameters")
+            ax.legend(
+                fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0), ncol=1 + shown // 16
+            )
     fig.tight_layout()
-    fig.savefig(path, dpi=120)
+    fig.savefig(path, dpi=120, bbox_inches="tight")
     plt.close(fig)
     return True
+
+
+def _parameter_rows(series) -> list[tuple[str, bool]]:
+    """The figure's rows: value / true for parameters with a truth, value / nominal for
+    those without; only the rows some model needs."""
+    truths = {r.true not in (None, 0) for _, entry, *_ in series for r in entry.values()}
+    return [
+        (label, has)
+        for label, has in (("value / true", True), ("value / nominal (no truth)", False))
+        if has in truths
+    ]
+
+
+def _styles(n: int) -> list[tuple[tuple, str]]:
+    """``n`` distinct (colour, line style) pairs: tab20's colours, then a new style."""
+    import matplotlib
+
+    colors = matplotlib.colormaps["tab20"].colors
+    dashes = ("-", "--", "-.", ":")
+    return [(colors[i % 20], dashes[(i // 20) % len(dashes)]) for i in range(n)]
 
 
 def gate_phase_plot(model, spec, path: Path, n: int = 120) -> None:
