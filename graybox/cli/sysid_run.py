@@ -116,7 +116,7 @@ def _load_files(args, spec, out: Path):
 
 def _simulate(args, spec, simulated: bool, out: Path, train, test):
     """Return (train, test), simulating (and saving) what is missing."""
-    from graybox.data import collect
+    from graybox.data import collect, test_seed
     from graybox.data import ops as D
     from graybox.data.dataset import save_npz
 
@@ -131,7 +131,7 @@ def _simulate(args, spec, simulated: bool, out: Path, train, test):
         test = collect(
             spec,
             args.n_test,
-            seed=args.seed + 1_000_003,
+            seed=test_seed(args.seed),
             sampler=Sampler.UNIFORM,
             progress=progress,
         )
@@ -251,7 +251,8 @@ def _execute(args, out, held: contextlib.ExitStack) -> int:
 
 
 def _write_outputs(args, spec, result, out_dir: Path) -> list[str]:
-    """Write report.json, models, identified.urdf and plots; return what was written."""
+    """Write report.json, models, identified.urdf and .xml and plots; return what was written."""
+    from graybox.atomic import atomic_write
     from graybox.sysid import plots
     from graybox.sysid.files import run_recipe, save_model, write_identified_urdf, write_json_atomic
 
@@ -265,15 +266,26 @@ def _write_outputs(args, spec, result, out_dir: Path) -> list[str]:
         (k for k, e in report.models.items() if e.parameters and set(e.parameters) == names), None
     )  # a kind on the spec's parameters
     if wb_kind is not None:
+        from graybox.export.mjcf import drive_dynamics, identified_mjcf
+
         params = result.assembly.white.params
         table = report.models[wb_kind].parameters
+        values = {n: table[n].identified for n in params.names}
         write_identified_urdf(
             spec.urdf,
             out_dir / "identified.urdf",
             params,
-            [table[n].identified for n in params.names],
+            [values[n] for n in params.names],
+            drive_dynamics(spec, values),
         )
         written.append(f"identified.urdf (from {wb_kind})")
+        try:
+            xml = identified_mjcf(spec, out_dir / "identified.urdf", values)
+        except GrayboxError as exc:  # e.g. meshes MuJoCo cannot find: the URDF still holds
+            _say(f"identified.xml not written: {exc}")
+        else:
+            atomic_write(out_dir / "identified.xml", lambda fh: fh.write(xml), text=True)
+            written.append("identified.xml")
     write_json_atomic(out_dir / "report.json", report.to_dict())
     if not args.no_plots and report.models:
         plots.learning_curves(report, out_dir / "learning_curves.png")

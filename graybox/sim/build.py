@@ -48,6 +48,23 @@ def build_model(spec: SystemSpec, *, effects: bool = True) -> BuiltModel:
         URDFError: the URDF does not load.
         FrameNotFound: a contact frame or actuated joint the spec names is not in the URDF.
     """
+    model = model_spec(spec, effects=effects).compile()
+    frame_bodies = tuple(model.body(f).id for f in spec.contact_frames)
+    frame_geoms = tuple(
+        tuple(int(g) for g in np.flatnonzero(model.geom_bodyid == b)) for b in frame_bodies
+    )
+    floor_geom = model.geom("floor").id if spec.simulation.floor else -1
+    return BuiltModel(model, frame_bodies, frame_geoms, floor_geom)
+
+
+def model_spec(spec: SystemSpec, *, effects: bool = True) -> mujoco.MjSpec:
+    """Return the uncompiled ``mujoco.MjSpec`` of ``spec`` (see :func:`build_model`), for
+    callers that edit it further (graybox.export.mjcf writes an identified one).
+
+    Raises:
+        URDFError: the URDF does not load.
+        FrameNotFound: a contact frame or actuated joint the spec names is not in the URDF.
+    """
     try:
         mj = mujoco.MjSpec.from_file(spec.urdf)
     except Exception as exc:  # MuJoCo raises ValueError with its own message
@@ -107,11 +124,4 @@ def build_model(spec: SystemSpec, *, effects: bool = True) -> BuiltModel:
         # The URDF's effort limit would clip the (gain-scaled) actuator force; the
         # ctrlrange already bounds the input.
         joint.actfrclimited = mujoco.mjtLimited.mjLIMITED_FALSE
-    model = mj.compile()
-
-    frame_bodies = tuple(model.body(f).id for f in spec.contact_frames)
-    frame_geoms = tuple(
-        tuple(int(g) for g in np.flatnonzero(model.geom_bodyid == b)) for b in frame_bodies
-    )
-    floor_geom = model.geom("floor").id if spec.simulation.floor else -1
-    return BuiltModel(model, frame_bodies, frame_geoms, floor_geom)
+    return mj

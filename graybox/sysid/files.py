@@ -63,8 +63,13 @@ def run_recipe(spec, run: Path) -> dict:
     return {**recipe(spec), "copy": write_copy(spec, run)}
 
 
-def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> None:
+def write_identified_urdf(
+    src: str, dst: Path, params, physical: np.ndarray, dynamics: dict | None = None
+) -> None:
     """Write the URDF with identified masses and lengths through yourdfpy.
+
+    ``dynamics`` maps a joint to its ``(damping, friction)``, written as the joint's
+    ``<dynamics damping="..." friction="..."/>`` (the white box's drive terms).
 
     A parameter names a Pinocchio body: its link plus every link fused to it by fixed joints.
     A mass ratio r scales the mass and inertia tensor of each of those links; a length ratio s
@@ -111,6 +116,10 @@ def write_identified_urdf(src: str, dst: Path, params, physical: np.ndarray) -> 
             for joint in robot.joints:
                 if joint.parent in body and joint.origin is not None:
                     joint.origin = _scaled_origin(joint.origin, ratio)
+    for joint in robot.joints:
+        if dynamics and joint.name in dynamics:
+            damping, friction = dynamics[joint.name]
+            joint.dynamics = yourdfpy.Dynamics(damping=float(damping), friction=float(friction))
     from lxml import etree
 
     xml = etree.tostring(

@@ -1,0 +1,96 @@
+"""How closely identified.xml, stepped in MuJoCo, reproduces graybox's white box.
+
+Run: .venv/bin/python benchmarks/mjcf_agreement.py [--n 300] [--seed 3]
+
+For the UR5 and the Hopper: identified.urdf and identified.xml are written (graybox's
+writers) at seeded values (masses within 30 % of the URDF's, armature and damping a tenth of
+their priors' tops, drive friction as given), then both models step from the same uniform
+states and inputs (``graybox.data.collect``'s sampler, ``effects=False``). Prints, per system,
+drive friction and class of step (free: no contact or limit row acted in MuJoCo during the
+step; contact; limit), the largest and median |v_mjcf - v_white| [rad/s or m/s] over the
+step's velocities and the largest relative error |x_mjcf - x_white| / (1 + |x_white - x|).
+"""
+
+from __future__ import annotations
+
+import argparse
+import tempfile
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from graybox.data import collect
+from graybox.export.mjcf import identified_mjcf
+from graybox.kinds.assemble import Assembly
+from graybox.kinds.white_box import mode_steps
+from graybox.spec import load_spec
+from graybox.sysid.files import write_identified_urdf
+
+MODELS = Path(__file__).resolve().parents[1] / "models"
+
+
+def written(spec, folder: Path, friction: float, seed: int):
+    """Write identified.urdf/.xml at seeded values; return (MjModel, step, theta)."""
+    assembly = Assembly(spec)
+    params, rng, values = assembly.params, np.random.default_rng(seed), {}
+    for name, nominal in zip(params.names, params.nominal):
+        kind = name.split(":")[0]
+        if kind == "mass":
+            values[name] = float(nominal * rng.uniform(0.7, 1.3))
+        elif kind in ("armature", "damping"):
+            values[name] = 0.1 * spec.whitebox.drives[kind].prior[1]
+        else:
+            values[name] = friction if kind == "friction" else float(nominal)
+    urdf = folder / "identified.urdf"
+    write_identified_urdf(spec.urdf, urdf, params, [values[n] for n in params.names])
+    model = mujoco.MjModel.from_xml_string(identified_mjcf(spec, urdf, values))
+    theta = params.to_theta([values[n] for n in params.names])
+    return model, mode_steps(spec, assembly.robot, params)[0], theta
+
+
+def errors(spec, model, step, theta, n: int, seed: int):
+    """Return {class: [(|dv|_inf, relative error)]} over n sampled transitions."""
+    data, d, out = collect(spec, n, seed=seed, effects=False), mujoco.MjData(model), {}
+    limit = mujoco.mjtConstraint.mjCNSTR_LIMIT_JOINT
+    for x, u in zip(data.x, data.u):
+        mujoco.mj_resetData(model, d)
+        d.qpos[:], d.qvel[:], d.ctrl[:] = x[: model.nq], x[model.nq :], u
+        contact = at_limit = False
+        for _ in range(spec.whitebox.substeps):
+            mujoco.mj_step(model, d)
+            contact |= d.ncon > 0
+            at_limit |= bool(np.any(d.efc_type[: d.nefc] == limit))
+        white = np.asarray(step(x, u, theta)).ravel()[: len(x)]
+        diff = np.abs(np.concatenate([d.qpos, d.qvel]) - white)
+        label = "contact" if contact else ("limit" if at_limit else "free")
+        rel = diff.max() / (1 + np.abs(white - x).max())
+        out.setdefault(label, []).append((diff[model.nq :].max(), rel))
+    return out
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--n", type=int, default=300)
+    parser.add_argument("--seed", type=int, default=3)
+    args = parser.parse_args()
+    print("| system | drive friction | steps | n | max dv | median dv | max relative |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for system, frictions in (("ur5", (1e-12, 0.5)), ("hopper", (1e-12, 0.05))):
+        spec = load_spec(MODELS / f"{system}.toml")
+        for friction in frictions:
+            with tempfile.TemporaryDirectory() as folder:
+                model, step, theta = written(spec, Path(folder), friction, seed=0)
+                table = errors(spec, model, step, theta, args.n, args.seed)
+            for label in ("free", "limit", "contact"):
+                rows = np.array(table.get(label, []))
+                if len(rows):
+                    print(
+                        f"| {system} | {friction:g} | {label} | {len(rows)} | "
+                        f"{rows[:, 0].max():.2g} | {np.median(rows[:, 0]):.2g} | "
+                        f"{rows[:, 1].max():.2g} |"
+                    )
+
+
+if __name__ == "__main__":
+    main()

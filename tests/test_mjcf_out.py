@@ -1,0 +1,202 @@
+"""identified.xml: the MJCF of the identified white box (graybox.export.mjcf).
+
+Oracles: stepping the written MJCF in MuJoCo equals graybox's white box step (its
+``semi_implicit`` integrator is MuJoCo's Euler) at seeded states and inputs from graybox's
+samplers, on the UR5 (fixed base) and the Hopper (planar floating base, contact, limits).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import io
+import json
+import xml.etree.ElementTree as ET
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from graybox.cli import main
+from graybox.data import collect
+from graybox.export.mjcf import SOLIMP, identified_mjcf
+from graybox.kinds.assemble import Assembly
+from graybox.kinds.physics import contact_radii
+from graybox.kinds.white_box import mode_steps
+from graybox.spec import load_spec
+from graybox.symbolic.physics import IMPEDANCE, GroundContact
+from graybox.sysid.files import write_identified_urdf
+
+REPO = Path(__file__).resolve().parents[1]
+HOPPER = str(REPO / "models" / "hopper.toml")
+UR5 = str(REPO / "models" / "ur5.toml")
+# MuJoCo's XML writer keeps 6 significant digits: a relative rounding of every number
+RTOL_XML = 1e-5
+# |x_mjcf - x_white| <= TOL_STEP (1 + |x_white - x|) on steps without contact or limits
+TOL_STEP = 1e-5
+NO_FRICTION = 1e-12  # [N m] a drive's Coulomb friction that acts on neither side
+
+
+@pytest.fixture(scope="module")
+def hopper_run(tmp_path_factory):
+    """A tiny `graybox sysid` run of MWB on the Hopper: (run folder, report)."""
+    out = tmp_path_factory.mktemp("mjcf") / "run"
+    argv = ["sysid", HOPPER, "--out", str(out), "--models", "mwb", "--no-plots"]
+    argv += ["--n-train", "32", "--n-test", "16", "--epochs", "1", "--no-progress"]
+    err = io.StringIO()
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
+        code = main(argv)
+    assert code == 0, err.getvalue()[-2000:]
+    report = json.loads((out / "report.json").read_text())
+    return out, {n: r["identified"] for n, r in report["models"]["mwb"]["parameters"].items()}
+
+
+def test_identified_xml_holds_the_reports_values(hopper_run):
+    """MuJoCo loads identified.xml; its masses, drive terms, softness, friction and motors
+    are the report's identified values (to the XML's 6 digits)."""
+    out, values = hopper_run
+    spec = load_spec(HOPPER)
+    m = mujoco.MjModel.from_xml_path(str(out / "identified.xml"))
+    for name, value in values.items():
+        kind, _, rest = name.partition(":")
+        if kind == "mass":  # the link and the fixed-joint children fused to it (toe, heel)
+            body = m.body(rest).id
+            fused = [b for b in range(m.nbody) if b == body or _fixed_child(m, b, body)]
+            assert m.body_mass[fused].sum() == pytest.approx(value, rel=RTOL_XML)
+        elif kind in ("armature", "damping", "friction"):
+            field = {"armature": m.dof_armature, "damping": m.dof_damping}.get(
+                kind, m.dof_frictionloss
+            )
+            assert field[m.joint(rest).dofadr[0]] == pytest.approx(value, rel=RTOL_XML), name
+    d = IMPEDANCE
+    contact = -d * np.array([values["contact:stiffness"], values["contact:damping"]])
+    limit = -d * np.array([values["limit:stiffness"], values["limit:damping"]])
+    np.testing.assert_allclose(m.geom_solref[m.geom("floor").id], contact, rtol=RTOL_XML)
+    np.testing.assert_allclose(m.geom_solimp[m.geom("floor").id], SOLIMP, rtol=RTOL_XML)
+    assert m.geom_friction[m.geom("floor").id, 0] == pytest.approx(
+        values["contact:friction"], rel=RTOL_XML
+    )
+    for act in spec.actuators:
+        jnt = m.joint(act.joint).id
+        np.testing.assert_allclose(m.jnt_solref[jnt], limit, rtol=RTOL_XML)
+        a = m.actuator(act.joint)
+        assert m.actuator_trnid[a.id, 0] == jnt and m.actuator_gear[a.id, 0] == 1.0
+        np.testing.assert_allclose(m.actuator_ctrlrange[a.id], [-act.limit, act.limit])
+    assert m.nu == len(spec.actuators)
+
+
+def _fixed_child(m: mujoco.MjModel, b: int, body: int) -> bool:
+    """Whether body ``b`` hangs from ``body`` through jointless bodies (fixed joints)."""
+    while b > 0 and m.body_jntnum[b] == 0:
+        b = m.body_parentid[b]
+        if b == body:
+            return True
+    return False
+
+
+def test_identified_urdf_dynamics_tags_are_the_identified_drive_terms(hopper_run):
+    """identified.urdf's <dynamics damping friction> per actuated joint equal the report's."""
+    out, values = hopper_run
+    joints = {j.get("name"): j for j in ET.parse(out / "identified.urdf").getroot().iter("joint")}
+    for joint in load_spec(HOPPER).actuated_joints:
+        tag = joints[joint].find("dynamics")
+        assert float(tag.get("damping")) == pytest.approx(values[f"damping:{joint}"], rel=1e-12)
+        assert float(tag.get("friction")) == pytest.approx(values[f"friction:{joint}"], rel=1e-12)
+
+
+def _written(spec, tmp_path: Path, friction: float, seed: int = 0):
+    """Write identified.urdf and .xml at seeded values; return (MjModel, step, theta, values)."""
+    assembly = Assembly(spec)
+    params = assembly.params
+    rng = np.random.default_rng(seed)
+    values = {}
+    for name, nominal in zip(params.names, params.nominal):
+        kind = name.split(":")[0]
+        if kind == "mass":
+            values[name] = float(nominal * rng.uniform(0.7, 1.3))
+        elif kind in ("armature", "damping"):  # a tenth of the prior's top: the truth's order
+            values[name] = 0.1 * spec.whitebox.drives[kind].prior[1]
+        else:
+            values[name] = friction if kind == "friction" else float(nominal)
+    urdf = tmp_path / "identified.urdf"
+    write_identified_urdf(spec.urdf, urdf, params, [values[n] for n in params.names])
+    model = mujoco.MjModel.from_xml_string(identified_mjcf(spec, urdf, values))
+    theta = params.to_theta([values[n] for n in params.names])
+    return model, mode_steps(spec, assembly.robot, params)[0], theta, values
+
+
+def _compare(spec, model, step, theta, n: int):
+    """Step MJCF and white box from collect()'s seeded (x, u); return rows of
+    (x, x_mjcf, x_white, constrained), constrained: a contact or limit row acted."""
+    data, rows = collect(spec, n, seed=3, effects=False), []
+    d = mujoco.MjData(model)
+    limit = mujoco.mjtConstraint.mjCNSTR_LIMIT_JOINT
+    for x, u in zip(data.x, data.u):
+        mujoco.mj_resetData(model, d)
+        d.qpos[:], d.qvel[:], d.ctrl[:] = x[: model.nq], x[model.nq :], u
+        constrained = False
+        for _ in range(spec.whitebox.substeps):
+            mujoco.mj_step(model, d)
+            constrained |= d.ncon > 0 or bool(np.any(d.efc_type[: d.nefc] == limit))
+        white = np.asarray(step(x, u, theta)).ravel()[: len(x)]
+        rows.append((x, np.concatenate([d.qpos, d.qvel]), white, constrained))
+    return rows
+
+
+@pytest.mark.parametrize("system", [UR5, HOPPER])
+def test_mjcf_steps_as_the_white_box_without_contact(system, tmp_path):
+    """Without friction, contact or limits acting, one MJCF step (substeps of MuJoCo's
+    Euler) equals the white box's step to TOL_STEP (the XML's rounding)."""
+    spec = load_spec(system)
+    model, step, theta, _ = _written(spec, tmp_path, NO_FRICTION)
+    rows = [r for r in _compare(spec, model, step, theta, 96) if not r[3]]
+    assert len(rows) >= 16
+    for x, mj, white, _ in rows:
+        assert np.abs(mj - white).max() <= TOL_STEP * (1 + np.abs(white - x).max())
+
+
+def test_friction_differs_at_most_by_its_impulse(tmp_path):
+    """With drive friction the UR5's MJCF step differs from the white box's by at most the
+    friction's impulse, |dv| <= dt |M^-1 S^T| 2 |mu|: MuJoCo's friction loss is a soft
+    constraint, the white box's a tanh of the velocity; both are bounded by mu."""
+    spec = load_spec(UR5)
+    model, step, theta, values = _written(spec, tmp_path, 0.5)
+    mu = np.array([values[f"friction:{j}"] for j in spec.actuated_joints])
+    d, dofs = mujoco.MjData(model), [model.joint(j).dofadr[0] for j in spec.actuated_joints]
+    worst = 0.0
+    for x, mj, white, constrained in _compare(spec, model, step, theta, 64):
+        assert not constrained
+        d.qpos[:] = x[: model.nq]
+        mujoco.mj_forward(model, d)
+        full = np.zeros((model.nv, model.nv))
+        mujoco.mj_fullM(model, d, full)
+        impulse = spec.simulation.dt * np.linalg.norm(np.linalg.inv(full)[:, dofs], 2)
+        dv = np.linalg.norm((mj - white)[model.nq :])
+        worst = max(worst, dv / (impulse * 2 * np.linalg.norm(mu)))
+    assert 0.0 < worst <= 1.0
+
+
+def test_contact_rows_have_the_white_box_reference_and_distance(tmp_path):
+    """At the Hopper's contact states, MuJoCo's contact distance is the white box's signed
+    distance phi, and every contact row's reference (k, b, impedance) is the white box's."""
+    spec = load_spec(HOPPER)
+    model, _, theta, values = _written(spec, tmp_path, NO_FRICTION)
+    assembly = Assembly(spec)
+    ground = GroundContact(tuple(spec.contact_frames), contact_radii(spec), 0.0, 0.0, 0.0)
+    geometry = assembly.robot.geometry(ground, assembly.params)
+    frames = [model.body(f).id for f in spec.contact_frames]
+    d, checked = mujoco.MjData(model), 0
+    for x in collect(spec, 64, seed=5, effects=False).x:
+        d.qpos[:], d.qvel[:] = x[: model.nq], x[model.nq :]
+        mujoco.mj_forward(model, d)
+        phi = np.asarray(geometry(x, theta)).ravel()[: len(frames)]
+        for i in range(d.ncon):
+            body = model.geom_bodyid[d.contact.geom[i]].max()
+            assert d.contact.dist[i] == pytest.approx(phi[frames.index(body)], abs=1e-6)
+            checked += 1
+        rows = d.efc_type[: d.nefc] == mujoco.mjtConstraint.mjCNSTR_CONTACT_PYRAMIDAL
+        kbip = d.efc_KBIP[: d.nefc][rows]
+        np.testing.assert_allclose(kbip[:, 0] * kbip[:, 2], values["contact:stiffness"], 1e-5)
+        np.testing.assert_allclose(kbip[:, 1], values["contact:damping"], rtol=1e-5)
+        np.testing.assert_allclose(kbip[:, 2], IMPEDANCE, rtol=1e-9)
+    assert checked >= 16
