@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from graybox.cli import main as graybox
-from graybox.data import collect, save_npz
+from graybox.data import TEST_SEED, collect, save_npz
 from graybox.robot import Robot
 from graybox.robot.sources import resolve
 from graybox.spec import load_spec
@@ -90,7 +90,7 @@ def run(robot: str, n_train: int, seed: int, models: str, out: Path) -> dict:
         spec = load_spec(write_system(robot, Path(tmp)))
         train, test = Path(tmp) / "train.npz", Path(tmp) / "test.npz"
         save_npz(train, collect(spec, n_train, seed=seed))
-        save_npz(test, collect(spec, 4096, seed=1_000_003))
+        save_npz(test, collect(spec, 4096, seed=TEST_SEED))
         code = graybox(
             [
                 "sysid",

@@ -24,8 +24,8 @@ def test_the_api_snippets_run():
     exec(first, ns)
     assert tuple(ns["x_next"].shape) == (8, 12)
     small = second.replace(
-        "collect(spec, 256, seed=0), collect(spec, 4096, seed=1)",
-        "collect(spec, 48, seed=0), collect(spec, 48, seed=1)",
+        "collect(spec, 256, seed=0), collect(spec, 4096, seed=test_seed(0))",
+        "collect(spec, 48, seed=0), collect(spec, 48, seed=test_seed(0))",
     )
     small = small.replace("seed=0)\n", "seed=0, config=CONFIG, progress=False)\n", 1)
     assert "collect(spec, 48, seed=0)" in small and "config=CONFIG" in small

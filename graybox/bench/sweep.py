@@ -20,7 +20,7 @@ import numpy as np
 import torch
 
 from graybox._version import __version__
-from graybox.data import collect
+from graybox.data import TEST_SEED, collect
 from graybox.data.dataset import Dataset
 from graybox.errors import UsageError
 from graybox.fit import default_fit_config
@@ -31,8 +31,6 @@ from graybox.sysid.report import SysidReport
 
 SIZES = (256, 512, 1024, 2048, 4096)
 TEST_SIZE = 2**12
-# Training sets use the seeds 0, 1, ...; the test set's seed is far from them.
-TEST_SEED = 1_000_003
 
 
 @dataclass(frozen=True)
