@@ -8,8 +8,10 @@ samplers, on the UR5 (fixed base) and the Hopper (planar floating base, contact,
 from __future__ import annotations
 
 import contextlib
+import dataclasses
 import io
 import json
+import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
 
@@ -21,7 +23,7 @@ from graybox.cli import main
 from graybox.data import collect
 from graybox.export.mjcf import SOLIMP, identified_mjcf
 from graybox.kinds.assemble import Assembly
-from graybox.kinds.physics import contact_radii
+from graybox.kinds.physics import contact_radii, radius_entry
 from graybox.kinds.white_box import mode_steps
 from graybox.spec import load_spec
 from graybox.symbolic.physics import IMPEDANCE, GroundContact
@@ -116,6 +118,8 @@ def _written(spec, tmp_path: Path, friction: float, seed: int = 0):
             values[name] = float(nominal * rng.uniform(0.7, 1.3))
         elif kind in ("armature", "damping"):  # a tenth of the prior's top: the truth's order
             values[name] = 0.1 * spec.whitebox.drives[kind].prior[1]
+        elif name.startswith("contact:radius:"):  # identified away from its estimate
+            values[name] = 1.5 * float(nominal)
         else:
             values[name] = friction if kind == "friction" else float(nominal)
     urdf = tmp_path / "identified.urdf"
@@ -176,17 +180,37 @@ def test_friction_differs_at_most_by_its_impulse(tmp_path):
     assert 0.0 < worst <= 1.0
 
 
-def test_contact_rows_have_the_white_box_reference_and_distance(tmp_path):
-    """At the Hopper's contact states, MuJoCo's contact distance is the white box's signed
-    distance phi, and every contact row's reference (k, b, impedance) is the white box's."""
+def _contact_variant(variant: str, tmp_path: Path):
+    """The Hopper as the URDF gives it, with a spec radius, or with its contact spheres
+    removed (each frame's radius then the default, learned: MJCF adds the sphere)."""
     spec = load_spec(HOPPER)
+    if variant == "spec radius":
+        wb = dataclasses.replace(spec.whitebox, contact_radius={"": 0.02})
+        return dataclasses.replace(spec, whitebox=wb)
+    if variant == "no spheres":
+        text = Path(spec.urdf).read_text()
+        urdf = tmp_path / "hopper.urdf"
+        urdf.write_text(re.sub(r"<collision>.*?</collision>", "", text, flags=re.S))
+        return dataclasses.replace(spec, urdf=str(urdf))
+    return spec
+
+
+@pytest.mark.parametrize("variant", ["urdf", "spec radius", "no spheres"])
+def test_contact_rows_have_the_white_box_reference_and_distance(variant, tmp_path):
+    """At the Hopper's contact states, MuJoCo's contact distance is the white box's signed
+    distance phi (its sphere radii, identified or not), and every contact row's reference
+    (k, b, impedance) is the white box's."""
+    spec = _contact_variant(variant, tmp_path)
     model, _, theta, values = _written(spec, tmp_path, NO_FRICTION)
     assembly = Assembly(spec)
-    ground = GroundContact(tuple(spec.contact_frames), contact_radii(spec), 0.0, 0.0, 0.0)
+    radii = [
+        values.get(radius_entry(f), r) for f, r in zip(spec.contact_frames, contact_radii(spec))
+    ]
+    ground = GroundContact(tuple(spec.contact_frames), tuple(radii), 0.0, 0.0, 0.0)
     geometry = assembly.robot.geometry(ground, assembly.params)
     frames = [model.body(f).id for f in spec.contact_frames]
     d, checked = mujoco.MjData(model), 0
-    for x in collect(spec, 64, seed=5, effects=False).x:
+    for x in collect(load_spec(HOPPER), 64, seed=5, effects=False).x:
         d.qpos[:], d.qvel[:] = x[: model.nq], x[model.nq :]
         mujoco.mj_forward(model, d)
         phi = np.asarray(geometry(x, theta)).ravel()[: len(frames)]

@@ -36,7 +36,6 @@ from graybox.kinds.white_box import spec_robot
 from graybox.sim.build import model_spec
 from graybox.spec.schema import SystemSpec
 from graybox.symbolic.physics import IMPEDANCE
-from graybox.vocabulary import Integrator
 
 SOLIMP = (IMPEDANCE, IMPEDANCE, 0.001, 0.5, 2.0)  # constant impedance d, the white box's
 DRIVE_EFFECTS = (("damping", "damping"), ("friction", "frictionloss"))
@@ -185,8 +184,3 @@ def contact_solref(spec: SystemSpec, values: Mapping[str, float]) -> tuple[float
 
 def _contact_friction(spec: SystemSpec, values: Mapping[str, float]) -> float:
     return float(values.get("contact:friction", spec.whitebox.contact_friction.value))
-
-
-def integrators_agree(spec: SystemSpec) -> bool:
-    """Whether MuJoCo integrates as the white box does (``semi_implicit``: MuJoCo's Euler)."""
-    return spec.whitebox.integrator == Integrator.SEMI_IMPLICIT
