@@ -224,3 +224,21 @@ def test_contact_rows_have_the_white_box_reference_and_distance(variant, tmp_pat
         np.testing.assert_allclose(kbip[:, 1], values["contact:damping"], rtol=1e-5)
         np.testing.assert_allclose(kbip[:, 2], IMPEDANCE, rtol=1e-9)
     assert checked >= 16
+
+
+@pytest.mark.parametrize("toml", sorted((REPO / "models").glob("*.toml")), ids=lambda p: p.stem)
+def test_every_bundled_spec_writes_a_loadable_mjcf(toml, tmp_path):
+    """Every spec's identified.xml (at nominal values) loads in MuJoCo with one motor per
+    actuated joint, the white box's timestep dt / substeps and implicit damping off."""
+    spec = load_spec(toml)
+    params = Assembly(spec).params
+    urdf = tmp_path / "identified.urdf"
+    write_identified_urdf(spec.urdf, urdf, params, params.nominal)
+    (tmp_path / "identified.xml").write_text(
+        identified_mjcf(spec, urdf, dict(zip(params.names, params.nominal)))
+    )
+    m = mujoco.MjModel.from_xml_path(str(tmp_path / "identified.xml"))
+    assert [m.actuator(i).name for i in range(m.nu)] == list(spec.actuated_joints)
+    assert m.opt.timestep == pytest.approx(spec.simulation.dt / spec.whitebox.substeps)
+    assert m.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_EULERDAMP
+    assert m.numeric("graybox_substeps").data[0] == spec.whitebox.substeps
