@@ -120,20 +120,32 @@ class Controller:
         seed: seed of the noise draws.
         plan: the dynamics the MPPI instance was given (replaceable: :meth:`set_dynamics`).
         fuse: whether a model plans with its ``planner()`` (see :func:`make_controller`).
+        rollout_of: builds the compiled rollout of new dynamics (``mppi.rollout``, a
+            :class:`~graybox.control.compiled.rollout.RolloutMPPI`), None without one.
     """
 
     def __init__(
-        self, mppi: MPPI, u_limit: np.ndarray, *, seed: int, plan: PlanDynamics, fuse: bool
+        self,
+        mppi: MPPI,
+        u_limit: np.ndarray,
+        *,
+        seed: int,
+        plan: PlanDynamics,
+        fuse: bool,
+        rollout_of: Callable | None = None,
     ):
         self.mppi = mppi
         self.u_limit = np.array(u_limit, dtype=float)
         self._rng = np.random.default_rng(seed)
-        self._plan, self._fuse = plan, fuse
+        self._plan, self._fuse, self._rollout_of = plan, fuse, rollout_of
 
     def set_dynamics(self, dynamics) -> None:
         """Plan with ``dynamics`` from the next step on (e.g. the model after a refit: a fused
-        planner is a snapshot and must be rebuilt), fused as the controller was built."""
+        planner and a compiled rollout are snapshots and are rebuilt), as the controller was
+        built."""
         self._plan.fn = model_dynamics(dynamics, self._fuse)
+        if self._rollout_of is not None:
+            self.mppi.rollout = self._rollout_of(dynamics)
 
     def reset(self) -> None:
         """Forget the nominal input sequence (start of an episode): all zeros."""
@@ -224,6 +236,7 @@ def make_controller(
     horizon: int | None = None,
     samples: int | None = None,
     fuse: bool = True,
+    compiled: bool = True,
 ) -> Controller:
     """Return an MPPI controller of ``spec`` planning with ``dynamics``.
 
@@ -237,6 +250,10 @@ def make_controller(
         fuse: plan with the model's own ``planner()`` (an NMOE's is a fused snapshot, the same
             function about twice as fast: rebuild the controller after a refit); False plans
             with the module itself.
+        compiled: on the CPU, a graybox model's K x T rollout runs as one compiled call
+            (:class:`~graybox.control.compiled.rollout.RolloutMPPI`; the same commands to
+            rounding); False, or a model without a compiled form (a one-line notice), loops
+            over T in torch.
 
     Raises:
         GrayboxError: the spec has no usable MPPI settings.
@@ -263,9 +280,20 @@ def make_controller(
     K = int(samples or m.samples)
     sigma = m.noise * torch.eye(nu, dtype=dtype)
     fall = fall_limits(spec, state_names)
-    mppi = MPPI(
+    v_max = speed_limits(spec, state_names)
+    # imported here: graybox.control.compiled reads this module's cost constants
+    from graybox.control.compiled.rollout import RolloutMPPI
+    from graybox.control.compiled.rollout import rollout_of as compiled_rollout
+
+    rollout_of = None
+    if compiled and device.type == "cpu":
+
+        def rollout_of(model):
+            return compiled_rollout(model, reward, v_max, fall)
+
+    mppi = RolloutMPPI(
         plan,
-        running_cost(reward, speed_limits(spec, state_names), fall),
+        running_cost(reward, v_max, fall),
         len(state_names),
         noise_sigma=sigma,
         num_samples=K,
@@ -276,5 +304,6 @@ def make_controller(
         u_max=torch.ones(nu, dtype=dtype),
         u_scale=scale,
         U_init=torch.zeros(T, nu, dtype=dtype, device=device),
+        rollout=None if rollout_of is None else rollout_of(dynamics),
     )
-    return Controller(mppi, limit, seed=seed, plan=plan, fuse=fuse)
+    return Controller(mppi, limit, seed=seed, plan=plan, fuse=fuse, rollout_of=rollout_of)

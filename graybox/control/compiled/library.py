@@ -1,0 +1,98 @@
+"""Compile a rollout's C source into graybox's cache, and call its ``gb_rollout`` on tensors.
+
+The same toolchain as the white-box ops (:mod:`graybox.torchop.c_backend`: the system C
+compiler and its flags, a content-addressed cache checked before loading), with two changes:
+``-O1`` (the Hopper NMOE's rollout compiled in 5 s instead of 7 s and ran no slower than at
+``-O2``), and glibc's vector math library where it links (``-DGB_MVEC -lmvec``; otherwise the
+scalar libm on each lane).
+"""
+
+from __future__ import annotations
+
+import ctypes
+import os
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import torch
+from filelock import FileLock
+
+from graybox.cache import cache_dir, cached_library, content_hash, install_library
+from graybox.errors import CompilerError
+from graybox.torchop.c_backend import CFLAGS, _compiler, cpu_signature
+
+FLAGS = (*CFLAGS, "-O1")  # the last -O wins
+MVEC = ("-DGB_MVEC", "-lmvec")
+
+
+def compile_rollout(source: str) -> tuple[Path, str]:
+    """Compile ``source`` (its ``gb_key`` returning "KEY") into the cache; return (path, key).
+
+    Raises:
+        CompilerError: no C compiler, or the source does not compile.
+    """
+    cc = _compiler()
+    key = content_hash(source, *FLAGS, cc, cpu_signature(), "rollout")
+    folder = cache_dir("rollouts", key)
+    with FileLock(str(folder / "build.lock")):
+        lib = cached_library(folder, key)
+        if lib is None:
+            lib = install_library(folder, _build(folder, source, key, cc), "rollout", key)
+    return lib, key
+
+
+def _build(folder: Path, source: str, key: str, cc: str) -> Path:
+    src = folder / "rollout.c"
+    src.write_text(source.replace('"KEY"', f'"{key}"'))
+    tmp = folder / f"rollout.tmp{os.getpid()}"
+    errors = ""
+    for extra in (MVEC, ()):  # libmvec where it links, else the scalar libm
+        cmd = [cc, *FLAGS, *extra[:1], str(src), "-o", str(tmp), *extra[1:], "-lm"]
+        res = subprocess.run(cmd, capture_output=True, text=True)
+        if res.returncode == 0:
+            return tmp
+        errors = res.stderr[-3000:]
+    tmp.unlink(missing_ok=True)
+    raise CompilerError(f"compiling {src} failed:\n{errors}")
+
+
+class RolloutLibrary:
+    """A compiled ``gb_rollout``: the summed running cost of K sampled input sequences.
+
+    Args:
+        source: the C source (:func:`graybox.control.compiled.lanes.generate`).
+        ns, nu: sizes of the planning state [x; alive] and of the input.
+    """
+
+    def __init__(self, source: str, ns: int, nu: int):
+        self.path, self.key = compile_rollout(source)
+        self.ns, self.nu = ns, nu
+        self._lib = ctypes.CDLL(str(self.path))
+        self._lib.gb_key.restype = ctypes.c_char_p
+        if self._lib.gb_key().decode() != self.key:
+            raise CompilerError(f"{self.path} does not carry key {self.key}; delete it and retry")
+        p = ctypes.c_void_p
+        self._lib.gb_rollout.argtypes = [ctypes.c_longlong, ctypes.c_longlong, p, p, p, p]
+
+    def costs(self, x0: torch.Tensor, u: torch.Tensor, constants: np.ndarray) -> torch.Tensor:
+        """Return each sample's summed cost (K,), float64.
+
+        Args:
+            x0: the start state, shape (nx,).
+            u: the inputs, shape (K, T, nu), physical units.
+            constants: the step's constants, in the source's order.
+        """
+        x0 = x0.detach().to("cpu", torch.float64).contiguous().reshape(-1)
+        u = u.detach().to("cpu", torch.float64).contiguous()
+        K, T, nu = u.shape
+        if x0.numel() != self.ns - 1 or nu != self.nu:
+            raise CompilerError(
+                f"rollout of state {self.ns - 1} and input {self.nu}, given {x0.numel()} and {nu}"
+            )
+        out = torch.empty(K, dtype=torch.float64)
+        k = np.ascontiguousarray(constants, dtype=float)
+        rc = self._lib.gb_rollout(K, T, x0.data_ptr(), u.data_ptr(), k.ctypes.data, out.data_ptr())
+        if rc:
+            raise CompilerError(f"{self.path}: gb_rollout failed (code {rc})")
+        return out

@@ -1,0 +1,101 @@
+"""A graybox model's whole MPPI rollout in one compiled call, and the MPPI that uses it.
+
+:class:`CompiledRollout` exports the model (:func:`graybox.export.to_casadi`), joins it with
+the running cost (:func:`~graybox.control.compiled.cost.planning_step`) and compiles the K x T
+loop over that step (:mod:`~graybox.control.compiled.lanes`): one C call per control step
+returns every sample's summed cost. :class:`RolloutMPPI` is ``pytorch_mppi.MPPI`` with that
+one call in place of its Python loop over T; sampling, weights and the update are MPPI's own.
+"""
+
+from __future__ import annotations
+
+import logging
+
+import casadi as cs
+import numpy as np
+import torch
+from pytorch_mppi import MPPI
+
+from graybox.control.compiled import lanes
+from graybox.control.compiled.cost import planning_step
+from graybox.control.compiled.library import RolloutLibrary
+from graybox.envs.rewards import Reward
+from graybox.errors import CompilerError
+from graybox.export import NoCasadiForm, to_casadi
+from graybox.nn.expert import Expert
+
+log = logging.getLogger("graybox.control")
+
+
+class CompiledRollout:
+    """``rollout(x0, u) -> cost (K,)``: each sample's summed running cost, compiled.
+
+    Args:
+        model: the graybox model (every part with a CasADi form).
+        reward, v_max, fall: the running cost's terms (:func:`graybox.control.mppi.running_cost`).
+
+    Raises:
+        NoCasadiForm: a part of the model has no CasADi form.
+        NoLaneForm: the step holds an operation the lane code cannot write.
+        CompilerError: no C compiler, or compiling failed.
+    """
+
+    def __init__(self, model: Expert, reward: Reward, v_max: np.ndarray, fall):
+        model.eval()
+        self.plan: cs.Function = planning_step(to_casadi(model, "sx"), reward, v_max, fall)
+        source, self.constants = lanes.generate(self.plan)
+        self.library = RolloutLibrary(source, self.plan.size1_in(0), self.plan.size1_in(1))
+
+    def __call__(self, x0: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
+        """Return the summed cost (K,) of the rollouts from x0 (nx,) under u (K, T, nu)."""
+        return self.library.costs(x0, u, self.constants).to(x0.device)
+
+
+class RolloutMPPI(MPPI):
+    """``pytorch_mppi.MPPI`` whose rollout costs come from one call of ``rollout``.
+
+    Only the K x T loop of :meth:`MPPI._compute_rollout_costs` is replaced, and only where
+    pytorch_mppi's own loop would compute exactly ``sum_t running_cost(F(x_t, u_t))`` from one
+    start state (one rollout per sample, no terminal cost, no specific action sampler); other
+    settings run pytorch_mppi's loop. Everything else is MPPI's.
+
+    Args:
+        *args, **kwargs: pytorch_mppi.MPPI's.
+        rollout: ``(x0 (nx,), u (K, T, nu)) -> cost (K,)`` in physical inputs, or None (the
+            Python loop).
+    """
+
+    def __init__(self, *args, rollout=None, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.rollout = rollout
+
+    def _compute_rollout_costs(self, perturbed_actions):
+        simple = self.M == 1 and self.terminal_state_cost is None
+        simple = simple and self.specific_action_sampler is None and self.state.ndim == 1
+        if self.rollout is None or not simple:
+            return super()._compute_rollout_costs(perturbed_actions)
+        return self.rollout(self.state, self.u_scale * perturbed_actions), None, None
+
+
+def rollout_of(dynamics, reward: Reward, v_max: np.ndarray, fall) -> CompiledRollout | None:
+    """Return the compiled rollout of a graybox model (an Expert or a FittedModel), or None.
+
+    None for dynamics that are no graybox model (the MuJoCo truth, a user's callable), and,
+    after a one-line notice on the ``graybox.control`` logger, for a model without a compiled
+    form (a part without a CasADi form, no C compiler): MPPI then plans with its torch loop.
+    """
+    from graybox.sysid.load import FittedModel
+
+    module = dynamics.module if isinstance(dynamics, FittedModel) else dynamics
+    if not isinstance(module, Expert):
+        return None
+    try:
+        return CompiledRollout(module, reward, v_max, fall)
+    except (NoCasadiForm, lanes.NoLaneForm, CompilerError) as err:
+        reason = str(err).splitlines()[0]
+        log.warning(
+            "MPPI plans %s with the torch loop: no compiled rollout (%s)",
+            type(module).__name__,
+            reason,
+        )
+        return None
