@@ -9,11 +9,15 @@ states and inputs (``graybox.data.collect``'s sampler, ``effects=False``). Print
 drive friction and class of step (free: no contact or limit row acted in MuJoCo during the
 step; contact; limit), the largest and median |v_mjcf - v_white| [rad/s or m/s] over the
 step's velocities and the largest relative error |x_mjcf - x_white| / (1 + |x_white - x|).
+Then, at the Hopper's states with one contact and no limit (drive friction off), the ratio of
+the white box's normal force to MuJoCo's (``mj_contactForce``) at the same state, one 2 ms
+substep: how far apart the two ways of combining the constraint rows put the force.
 """
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import tempfile
 from pathlib import Path
 
@@ -23,6 +27,7 @@ import numpy as np
 from graybox.data import collect
 from graybox.export.mjcf import identified_mjcf
 from graybox.kinds.assemble import Assembly
+from graybox.kinds.physics import spec_physics
 from graybox.kinds.white_box import mode_steps
 from graybox.spec import load_spec
 from graybox.sysid.files import write_identified_urdf
@@ -69,6 +74,47 @@ def errors(spec, model, step, theta, n: int, seed: int):
     return out
 
 
+def frictionless(params) -> dict:
+    """The nominal values with the drives' friction off."""
+    return {
+        name: 1e-12 if name.startswith("friction:") else float(value)
+        for name, value in zip(params.names, params.nominal)
+    }
+
+
+def force_ratios(spec, model, n: int, seed: int) -> np.ndarray:
+    """White box / MuJoCo normal force at single-contact states without limits, shape (k,)."""
+    assembly = Assembly(spec)
+    params = assembly.params
+    physics = dataclasses.replace(
+        spec_physics(spec, assembly.robot, params.names), substeps=1, limits=()
+    )
+    step = assembly.robot.step(
+        model.opt.timestep,
+        spec.actuated_joints,
+        params=params,
+        physics=physics,
+        contact_forces=True,
+    )
+    values = frictionless(params)
+    theta = params.to_theta([values[n] for n in params.names])
+    d, force, out = mujoco.MjData(model), np.zeros(6), []
+    limit = mujoco.mjtConstraint.mjCNSTR_LIMIT_JOINT
+    data = collect(spec, n, seed=seed, effects=False)
+    for x, u in zip(data.x, data.u):
+        mujoco.mj_resetData(model, d)
+        d.qpos[:], d.qvel[:], d.ctrl[:] = x[: model.nq], x[model.nq :], u
+        mujoco.mj_forward(model, d)
+        if d.ncon != 1 or np.any(d.efc_type[: d.nefc] == limit):
+            continue
+        mujoco.mj_contactForce(model, d, 0, force)
+        frame = model.body(model.geom_bodyid[d.contact.geom[0]].max()).name
+        white = np.asarray(step(x, u, theta)).ravel()[len(x) + spec.contact_frames.index(frame)]
+        if force[0] > 1.0:
+            out.append(white / force[0])
+    return np.array(out)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--n", type=int, default=300)
@@ -90,6 +136,19 @@ def main() -> None:
                         f"{rows[:, 0].max():.2g} | {np.median(rows[:, 0]):.2g} | "
                         f"{rows[:, 1].max():.2g} |"
                     )
+    spec = load_spec(MODELS / "hopper.toml")
+    with tempfile.TemporaryDirectory() as folder:
+        params = Assembly(spec).params
+        urdf = Path(folder) / "identified.urdf"
+        write_identified_urdf(spec.urdf, urdf, params, params.nominal)
+        xml = identified_mjcf(spec, urdf, frictionless(params))
+        model = mujoco.MjModel.from_xml_string(xml)
+    ratios = force_ratios(spec, model, args.n, args.seed)
+    q10, q50, q90 = np.quantile(ratios, [0.1, 0.5, 0.9])
+    print(
+        f"hopper, one contact, {len(ratios)} states: white box / MuJoCo normal force "
+        f"median {q50:.2f} (10 % {q10:.2f}, 90 % {q90:.2f})"
+    )
 
 
 if __name__ == "__main__":
