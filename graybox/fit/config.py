@@ -111,6 +111,7 @@ class FitResult:
         message: a human-readable line on how the fit ended.
         residual: "kept", "off" or "reverted" (:func:`graybox.fit.fallback.choose_residual`),
             None for a model without a residual or a fit without a validation split.
+        details: a kind's own records of the fit for its report (LS: ``base_parameters``).
     """
 
     history: list[EpochRecord]
@@ -122,6 +123,7 @@ class FitResult:
     theta_trajectory: dict[str, np.ndarray]
     message: str = ""
     residual: str | None = None
+    details: dict = field(default_factory=dict)
 
 
 def default_fit_config(n_train: int, seed: int, max_steps: int | None = None) -> FitConfig:

@@ -17,6 +17,10 @@ valid bodies) and its drives' armature, damping and friction floored at 1e-9 (th
 positive, log-parameterized entries).
 
 LS models only robots without contact modes (fixed base, or the free mode alone).
+
+``[networks.ls] consistent = true`` solves the same objective over physically valid bodies and
+positive drive terms instead (:mod:`graybox.kinds.ls_consistent`). Either way the fit records
+the regression's base parameters (:mod:`graybox.kinds.ls_base`) for the report.
 """
 
 from __future__ import annotations
@@ -30,6 +34,9 @@ import torch
 
 from graybox.fit import FitResult
 from graybox.kinds.context import BuildContext, WarmStart
+from graybox.kinds.ls_base import base_parameters
+from graybox.kinds.ls_consistent import solve_consistent
+from graybox.kinds.options import kind_options
 from graybox.kinds.physics import spec_physics
 from graybox.kinds.registry import ModelKind, register
 from graybox.nn import WhiteBoxExpert
@@ -87,11 +94,19 @@ def build(ctx: BuildContext) -> Expert:
 
 def train(model: Expert, ws: WarmStart) -> FitResult:
     """Solve the least squares (see the module docstring) and set the model's theta."""
+    return fit_least_squares(model, ws, consistent=kind_options(ws.spec, "ls")["consistent"])
+
+
+def fit_least_squares(model: Expert, ws: WarmStart, consistent: bool) -> FitResult:
+    """Solve the plain (or, ``consistent``, the physically consistent) least squares and set
+    the model's theta; the result's ``details`` hold the base parameters."""
     t0 = time.perf_counter()
     (wb,) = model.white_boxes().values()
     params = wb.params
     phi, tau, w0, names = regression(params, ws.train, ws.spec, wb.nx)
     w = solve(phi, tau, w0)
+    if consistent:
+        w = solve_consistent(phi, tau, w0, params.model.njoints - 1, RIDGE, w)
     values = dict(zip(names, w))
     theta = params.theta_nominal.copy()
     for i, name in enumerate(params.names):
@@ -109,7 +124,9 @@ def train(model: Expert, ws: WarmStart) -> FitResult:
         stopped_reason=StopReason.LEAST_SQUARES,
         seconds=seconds,
         theta_trajectory={},
-        message=f"least squares on {len(tau) // wb.params.model.nv} samples",
+        message=f"{'consistent ' if consistent else ''}least squares on "
+        f"{len(tau) // wb.params.model.nv} samples",
+        details={"base_parameters": base_parameters(phi, names).to_dict(w)},
     )
 
 
@@ -167,5 +184,6 @@ KIND = register(
         train=train,
         applies=applies,
         color="C4",
+        options={"consistent": False},
     )
 )

@@ -23,6 +23,7 @@ from graybox.data.dataset import Dataset
 from graybox.fit import FitConfig, FitResult, Metrics, default_fit_config, evaluate
 from graybox.fit.rollout_metrics import model_rollout_rmse
 from graybox.fit.split import TRAJECTORY_SHARE, linked_share
+from graybox.fit.uncertainty import parameter_uncertainty
 from graybox.kinds.options import kind_options
 from graybox.kinds.physics import true_values as simulator_truth
 from graybox.nn import Expert, Normalizer
@@ -148,7 +149,9 @@ def _identify(
             test_t[3] if len(test_t) == 4 else None,
             true_params=_truth(assembly, kind, true_values),
         )
-        entry = model_report(kind, model, fitted, metrics, spec, assembly, seconds[kind])
+        entry = model_report(
+            kind, model, fitted, metrics, spec, assembly, seconds[kind], train=train_t
+        )
         if linked_share(test_t[0], test_t[2]) >= TRAJECTORY_SHARE:  # trajectories: roll out
             rollout = model_rollout_rmse(model, *test_t[:3])
             entry = dataclasses.replace(entry, rollout_rmse={str(h): v for h, v in rollout.items()})
@@ -188,15 +191,20 @@ def model_report(
     spec: SystemSpec,
     assembly: K.Assembly,
     seconds: float,
+    train: tuple[torch.Tensor, ...] | None = None,
 ) -> ModelReport:
-    """Return the report entry of one fitted model."""
+    """Return the report entry of one fitted model; given the training tensors (x, u,
+    x_next, ...), a white-box kind's also holds its parameters' uncertainty and
+    identifiability (graybox.fit.uncertainty, on at most MAX_ROWS of them)."""
     names = spec.mode_names
     gate = metrics.gate
     shares = gate.white_box_share if gate is not None and gate.white_box_share else None
-    params = None
+    params, spread = None, None
     if K.get(kind).uses_white_box and metrics.parameters:
         name, estimate = next(iter(metrics.parameters.items()))
-        params = parameter_table(model.white_boxes()[name], estimate)
+        if train is not None:
+            spread = parameter_uncertainty(model, name, *train[:3])
+        params = parameter_table(model.white_boxes()[name], estimate, spread)
     return ModelReport(
         test_rmse=metrics.rmse,
         test_rmse_normalized=metrics.rmse_normalized,
@@ -220,12 +228,17 @@ def model_report(
             if fitted.residual is not None
             else None
         ),
+        identifiability=spread.identifiability.to_dict() if spread is not None else None,
+        uncertainty=spread.scope if spread is not None else None,
+        uncertainty_seconds=spread.seconds if spread is not None else None,
+        base_parameters=fitted.details.get("base_parameters"),
     )
 
 
-def parameter_table(white_box, estimate) -> dict[str, ParameterRow]:
+def parameter_table(white_box, estimate, spread=None) -> dict[str, ParameterRow]:
     """Return a white-box expert's identified parameters with their nominal, initial (where
-    the expert began) and true values."""
+    the expert began) and true values, and, given its ParameterUncertainty ``spread``, their
+    std, 95 % interval and identifiability."""
     params = white_box.params
     initial = params.physical(white_box.theta_init.cpu().numpy())
     table = {}
@@ -242,6 +255,11 @@ def parameter_table(white_box, estimate) -> dict[str, ParameterRow]:
         elif true is not None:
             errors = {"error_initial": abs(init - true), "error_identified": abs(ident - true)}
         unit = GRAVITY_TILT.get(name)
+        if spread is not None:
+            known = bool(spread.identifiable[i])
+            errors["identifiable"] = known
+            errors["std"] = float(spread.std[i]) if known else None
+            errors["interval95"] = tuple(map(float, spread.interval95[i])) if known else None
         table[name] = ParameterRow(float(params.nominal[i]), init, ident, true, unit=unit, **errors)
     return table
 

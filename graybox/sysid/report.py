@@ -15,14 +15,20 @@ file edge (:mod:`graybox.sysid.files`) writes:
 with per kind: test_rmse, test_rmse_normalized, test_rmse_per_mode {mode: float},
 fit_seconds, n_params, epochs, best_epoch, stopped_reason, val_rmse [per epoch], and where
 they apply gate_accuracy, gate_accuracy_permuted, white_box_share_per_mode, white_box_share,
-parameters {name: {nominal, initial, identified, true, relative_error_initial, ...}},
-warm_start, residual {structure: "state" | "force" | "actuator", network: "kept" | "off" |
-"reverted"} (a model with a network beside its white box: "off" when validation said the
-network does not help and the white box alone was kept, "reverted" when its warm start,
-network off, scored best; see graybox.fit.fallback), and test_rmse_<name> for each
-further test set (e.g. test_rmse_onpolicy), and, when the test set holds trajectories,
-rollout_rmse {"1", "10", "50": the open-loop RMSE after that many steps from logged states,
-graybox.fit.rollout_metrics}.
+parameters {name: {nominal, initial, identified, true, relative_error_initial, ...,
+std, interval95 [lo, hi], identifiable}} (std and interval95 null where the data do not
+determine the parameter; graybox.fit.uncertainty), identifiability {rank, condition_number,
+unidentifiable [names], combinations [{singular_value, loadings {name: weight}}]}
+(graybox.fit.identifiability), uncertainty (what the covariance varies: "white box
+parameters" or "white box parameters, networks held fixed"), uncertainty_seconds,
+base_parameters {rank, n_columns, parameters [{combination, value}]} (LS:
+graybox.kinds.ls_base), warm_start, residual {structure: "state" | "force" | "actuator",
+network: "kept" | "off" | "reverted"} (a model with a network beside its white box: "off"
+when validation said the network does not help and the white box alone was kept,
+"reverted" when its warm start, network off, scored best; see graybox.fit.fallback), and
+test_rmse_<name> for each further test set (e.g. test_rmse_onpolicy), and, when the test
+set holds trajectories, rollout_rmse {"1", "10", "50": the open-loop RMSE after that many
+steps from logged states, graybox.fit.rollout_metrics}.
 """
 
 from __future__ import annotations
@@ -47,6 +53,9 @@ class ParameterRow:
     error_initial: float | None = None
     error_identified: float | None = None
     unit: str | None = None
+    std: float | None = None
+    interval95: tuple[float, float] | None = None
+    identifiable: bool | None = None
 
     def to_dict(self) -> dict:
         out = {
@@ -64,6 +73,10 @@ class ParameterRow:
         ):
             if getattr(self, key) is not None:
                 out[key] = getattr(self, key)
+        if self.identifiable is not None:
+            out["std"] = self.std
+            out["interval95"] = list(self.interval95) if self.interval95 is not None else None
+            out["identifiable"] = self.identifiable
         return out
 
 
@@ -89,6 +102,10 @@ class ModelReport:
     other_tests: dict[str, float] = field(default_factory=dict)
     residual: dict[str, str | None] | None = None
     rollout_rmse: dict[str, float] | None = None
+    identifiability: dict | None = None
+    uncertainty: str | None = None
+    uncertainty_seconds: float | None = None
+    base_parameters: dict | None = None
 
     def to_dict(self) -> dict:
         out = {
@@ -118,6 +135,9 @@ class ModelReport:
             out["residual"] = dict(self.residual)
         if self.rollout_rmse is not None:
             out["rollout_rmse"] = dict(self.rollout_rmse)
+        for key in ("identifiability", "uncertainty", "uncertainty_seconds", "base_parameters"):
+            if getattr(self, key) is not None:
+                out[key] = getattr(self, key)
         for name, value in self.other_tests.items():
             out[f"test_rmse_{name}"] = value
         return out
@@ -165,6 +185,8 @@ class SysidReport:
 
 
 MAX_MODE_COLUMNS = 8
+MAX_COMBINATIONS = 6  # near-null combinations printed per model (all are in report.json)
+MAX_LOADINGS = 5  # parameters printed per combination
 
 
 def _residual_line(kind: str, residual: dict) -> str:
@@ -219,6 +241,8 @@ def format_table(report: SysidReport) -> str:
         if e.residual is not None:
             lines.append(_residual_line(kind, e.residual))
     for kind, e in report.models.items():
+        if e.identifiability is not None:
+            lines += _identifiability_lines(kind, e)
         for name, row in (e.parameters or {}).items():
             extra = (
                 f"  true {row.true:.4g}  rel. error {row.relative_error_initial:.1%} -> "
@@ -228,6 +252,38 @@ def format_table(report: SysidReport) -> str:
             )
             lines.append(
                 f"  {kind} {name:<22} initial {row.initial:.4g} -> identified "
-                f"{row.identified:.4g}{extra}"
+                f"{row.identified:.4g}{_spread(row)}{extra}"
             )
     return "\n".join(lines)
+
+
+def _spread(row: ParameterRow) -> str:
+    """Say the parameter's ± std, or that the data do not determine it."""
+    if row.identifiable is None:
+        return ""
+    return f" ± {row.std:.2g}" if row.identifiable else " (not identifiable)"
+
+
+def _identifiability_lines(kind: str, e: ModelReport) -> list[str]:
+    """The model's rank, condition number and near-null combinations (one line each)."""
+    ident = e.identifiability
+    n = len(e.parameters or {})
+    lines = [
+        f"{kind}: identifiability rank {ident['rank']}/{n}, condition number "
+        f"{ident['condition_number']:.3g} ({e.uncertainty}; "
+        f"{e.uncertainty_seconds:.2g} s)"
+    ]
+    combos = ident["combinations"]
+    for combo in combos[:MAX_COMBINATIONS]:
+        loadings = list(combo["loadings"].items())
+        terms = " ".join(f"{w:+.2f} {name}" for name, w in loadings[:MAX_LOADINGS])
+        more = f" (+{len(loadings) - MAX_LOADINGS} more)" if len(loadings) > MAX_LOADINGS else ""
+        lines.append(f"  {kind} not determined (s = {combo['singular_value']:.2g}): {terms}{more}")
+    if len(combos) > MAX_COMBINATIONS:
+        lines.append(f"  {kind} ... {len(combos) - MAX_COMBINATIONS} more in report.json")
+    if e.base_parameters is not None:
+        lines.append(
+            f"  {kind} base parameters: {e.base_parameters['rank']} of "
+            f"{e.base_parameters['n_columns']} regressor columns (see report.json)"
+        )
+    return lines
