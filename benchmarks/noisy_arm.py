@@ -1,10 +1,13 @@
 """The worked example: a noisy UR5 log identified end to end by one ``graybox sysid`` command.
 
 Run: .venv/bin/python benchmarks/noisy_arm.py [--episodes 8] [--steps 300] [--test-episodes 2]
-     [--logs DIR] [--logs-only] [--out results/noisy_arm]
+     [--excitation fourier|random] [--logs DIR] [--logs-only] [--out results/noisy_arm]
 
 Writes three trajectory logs (CSV) of the UR5 simulated in MuJoCo at a 0.5 ms timestep,
-with a one-period (10 ms) input delay, into ``--logs`` (default: a temporary folder):
+with a one-period (10 ms) input delay, into ``--logs`` (default: a temporary folder). The
+excitation is smooth, random Fourier torques (``benchmarks/fourier_log.py``), or with
+``--excitation random`` a fresh uniform torque every period (``simulate_log``, whose
+velocities 100 Hz positions cannot give):
 
 * ``noisy.csv``: what a robot's logger records: positions only (no ``v:`` columns), 16-bit
   encoders (2π/2^16 rad per count) plus N(0, (1e-4 rad)²) noise, 1 % torque noise (of each
@@ -35,6 +38,8 @@ import tempfile
 import time
 from pathlib import Path
 
+from fourier_log import fourier_log  # this folder, run as a script
+
 from graybox.cli import main as graybox
 from graybox.data.log import LogColumns, write_log
 from graybox.data.log_simulate import corrupt, simulate_log
@@ -51,18 +56,24 @@ DELAY = 1  # [periods]
 DAMPING_TOLERANCE = 0.3
 
 
-def write_logs(folder: Path, episodes: int, steps: int, test_episodes: int) -> dict[str, Path]:
+EXCITATIONS = {"fourier": fourier_log, "random": simulate_log}
+
+
+def write_logs(
+    folder: Path, episodes: int, steps: int, test_episodes: int, excitation: str
+) -> dict[str, Path]:
     """Write noisy.csv, clean.csv and test.csv to ``folder``; return their paths."""
+    simulate = EXCITATIONS[excitation]
     spec = resolve_spec(SPEC)
     sim = dataclasses.replace(spec.simulation, substeps=OVERSAMPLE)
     truth = dataclasses.replace(spec, simulation=sim)
     columns = LogColumns.of(*(lambda s: (s.state_names, s.input_names))(Simulator(spec)))
     run = dict(delay=DELAY, oversample=OVERSAMPLE)  # same seed: the same episodes
-    jittered = simulate_log(truth, episodes, steps, seed=0, jitter=JITTER, **run)
+    jittered = simulate(truth, episodes, steps, seed=0, jitter=JITTER, **run)
     logs = {
         "noisy": corrupt(jittered, seed=2, noise=ENCODER_NOISE, input_noise=TORQUE_NOISE),
-        "clean": simulate_log(truth, episodes, steps, seed=0, **run),
-        "test": simulate_log(truth, test_episodes, steps, seed=1, **run),
+        "clean": simulate(truth, episodes, steps, seed=0, **run),
+        "test": simulate(truth, test_episodes, steps, seed=1, **run),
     }
     paths = {}
     for name, episodes_ in logs.items():
@@ -108,6 +119,7 @@ def main(argv=None) -> int:
     p.add_argument("--episodes", type=int, default=8, help="training episodes")
     p.add_argument("--steps", type=int, default=300, help="control periods per episode")
     p.add_argument("--test-episodes", type=int, default=2, help="held-out episodes")
+    p.add_argument("--excitation", choices=tuple(EXCITATIONS), default="fourier")
     p.add_argument("--logs", help="folder for the logs and runs (default: a temporary one)")
     p.add_argument("--logs-only", action="store_true", help="write the logs and stop")
     p.add_argument("--out", default=str(REPO / "results" / "noisy_arm"))
@@ -115,7 +127,7 @@ def main(argv=None) -> int:
     with contextlib.ExitStack() as stack:
         folder = Path(args.logs or stack.enter_context(tempfile.TemporaryDirectory()))
         folder.mkdir(parents=True, exist_ok=True)
-        paths = write_logs(folder, args.episodes, args.steps, args.test_episodes)
+        paths = write_logs(folder, args.episodes, args.steps, args.test_episodes, args.excitation)
         print("wrote " + ", ".join(str(p) for p in paths.values()))
         if args.logs_only:
             return 0
@@ -133,7 +145,8 @@ def main(argv=None) -> int:
         )
     lines += target_lines(reports["noisy"], reports["clean"])
     lines.append(
-        f"logs: {args.episodes} x {args.steps} training periods, {args.test_episodes} test "
+        f"logs: {args.excitation} excitation, {args.episodes} x {args.steps} training periods, "
+        f"{args.test_episodes} test "
         f"episodes; both runs {time.perf_counter() - started:.0f} s"
     )
     print("\n".join(lines))
