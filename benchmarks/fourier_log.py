@@ -5,7 +5,11 @@ acceleration jumps every 10 ms and velocities cannot be recovered from 100 Hz po
 the UR5, central differences of *exact* positions are 0.42 rad/s RMS off). A robot is
 excited smoothly (``graybox excite`` designs Fourier trajectories); :func:`fourier_log` logs
 the same way as ``simulate_log`` (delay, fine steps, jittered timestamps) with a torque per
-joint that is a finite Fourier series, held over each period.
+joint that is a finite Fourier series plus a small dither (a fresh uniform torque every
+period, :data:`DITHER`), held over each period. Without the dither ``--input-delay auto``'s
+linear proxy cannot see a one-period delay (held-out errors 0.472, 0.473, ... for 0, 1, ...:
+it picks 0); with it, it finds the delay, and central differences of exact positions are
+0.03 rad/s RMS off.
 """
 
 from __future__ import annotations
@@ -21,6 +25,7 @@ from graybox.spec import SystemSpec
 HARMONICS = 5
 BASE_FREQUENCY = 0.2  # [Hz]
 SHARE = 0.15  # peak torque, of each joint's limit
+DITHER = 0.05  # a fresh uniform torque every period, +- this share of the limit
 
 
 def fourier_torques(rng: np.random.Generator, t: np.ndarray, limit: np.ndarray) -> np.ndarray:
@@ -54,6 +59,7 @@ def fourier_log(
     out = []
     for e in range(episodes):
         commands = fourier_torques(rng, np.arange(steps + 1) * dt, limit)
+        commands += DITHER * limit * rng.uniform(-1.0, 1.0, commands.shape)
         applied = np.concatenate([np.zeros((delay, sim.nu)), commands])[: steps + 1]
         start = states.sample_state(rng)
         start[sim.nq :] = 0.0  # from rest, as a robot starts a run
