@@ -5,10 +5,12 @@ Run: .venv/bin/python benchmarks/identifiability.py [--n-train 2048] [--n-test 4
 
 The arm is models/ur5.toml with the first link's mass trainable as well (``mass:shoulder_link``,
 which the spec leaves out because it trades with the pan drive's armature: the structurally
-tied pair the target asks to be flagged). One graybox ``identify`` fits MWB, LS and LS with
-the physically consistent solve (``ls_consistent``, LS's ``consistent`` option as a kind of
-this script only) on uniform samples; a second fits LS both ways on
-models/ur5_actuators.toml (effects outside the class) to decide LS's default. Reports are
+tied pair the target asks to be flagged). One graybox ``identify`` fits MWB, LS (its default:
+the physically consistent solve) and plain LS (``ls_plain``, LS with ``consistent = false``
+as a kind of this script only) on uniform samples; a second fits LS both ways on
+models/ur5_actuators.toml (effects outside the class), which decided LS's default; a third
+fits MWB and LS on the arm without MuJoCo's frictionloss (a diagnostic of the damping's
+coverage). Reports are
 written as JSON under ``--out`` and reused. It prints, per model, each joint's true damping
 (the simulator's), the identified value ± std and whether the truth lies within ±2 std; the
 flags on mass:shoulder_link / armature:shoulder_pan_joint; the uncertainty's seconds
@@ -23,10 +25,13 @@ import dataclasses
 import json
 from pathlib import Path
 
+import numpy as np
+
 from graybox.cache import content_hash
 from graybox.data import collect
 from graybox.fit import default_fit_config
 from graybox.kinds import ls
+from graybox.kinds.ls_consistent import pseudo_inertia
 from graybox.kinds.registry import ModelKind, registered
 from graybox.spec import load_spec, spec_path
 from graybox.sysid.files import write_json_atomic
@@ -38,36 +43,46 @@ INSIDE_AT_LEAST = 4  # of 6 joints: true damping within identified ± 2 std
 COST_AT_MOST = 0.2  # uncertainty seconds / fit seconds
 MAX_LISTED = 8  # a longer list of unidentifiable parameters is printed as its count
 
-CONSISTENT = ModelKind(
-    name="ls_consistent",
-    label="LS-consistent",
+PLAIN = ModelKind(
+    name="ls_plain",
+    label="LS-plain",
     uses_white_box=True,
     build=ls.build,
-    train=lambda model, ws: ls.fit_least_squares(model, ws, consistent=True),
+    train=lambda model, ws: ls.fit_least_squares(model, ws, consistent=False),
     applies=ls.applies,
 )
 
 
-def tied_spec(system: str):
-    """Return the system's spec with mass:shoulder_link trainable too (its own hash)."""
+def tied_spec(system: str, dry_friction: bool = True):
+    """Return the system's spec with mass:shoulder_link trainable too (its own hash); without
+    ``dry_friction``, the simulator's joints have no frictionloss (a diagnostic: the white
+    box's smoothed Coulomb term no longer meets MuJoCo's soft friction constraint)."""
     spec = load_spec(spec_path(system))
     masses = ("shoulder_link", *spec.parameters.masses)
-    return dataclasses.replace(
+    spec = dataclasses.replace(
         spec,
         parameters=dataclasses.replace(spec.parameters, masses=masses),
         hash=content_hash(spec.hash, "masses+shoulder_link", length=16),
     )
+    if dry_friction:
+        return spec
+    effects = dataclasses.replace(
+        spec.effects, frictionloss=dict.fromkeys(spec.actuated_joints, 0.0)
+    )
+    return dataclasses.replace(
+        spec, effects=effects, hash=content_hash(spec.hash, "frictionloss=0", length=16)
+    )
 
 
-def run(system, kinds, n_train, n_test, seed, out: Path) -> dict:
+def run(system, kinds, n_train, n_test, seed, out: Path, dry_friction: bool = True) -> dict:
     """Return the report of one identification (from its JSON if it was run before)."""
-    spec = tied_spec(system)
+    spec = tied_spec(system, dry_friction)
     path = out / f"{system}-{spec.hash}-{'-'.join(kinds)}-n{n_train}-seed{seed}.json"
     if path.is_file():
         return json.loads(path.read_text())
     train = collect(spec, n_train, seed=seed)
     test = collect(spec, n_test, seed=10_000 + seed)
-    with registered(CONSISTENT) if "ls_consistent" in kinds else contextlib.nullcontext():
+    with registered(PLAIN) if "ls_plain" in kinds else contextlib.nullcontext():
         report = identify(
             spec, train, test, kinds, seed=seed, config=default_fit_config(n_train, seed)
         ).report
@@ -128,6 +143,20 @@ def flag_lines(kind: str, entry: dict) -> tuple[list[str], bool]:
     return lines, ok
 
 
+def invalid_bodies(entry: dict) -> int:
+    """Return how many identified bodies have a pseudo-inertia that is not positive
+    semidefinite (below -1e-9 of its largest eigenvalue)."""
+    values = {n: r["identified"] for n, r in entry["parameters"].items() if n.startswith("pi:")}
+    bodies = sorted({n.split(":")[1] for n in values})
+    count = 0
+    for body in bodies:
+        eig = np.linalg.eigvalsh(
+            pseudo_inertia(np.array([values[f"pi:{body}:{k}"] for k in range(10)]))
+        )
+        count += eig.min() < -1e-9 * eig.max()
+    return count
+
+
 def summary(reports: dict[str, dict]) -> list[str]:
     """The table and the target lines of the runs."""
     lines = []
@@ -158,14 +187,27 @@ def summary(reports: dict[str, dict]) -> list[str]:
         )
         if kind == "mwb":
             verdicts.append((f"mwb: uncertainty <= {COST_AT_MOST:.0%} of the fit's time", ratio))
-    lines.append("LS plain vs consistent (test RMSE; which should be LS's default):")
+    lines.append("dry friction (MuJoCo's frictionloss, a soft constraint) identified vs true:")
+    for kind, entry in main["models"].items():
+        rows = [r for n, r in entry["parameters"].items() if n.startswith("friction:")]
+        found = ", ".join(f"{r['identified']:.3f}" for r in rows)
+        lines.append(f"  {kind:<14} true {rows[0]['true']:.3f}; identified {found}")
+    diagnostic = reports.get("ur5 without frictionloss")
+    if diagnostic is not None:
+        lines.append("diagnostic, the same arm without frictionloss in the simulator:")
+        for kind, entry in diagnostic["models"].items():
+            rows, inside = damping_lines(kind, entry)
+            lines += rows
+            lines.append(f"  {kind:<14} inside ±2 std on {inside}/6 joints")
+    lines.append("LS plain vs consistent (which should be LS's default):")
     for system, report in reports.items():
-        cells = "  ".join(
-            f"{k} {report['models'][k]['test_rmse']:.4g}"
-            for k in ("ls", "ls_consistent")
-            if k in report["models"]
-        )
-        lines.append(f"  {system:<14} {cells}")
+        for k in ("ls_plain", "ls"):
+            if k in report["models"]:
+                m = report["models"][k]
+                lines.append(
+                    f"  {system:<26} {k:<14} test RMSE {m['test_rmse']:.5g}  fit "
+                    f"{m['fit_seconds']:.2f} s  invalid bodies {invalid_bodies(m)}"
+                )
     for what, value in verdicts:
         ok = value <= COST_AT_MOST if isinstance(value, float) else value
         extra = f" ({value:.3f})" if isinstance(value, float) else ""
@@ -183,11 +225,12 @@ def main(argv=None) -> None:
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     reports = {
-        "ur5": run(
-            "ur5", ["mwb", "ls", "ls_consistent"], args.n_train, args.n_test, args.seed, out
-        ),
+        "ur5": run("ur5", ["mwb", "ls", "ls_plain"], args.n_train, args.n_test, args.seed, out),
         "ur5_actuators": run(
-            "ur5_actuators", ["ls", "ls_consistent"], args.n_train, args.n_test, args.seed, out
+            "ur5_actuators", ["ls", "ls_plain"], args.n_train, args.n_test, args.seed, out
+        ),
+        "ur5 without frictionloss": run(
+            "ur5", ["mwb", "ls"], args.n_train, args.n_test, args.seed, out, dry_friction=False
         ),
     }
     text = "\n".join(summary(reports))

@@ -160,7 +160,7 @@ def test_rows_are_capped_and_evenly_spaced():
 def test_report_carries_std_intervals_and_identifiability():
     """An identification's report gives every white-box parameter std, interval95 and
     identifiable, the model its identifiability and cost, LS its base parameters, and the
-    table prints them one line per parameter; LS's consistent option runs the same way."""
+    table prints them one line per parameter; LS's plain solve (consistent = false) too."""
     import dataclasses
 
     from graybox.data import collect
@@ -170,10 +170,10 @@ def test_report_carries_std_intervals_and_identifiability():
 
     spec = load_spec(spec_path("reacher"))
     train, test = collect(spec, 64, seed=0), collect(spec, 32, seed=1)
-    consistent = dataclasses.replace(
-        spec, networks=dataclasses.replace(spec.networks, kinds={"ls": {"consistent": True}})
+    plain = dataclasses.replace(
+        spec, networks=dataclasses.replace(spec.networks, kinds={"ls": {"consistent": False}})
     )
-    for system in (spec, consistent):
+    for system in (spec, plain):
         report = identify(system, train, test, ["ls"], progress=False).report
         entry = report.to_dict()["models"]["ls"]
         assert entry["uncertainty"] == WHITE_BOX_ONLY and entry["uncertainty_seconds"] > 0

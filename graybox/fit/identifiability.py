@@ -110,7 +110,9 @@ def scaled_svd(jac: np.ndarray, rcond: float = RCOND) -> ScaledSVD:
     p, nz = jac.shape[1], int((~zero).sum())
     s_nz, vt = np.zeros(0), np.zeros((0, 0))
     if nz:
-        _, s_nz, vt = np.linalg.svd(jac[:, ~zero] / scale[~zero], full_matrices=True)
+        # a square V needs full matrices only with fewer rows than columns (U is then small)
+        wide = jac.shape[0] < nz
+        _, s_nz, vt = np.linalg.svd(jac[:, ~zero] / scale[~zero], full_matrices=wide)
     s = np.zeros(p)
     s[: len(s_nz)] = s_nz  # fewer rows than parameters: the rest are 0
     v = np.zeros((p, p))

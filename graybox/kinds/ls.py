@@ -12,14 +12,17 @@ identifies them; the ridge term (lambda = 1e-6 of the columns' mean squared norm
 URDF's values w0 and zero drive terms) settles what the data do not determine (the regressor
 is rank deficient: only base parameters are identifiable). Samples with a joint past its limit
 are left out (limit forces are not in the regressor). The model then predicts with the spec's
-white-box step and integrator, with these raw parameters (not constrained to physically
-valid bodies) and its drives' armature, damping and friction floored at 1e-9 (they are
-positive, log-parameterized entries).
+white-box step and integrator, with these raw parameters (physically valid bodies unless
+``consistent = false``, below) and its drives' armature, damping and friction floored at
+1e-9 (they are positive, log-parameterized entries).
 
 LS models only robots without contact modes (fixed base, or the free mode alone).
 
-``[networks.ls] consistent = true`` solves the same objective over physically valid bodies and
-positive drive terms instead (:mod:`graybox.kinds.ls_consistent`). Either way the fit records
+By default the same objective is then solved over physically valid bodies and positive drive
+terms (:mod:`graybox.kinds.ls_consistent`); ``[networks.ls] consistent = false`` keeps the
+plain solution. Measured on the UR5 at 2048 samples (benchmarks/identifiability.py): equal
+test RMSE (0.0078757 both; 0.057691 against 0.057693 with unmodelled actuator effects), no
+invalid body against 3 (5) of plain LS's 6, for 1 to 4 s more. Either way the fit records
 the regression's base parameters (:mod:`graybox.kinds.ls_base`) for the report.
 """
 
@@ -184,6 +187,6 @@ KIND = register(
         train=train,
         applies=applies,
         color="C4",
-        options={"consistent": False},
+        options={"consistent": True},
     )
 )
