@@ -17,7 +17,7 @@ from pathlib import Path
 
 import torch
 
-from graybox.data import collect, test_seed
+from graybox.data import collect, holdout_seed
 from graybox.spec import load_spec
 from graybox.sysid.pipeline import identify
 
@@ -36,7 +36,7 @@ def main() -> None:
     spec = load_spec(REPO / "models" / "hopper.toml")
     t0 = time.perf_counter()
     train = collect(spec, args.n_train, seed=args.seed)
-    test = collect(spec, args.n_test, seed=test_seed(args.seed))
+    test = collect(spec, args.n_test, seed=holdout_seed(args.seed))
     print(
         f"hopper: collected {args.n_train} + {args.n_test} transitions in "
         f"{time.perf_counter() - t0:.1f} s; torch threads {torch.get_num_threads()}"

@@ -25,7 +25,7 @@ import mujoco
 import numpy as np
 
 from graybox.data import collect
-from graybox.export.mjcf import identified_mjcf
+from graybox.sysid.identified_mjcf import identified_mjcf
 from graybox.kinds.assemble import Assembly
 from graybox.kinds.physics import spec_physics
 from graybox.kinds.white_box import mode_steps

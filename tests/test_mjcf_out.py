@@ -1,4 +1,4 @@
-"""identified.xml: the MJCF of the identified white box (graybox.export.mjcf).
+"""identified.xml: the MJCF of the identified white box (graybox.sysid.identified_mjcf).
 
 Oracles: stepping the written MJCF in MuJoCo equals graybox's white box step (its
 ``semi_implicit`` integrator is MuJoCo's Euler) at seeded states and inputs from graybox's
@@ -21,7 +21,7 @@ import pytest
 
 from graybox.cli import main
 from graybox.data import collect
-from graybox.export.mjcf import SOLIMP, identified_mjcf
+from graybox.sysid.identified_mjcf import SOLIMP, identified_mjcf
 from graybox.kinds.assemble import Assembly
 from graybox.kinds.physics import contact_radii, radius_entry
 from graybox.kinds.white_box import mode_steps

@@ -8,8 +8,6 @@ import importlib
 import re
 from pathlib import Path
 
-from graybox.fit import FitConfig
-
 REPO = Path(__file__).resolve().parents[1]
 README = (REPO / "README.md").read_text()
 
@@ -18,20 +16,19 @@ def python_blocks() -> list[str]:
     return re.findall(r"```python\n(.*?)```", README, re.S)
 
 
-def test_the_api_snippets_run():
+def test_the_api_snippets_run(tmp_path):
     first, second = python_blocks()[:2]
     ns: dict = {}
     exec(first, ns)
     assert tuple(ns["x_next"].shape) == (8, 12)
-    small = second.replace(
-        "collect(spec, 256, seed=0), collect(spec, 4096, seed=test_seed(0))",
-        "collect(spec, 48, seed=0), collect(spec, 48, seed=test_seed(0))",
+    small = second.replace('"runs/hopper-seed0"', "OUT").replace(
+        "seed=0, n_train=256)", "seed=0, n_train=48, n_test=48, epochs=2, plots=False)"
     )
-    small = small.replace("seed=0)\n", "seed=0, config=CONFIG, progress=False)\n", 1)
-    assert "collect(spec, 48, seed=0)" in small and "config=CONFIG" in small
-    ns = {"CONFIG": FitConfig(epochs=2)}
+    assert "n_train=48" in small and "OUT" in small
+    ns = {"OUT": tmp_path / "run"}
     exec(small, ns)
-    assert ns["result"].report.models["nmoe"].test_rmse > 0
+    assert ns["done"].report.models["nmoe"].test_rmse > 0
+    assert (tmp_path / "run" / "report.json").is_file()
     assert callable(ns["nmoe"])
 
 

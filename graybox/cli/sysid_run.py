@@ -7,7 +7,6 @@ settings) before anything is created or deleted, so a rejected run leaves ``--ou
 from __future__ import annotations
 
 import contextlib
-import dataclasses
 import math
 import sys
 from pathlib import Path
@@ -17,7 +16,6 @@ from graybox.cli.sysid_args import check_args
 from graybox.cli.sysid_logs import files_digest
 from graybox.errors import GrayboxError, UsageError
 from graybox.folder_lock import LOCK_NAME, clear_folder, folder_lock
-from graybox.vocabulary import Sampler
 
 # What a sysid run folder holds; --overwrite deletes only folders that hold one of these.
 RUN_MARKERS = ("report.json", "checkpoints", "models", "data", "run.json", LOCK_NAME)
@@ -114,33 +112,6 @@ def _load_files(args, spec, out: Path):
     return train, test, dropped
 
 
-def _simulate(args, spec, simulated: bool, out: Path, train, test):
-    """Return (train, test), simulating (and saving) what is missing."""
-    from graybox.data import collect, test_seed
-    from graybox.data import ops as D
-    from graybox.data.dataset import save_npz
-
-    progress = not args.no_progress
-    if train is None:
-        n = args.n_train if args.n_train is not None else 256
-        _say(f"simulating {n} training transitions of {spec.name} ({args.sampler} sampler)")
-        train = collect(spec, n, seed=args.seed, sampler=args.sampler, progress=progress)
-        save_npz(out / "data" / "train.npz", train)
-    if test is None and simulated:
-        _say(f"simulating {args.n_test} test transitions")
-        test = collect(
-            spec,
-            args.n_test,
-            seed=test_seed(args.seed),
-            sampler=Sampler.UNIFORM,
-            progress=progress,
-        )
-        save_npz(out / "data" / "test.npz", test)
-    elif test is None:
-        train, test = D.split(train, 0.2, args.seed)
-    return train, test
-
-
 def _check_args(args, simulated: bool) -> None:
     """Check the arguments that need the spec (those that need none ran first, see
     graybox.cli.sysid_args)."""
@@ -193,10 +164,9 @@ def _execute(args, out, held: contextlib.ExitStack) -> int:
     """Check every input, then lock --out (a second run on it exits 2) and run."""
     names = check_args(args)  # before the heavy imports: a typo is refused in under 1 s
     from graybox import kinds as K
-    from graybox.fit import default_fit_config
     from graybox.kinds.spec_names import check_spec_names
     from graybox.spec import with_residual, with_whitebox
-    from graybox.sysid.pipeline import identify
+    from graybox.sysid.run import run
 
     spec, simulated = _spec(args)
     spec = with_residual(with_whitebox(spec, args.whitebox), args.residual)
@@ -212,31 +182,29 @@ def _execute(args, out, held: contextlib.ExitStack) -> int:
     held.enter_context(folder_lock(out_dir))
     _prepare_out(args, out_dir)
     write_settings(out_dir / "run.json", settings)
-    train, test = _simulate(args, spec, simulated, out_dir, train, test)
     if dropped:
         _say(f"dropped {dropped} row(s) holding NaN or inf")
-    config = dataclasses.replace(
-        default_fit_config(len(train), args.seed),
-        label_weight=args.label_weight,
-        **({"epochs": args.epochs} if args.epochs else {}),
-    )
-    result = identify(
+    done = run(
         spec,
-        train,
-        test,
+        out_dir,
         kinds,
+        train=train,
+        test=test,
+        simulated=simulated,
         seed=args.seed,
-        config=config,
+        n_train=args.n_train,
+        n_test=args.n_test,
+        sampler=args.sampler,
+        epochs=args.epochs,
+        label_weight=args.label_weight,
         backend=args.backend,
-        true_values=simulated,
-        out=out_dir,
+        resume=args.resume,
+        plots=not args.no_plots,
+        dropped_nonfinite=dropped,
         progress=not args.no_progress,
         log=_say,
-        resume=args.resume,
     )
-    result.report.dropped_nonfinite = dropped
-    result.report.label_weight = args.label_weight
-    written = _write_outputs(args, spec, result, out_dir)
+    result, written = done.result, done.written
     from graybox.sysid.report import format_table
 
     print(format_table(result.report), file=out)
@@ -248,51 +216,3 @@ def _execute(args, out, held: contextlib.ExitStack) -> int:
         )
         return 130
     return 0
-
-
-def _write_outputs(args, spec, result, out_dir: Path) -> list[str]:
-    """Write report.json, models, identified.urdf and .xml and plots; return what was written."""
-    from graybox.atomic import atomic_write
-    from graybox.sysid import plots
-    from graybox.sysid.files import run_recipe, save_model, write_identified_urdf, write_json_atomic
-
-    report = result.report
-    recipe = run_recipe(spec, out_dir) if result.models else None  # copies the spec to out/spec
-    for kind, model in result.models.items():
-        save_model(out_dir / "models" / f"{kind}.pt", kind, model, recipe)
-    written = ["report.json", f"models/ ({', '.join(result.models) or 'none'})"]
-    names = set(result.assembly.params.names) if result.assembly is not None else set()
-    wb_kind = next(
-        (k for k, e in report.models.items() if e.parameters and set(e.parameters) == names), None
-    )  # a kind on the spec's parameters
-    if wb_kind is not None:
-        from graybox.export.mjcf import drive_dynamics, identified_mjcf
-
-        params = result.assembly.white.params
-        table = report.models[wb_kind].parameters
-        values = {n: table[n].identified for n in params.names}
-        write_identified_urdf(
-            spec.urdf,
-            out_dir / "identified.urdf",
-            params,
-            [values[n] for n in params.names],
-            drive_dynamics(spec, values),
-        )
-        written.append(f"identified.urdf (from {wb_kind})")
-        try:
-            xml = identified_mjcf(spec, out_dir / "identified.urdf", values)
-        except GrayboxError as exc:  # e.g. meshes MuJoCo cannot find: the URDF still holds
-            _say(f"identified.xml not written: {exc}")
-        else:
-            atomic_write(out_dir / "identified.xml", lambda fh: fh.write(xml), text=True)
-            written.append("identified.xml")
-    write_json_atomic(out_dir / "report.json", report.to_dict())
-    if not args.no_plots and report.models:
-        plots.learning_curves(report, out_dir / "learning_curves.png")
-        written.append("learning_curves.png")
-        if plots.parameter_trajectories(result.fits, report, out_dir / "parameters.png"):
-            written.append("parameters.png")
-        if len(spec.modes) > 1 and len(spec.sampling.q) == 1 and "nmoe" in result.models:
-            plots.gate_phase_plot(result.models["nmoe"], spec, out_dir / "gating_phase.png")
-            written.append("gating_phase.png")
-    return written

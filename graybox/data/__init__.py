@@ -1,6 +1,6 @@
 """Transition datasets: sampling start states, collecting from MuJoCo, NPZ files."""
 
-from graybox.data.collect import SAMPLERS, TEST_SEED, collect, test_seed
+from graybox.data.collect import SAMPLERS, TEST_SEED, collect, holdout_seed
 from graybox.data.dataset import Dataset, load_npz, save_npz
 from graybox.data.states import StateSampler
 
@@ -12,5 +12,5 @@ __all__ = [
     "collect",
     "load_npz",
     "save_npz",
-    "test_seed",
+    "holdout_seed",
 ]

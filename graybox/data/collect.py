@@ -32,11 +32,11 @@ from graybox.vocabulary import Sampler, choices
 SAMPLERS = choices(Sampler)
 # Training sets use the seeds 0, 1, ...; a test set's seed is far from them: the sweeps'
 # fixed test set is drawn with TEST_SEED, and a run with training seed s tests on
-# test_seed(s) (graybox sysid, the notebooks, the benchmarks).
+# holdout_seed(s) (graybox sysid, the notebooks, the benchmarks).
 TEST_SEED = 1_000_003
 
 
-def test_seed(seed: int = 0) -> int:
+def holdout_seed(seed: int = 0) -> int:
     """Return the seed of the test set that goes with training seed ``seed``."""
     return TEST_SEED + seed
 

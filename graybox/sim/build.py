@@ -59,7 +59,7 @@ def build_model(spec: SystemSpec, *, effects: bool = True) -> BuiltModel:
 
 def model_spec(spec: SystemSpec, *, effects: bool = True) -> mujoco.MjSpec:
     """Return the uncompiled ``mujoco.MjSpec`` of ``spec`` (see :func:`build_model`), for
-    callers that edit it further (graybox.export.mjcf writes an identified one).
+    callers that edit it further (graybox.sysid.identified_mjcf writes an identified one).
 
     Raises:
         URDFError: the URDF does not load.
