@@ -26,7 +26,7 @@ import numpy as np
 
 from graybox.errors import GrayboxError
 
-LANES = 4  # doubles per vector: AVX2's 256 bits (8 measured 3x slower, compiling 7x longer)
+LANES = 4  # doubles per vector: AVX2's 256 bits (8 measured 3.6x slower, compiling 4x longer)
 CHUNK = 2000  # instructions per C function (one function of 24k compiled 1.4x longer)
 
 _BINARY = {

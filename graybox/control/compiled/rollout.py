@@ -26,6 +26,11 @@ from graybox.nn.expert import Expert
 
 log = logging.getLogger("graybox.control")
 
+# Larger steps plan with the torch loop. Measured on the Hopper (one core): BB's 256 x 256
+# layers are 220k SX instructions, which gcc compiled for minutes and which ran slower than
+# torch's batched matrix products; the NMOE's step is 24k instructions.
+MAX_INSTRUCTIONS = 100_000
+
 
 class CompiledRollout:
     """``rollout(x0, u) -> cost (K,)``: each sample's summed running cost, compiled.
@@ -33,6 +38,7 @@ class CompiledRollout:
     Args:
         model: the graybox model (every part with a CasADi form).
         reward, v_max, fall: the running cost's terms (:func:`graybox.control.mppi.running_cost`).
+        step: the model's exported step, if already at hand (:func:`graybox.export.to_casadi`).
 
     Raises:
         NoCasadiForm: a part of the model has no CasADi form.
@@ -40,9 +46,12 @@ class CompiledRollout:
         CompilerError: no C compiler, or compiling failed.
     """
 
-    def __init__(self, model: Expert, reward: Reward, v_max: np.ndarray, fall):
+    def __init__(
+        self, model: Expert, reward: Reward, v_max: np.ndarray, fall, step: cs.Function = None
+    ):
         model.eval()
-        self.plan: cs.Function = planning_step(to_casadi(model, "sx"), reward, v_max, fall)
+        step = to_casadi(model, "sx") if step is None else step
+        self.plan: cs.Function = planning_step(step, reward, v_max, fall)
         source, self.constants = lanes.generate(self.plan)
         self.library = RolloutLibrary(source, self.plan.size1_in(0), self.plan.size1_in(1))
 
@@ -80,9 +89,10 @@ class RolloutMPPI(MPPI):
 def rollout_of(dynamics, reward: Reward, v_max: np.ndarray, fall) -> CompiledRollout | None:
     """Return the compiled rollout of a graybox model (an Expert or a FittedModel), or None.
 
-    None for dynamics that are no graybox model (the MuJoCo truth, a user's callable), and,
-    after a one-line notice on the ``graybox.control`` logger, for a model without a compiled
-    form (a part without a CasADi form, no C compiler): MPPI then plans with its torch loop.
+    None for dynamics that are no graybox model (the MuJoCo truth, a user's callable), for a
+    model whose step exceeds :data:`MAX_INSTRUCTIONS` (an info line), and, after a one-line
+    notice (a warning) on the ``graybox.control`` logger, for a model without a compiled form
+    (a part without a CasADi form, no C compiler): MPPI then plans with its torch loop.
     """
     from graybox.sysid.load import FittedModel
 
@@ -90,7 +100,17 @@ def rollout_of(dynamics, reward: Reward, v_max: np.ndarray, fall) -> CompiledRol
     if not isinstance(module, Expert):
         return None
     try:
-        return CompiledRollout(module, reward, v_max, fall)
+        step = to_casadi(module, "sx")
+        if step.n_instructions() > MAX_INSTRUCTIONS:
+            log.info(
+                "MPPI plans %s with the torch loop: its step has %d instructions (compiled "
+                "up to %d)",
+                type(module).__name__,
+                step.n_instructions(),
+                MAX_INSTRUCTIONS,
+            )
+            return None
+        return CompiledRollout(module, reward, v_max, fall, step)
     except (NoCasadiForm, lanes.NoLaneForm, CompilerError) as err:
         reason = str(err).splitlines()[0]
         log.warning(
