@@ -103,3 +103,14 @@ def test_a_model_without_a_compiled_form_plans_with_the_torch_loop(caplog):
     assert [r.getMessage().count("\n") for r in caplog.records] == [0]
     assert "torch loop" in caplog.records[0].getMessage()
     assert np.all(np.isfinite(controller.act(env.nominal_state())))
+
+
+def test_without_a_c_compiler_mppi_plans_with_the_torch_loop(tmp_path, monkeypatch, caplog):
+    """No usable C compiler: a one-line notice, and the torch loop's commands."""
+    spec, env, model = untrained("reacher", "mwb")
+    monkeypatch.setenv("GRAYBOX_CACHE", str(tmp_path))  # nothing compiled yet
+    monkeypatch.setenv("CC", str(tmp_path / "no-such-cc"))
+    with caplog.at_level(logging.WARNING, logger="graybox.control"):
+        controller = make_controller(spec, model, seed=0, horizon=3, samples=4)
+    assert controller.mppi.rollout is None
+    assert len(caplog.records) == 1 and "C compiler" in caplog.records[0].getMessage()

@@ -49,7 +49,10 @@ def _build(folder: Path, source: str, key: str, cc: str) -> Path:
     errors = ""
     for extra in (MVEC, ()):  # libmvec where it links, else the scalar libm
         cmd = [cc, *FLAGS, *extra[:1], str(src), "-o", str(tmp), *extra[1:], "-lm"]
-        res = subprocess.run(cmd, capture_output=True, text=True)
+        try:
+            res = subprocess.run(cmd, capture_output=True, text=True)
+        except OSError as err:  # e.g. $CC names no program
+            raise CompilerError(f"cannot run the C compiler {cc!r}: {err}") from err
         if res.returncode == 0:
             return tmp
         errors = res.stderr[-3000:]
