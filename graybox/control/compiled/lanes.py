@@ -132,7 +132,7 @@ GB_SCALAR(sqrt)
 
 _DRIVER = r"""
 /* cost[k] = sum_t c(s_t+1) over the T steps of sample k from s_0 = [x0; 1], inputs
-   U[(k T + t) nu + j]; constants k_[i] in generate()'s order. Returns 0, or 1 if out of memory. */
+   U[(k T + t) nu + j]; constants k_[i] in generate()'s order. Returns 0. */
 int gb_rollout(long long K, long long T, const double* x0, const double* U, const double* k_,
                double* cost) {
   for (long long kb = 0; kb < K; kb += GB_L) {

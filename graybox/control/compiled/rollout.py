@@ -27,8 +27,9 @@ from graybox.nn.expert import Expert
 log = logging.getLogger("graybox.control")
 
 # Larger steps plan with the torch loop. Measured on the Hopper (one core): BB's 256 x 256
-# layers are 220k SX instructions, which gcc compiled for minutes and which ran slower than
-# torch's batched matrix products; the NMOE's step is 24k instructions.
+# layers are 220k SX instructions, which gcc compiled for 60 s of CPU and which ran no faster
+# than torch's batched matrix products (378 ms against 383-396 ms per command); the NMOE's
+# step is 24k instructions.
 MAX_INSTRUCTIONS = 100_000
 
 
