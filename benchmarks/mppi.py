@@ -130,7 +130,8 @@ def main() -> None:
             for kind in ("nmoe", "bb"):
                 if kind in r and f"{kind}-torch" in r:
                     ratios.append(f"{kind}-torch/{kind} {r[f'{kind}-torch'] / r[kind]:.2f}")
-            summary.append(" ".join(ratios))
+            if len(ratios) > 1:
+                summary.append(" ".join(ratios))
     print("\n".join(summary))
 
 
