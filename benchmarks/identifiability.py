@@ -187,6 +187,10 @@ def summary(reports: dict[str, dict]) -> list[str]:
         )
         if kind == "mwb":
             verdicts.append((f"mwb: uncertainty <= {COST_AT_MOST:.0%} of the fit's time", ratio))
+    lines.append("distance of each fit to its Gauss–Newton optimum (largest step, in std):")
+    for system, report in reports.items():
+        for kind, entry in report["models"].items():
+            lines.append(f"  {system:<26} {kind:<14} {entry['distance_to_optimum']:.3g}")
     lines.append("dry friction (MuJoCo's frictionloss, a soft constraint) identified vs true:")
     for kind, entry in main["models"].items():
         rows = [r for n, r in entry["parameters"].items() if n.startswith("friction:")]

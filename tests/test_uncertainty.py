@@ -76,6 +76,19 @@ def test_linear_model_gives_the_textbook_ols_covariance(linear_data):
     assert result.identifiable.all() and result.scope == WHITE_BOX_ONLY
     lo, hi = result.interval95.T
     np.testing.assert_allclose(hi - lo, 2 * 1.959963984540054 * result.std, rtol=1e-9)
+    assert result.distance_to_optimum < 1e-9  # at the OLS optimum the step is 0
+
+
+def test_gauss_newton_step_measures_the_distance_to_the_optimum(linear_data):
+    """Away from the OLS optimum (linear model: one step reaches it) the step is exactly the
+    offset, reported in units of the std estimated there."""
+    features, x, u, y = linear_data
+    theta, *_ = np.linalg.lstsq(features, y.numpy().ravel(), rcond=None)
+    at = parameter_uncertainty(LinearWhiteBox(theta), "white_box", x, u, y)
+    offset = 5 * at.std * np.array([1.0, -1.0, 0.5])
+    away = parameter_uncertainty(LinearWhiteBox(theta + offset), "white_box", x, u, y)
+    np.testing.assert_allclose(away.step_in_std * away.std, np.abs(offset), rtol=1e-8)
+    assert away.distance_to_optimum > 3  # several std: the fit has not reached its optimum
 
 
 def test_networks_are_held_fixed_and_said_so(linear_data):
@@ -143,7 +156,7 @@ def test_delta_method_matches_finite_differences(pendulum):
     )
     np.testing.assert_allclose(np.diag(physical_gradient(ps, theta)), g_fd, rtol=1e-7, atol=1e-12)
     pred, jac = output_jacobian(wb, "white_box", x, u)
-    cov_theta, _, _ = gauss_newton(jac.numpy(), (x_next - pred).numpy(), ps.names)
+    cov_theta, _, _, _ = gauss_newton(jac.numpy(), (x_next - pred).numpy(), ps.names)
     np.testing.assert_allclose(result.covariance, g_fd @ cov_theta @ g_fd.T, rtol=1e-6)
     # the masses are determined to a small fraction of themselves by 256 noisy steps
     assert result.identifiable.all() and np.all(result.std < 1e-2 * result.identified)
@@ -177,6 +190,7 @@ def test_report_carries_std_intervals_and_identifiability():
         report = identify(system, train, test, ["ls"], progress=False).report
         entry = report.to_dict()["models"]["ls"]
         assert entry["uncertainty"] == WHITE_BOX_ONLY and entry["uncertainty_seconds"] > 0
+        assert entry["distance_to_optimum"] >= 0
         assert {"rank", "condition_number", "unidentifiable", "combinations"} <= set(
             entry["identifiability"]
         )

@@ -65,6 +65,9 @@ class ParameterUncertainty:
         n_rows: training rows used.
         seconds: wall time [s].
         scope: what was varied ("white box parameters[, networks held fixed]").
+        step_in_std: per parameter, |the Gauss–Newton step from the fit| / std (NaN where
+            not identifiable), shape (p,): about 0 at the optimum the covariance assumes; a
+            fit stopped short of it shows steps of several std.
     """
 
     names: tuple[str, ...]
@@ -77,11 +80,18 @@ class ParameterUncertainty:
     n_rows: int
     seconds: float
     scope: str
+    step_in_std: np.ndarray
 
     @property
     def identifiable(self) -> np.ndarray:
         """Per parameter, whether the data determine it, shape (p,)."""
         return self.identifiability.identifiable
+
+    @property
+    def distance_to_optimum(self) -> float:
+        """The largest step_in_std over the identifiable parameters (0 without any)."""
+        steps = self.step_in_std[self.identifiable]
+        return float(np.max(steps)) if steps.size else 0.0
 
 
 def spaced_rows(n: int, cap: int = MAX_ROWS) -> np.ndarray:
@@ -131,9 +141,10 @@ def noise_scale(resid: np.ndarray, n_params: int) -> np.ndarray:
 
 def gauss_newton(
     jac: np.ndarray, resid: np.ndarray, names, rcond: float = RCOND
-) -> tuple[np.ndarray, Identifiability, np.ndarray]:
-    """Return (cov(theta) (p, p), identifiability, sigma (nx,)) from the Jacobian of the
-    model's output (B, nx, p) and the residuals (B, nx) at the optimum."""
+) -> tuple[np.ndarray, Identifiability, np.ndarray, np.ndarray]:
+    """Return (cov(theta) (p, p), identifiability, sigma (nx,), the Gauss–Newton step (p,))
+    from the Jacobian of the model's output (B, nx, p) and the residuals (B, nx): the step
+    cov(theta) J_w^T w is 0 at the optimum (over the kept directions)."""
     b, nx, p = jac.shape
     sigma = noise_scale(resid, p)
     white = (jac / sigma[None, :, None]).reshape(b * nx, p)
@@ -142,7 +153,8 @@ def gauss_newton(
     v = svd.v[:, keep]
     cov_scaled = (v / svd.s[keep] ** 2) @ v.T
     cov = cov_scaled / np.outer(svd.scale, svd.scale)
-    return cov, identifiability(white, names, rcond, svd), sigma
+    step = cov @ (white.T @ (resid / sigma).ravel())
+    return cov, identifiability(white, names, rcond, svd), sigma, step
 
 
 def physical_gradient(params: ParameterSet | None, theta: np.ndarray) -> np.ndarray:
@@ -183,7 +195,7 @@ def parameter_uncertainty(
     pred, jac = output_jacobian(model, path, x.to(device, dtype), u.to(device, dtype))
     resid = (x_next.double().cpu() - pred.double().cpu()).numpy()
     names = tuple(getattr(white, "param_names", ()))
-    cov_t, ident, sigma = gauss_newton(jac.double().cpu().numpy(), resid, names, rcond)
+    cov_t, ident, sigma, step = gauss_newton(jac.double().cpu().numpy(), resid, names, rcond)
     theta = white.theta.detach().double().cpu().numpy()
     params = getattr(white, "params", None)
     grad = physical_gradient(params, theta)
@@ -195,6 +207,8 @@ def parameter_uncertainty(
         ends = np.stack([to_physical(theta - Z95 * std_t), to_physical(theta + Z95 * std_t)], 1)
     interval = np.minimum(np.sort(ends, axis=1), np.finfo(float).max)
     std[~ident.identifiable], interval[~ident.identifiable] = np.nan, np.nan
+    with np.errstate(divide="ignore", invalid="ignore"):
+        steps = np.where(ident.identifiable, np.abs(step) / std_t, np.nan)
     return ParameterUncertainty(
         names=names,
         identified=np.asarray(to_physical(theta), dtype=float),
@@ -206,4 +220,5 @@ def parameter_uncertainty(
         n_rows=len(rows),
         seconds=time.perf_counter() - t0,
         scope=scope_of(model),
+        step_in_std=steps,
     )

@@ -231,6 +231,7 @@ def model_report(
         identifiability=spread.identifiability.to_dict() if spread is not None else None,
         uncertainty=spread.scope if spread is not None else None,
         uncertainty_seconds=spread.seconds if spread is not None else None,
+        distance_to_optimum=spread.distance_to_optimum if spread is not None else None,
         base_parameters=fitted.details.get("base_parameters"),
     )
 

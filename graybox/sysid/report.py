@@ -21,6 +21,8 @@ determine the parameter; graybox.fit.uncertainty), identifiability {rank, condit
 unidentifiable [names], combinations [{singular_value, loadings {name: weight}}]}
 (graybox.fit.identifiability), uncertainty (what the covariance varies: "white box
 parameters" or "white box parameters, networks held fixed"), uncertainty_seconds,
+distance_to_optimum (the largest Gauss–Newton step from the fit, in std: about 0 where the
+fit reached the optimum its covariance assumes),
 base_parameters {rank, n_columns, parameters [{combination, value}]} (LS:
 graybox.kinds.ls_base), warm_start, residual {structure: "state" | "force" | "actuator",
 network: "kept" | "off" | "reverted"} (a model with a network beside its white box: "off"
@@ -106,6 +108,7 @@ class ModelReport:
     uncertainty: str | None = None
     uncertainty_seconds: float | None = None
     base_parameters: dict | None = None
+    distance_to_optimum: float | None = None
 
     def to_dict(self) -> dict:
         out = {
@@ -135,7 +138,13 @@ class ModelReport:
             out["residual"] = dict(self.residual)
         if self.rollout_rmse is not None:
             out["rollout_rmse"] = dict(self.rollout_rmse)
-        for key in ("identifiability", "uncertainty", "uncertainty_seconds", "base_parameters"):
+        for key in (
+            "identifiability",
+            "uncertainty",
+            "uncertainty_seconds",
+            "distance_to_optimum",
+            "base_parameters",
+        ):
             if getattr(self, key) is not None:
                 out[key] = getattr(self, key)
         for name, value in self.other_tests.items():
@@ -273,6 +282,12 @@ def _identifiability_lines(kind: str, e: ModelReport) -> list[str]:
         f"{ident['condition_number']:.3g} ({e.uncertainty}; "
         f"{e.uncertainty_seconds:.2g} s)"
     ]
+    if e.distance_to_optimum is not None and e.distance_to_optimum > 1:
+        lines.append(
+            f"  {kind}: a Gauss–Newton step from the fit moves a parameter by "
+            f"{e.distance_to_optimum:.3g} std: the fit stopped short of its optimum, the ± "
+            "below are those of that optimum"
+        )
     combos = ident["combinations"]
     for combo in combos[:MAX_COMBINATIONS]:
         loadings = list(combo["loadings"].items())
