@@ -255,7 +255,7 @@ class MPPISpec:
 
     ``speed_bound`` (graybox's addition, not the paper's): planned states whose velocities leave
     ``speed_bound`` times the spec's sampling velocity range pay a penalty (see
-    :func:`graybox.control.mppi.running_cost`); ``inf`` disables it. ``input_scale`` (also
+    :func:`graybox.control.running_cost.running_cost`); ``inf`` disables it. ``input_scale`` (also
     graybox's): MPPI plans inputs in ``±input_scale · limit`` (1: the actuators' full range).
     """
 

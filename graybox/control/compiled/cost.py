@@ -1,11 +1,11 @@
 """MPPI's running cost and one planning step as CasADi: ``(s, u) -> (s_next, c)``.
 
-:func:`cost_expression` writes :func:`graybox.control.mppi.running_cost` on a CasADi column
+:func:`cost_expression` writes :func:`graybox.control.running_cost.running_cost` on a CasADi column
 ``x`` (one state), with the same constants in the same order of operations, so that it
 computes what the torch cost computes (to rounding). :func:`planning_step` joins a model's
 exported step and that cost into the one function a compiled rollout loops over.
 
-A non-finite state costs :data:`~graybox.control.mppi.NONFINITE_COST`. The torch path gets
+A non-finite state costs :data:`~graybox.control.running_cost.NONFINITE_COST`. The torch path gets
 there through NaN arithmetic; C comparisons and ``fmax`` drop NaN instead, so the planning
 step carries the rollout's finiteness as one more state entry, ``alive``: 1 until the first
 non-finite state (or one whose sum overflows, as in torch), then 0 for good, and every step
@@ -20,7 +20,7 @@ import math
 import casadi as cs
 import numpy as np
 
-from graybox.control.mppi import FALL_COST, NONFINITE_COST, SPEED_PENALTY
+from graybox.control.running_cost import FALL_COST, NONFINITE_COST, SPEED_PENALTY
 from graybox.envs.rewards import Reward
 
 
@@ -75,7 +75,7 @@ def reward_expression(reward: Reward, x):
 
 def cost_expression(reward: Reward, v_max: np.ndarray, fall, x):
     """Return ``running_cost(reward, v_max, fall)`` of one finite state x (nx, 1), before
-    the non-finite rule (see :func:`graybox.control.mppi.running_cost`)."""
+    the non-finite rule (see :func:`graybox.control.running_cost.running_cost`)."""
     c = -reward_expression(reward, x)
     height, pitch, tilted = fall
     if height is not None:
@@ -105,7 +105,7 @@ def planning_step(step: cs.Function, reward: Reward, v_max, fall) -> cs.Function
 
     Args:
         step: the model's exported ``(x, u) -> x_next`` (SX, see :func:`graybox.export.to_casadi`).
-        reward, v_max, fall: what :func:`graybox.control.mppi.running_cost` takes.
+        reward, v_max, fall: what :func:`graybox.control.running_cost.running_cost` takes.
 
     Returns:
         A Function of s = [x; alive] (nx + 1) and u (nu) to s_next (nx + 1) and the cost c (1)

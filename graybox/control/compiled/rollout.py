@@ -38,7 +38,8 @@ class CompiledRollout:
 
     Args:
         model: the graybox model (every part with a CasADi form).
-        reward, v_max, fall: the running cost's terms (:func:`graybox.control.mppi.running_cost`).
+        reward, v_max, fall: the running cost's terms
+            (:func:`graybox.control.running_cost.running_cost`).
         step: the model's exported step, if already at hand (:func:`graybox.export.to_casadi`).
 
     Raises:
