@@ -19,7 +19,17 @@ from collections.abc import Iterator, Sequence
 from graybox._version import __version__
 from graybox.errors import GrayboxError
 
-SUBCOMMANDS = ("build-ext", "verify", "collect", "sysid", "bench", "mbrl", "export", "excite")
+SUBCOMMANDS = (
+    "build-ext",
+    "verify",
+    "collect",
+    "sysid",
+    "bench",
+    "mbrl",
+    "export",
+    "excite",
+    "report",
+)
 
 
 class OneLineParser(argparse.ArgumentParser):

@@ -1,5 +1,5 @@
 """The files of a finished sysid run folder: report.json, the models, identified.urdf and
-identified.xml, the figures (the I/O edge of :func:`graybox.sysid.run.run`)."""
+identified.xml, the figures, report.html (the I/O edge of :func:`graybox.sysid.run.run`)."""
 
 from __future__ import annotations
 
@@ -42,6 +42,7 @@ def write_outputs(
         log: receives a line when identified.xml cannot be written.
     """
     from graybox.sysid.files import run_recipe, save_model, write_json_atomic
+    from graybox.sysid.report_html import write_report_html
 
     report = result.report
     recipe = run_recipe(spec, out) if result.models else None  # copies the spec to out/spec
@@ -54,7 +55,8 @@ def write_outputs(
     write_json_atomic(out / "report.json", report.to_dict())
     if plots and report.models:
         written += _figures(spec, result, out)
-    return written
+    write_report_html(out, [n for n in written if n.endswith(".png")])  # embeds the figures
+    return [*written, "report.html"]
 
 
 def _identified_files(spec, result, wb_kind: str, out: Path, log) -> list[str]:
