@@ -25,12 +25,12 @@ import mujoco
 import numpy as np
 
 from graybox.data import collect
-from graybox.sysid.identified_mjcf import identified_mjcf
 from graybox.kinds.assemble import Assembly
 from graybox.kinds.physics import spec_physics
 from graybox.kinds.white_box import mode_steps
 from graybox.spec import load_spec
 from graybox.sysid.files import write_identified_urdf
+from graybox.sysid.identified_mjcf import identified_mjcf
 
 MODELS = Path(__file__).resolve().parents[1] / "models"
 

@@ -21,13 +21,13 @@ import pytest
 
 from graybox.cli import main
 from graybox.data import collect
-from graybox.sysid.identified_mjcf import SOLIMP, identified_mjcf
 from graybox.kinds.assemble import Assembly
 from graybox.kinds.physics import contact_radii, radius_entry
 from graybox.kinds.white_box import mode_steps
 from graybox.spec import load_spec
 from graybox.symbolic.physics import IMPEDANCE, GroundContact
 from graybox.sysid.files import write_identified_urdf
+from graybox.sysid.identified_mjcf import SOLIMP, identified_mjcf
 
 REPO = Path(__file__).resolve().parents[1]
 HOPPER = str(REPO / "models" / "hopper.toml")

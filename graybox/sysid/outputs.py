@@ -62,8 +62,8 @@ def write_outputs(
 def _identified_files(spec, result, wb_kind: str, out: Path, log) -> list[str]:
     """Write identified.urdf and identified.xml from ``wb_kind``'s identified values."""
     from graybox.atomic import atomic_write
-    from graybox.sysid.identified_mjcf import drive_dynamics, identified_mjcf
     from graybox.sysid.files import write_identified_urdf
+    from graybox.sysid.identified_mjcf import drive_dynamics, identified_mjcf
 
     params = result.assembly.white.params
     table = result.report.models[wb_kind].parameters
