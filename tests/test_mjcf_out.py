@@ -240,5 +240,6 @@ def test_every_bundled_spec_writes_a_loadable_mjcf(toml, tmp_path):
     m = mujoco.MjModel.from_xml_path(str(tmp_path / "identified.xml"))
     assert [m.actuator(i).name for i in range(m.nu)] == list(spec.actuated_joints)
     assert m.opt.timestep == pytest.approx(spec.simulation.dt / spec.whitebox.substeps)
-    assert m.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_EULERDAMP
+    damping_explicit = bool(m.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_EULERDAMP)
+    assert damping_explicit == (not spec.whitebox.implicit_damping)
     assert m.numeric("graybox_substeps").data[0] == spec.whitebox.substeps

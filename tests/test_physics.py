@@ -239,3 +239,31 @@ def test_a_looped_step_equals_the_unrolled_one_on_both_backends():
             assert torch.allclose(g, r, atol=1e-8, rtol=1e-8)
     small = [torch.tensor(v[:2], requires_grad=True) for v in (x, u, th)]
     assert torch.autograd.gradcheck(to_torch(looped, "c"), small, atol=1e-6)
+
+
+def test_implicit_damping_is_mujocos_euler_correction():
+    """implicit_damping gives (M + h D)^-1 M a for the drives' damping D, as MuJoCo's Euler
+    integrator with eulerdamp: checked against numpy on a random SPD M."""
+    import casadi as cs
+
+    from graybox.symbolic.physics import Drive, implicit_damping
+
+    rng = np.random.default_rng(0)
+    a = rng.normal(size=(4, 4))
+    mass = a @ a.T + 4 * np.eye(4)
+    ddq = rng.normal(size=(4, 1))
+    drives = (Drive("j1", 1, 1, damping=2.0), Drive("j3", 3, 3, damping=0.5))
+    h = 0.002
+    got = cs.evalf(implicit_damping(drives, cs.SX(mass), cs.SX(ddq), h, float))
+    d = np.diag([0.0, 2.0, 0.0, 0.5])
+    assert np.allclose(np.array(got), np.linalg.solve(mass + h * d, mass @ ddq), atol=1e-12)
+
+
+def test_graybox_white_box_damps_implicitly_and_the_paper_s_does_not():
+    """graybox's variant integrates drive damping as MuJoCo's Euler does; the paper's, and a
+    spec that turns it off, explicitly."""
+    from graybox.spec.whitebox_schema import WhiteBoxSpec
+
+    assert WhiteBoxSpec.of("graybox").implicit_damping
+    assert not WhiteBoxSpec.paper().implicit_damping
+    assert not WhiteBoxSpec.of("graybox", implicit_damping=False).implicit_damping

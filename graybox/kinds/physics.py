@@ -101,6 +101,7 @@ def spec_physics(spec: SystemSpec, robot: Robot, names: tuple[str, ...]) -> Phys
         value("limit:stiffness", wb.limit_stiffness),
         value("limit:damping", wb.limit_damping),
         ground,
+        implicit_damping=wb.implicit_damping,
     )
 
 

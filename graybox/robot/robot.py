@@ -30,6 +30,7 @@ from graybox.symbolic.physics import (
     drive_torque,
     frame_kinematics,
     ground_geometry,
+    implicit_damping,
 )
 from graybox.vocabulary import parse_root_joint
 
@@ -245,7 +246,9 @@ class Robot:
                 )
             if self._model.joints[self._model.getJointId(joint)].nv != 1:
                 raise GrayboxError(f"actuated joint {joint!r} must have one degree of freedom")
-        ddq_of = self._ddq_builder(contact, params, rows, compliant, damping, physics)
+        ddq_of = self._ddq_builder(
+            contact, params, rows, compliant, damping, physics, dt / physics.substeps
+        )
         st = selection_matrix(self._model, actuated)
         if generalized_force:
             st = np.hstack([st, np.eye(self.nv)])
@@ -285,7 +288,7 @@ class Robot:
             name, [x, theta], [cs.densify(cs.vertcat(phi, vn))], ["x", "theta"], ["features"]
         )
 
-    def _ddq_builder(self, contact, params, rows, compliant, damping, physics=None):
+    def _ddq_builder(self, contact, params, rows, compliant, damping, physics=None, h=None):
         mode = check_mode(contact, self.frame_names)
         params = params if params is not None else self.parameters(masses=False)
         rows = tuple(rows) if rows is not None else self.contact_rows(mode)
@@ -298,6 +301,8 @@ class Robot:
         ground_ids = [self.frame_id(f) for f in ground.frames] if ground is not None else []
         constrained = physics is not None and bool(physics.limits or ground)
         drives = physics.drives if physics is not None else ()
+        damped = [d for d in drives if d.damping != 0.0]
+        implicit = physics is not None and physics.implicit_damping and bool(damped) and h
 
         def ddq_of(q, v, tau, theta, record=None):
             if drives:  # the drives' torques join the inputs' (they depend on q, v only)
@@ -308,6 +313,9 @@ class Robot:
             ]
             frame_ids = frames_of([*ids, *ground_ids], surfaces)
             p = params.full_vector(theta, frame_ids)
+
+            def val(e):
+                return value(e, theta)
 
             def extra(out):
                 return constraint_acceleration(
@@ -326,6 +334,11 @@ class Robot:
                 damping,
                 extra if constrained else None,
                 frame_ids,
+                (
+                    (lambda out, ddq: implicit_damping(damped, out["M"], ddq, h, val))
+                    if implicit
+                    else None
+                ),
             )
 
         return ddq_of

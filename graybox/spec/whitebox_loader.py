@@ -49,6 +49,7 @@ def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:
         substeps=t.get("substeps", T.int_, "an integer >= 1", d["substeps"]),
         drives=_drives(t.table("drives"), joints),
         joint_limits=t.get("joint_limits", T.bool_, "a boolean", d["joint_limits"]),
+        implicit_damping=t.get("implicit_damping", T.bool_, "a boolean", d["implicit_damping"]),
         gate_features=t.get("gate_features", T.bool_, "a boolean", gate_default),
         **_limits(t.table("limits"), scalars),
         **_contact(t.table("contact"), scalars),

@@ -45,6 +45,7 @@ VARIANT_DEFAULTS: Mapping[WhiteBoxVariant, Mapping] = MappingProxyType(
                 "integrator": Integrator.EULER,
                 "substeps": 1,
                 "joint_limits": False,
+                "implicit_damping": False,
                 "gate_features": False,
             }
         ),
@@ -54,6 +55,7 @@ VARIANT_DEFAULTS: Mapping[WhiteBoxVariant, Mapping] = MappingProxyType(
                 "integrator": Integrator.SEMI_IMPLICIT,
                 "substeps": 1,
                 "joint_limits": True,
+                "implicit_damping": True,
                 "gate_features": None,
             }
         ),
@@ -80,6 +82,9 @@ class WhiteBoxSpec:
         drives: drive terms (armature, damping, friction, stiffness, rest) of the actuated
             joints.
         joint_limits: whether the URDF's joint limits act (compliant, one-sided).
+        implicit_damping: whether the drives' viscous damping is integrated implicitly,
+            (M + h D) dv = h f, as MuJoCo's Euler integrator does by default (its
+            ``eulerdamp``); False: explicitly, dv = h M^-1 f.
         limit_joints: the joints whose limits act (None: every limited one-dof joint).
         limit_ranges: overrides of the URDF's ranges, joint -> (lower, upper).
         limit_stiffness, limit_damping: the limits' k [1/s^2] and b [1/s].
@@ -98,6 +103,7 @@ class WhiteBoxSpec:
     integrator: Integrator
     substeps: int
     joint_limits: bool
+    implicit_damping: bool
     gate_features: bool
     drives: Mapping[str, TermSpec] = field(default_factory=lambda: MappingProxyType({}))
     limit_joints: tuple[str, ...] | None = None
@@ -148,6 +154,7 @@ class WhiteBoxSpec:
             "integrator": str(self.integrator),
             "substeps": self.substeps,
             "joint_limits": self.joint_limits,
+            "implicit_damping": self.implicit_damping,
             "gate_features": self.gate_features,
             "drives": {t: ("learned" if d.learn else "known") for t, d in self.drives.items()},
         }

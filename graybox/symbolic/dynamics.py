@@ -41,6 +41,7 @@ def forward_dynamics_expr(
     damping: float = DEFAULT_DAMPING,
     extra: Callable[[dict], object] | None = None,
     frame_ids: Sequence[int] | None = None,
+    implicit: Callable[[dict, object], object] | None = None,
 ):
     """Return ddq (nv, 1) as an SX expression.
 
@@ -55,6 +56,8 @@ def forward_dynamics_expr(
             (joint limits, compliant ground contact), added before any contact projection.
         frame_ids: the frames ``rigid_body`` was built for (default: ``frames_of(contact_ids,
             compliant)``).
+        implicit: ``implicit(outputs, ddq) -> ddq``: the integrator's correction of the final
+            acceleration (implicit damping, ``graybox.symbolic.physics.implicit_damping``).
     """
     frame_ids = list(frame_ids) if frame_ids is not None else frames_of(contact_ids, compliant)
     out = dict(zip(rigid_body.name_out(), rigid_body(q, v, tau, p)))
@@ -76,11 +79,12 @@ def forward_dynamics_expr(
             b,
         )
     sel = [6 * frame_ids.index(f) + r for f in contact_ids for r in rows]
-    if not sel:
-        return ddq_free
-    return projected_acceleration(
-        ddq_free, minv_jt[:, sel], jac[sel, :], out["Jdot_v"][sel], damping
-    )
+    ddq = ddq_free
+    if sel:
+        ddq = projected_acceleration(
+            ddq_free, minv_jt[:, sel], jac[sel, :], out["Jdot_v"][sel], damping
+        )
+    return ddq if implicit is None else implicit(out, ddq)
 
 
 def selection_matrix(model: pin.Model, actuated: Sequence[str]) -> np.ndarray:

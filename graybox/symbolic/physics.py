@@ -115,6 +115,10 @@ class Physics:
         limits: joint ranges enforced by compliant limits; limit_stiffness, limit_damping:
             their k [1/s^2] and b [1/s].
         ground: compliant ground contact (None: contacts are the modes' rigid constraints).
+        implicit_damping: integrate the drives' viscous damping implicitly, as MuJoCo's
+            Euler integrator does (``eulerdamp``): the step's acceleration a becomes
+            (M + h D)^-1 M a, D the drives' damping on their velocity coordinates, h the
+            substep (see :func:`implicit_damping`).
         unroll_limit: above this many SX operations (one substep's times the substeps) the
             substeps are not unrolled: the step becomes an MX loop calling one SX substep
             function, so the generated C and its VJP hold one substep instead of all of them
@@ -129,6 +133,7 @@ class Physics:
     limit_stiffness: Value = 2500.0
     limit_damping: Value = 100.0
     ground: GroundContact | None = None
+    implicit_damping: bool = False
     unroll_limit: float = 40_000
 
     @property
@@ -151,6 +156,20 @@ def drive_torque(drives: Sequence[Drive], q, v, value, nv: int):
         t = t - value(d.stiffness) * (qj - value(d.rest))
         tau[d.idx_v] += t
     return tau
+
+
+def implicit_damping(drives: Sequence[Drive], mass, ddq, h: float, value):
+    """Return the acceleration of MuJoCo's Euler step with implicit damping (nv, 1):
+    (M + h D)^-1 M ddq = ddq - (M + h D)^-1 h D ddq, with D = diag(b_j) on the drives'
+    velocity coordinates, ``mass`` M (armature included) and ``ddq`` the explicit
+    acceleration, every force (drives, limits, contact) in it. ``value`` evaluates a Value.
+    """
+    nv = mass.shape[0]
+    d = cs.SX.zeros(nv, 1)
+    for dr in drives:
+        d[dr.idx_v] += value(dr.damping)
+    r = cs.chol(mass + h * cs.diag(d))  # M + h D = r^T r
+    return ddq - cs.solve(r, cs.solve(r.T, h * d * ddq))
 
 
 def ground_geometry(ground: GroundContact, positions, velocities, value=float):

@@ -12,8 +12,8 @@ the white box's, identified or known, never the simulator's ``[effects]``:
 - compliant ground contact: each contact frame's sphere (the white box's radius) is the only
   geometry that collides with the floor, with the white box's softness and friction;
 - ``timestep = dt / substeps`` of the white box, MuJoCo's Euler integrator (semi-implicit,
-  the white box's ``semi_implicit``) with its implicit damping off (the white box's damping is
-  explicit); gravity tilted by identified ``gravity:roll`` / ``gravity:pitch``.
+  the white box's ``semi_implicit``), its implicit damping (``eulerdamp``) on exactly when the
+  white box's ``implicit_damping`` is; gravity tilted by identified ``gravity:roll`` / ``gravity:pitch``.
 
 Softness. The white box's soft constraint has the reference acceleration ``k r - b c_dot``
 at impedance d = :data:`graybox.symbolic.physics.IMPEDANCE`; MuJoCo's negative solref
@@ -59,7 +59,8 @@ def identified_mjcf(spec: SystemSpec, urdf: str | Path, values: Mapping[str, flo
     identified = _identified_spec(spec, str(urdf), values)
     mj = model_spec(identified)
     mj.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
-    mj.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_EULERDAMP
+    if not spec.whitebox.implicit_damping:  # the white box's damping is explicit
+        mj.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_EULERDAMP
     mj.option.gravity = _gravity(values)
     _set_limits(mj, spec, values)
     if uses_ground(spec):
