@@ -12,8 +12,9 @@ the white box's, identified or known, never the simulator's ``[effects]``:
 - compliant ground contact: each contact frame's sphere (the white box's radius) is the only
   geometry that collides with the floor, with the white box's softness and friction;
 - ``timestep = dt / substeps`` of the white box, MuJoCo's Euler integrator (semi-implicit,
-  the white box's ``semi_implicit``), its implicit damping (``eulerdamp``) on exactly when the
-  white box's ``implicit_damping`` is; gravity tilted by identified ``gravity:roll`` / ``gravity:pitch``.
+  the white box's ``semi_implicit``), its implicit damping (``eulerdamp``) on exactly when
+  the white box's ``implicit_damping`` is; gravity tilted by identified ``gravity:roll`` /
+  ``gravity:pitch``.
 
 Softness. The white box's soft constraint has the reference acceleration ``k r - b c_dot``
 at impedance d = :data:`graybox.symbolic.physics.IMPEDANCE`; MuJoCo's negative solref
