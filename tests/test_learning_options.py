@@ -198,13 +198,13 @@ def test_a_kind_that_cannot_model_the_system_is_refused_and_skipped(tmp_path):
     hopper = load_spec(REPO / "models" / "hopper.toml")
     with pytest.raises(UsageError, match="ls cannot model hopper"):
         check_run(hopper, "ls", OnlineConfig())
-    from graybox.bench.mbrl import _applies
+    from graybox.bench.summary import applicable
 
-    assert (
-        not _applies("ls", hopper)
-        and _applies("truth", hopper)
-        and _applies("ls", load_spec(REACHER))
-    )
+    specs = {"hopper": hopper, "reacher": load_spec(REACHER)}
+    lines = []
+    mine = applicable(["ls", "truth"], specs, lines.append, always=("truth",))
+    assert mine == {"hopper": ["truth"], "reacher": ["ls", "truth"]}
+    assert lines == ["hopper: ls cannot model it: skipped"]
 
 
 def test_onpolicy_dataset_holds_consecutive_mppi_transitions_on_the_truth():
