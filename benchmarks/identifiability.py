@@ -46,7 +46,7 @@ MAX_LISTED = 8  # a longer list of unidentifiable parameters is printed as its c
 PLAIN = ModelKind(
     name="ls_plain",
     label="LS-plain",
-    uses_white_box=True,
+    uses_white_box=False,
     build=ls.build,
     train=lambda model, ws: ls.fit_least_squares(model, ws, consistent=False),
     applies=ls.applies,

@@ -119,6 +119,8 @@ class Assembly:
             self.white if k.uses_white_box else None,
             self.features,
             (lambda: self.white_force) if k.uses_white_box else None,
+            self.robot,
+            self.backend,
         )
         model = k.build(ctx)
         set_unit_blocks(model, self.robot.unit_blocks)  # e.g. a floating base's quaternion

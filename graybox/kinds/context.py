@@ -16,6 +16,7 @@ from graybox.vocabulary import StopReason
 if TYPE_CHECKING:
     from graybox.kinds.white_box import WhiteBox
     from graybox.nn.expert import Expert
+    from graybox.robot import Robot
 
 
 @dataclass(frozen=True)
@@ -34,6 +35,9 @@ class BuildContext:
             (None: the nominal robot), None for a spec without them.
         force_white: ``force_white()``: the white box whose steps also take a generalized
             force (compiled on first call; the force residual's), None for kinds without one.
+        robot: the spec's robot (its URDF and the drives' known armature), for kinds that
+            build their own steps (LS).
+        backend: the white-box op backend, "c" or "torch".
     """
 
     spec: SystemSpec
@@ -44,6 +48,8 @@ class BuildContext:
     white: WhiteBox | None = None
     features: Callable[[torch.Tensor | None], Any] = lambda theta: None
     force_white: Callable[[], WhiteBox] | None = None
+    robot: Robot | None = None
+    backend: str = "c"
 
     @property
     def nx(self) -> int:

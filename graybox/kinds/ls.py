@@ -42,6 +42,7 @@ from graybox.kinds.ls_consistent import solve_consistent
 from graybox.kinds.options import kind_options
 from graybox.kinds.physics import spec_physics
 from graybox.kinds.registry import ModelKind, register
+from graybox.kinds.white_box import step_name
 from graybox.nn import WhiteBoxExpert
 from graybox.nn.expert import Expert
 from graybox.spec.schema import SystemSpec
@@ -67,7 +68,7 @@ def applies(spec: SystemSpec) -> str | None:
 def build(ctx: BuildContext) -> Expert:
     """Return the LS model: the spec's white-box step over raw inertial parameters and drive
     terms of every actuated joint, at the URDF's values."""
-    spec, robot = ctx.spec, ctx.white.robot
+    spec, robot = ctx.spec, ctx.robot
     starts = {t: dict.fromkeys(spec.actuated_joints, 1.0) for t in DRIVE_COLUMNS}
     params = robot.parameters(masses=False, raw_inertias=True, drives=starts)
     model = robot.model
@@ -89,9 +90,9 @@ def build(ctx: BuildContext) -> Expert:
         spec.actuated_joints,
         params=params,
         physics=physics,
-        name=f"{ctx.white.steps[0].name()}_ls",
+        name=step_name(spec, f"{spec.modes[0].name}_ls"),
     )
-    op = to_torch(step, ctx.white.ops[0].backend)
+    op = to_torch(step, ctx.backend)
     return WhiteBoxExpert(op, params.theta_nominal, params=params).double()
 
 
@@ -182,7 +183,7 @@ KIND = register(
     ModelKind(
         name="ls",
         label="LS",
-        uses_white_box=True,
+        uses_white_box=False,  # it builds its own step on the robot (ctx.robot)
         build=build,
         train=train,
         applies=applies,

@@ -204,6 +204,11 @@ def geometry_op(spec: SystemSpec, robot: Robot, params: ParameterSet, backend: s
     return to_torch(robot.geometry(ground, params, _identifier(f"{spec.name}_geometry")), backend)
 
 
+def step_name(spec: SystemSpec, suffix: str) -> str:
+    """Return the casadi Function name of one of ``spec``'s steps, ``<system>_<suffix>``."""
+    return _identifier(f"{spec.name}_{suffix}")
+
+
 def _identifier(text: str) -> str:
     """Return ``text`` as a valid casadi Function name (letters, digits, underscores)."""
     out = re.sub(r"\W", "_", text)

@@ -147,7 +147,7 @@ def _identify(
             model,
             *test_t[:3],
             test_t[3] if len(test_t) == 4 else None,
-            true_params=_truth(assembly, kind, true_values),
+            true_params=_truth(assembly, model, true_values),
         )
         entry = model_report(
             kind, model, fitted, metrics, spec, assembly, seconds[kind], train=train_t
@@ -168,10 +168,10 @@ def _identify(
     return result
 
 
-def _truth(assembly: K.Assembly, kind: str, true_values: bool) -> dict[str, float] | None:
-    """Return the true physical parameters (the URDF's, for simulated data) of a white-box
-    kind, None when they are unknown."""
-    if not (true_values and K.get(kind).uses_white_box):
+def _truth(assembly: K.Assembly, model: Expert, true_values: bool) -> dict[str, float] | None:
+    """Return the true physical parameters (the URDF's, for simulated data) of a model with
+    a white box, None when they are unknown."""
+    if not (true_values and model.white_boxes()):
         return None
     model = assembly.robot.model  # the URDF's bodies are the truth of the raw parameters
     params = assembly.white.params
@@ -200,7 +200,7 @@ def model_report(
     gate = metrics.gate
     shares = gate.white_box_share if gate is not None and gate.white_box_share else None
     params, spread = None, None
-    if K.get(kind).uses_white_box and metrics.parameters:
+    if metrics.parameters:  # a model with a white box (LS's own included)
         name, estimate = next(iter(metrics.parameters.items()))
         if train is not None:
             spread = parameter_uncertainty(model, name, *train[:3])
