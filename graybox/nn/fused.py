@@ -26,6 +26,7 @@ from torch import nn
 
 from graybox.errors import GrayboxError
 from graybox.nn.manifold import Blocks, project_units
+from graybox.nn.mixing import mix
 
 
 @dataclass(frozen=True)
@@ -144,10 +145,10 @@ class FusedNMOE:
             flat = torch.cat([flat, feats.to(flat.dtype)], -1)
         zg = flat.unsqueeze(0).expand(self.n_modes, -1, -1)
         g = torch.softmax(_apply(self.gates, zg), dim=-1)  # (M, B, 2): [black, white]
-        o = self._unit(g[..., :1] * black + g[..., 1:] * white)
+        experts = torch.stack(torch.broadcast_tensors(black, white), dim=2)  # (M, B, 2, nx)
+        o = mix(g, experts, self.blocks, dim=2)  # (M, B, nx)
         h = torch.softmax(self.top.scores(flat), dim=-1)  # the top gate on the same inputs
-        h = h.transpose(0, 1).unsqueeze(-1).to(o.dtype)  # (M, B, 1)
-        return self._unit((h * o).sum(0))
+        return mix(h.transpose(0, 1), o, self.blocks, dim=0)
 
     def _unit(self, x: torch.Tensor) -> torch.Tensor:
         return project_units(x, self.blocks) if self.blocks else x

@@ -20,7 +20,7 @@ from graybox.nn.expert import Dynamics, Expert
 from graybox.nn.fused import FusedNMOE, FusionParts
 from graybox.nn.gate import Gate
 from graybox.nn.losses import competitive_loss, gate_label_loss
-from graybox.nn.manifold import project_units
+from graybox.nn.mixing import mix
 
 
 class Mixture(Expert):
@@ -63,8 +63,7 @@ class Mixture(Expert):
     def forward(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return sum_k w_k f_k, shape (B, nx) (unit blocks projected back to unit norm)."""
         outputs, weights = self.mix(x, u)
-        mixed = (weights.unsqueeze(-1).to(outputs.dtype) * outputs).sum(dim=1)
-        return project_units(mixed, self.unit_blocks)
+        return mix(weights, outputs, self.unit_blocks, dim=1)
 
 
 class CooperativeMixture(Mixture):
