@@ -1,6 +1,9 @@
 """Training objectives, separate from the networks: competitive loss, MSE, gate supervision.
 
 The models' ``loss`` methods (:meth:`graybox.nn.expert.Expert.loss`) call these functions.
+They see a model only through the two small protocols below (what it predicts, what its
+experts and gate say), so this module imports no model class: the models depend on their
+objectives, not the other way round.
 
 Errors are measured in normalised units: each state dimension's error is divided by the
 standard deviation of its one-step change dx (the model's Normalizer), so that positions and
@@ -10,20 +13,34 @@ the paper, not averaged); losses are averaged over the batch.
 
 from __future__ import annotations
 
-from typing import TYPE_CHECKING
+from collections.abc import Iterator
+from typing import Protocol
 
 import torch
 import torch.nn.functional as F
+from torch import nn
 
 from graybox.errors import ShapeError
 from graybox.nn.normalizer import Normalizer
 
-if TYPE_CHECKING:  # the models call these functions from their ``loss`` methods
-    from graybox.nn.expert import Expert
-    from graybox.nn.mixtures import CompetitiveMixture
+
+class Predictor(Protocol):
+    """A model as the objectives see it: ``model(x, u) -> x_next`` and its modules."""
+
+    def __call__(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor: ...
+
+    def modules(self) -> Iterator[nn.Module]: ...
 
 
-def target_scale(model: Expert) -> torch.Tensor | None:
+class Mixture(Predictor, Protocol):
+    """A competitive mixture as its loss sees it: its experts' outputs and its gate."""
+
+    def expert_outputs(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor: ...
+
+    def responsibilities(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor: ...
+
+
+def target_scale(model: Predictor) -> torch.Tensor | None:
     """Return dx_std of the model's (first) Normalizer, shape (nx,), or None if it has none."""
     for module in model.modules():
         if isinstance(module, Normalizer):
@@ -37,7 +54,7 @@ def _unit_error(pred: torch.Tensor, x_next: torch.Tensor, scale: torch.Tensor | 
 
 
 def mse_loss(
-    model: Expert,
+    model: Predictor,
     x: torch.Tensor,
     u: torch.Tensor,
     x_next: torch.Tensor,
@@ -53,7 +70,7 @@ def mse_loss(
 
 
 def competitive_loss(
-    model: CompetitiveMixture,
+    model: Mixture,
     x: torch.Tensor,
     u: torch.Tensor,
     x_next: torch.Tensor,
