@@ -31,6 +31,13 @@ class Integrator(StrEnum):
     SEMI_IMPLICIT = "semi_implicit"  # q uses the new v (MuJoCo's)
 
 
+class FrictionModel(StrEnum):
+    """How the white box models a drive's Coulomb friction mu (``[whitebox] friction_model``)."""
+
+    SMOOTH = "smooth"  # a torque -mu tanh(v / v_s) of the current velocity
+    CONSTRAINT = "constraint"  # MuJoCo's friction loss: a soft constraint row, |f| <= mu
+
+
 class DriveTerm(StrEnum):
     """The drive coefficients of an actuated joint."""
 

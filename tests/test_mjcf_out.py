@@ -28,6 +28,7 @@ from graybox.spec import load_spec
 from graybox.symbolic.physics import IMPEDANCE, GroundContact
 from graybox.sysid.files import write_identified_urdf
 from graybox.sysid.identified_mjcf import SOLIMP, identified_mjcf
+from graybox.vocabulary import FrictionModel
 
 REPO = Path(__file__).resolve().parents[1]
 HOPPER = str(REPO / "models" / "hopper.toml")
@@ -159,15 +160,20 @@ def test_mjcf_steps_as_the_white_box_without_contact(system, tmp_path):
         assert np.abs(mj - white).max() <= TOL_STEP * (1 + np.abs(white - x).max())
 
 
-def test_friction_differs_at_most_by_its_impulse(tmp_path):
-    """With drive friction the UR5's MJCF step differs from the white box's by at most the
-    friction's impulse, |dv| <= dt |M^-1 S^T| 2 |mu|: MuJoCo's friction loss is a soft
-    constraint, the white box's a tanh of the velocity; both are bounded by mu."""
+@pytest.mark.parametrize("friction_model", ["constraint", "smooth"])
+def test_friction_loss_steps_as_mujocos(friction_model, tmp_path):
+    """With drive friction (0.5 N m) the UR5's white box steps as MuJoCo's friction loss: with
+    the friction-loss constraint rows (graybox's default) the median velocity difference is
+    the XML's rounding and the largest 5 % of the friction's impulse dt |M^-1 S^T| 2 |mu|
+    (rows solved one by one, MuJoCo's jointly); with the smoothed tanh torque it stays within
+    that impulse, both being bounded by mu."""
     spec = load_spec(UR5)
+    wb = dataclasses.replace(spec.whitebox, friction_model=FrictionModel(friction_model))
+    spec = dataclasses.replace(spec, whitebox=wb)
     model, step, theta, values = _written(spec, tmp_path, 0.5)
     mu = np.array([values[f"friction:{j}"] for j in spec.actuated_joints])
     d, dofs = mujoco.MjData(model), [model.joint(j).dofadr[0] for j in spec.actuated_joints]
-    worst = 0.0
+    ratios, dvs = [], []
     for x, mj, white, constrained in _compare(spec, model, step, theta, 64):
         assert not constrained
         d.qpos[:] = x[: model.nq]
@@ -175,9 +181,12 @@ def test_friction_differs_at_most_by_its_impulse(tmp_path):
         full = np.zeros((model.nv, model.nv))
         mujoco.mj_fullM(model, d, full)
         impulse = spec.simulation.dt * np.linalg.norm(np.linalg.inv(full)[:, dofs], 2)
-        dv = np.linalg.norm((mj - white)[model.nq :])
-        worst = max(worst, dv / (impulse * 2 * np.linalg.norm(mu)))
-    assert 0.0 < worst <= 1.0
+        dvs.append(np.abs((mj - white)[model.nq :]).max())
+        ratios.append(np.linalg.norm((mj - white)[model.nq :]) / (impulse * 2 * np.linalg.norm(mu)))
+    if friction_model == "constraint":
+        assert np.median(dvs) <= 1e-5 and max(ratios) <= 0.05
+    else:
+        assert 0.0 < max(ratios) <= 1.0
 
 
 def _contact_variant(variant: str, tmp_path: Path):

@@ -17,6 +17,7 @@ from graybox.robot import Robot
 from graybox.spec.schema import SystemSpec
 from graybox.spec.whitebox_schema import TermSpec
 from graybox.symbolic.physics import Drive, GroundContact, JointLimit, Physics
+from graybox.vocabulary import FrictionModel
 
 _log = logging.getLogger(__name__)
 
@@ -102,6 +103,7 @@ def spec_physics(spec: SystemSpec, robot: Robot, names: tuple[str, ...]) -> Phys
         value("limit:damping", wb.limit_damping),
         ground,
         implicit_damping=wb.implicit_damping,
+        friction_constraint=wb.friction_model == FrictionModel.CONSTRAINT,
     )
 
 

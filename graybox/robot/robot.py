@@ -299,14 +299,19 @@ class Robot:
 
         ground = physics.ground if physics is not None else None
         ground_ids = [self.frame_id(f) for f in ground.frames] if ground is not None else []
-        constrained = physics is not None and bool(physics.limits or ground)
         drives = physics.drives if physics is not None else ()
+        friction_rows = physics is not None and physics.friction_constraint
+        constrained = physics is not None and bool(
+            physics.limits or ground or (friction_rows and any(d.friction != 0.0 for d in drives))
+        )
         damped = [d for d in drives if d.damping != 0.0]
         implicit = physics is not None and physics.implicit_damping and bool(damped) and h
 
         def ddq_of(q, v, tau, theta, record=None):
             if drives:  # the drives' torques join the inputs' (they depend on q, v only)
-                tau = tau + drive_torque(drives, q, v, lambda e: value(e, theta), self.nv)
+                tau = tau + drive_torque(
+                    drives, q, v, lambda e: value(e, theta), self.nv, friction=not friction_rows
+                )
             surfaces = [
                 (self.frame_id(c.frame), c, value(c.stiffness, theta), value(c.damping, theta))
                 for c in compliant

@@ -27,7 +27,13 @@ from graybox.spec.whitebox_schema import (
     TermSpec,
     WhiteBoxSpec,
 )
-from graybox.vocabulary import DRIVE_TERMS, ContactModel, Integrator, WhiteBoxVariant
+from graybox.vocabulary import (
+    DRIVE_TERMS,
+    ContactModel,
+    FrictionModel,
+    Integrator,
+    WhiteBoxVariant,
+)
 
 
 def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:
@@ -50,6 +56,7 @@ def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:
         drives=_drives(t.table("drives"), joints),
         joint_limits=t.get("joint_limits", T.bool_, "a boolean", d["joint_limits"]),
         implicit_damping=t.get("implicit_damping", T.bool_, "a boolean", d["implicit_damping"]),
+        friction_model=t.choice("friction_model", FrictionModel, d["friction_model"]),
         gate_features=t.get("gate_features", T.bool_, "a boolean", gate_default),
         **_limits(t.table("limits"), scalars),
         **_contact(t.table("contact"), scalars),

@@ -7,7 +7,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-from graybox.vocabulary import ContactModel, Integrator, WhiteBoxVariant
+from graybox.vocabulary import ContactModel, FrictionModel, Integrator, WhiteBoxVariant
 
 
 @dataclass(frozen=True)
@@ -46,6 +46,7 @@ VARIANT_DEFAULTS: Mapping[WhiteBoxVariant, Mapping] = MappingProxyType(
                 "substeps": 1,
                 "joint_limits": False,
                 "implicit_damping": False,
+                "friction_model": FrictionModel.SMOOTH,
                 "gate_features": False,
             }
         ),
@@ -56,6 +57,7 @@ VARIANT_DEFAULTS: Mapping[WhiteBoxVariant, Mapping] = MappingProxyType(
                 "substeps": 1,
                 "joint_limits": True,
                 "implicit_damping": True,
+                "friction_model": FrictionModel.CONSTRAINT,
                 "gate_features": None,
             }
         ),
@@ -85,6 +87,9 @@ class WhiteBoxSpec:
         implicit_damping: whether the drives' viscous damping is integrated implicitly,
             (M + h D) dv = h f, as MuJoCo's Euler integrator does by default (its
             ``eulerdamp``); False: explicitly, dv = h M^-1 f.
+        friction_model: a drive's Coulomb friction as "smooth" (the torque -mu tanh(v/v_s))
+            or "constraint" (MuJoCo's friction loss: a soft constraint row per joint whose
+            force stays within +-mu; graybox.symbolic.physics).
         limit_joints: the joints whose limits act (None: every limited one-dof joint).
         limit_ranges: overrides of the URDF's ranges, joint -> (lower, upper).
         limit_stiffness, limit_damping: the limits' k [1/s^2] and b [1/s].
@@ -104,6 +109,7 @@ class WhiteBoxSpec:
     substeps: int
     joint_limits: bool
     implicit_damping: bool
+    friction_model: FrictionModel
     gate_features: bool
     drives: Mapping[str, TermSpec] = field(default_factory=lambda: MappingProxyType({}))
     limit_joints: tuple[str, ...] | None = None
@@ -135,6 +141,7 @@ class WhiteBoxSpec:
         settings = {**VARIANT_DEFAULTS[variant], **overrides}
         settings["contact_model"] = ContactModel(settings["contact_model"])
         settings["integrator"] = Integrator(settings["integrator"])
+        settings["friction_model"] = FrictionModel(settings["friction_model"])
         if settings["gate_features"] is None:
             settings["gate_features"] = settings["contact_model"] is ContactModel.COMPLIANT
         return cls(variant=variant, **settings)
@@ -155,6 +162,7 @@ class WhiteBoxSpec:
             "substeps": self.substeps,
             "joint_limits": self.joint_limits,
             "implicit_damping": self.implicit_damping,
+            "friction_model": str(self.friction_model),
             "gate_features": self.gate_features,
             "drives": {t: ("learned" if d.learn else "known") for t, d in self.drives.items()},
         }

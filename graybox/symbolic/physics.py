@@ -4,9 +4,11 @@ Every function is pure: casadi SX expressions from the rigid body's terms (joint
 velocities, frame positions and Jacobians, the inverse mass matrix) and parameter values, each
 a number (a known value) or an expression of the trainable theta.
 
-- Drives (per actuated joint j): viscous damping, smoothed Coulomb friction and an optional
-  spring, ``tau_j = -b v_j - mu tanh(v_j / v_s) - k (q_j - q0)``; the armature (reflected
-  rotor inertia) is not a torque but an input of the mass matrix (the extension's ``p``).
+- Drives (per actuated joint j): viscous damping, Coulomb friction and an optional spring,
+  ``tau_j = -b v_j - mu tanh(v_j / v_s) - k (q_j - q0)``, or with ``friction_constraint``
+  MuJoCo's friction loss instead of the tanh (:func:`friction_acceleration`); the armature
+  (reflected rotor inertia) is not a torque but an input of the mass matrix (the
+  extension's ``p``).
   Coulomb friction is smoothed by ``tanh(v / v_s)`` with ``v_s`` = :data:`FRICTION_SMOOTHING`
   [rad/s or m/s]: within about ``v_s`` of rest the friction grows linearly, beyond ``3 v_s``
   it is within 1 % of ``mu sign(v)``.
@@ -119,6 +121,9 @@ class Physics:
             Euler integrator does (``eulerdamp``): the step's acceleration a becomes
             (M + h D)^-1 M a, D the drives' damping on their velocity coordinates, h the
             substep (see :func:`implicit_damping`).
+        friction_constraint: a drive's Coulomb friction is MuJoCo's friction loss, a soft
+            constraint row on its joint (:func:`friction_acceleration`), not the smoothed
+            torque of :func:`drive_torque`.
         unroll_limit: above this many SX operations (one substep's times the substeps) the
             substeps are not unrolled: the step becomes an MX loop calling one SX substep
             function, so the generated C and its VJP hold one substep instead of all of them
@@ -134,6 +139,7 @@ class Physics:
     limit_damping: Value = 100.0
     ground: GroundContact | None = None
     implicit_damping: bool = False
+    friction_constraint: bool = False
     unroll_limit: float = 40_000
 
     @property
@@ -147,12 +153,15 @@ class Physics:
 INTEGRATORS = choices(Integrator)
 
 
-def drive_torque(drives: Sequence[Drive], q, v, value, nv: int):
-    """Return the drives' generalized force (nv, 1); ``value(entry)`` evaluates a Value."""
+def drive_torque(drives: Sequence[Drive], q, v, value, nv: int, friction: bool = True):
+    """Return the drives' generalized force (nv, 1); ``value(entry)`` evaluates a Value.
+    ``friction`` False leaves the Coulomb term out (a friction-loss constraint holds it)."""
     tau = cs.SX.zeros(nv, 1)
     for d in drives:
         qj, vj = q[d.idx_q], v[d.idx_v]
-        t = -value(d.damping) * vj - value(d.friction) * cs.tanh(vj / FRICTION_SMOOTHING)
+        t = -value(d.damping) * vj
+        if friction:
+            t = t - value(d.friction) * cs.tanh(vj / FRICTION_SMOOTHING)
         t = t - value(d.stiffness) * (qj - value(d.rest))
         tau[d.idx_v] += t
     return tau
@@ -234,9 +243,40 @@ def constraint_acceleration(
     dq = cs.SX.zeros(a0.shape[0], 1)
     if physics.limits:
         dq += _limit_acceleration(physics, out["M"], q, v, a0, value)
+    if physics.friction_constraint and any(d.friction != 0.0 for d in physics.drives):
+        dq += friction_acceleration(physics.drives, out["M"], v, a0, value)
     g = physics.ground
     if g is not None:
         dq += _soft_ground(g, out, v, a0, frame_ids, ground_ids, value, record)
+    return dq
+
+
+# MuJoCo's defaults for a joint's friction loss row: solref (0.02 s, damping ratio 1) and
+# solimp's d0 = 0.9 (a friction row has no violation, so its impedance is d0): the reference
+# acceleration is -b v with b = 2 / (d_max tc), d_max = 0.95.
+FRICTION_LOSS_DAMPING = 2.0 / (0.95 * 0.02)  # b [1/s]
+FRICTION_LOSS_IMPEDANCE = 0.9  # d
+
+
+def friction_acceleration(drives: Sequence[Drive], mass, v, a0, value):
+    """Return the acceleration (nv, 1) of the drives' friction loss, MuJoCo's way: per
+    joint j a soft constraint row with reference acceleration -b v_j whose force
+    f_j = d (-b v_j - a0_j) / A_jj (A_jj = (M^-1)_jj) is clipped to +-mu_j. A row near rest
+    holds the joint (static friction); a sliding one gives -mu_j sign(v_j + a0_j / b) (the
+    velocity the step heads for, not the current one). Each row is solved on its own (a
+    Jacobi step; MuJoCo solves the rows jointly)."""
+    b, d = FRICTION_LOSS_DAMPING, FRICTION_LOSS_IMPEDANCE
+    r = cs.chol(mass)  # M = r^T r
+    dq = 0
+    for dr in drives:
+        if dr.friction == 0.0:
+            continue
+        j, mu = dr.idx_v, value(dr.friction)
+        e = cs.DM.zeros(mass.shape[0], 1)
+        e[j] = 1.0
+        col = cs.solve(r, cs.solve(r.T, e))  # M^-1 e_j
+        f = cs.fmin(cs.fmax(_soft_force(-b * v[j], a0[j], col[j], d), -mu), mu)
+        dq = dq + col * f
     return dq
 
 
