@@ -187,8 +187,16 @@ def main(argv=None) -> int:
     p.add_argument("--max-iters", type=int, default=50, help="mujoco.sysid's iterations")
     p.add_argument("--epochs", type=int, help="graybox's --epochs (default: its own, by size)")
     p.add_argument("--out", default=str(REPO / "results" / "vs_mujoco_sysid"))
+    p.add_argument(
+        "--reuse-mujoco",
+        help="results.json of an earlier run with the same log settings: take mujoco.sysid's "
+        "rows from it instead of refitting (its fit sees only the logs and the seed's initial "
+        "guess, not graybox's white box), to remeasure graybox alone",
+    )
     args = p.parse_args(argv)
-    side.import_sysid()  # fail before the long part when the extras are missing
+    saved = json.loads(Path(args.reuse_mujoco).read_text()) if args.reuse_mujoco else None
+    if saved is None:
+        side.import_sysid()  # fail before the long part when the extras are missing
     started = time.perf_counter()
     results, lines = {}, []
     with tempfile.TemporaryDirectory() as tmp:
@@ -197,7 +205,11 @@ def main(argv=None) -> int:
             train, test = make_logs(system, folder, args)
             with contextlib.redirect_stdout(io.StringIO()):
                 report = graybox_models(system, train, test, folder, args.epochs)
-            rows = rows_of(report, sysid_model(system, train, test, report, args))
+            if saved is None:
+                rows = rows_of(report, sysid_model(system, train, test, report, args))
+            else:  # mujoco.sysid's rows as measured then, graybox's anew
+                kept = {k: r for k, r in saved[truth]["rows"].items() if k not in KINDS}
+                rows = {**rows_of(report, {}), **kept}
             results[truth] = {"system": system, "rows": rows}
             lines += [*table(truth, system, rows), ""]
             print("\n".join(table(truth, system, rows)), "\n", flush=True)
@@ -214,6 +226,7 @@ def main(argv=None) -> int:
     (out / "summary.txt").write_text("\n".join(lines) + "\n")
     results["settings"] = vars(args) | {"note": settings}
     results["settings"].pop("out")
+    results["settings"].pop("reuse_mujoco")
     (out / "results.json").write_text(json.dumps(results, indent=1) + "\n")
     return 0
 
