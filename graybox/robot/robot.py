@@ -307,6 +307,12 @@ class Robot:
         damped = [d for d in drives if d.damping != 0.0]
         implicit = physics is not None and physics.implicit_damping and bool(damped) and h
 
+        def reference_mass(frame_ids, p):
+            """M at the neutral configuration (MuJoCo's qpos0), with these parameters."""
+            rigid = self.rigid_body(frame_ids)
+            q0, zero = pin.neutral(self._model), np.zeros(self.nv)
+            return dict(zip(rigid.name_out(), rigid(q0, zero, zero, p)))["M"]
+
         def ddq_of(q, v, tau, theta, record=None):
             if drives:  # the drives' torques join the inputs' (they depend on q, v only)
                 tau = tau + drive_torque(
@@ -324,7 +330,15 @@ class Robot:
 
             def extra(out):
                 return constraint_acceleration(
-                    physics, out, q, v, frame_ids, ground_ids, lambda e: value(e, theta), record
+                    physics,
+                    out,
+                    q,
+                    v,
+                    frame_ids,
+                    ground_ids,
+                    lambda e: value(e, theta),
+                    record,
+                    reference_mass(frame_ids, p) if friction_rows else None,
                 )
 
             return forward_dynamics_expr(

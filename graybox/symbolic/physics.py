@@ -224,8 +224,10 @@ def constraint_acceleration(
     ground_ids: Sequence[int],
     value,
     record: list | None = None,
+    mass0=None,
 ):
-    """Return the acceleration (nv, 1) the joint limits and the ground contact add.
+    """Return the acceleration (nv, 1) the joint limits, the friction loss and the ground
+    contact add.
 
     Both are soft constraints on ``a0 = out["ddq_chol"]``, the acceleration of the inputs,
     the drives (in the rigid body's tau) and the rigid-body terms (see the module docstring).
@@ -238,13 +240,24 @@ def constraint_acceleration(
         frame_ids: the frames the rigid body was built for; ground_ids: the ground's frames.
         value: evaluates a Value (a number, or an entry of theta).
         record: receives (ground frame index, normal force [N]) per ground frame.
+        mass0: M at the reference (neutral) configuration, for the friction rows'
+            regularizer (MuJoCo's ``dof_invweight0``; None: the current inertia).
     """
     a0 = out["ddq_chol"]
     dq = cs.SX.zeros(a0.shape[0], 1)
     if physics.limits:
         dq += _limit_acceleration(physics, out["M"], q, v, a0, value)
     if physics.friction_constraint and any(d.friction != 0.0 for d in physics.drives):
-        dq += friction_acceleration(physics.drives, out["M"], v, a0, value)
+        weight = None
+        if mass0 is not None:  # diag(M0^-1) of the friction rows' joints
+            r0 = cs.chol(mass0)
+            weight = []
+            for dr in physics.drives:
+                if dr.friction != 0.0:
+                    ej = cs.DM.zeros(mass0.shape[0], 1)
+                    ej[dr.idx_v] = 1.0
+                    weight.append(cs.solve(r0, cs.solve(r0.T, ej))[dr.idx_v])
+        dq += friction_acceleration(physics.drives, out["M"], v, a0, value, weight)
     g = physics.ground
     if g is not None:
         dq += _soft_ground(g, out, v, a0, frame_ids, ground_ids, value, record)
@@ -258,26 +271,38 @@ FRICTION_LOSS_DAMPING = 2.0 / (0.95 * 0.02)  # b [1/s]
 FRICTION_LOSS_IMPEDANCE = 0.9  # d
 
 
-def friction_acceleration(drives: Sequence[Drive], mass, v, a0, value):
+FRICTION_SWEEPS = 12  # projected Gauss-Seidel sweeps over the friction rows
+
+
+def friction_acceleration(drives: Sequence[Drive], mass, v, a0, value, inv_weight=None):
     """Return the acceleration (nv, 1) of the drives' friction loss, MuJoCo's way: per
-    joint j a soft constraint row with reference acceleration -b v_j whose force
-    f_j = d (-b v_j - a0_j) / A_jj (A_jj = (M^-1)_jj) is clipped to +-mu_j. A row near rest
-    holds the joint (static friction); a sliding one gives -mu_j sign(v_j + a0_j / b) (the
-    velocity the step heads for, not the current one). Each row is solved on its own (a
-    Jacobi step; MuJoCo solves the rows jointly)."""
+    joint j a soft constraint row with reference acceleration -b v_j, regularizer
+    R_j = (1 - d) / d w_j, force |f_j| <= mu_j, the rows solved together as MuJoCo's dual
+    problem min 1/2 f^T (A + R) f + f^T (a0 - a_ref), A = E^T M^-1 E, by
+    :data:`FRICTION_SWEEPS` projected Gauss-Seidel sweeps. A sliding row gives
+    -mu_j sign(v_j + a0_j / b) (the velocity the step heads for); rows near rest hold their
+    joints together (static friction). ``inv_weight`` w (n_rows,): MuJoCo's
+    ``dof_invweight0``, the inverse inertia at the reference configuration (None: the
+    current A_jj)."""
     b, d = FRICTION_LOSS_DAMPING, FRICTION_LOSS_IMPEDANCE
+    rows = [dr for dr in drives if dr.friction != 0.0]
     r = cs.chol(mass)  # M = r^T r
-    dq = 0
-    for dr in drives:
-        if dr.friction == 0.0:
-            continue
-        j, mu = dr.idx_v, value(dr.friction)
-        e = cs.DM.zeros(mass.shape[0], 1)
-        e[j] = 1.0
-        col = cs.solve(r, cs.solve(r.T, e))  # M^-1 e_j
-        f = cs.fmin(cs.fmax(_soft_force(-b * v[j], a0[j], col[j], d), -mu), mu)
-        dq = dq + col * f
-    return dq
+    e = cs.DM.zeros(mass.shape[0], len(rows))
+    for i, dr in enumerate(rows):
+        e[dr.idx_v, i] = 1.0
+    cols = cs.solve(r, cs.solve(r.T, e))  # M^-1 E (nv, n)
+    a = e.T @ cols  # A (n, n)
+    idx = [dr.idx_v for dr in rows]
+    mu = [value(dr.friction) for dr in rows]
+    w = [a[i, i] for i in range(len(rows))] if inv_weight is None else list(inv_weight)
+    diag = [a[i, i] + (1 - d) / d * w[i] for i in range(len(rows))]
+    rhs = [a0[j] + b * v[j] for j in idx]  # a0 - a_ref
+    f = [0] * len(rows)
+    for _ in range(FRICTION_SWEEPS):
+        for i in range(len(rows)):
+            g = rhs[i] + sum(a[i, k] * f[k] for k in range(len(rows)) if k != i)
+            f[i] = cs.fmin(cs.fmax(-g / diag[i], -mu[i]), mu[i])
+    return cols @ cs.vertcat(*f)
 
 
 def _limit_acceleration(physics: Physics, mass, q, v, a0, value):
