@@ -267,3 +267,33 @@ def test_graybox_white_box_damps_implicitly_and_the_paper_s_does_not():
     assert WhiteBoxSpec.of("graybox").implicit_damping
     assert not WhiteBoxSpec.paper().implicit_damping
     assert not WhiteBoxSpec.of("graybox", implicit_damping=False).implicit_damping
+
+
+@pytest.mark.parametrize("speed", [1.0, 0.01, 0.0])
+def test_ur5_white_box_steps_as_the_mujoco_truth_with_friction_loss(speed):
+    """At the true parameters (damping, armature, friction loss), graybox's white box of the
+    UR5 steps as the MuJoCo simulator at sliding and at resting joints: friction rows solved
+    together with MuJoCo's regularizer, damping implicit as MuJoCo's Euler."""
+    from graybox.kinds.physics import true_values
+    from graybox.kinds.white_box import spec_steps
+    from graybox.sim import Simulator
+
+    spec = spec_of("ur5")
+    _, params, (step,) = spec_steps(spec)
+    truth = true_values(spec, list(params.names), list(params.nominal))
+    theta = params.to_theta(
+        [
+            truth[n] if truth.get(n) is not None else params.nominal[i]
+            for i, n in enumerate(params.names)
+        ]
+    )
+    sim = Simulator(spec)
+    rng = np.random.default_rng(0)
+    limit = np.array([a.limit for a in spec.actuators])
+    for _ in range(20):
+        x = np.concatenate([rng.uniform(-3, 3, 6), speed * rng.uniform(-2, 2, 6)])
+        u = 0.05 * limit * rng.uniform(-1, 1, 6)
+        sim.set_state(x)
+        expected = sim.step(u)
+        got = np.asarray(step(x, u, theta)).ravel()[:12]
+        assert np.abs(got - expected).max() < 1e-6
