@@ -36,7 +36,7 @@ import numpy as np
 import torch
 
 from graybox.data.log import Trajectory
-from graybox.sim.build import build_model
+from graybox.sim.build import model_spec
 from graybox.spec import SystemSpec
 
 EXTRAS = Path(__file__).resolve().parents[1] / "build" / "sysid-extras"
@@ -64,53 +64,9 @@ def import_sysid():
 
 
 def simulator_mjspec(spec: SystemSpec) -> mujoco.MjSpec:
-    """Return the fixed-base ground-truth model of ``spec`` as an ``MjSpec`` (what
-    :func:`graybox.sim.build.build_model` compiles with effects, without contact settings:
-    these arms have no floor); checked against it field by field."""
-    mj = mujoco.MjSpec.from_file(spec.urdf)
-    mj.compiler.boundmass = 1e-9
-    mj.compiler.boundinertia = 1e-12
-    mj.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
-    mj.compiler.fusestatic = False
-    mj.option.timestep = spec.simulation.timestep
-    mj.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
-    for geom in mj.geoms:
-        geom.contype, geom.conaffinity = 1, 0
-    fx = spec.effects
-    for act in spec.actuators:
-        a = mj.add_actuator(name=act.joint, target=act.joint, trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        a.set_to_motor()
-        a.gear[0] = act.gear * fx.actuator_gain
-        a.ctrllimited = True
-        a.ctrlrange = [-act.limit / act.gear, act.limit / act.gear]
-        joint = mj.joint(act.joint)
-        joint.damping = [fx.damping.get(act.joint, 0.0), 0.0, 0.0]
-        joint.frictionloss = fx.frictionloss.get(act.joint, 0.0)
-        joint.armature = act.armature + fx.armature.get(act.joint, 0.0)
-        joint.actfrclimited = mujoco.mjtLimited.mjLIMITED_FALSE
-    mine, theirs = mj.compile(), build_model(spec).model
-    for name in (
-        "body_mass",
-        "body_inertia",
-        "dof_damping",
-        "dof_armature",
-        "dof_frictionloss",
-        "actuator_gear",
-        "jnt_range",
-        "opt.timestep",
-        "opt.integrator",
-    ):
-        a, b = (_field(m, name) for m in (mine, theirs))
-        if not np.array_equal(a, b):
-            raise AssertionError(f"the MJCF differs from the simulator's in {name}")
-    return mj
-
-
-def _field(model: mujoco.MjModel, name: str):
-    obj = model
-    for part in name.split("."):
-        obj = getattr(obj, part)
-    return np.asarray(obj)
+    """Return the ground-truth model of ``spec`` as an ``MjSpec``: the simulator's own
+    (:func:`graybox.sim.build.model_spec` with its effects), which mujoco.sysid edits."""
+    return model_spec(spec)
 
 
 def write_parameter(mj: mujoco.MjSpec, name: str, value: float, nominal: dict) -> None:
