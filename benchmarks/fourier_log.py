@@ -17,9 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from graybox.data.log import Trajectory
-from graybox.data.log_simulate import fine_spec
-from graybox.data.states import StateSampler
-from graybox.sim import Simulator
+from graybox.data.log_simulate import simulate_log
 from graybox.spec import SystemSpec
 
 HARMONICS = 5
@@ -49,34 +47,16 @@ def fourier_log(
     oversample: int = 1,
     jitter: float = 0.0,
 ) -> list[Trajectory]:
-    """Simulate ``episodes`` Fourier-torque episodes of ``steps + 1`` rows each, logged as
-    :func:`~graybox.data.log_simulate.simulate_log` logs (same arguments, true velocities)."""
-    rng = np.random.default_rng(seed)
-    sim = Simulator(fine_spec(spec, oversample))
-    states = StateSampler(sim)
+    """Simulate ``episodes`` Fourier-torque episodes of ``steps + 1`` rows each, from rest,
+    logged as :func:`~graybox.data.log_simulate.simulate_log` logs (same arguments, true
+    velocities)."""
     limit = np.array([a.limit for a in spec.actuators])
-    dt, m = spec.simulation.dt, oversample
-    out = []
-    for e in range(episodes):
-        commands = fourier_torques(rng, np.arange(steps + 1) * dt, limit)
-        commands += DITHER * limit * rng.uniform(-1.0, 1.0, commands.shape)
-        applied = np.concatenate([np.zeros((delay, sim.nu)), commands])[: steps + 1]
-        start = states.sample_state(rng)
-        start[sim.nq :] = 0.0  # from rest, as a robot starts a run
-        sim.set_state(start)
-        fine = [sim.get_state()]
-        for k in range(steps + 1):
-            for _ in range(m):
-                fine.append(sim.step(applied[k]))
-        fine = np.array(fine)
-        reach = (m - 1) // 2
-        offset = np.clip(np.round(rng.normal(0.0, jitter, steps + 1) / (dt / m)), -reach, reach)
-        offset = offset.astype(int) if jitter > 0 else np.zeros(steps + 1, dtype=int)
-        offset[0] = 0
-        index = m * np.arange(steps + 1) + offset
-        x = fine[index]
-        rows = np.arange(steps + 1) + 1 + e * (steps + 1)
-        out.append(
-            Trajectory(index * (dt / m), x[:, : sim.nq], commands, x[:, sim.nq :], rows, f"ep {e}")
-        )
-    return out
+
+    def commands(rng: np.random.Generator, t: np.ndarray) -> np.ndarray:
+        u = fourier_torques(rng, t, limit)
+        return u + DITHER * limit * rng.uniform(-1.0, 1.0, u.shape)
+
+    return simulate_log(
+        spec, episodes, steps, seed=seed, delay=delay, oversample=oversample, jitter=jitter,
+        commands=commands, at_rest=True,
+    )  # fmt: skip

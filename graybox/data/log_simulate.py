@@ -9,6 +9,7 @@ and drops the velocities. Tests and benchmarks use them as oracles for the log p
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 
 import numpy as np
 
@@ -44,10 +45,13 @@ def simulate_log(
     oversample: int = 1,
     jitter: float = 0.0,
     effects: bool = True,
+    commands: Callable[[np.random.Generator, np.ndarray], np.ndarray] | None = None,
+    at_rest: bool = False,
 ) -> list[Trajectory]:
     """Simulate ``episodes`` random-input episodes of ``steps + 1`` rows each.
 
-    Row k logs the command ``u_k`` (uniform in the spec's input range); the simulator
+    Row k logs the command ``u_k`` (uniform in the spec's input range, or
+    ``commands(rng, t)`` of the rows' nominal times t, shape (steps + 1, nu)); the simulator
     applies ``u_{k-delay}`` over period k (zeros before the first). With ``oversample``
     m > 1 the state is available every dt/m, and a row's timestamp (and logged state) is
     off its nominal ``k dt`` by a whole number of those fine steps, drawn from
@@ -58,13 +62,20 @@ def simulate_log(
     """
     rng = np.random.default_rng(seed)
     sim = Simulator(fine_spec(spec, oversample), effects=effects)
+    nominal_t = np.arange(steps + 1) * spec.simulation.dt
     states = FloatingSampler(sim) if sim.floating else StateSampler(sim)
     dt, m = spec.simulation.dt, oversample
     out = []
     for e in range(episodes):
-        commands = np.array([states.sample_input(rng) for _ in range(steps + 1)])
-        applied = np.concatenate([np.zeros((delay, sim.nu)), commands])[: steps + 1]
-        sim.set_state(states.sample_state(rng))
+        if commands is None:
+            u = np.array([states.sample_input(rng) for _ in range(steps + 1)])
+        else:
+            u = np.asarray(commands(rng, nominal_t), dtype=float)
+        applied = np.concatenate([np.zeros((delay, sim.nu)), u])[: steps + 1]
+        start = states.sample_state(rng)
+        if at_rest:  # from rest, as a robot starts a run
+            start[sim.nq :] = 0.0
+        sim.set_state(start)
         fine = [sim.get_state()]
         for k in range(steps + 1):
             for _ in range(m):
@@ -78,7 +89,7 @@ def simulate_log(
         x = fine[index]
         t = index * (dt / m)
         rows = np.arange(steps + 1) + 1 + e * (steps + 1)
-        out.append(Trajectory(t, x[:, : sim.nq], commands, x[:, sim.nq :], rows, f"episode {e}"))
+        out.append(Trajectory(t, x[:, : sim.nq], u, x[:, sim.nq :], rows, f"episode {e}"))
     return out
 
 
