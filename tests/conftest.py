@@ -54,3 +54,26 @@ def tmp_cache_with_extension(tmp_cache):
     _USER_NATIVE.mkdir(parents=True, exist_ok=True)
     (tmp_cache / "native").symlink_to(_USER_NATIVE, target_is_directory=True)
     return tmp_cache
+
+
+def pendulum_samples(n: int):
+    """Return (ParameterSet with the masses, its c op, x, u, x_next) of ``n`` uniform samples
+    (seed 0) of the double pendulum's nominal 10 ms step, and the torch generator that drew
+    them (for any noise a test adds)."""
+    import math
+
+    import torch
+
+    from graybox.torchop import to_torch
+
+    robot = load_robot("double_pendulum")
+    ps = robot.parameters(masses=True)
+    op = to_torch(robot.step(0.01, robot.joint_names, params=ps), backend="c")
+    g = torch.Generator().manual_seed(0)
+    q = (2 * torch.rand(n, 2, generator=g, dtype=torch.float64) - 1) * math.pi
+    v = (2 * torch.rand(n, 2, generator=g, dtype=torch.float64) - 1) * 2
+    u = 2 * torch.rand(n, 2, generator=g, dtype=torch.float64) - 1
+    x = torch.cat([q, v], 1)
+    with torch.no_grad():
+        x_next = op(x, u, torch.tensor(ps.theta_nominal))
+    return ps, op, x, u, x_next, g

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 import torch
+from conftest import pendulum_samples
 
 from graybox.fit import FitConfig, evaluate, fit, model_dtype
 from graybox.nn import Normalizer, WhiteBoxExpert, mwb, nmoe, perturbed_theta
@@ -15,20 +14,7 @@ from graybox.nn import Normalizer, WhiteBoxExpert, mwb, nmoe, perturbed_theta
 @pytest.fixture(scope="module")
 def oracle():
     """(ParameterSet, op, (x, u, x_next)) with 512 uniform samples of the nominal 10 ms step."""
-    from graybox.robot import Robot
-    from graybox.torchop import to_torch
-
-    robot = Robot.from_urdf("double_pendulum")
-    ps = robot.parameters(masses=True)
-    op = to_torch(robot.step(0.01, robot.joint_names, params=ps), backend="c")
-    g = torch.Generator().manual_seed(0)
-    n = 512
-    q = (2 * torch.rand(n, 2, generator=g, dtype=torch.float64) - 1) * math.pi
-    v = (2 * torch.rand(n, 2, generator=g, dtype=torch.float64) - 1) * 2
-    u = 2 * torch.rand(n, 2, generator=g, dtype=torch.float64) - 1
-    x = torch.cat([q, v], 1)
-    with torch.no_grad():
-        x_next = op(x, u, torch.tensor(ps.theta_nominal))
+    ps, op, x, u, x_next, _ = pendulum_samples(512)
     return ps, op, (x, u, x_next)
 
 

@@ -2,11 +2,10 @@
 
 from __future__ import annotations
 
-import math
-
 import numpy as np
 import pytest
 import torch
+from conftest import pendulum_samples
 from torch import nn
 
 from graybox.fit.uncertainty import (
@@ -124,20 +123,7 @@ def test_output_jacobian_matches_finite_differences(linear_data):
 @pytest.fixture(scope="module")
 def pendulum():
     """(ParameterSet, op, x, u, x_next) of the double pendulum's step with noisy targets."""
-    from graybox.robot import Robot
-    from graybox.torchop import to_torch
-
-    robot = Robot.from_urdf("double_pendulum")
-    ps = robot.parameters(masses=True)
-    op = to_torch(robot.step(0.01, robot.joint_names, params=ps), backend="c")
-    g = torch.Generator().manual_seed(0)
-    n = 256
-    q = (2 * torch.rand(n, 2, generator=g, dtype=torch.float64) - 1) * math.pi
-    v = (2 * torch.rand(n, 2, generator=g, dtype=torch.float64) - 1) * 2
-    u = 2 * torch.rand(n, 2, generator=g, dtype=torch.float64) - 1
-    x = torch.cat([q, v], 1)
-    with torch.no_grad():
-        x_next = op(x, u, torch.tensor(ps.theta_nominal))
+    ps, op, x, u, x_next, g = pendulum_samples(256)
     x_next = x_next + 1e-4 * torch.randn(x_next.shape, generator=g, dtype=torch.float64)
     return ps, op, x, u, x_next
 
