@@ -138,41 +138,62 @@ def _compiler() -> str:
     return cc
 
 
-def compile_library(source: str) -> tuple[Path, str]:
+def compile_library(
+    source: str,
+    *,
+    name: str = "op",
+    flags: tuple[str, ...] = CFLAGS,
+    links: tuple[tuple[str, ...], ...] = ((),),
+    hint: str = 'backend="torch" needs no compiler',
+) -> tuple[Path, str]:
     """Compile ``source`` into graybox's cache; return (library path, key).
 
     Reuses a cached library only if its manifest checks out (size and sha256, read before the
     library is loaded); a damaged or foreign one is rebuilt under a new, content-addressed name
-    (``op-<sha16>.so``, see :mod:`graybox.cache`).
+    (``<name>-<sha16>.so``, see :mod:`graybox.cache`).
+
+    Args:
+        source: C source whose ``gb_key`` returns "KEY" (replaced by the key).
+        name: the cache's folder and file stem ("op": white-box ops; "rollout": MPPI's).
+        flags: compiler flags (part of the key).
+        links: link variants tried in order, each (a define first, then libraries), e.g.
+            ``(("-DGB_MVEC", "-lmvec"), ())``: glibc's vector maths where it links.
+        hint: what a failed compile's message suggests.
     """
     cc = _compiler()
-    key = content_hash(source, *CFLAGS, cc, cpu_signature())
-    folder = cache_dir("ops", key)
+    salt = () if name == "op" else (name,)  # the ops' keys predate the name
+    key = content_hash(source, *flags, cc, cpu_signature(), *salt)
+    folder = cache_dir(f"{name}s", key)
     with FileLock(str(folder / "build.lock")):
         lib = cached_library(folder, key)
         if lib is None:
-            lib = install_library(folder, _compile(folder, source, key, cc), "op", key)
+            built = _compile(folder, source, key, cc, name, flags, links, hint)
+            lib = install_library(folder, built, name, key)
     return lib, key
 
 
-def _compile(folder: Path, source: str, key: str, cc: str) -> Path:
+def _compile(folder: Path, source: str, key: str, cc, name, flags, links, hint) -> Path:
     """Compile ``source`` into a temporary library in ``folder``; return its path."""
-    src = folder / "op.c"
+    src = folder / f"{name}.c"
     src.write_text(source.replace('"KEY"', f'"{key}"'))
-    tmp = folder / f"op.tmp{os.getpid()}"
-    res = subprocess.run(
-        [cc, *CFLAGS, str(src), "-o", str(tmp), "-lm"], capture_output=True, text=True
-    )
-    if res.returncode != 0:
-        tmp.unlink(missing_ok=True)
-        raise CompilerError(
-            f'compiling {src} failed:\n{res.stderr[-3000:]}\nbackend="torch" needs no compiler'
-        )
-    return tmp
+    tmp = folder / f"{name}.tmp{os.getpid()}"
+    errors = ""
+    for extra in links:
+        cmd = [cc, *flags, *extra[:1], str(src), "-o", str(tmp), *extra[1:], "-lm"]
+        try:
+            res = subprocess.run(cmd, capture_output=True, text=True)
+        except OSError as err:  # e.g. $CC names no program
+            raise CompilerError(f"cannot run the C compiler {cc!r}: {err}") from err
+        if res.returncode == 0:
+            return tmp
+        errors = res.stderr[-3000:]
+    tmp.unlink(missing_ok=True)
+    raise CompilerError(f"compiling {src} failed:\n{errors}\n{hint}")
 
 
-def _load(lib_path: Path, key: str) -> ctypes.CDLL:
-    """Load a library that :func:`compile_library` returned and check that it carries ``key``."""
+def load_checked(lib_path: Path, key: str) -> ctypes.CDLL:
+    """Load a library that :func:`compile_library` returned and check that it carries
+    ``key``."""
     lib = ctypes.CDLL(str(lib_path))
     lib.gb_key.restype = ctypes.c_char_p
     if lib.gb_key().decode() != key:
@@ -180,6 +201,12 @@ def _load(lib_path: Path, key: str) -> ctypes.CDLL:
             f"{lib_path} carries key {lib.gb_key().decode()!r}, expected "
             f"{key!r}; delete the folder and retry"
         )
+    return lib
+
+
+def _load(lib_path: Path, key: str) -> ctypes.CDLL:
+    """Load a library that :func:`compile_library` returned and check that it carries ``key``."""
+    lib = load_checked(lib_path, key)
     pp = ctypes.POINTER(ctypes.c_void_p)
     lib.gb_forward.argtypes = [ctypes.c_longlong, pp, ctypes.POINTER(ctypes.c_longlong), pp]
     lib.gb_backward.argtypes = [ctypes.c_longlong, pp, ctypes.POINTER(ctypes.c_longlong), pp, pp]

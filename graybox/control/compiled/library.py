@@ -10,17 +10,13 @@ scalar libm on each lane).
 from __future__ import annotations
 
 import ctypes
-import os
-import subprocess
 from pathlib import Path
 
 import numpy as np
 import torch
-from filelock import FileLock
 
-from graybox.cache import cache_dir, cached_library, content_hash, install_library
 from graybox.errors import CompilerError
-from graybox.torchop.c_backend import CFLAGS, _compiler, cpu_signature
+from graybox.torchop.c_backend import CFLAGS, compile_library, load_checked
 
 FLAGS = (*CFLAGS, "-O1")  # the last -O wins
 MVEC = ("-DGB_MVEC", "-lmvec")
@@ -32,32 +28,9 @@ def compile_rollout(source: str) -> tuple[Path, str]:
     Raises:
         CompilerError: no C compiler, or the source does not compile.
     """
-    cc = _compiler()
-    key = content_hash(source, *FLAGS, cc, cpu_signature(), "rollout")
-    folder = cache_dir("rollouts", key)
-    with FileLock(str(folder / "build.lock")):
-        lib = cached_library(folder, key)
-        if lib is None:
-            lib = install_library(folder, _build(folder, source, key, cc), "rollout", key)
-    return lib, key
-
-
-def _build(folder: Path, source: str, key: str, cc: str) -> Path:
-    src = folder / "rollout.c"
-    src.write_text(source.replace('"KEY"', f'"{key}"'))
-    tmp = folder / f"rollout.tmp{os.getpid()}"
-    errors = ""
-    for extra in (MVEC, ()):  # libmvec where it links, else the scalar libm
-        cmd = [cc, *FLAGS, *extra[:1], str(src), "-o", str(tmp), *extra[1:], "-lm"]
-        try:
-            res = subprocess.run(cmd, capture_output=True, text=True)
-        except OSError as err:  # e.g. $CC names no program
-            raise CompilerError(f"cannot run the C compiler {cc!r}: {err}") from err
-        if res.returncode == 0:
-            return tmp
-        errors = res.stderr[-3000:]
-    tmp.unlink(missing_ok=True)
-    raise CompilerError(f"compiling {src} failed:\n{errors}")
+    return compile_library(
+        source, name="rollout", flags=FLAGS, links=(MVEC, ()), hint="plan with compiled=False"
+    )
 
 
 class RolloutLibrary:
@@ -71,10 +44,7 @@ class RolloutLibrary:
     def __init__(self, source: str, ns: int, nu: int):
         self.path, self.key = compile_rollout(source)
         self.ns, self.nu = ns, nu
-        self._lib = ctypes.CDLL(str(self.path))
-        self._lib.gb_key.restype = ctypes.c_char_p
-        if self._lib.gb_key().decode() != self.key:
-            raise CompilerError(f"{self.path} does not carry key {self.key}; delete it and retry")
+        self._lib = load_checked(self.path, self.key)
         p = ctypes.c_void_p
         self._lib.gb_rollout.argtypes = [ctypes.c_longlong, ctypes.c_longlong, p, p, p, p]
 
