@@ -245,8 +245,15 @@ def constraint_acceleration(
     """
     a0 = out["ddq_chol"]
     dq = cs.SX.zeros(a0.shape[0], 1)
+    factors: list = []
+
+    def factor():  # M's Cholesky factor, once for the limit and the friction rows
+        if not factors:
+            factors.append(cs.chol(out["M"]))
+        return factors[0]
+
     if physics.limits:
-        dq += _limit_acceleration(physics, out["M"], q, v, a0, value)
+        dq += _limit_acceleration(physics, out["M"], q, v, a0, value, factor())
     if physics.friction_constraint and any(d.friction != 0.0 for d in physics.drives):
         weight = None
         if mass0 is not None:  # diag(M0^-1) of the friction rows' joints
@@ -257,7 +264,7 @@ def constraint_acceleration(
                     ej = cs.DM.zeros(mass0.shape[0], 1)
                     ej[dr.idx_v] = 1.0
                     weight.append(cs.solve(r0, cs.solve(r0.T, ej))[dr.idx_v])
-        dq += friction_acceleration(physics.drives, out["M"], v, a0, value, weight)
+        dq += friction_acceleration(physics.drives, out["M"], v, a0, value, weight, factor())
     g = physics.ground
     if g is not None:
         dq += _soft_ground(g, out, v, a0, frame_ids, ground_ids, value, record)
@@ -274,7 +281,7 @@ FRICTION_LOSS_IMPEDANCE = 0.9  # d
 FRICTION_SWEEPS = 12  # projected Gauss-Seidel sweeps over the friction rows
 
 
-def friction_acceleration(drives: Sequence[Drive], mass, v, a0, value, inv_weight=None):
+def friction_acceleration(drives: Sequence[Drive], mass, v, a0, value, inv_weight=None, chol=None):
     """Return the acceleration (nv, 1) of the drives' friction loss, MuJoCo's way: per
     joint j a soft constraint row with reference acceleration -b v_j, regularizer
     R_j = (1 - d) / d w_j, force |f_j| <= mu_j, the rows solved together as MuJoCo's dual
@@ -283,10 +290,10 @@ def friction_acceleration(drives: Sequence[Drive], mass, v, a0, value, inv_weigh
     -mu_j sign(v_j + a0_j / b) (the velocity the step heads for); rows near rest hold their
     joints together (static friction). ``inv_weight`` w (n_rows,): MuJoCo's
     ``dof_invweight0``, the inverse inertia at the reference configuration (None: the
-    current A_jj)."""
+    current A_jj). ``chol``: M's Cholesky factor r (M = r^T r), if already at hand."""
     b, d = FRICTION_LOSS_DAMPING, FRICTION_LOSS_IMPEDANCE
     rows = [dr for dr in drives if dr.friction != 0.0]
-    r = cs.chol(mass)  # M = r^T r
+    r = cs.chol(mass) if chol is None else chol  # M = r^T r
     e = cs.DM.zeros(mass.shape[0], len(rows))
     for i, dr in enumerate(rows):
         e[dr.idx_v, i] = 1.0
@@ -305,10 +312,10 @@ def friction_acceleration(drives: Sequence[Drive], mass, v, a0, value, inv_weigh
     return cols @ cs.vertcat(*f)
 
 
-def _limit_acceleration(physics: Physics, mass, q, v, a0, value):
+def _limit_acceleration(physics: Physics, mass, q, v, a0, value, chol):
     """Each limited joint's soft constraint, through its column of M^-1."""
     k, b = value(physics.limit_stiffness), value(physics.limit_damping)
-    r = cs.chol(mass)  # M = r^T r
+    r = chol  # M = r^T r
     dq = 0
     for lim in physics.limits:
         i, j = lim.idx_q, lim.idx_v
