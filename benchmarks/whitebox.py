@@ -24,7 +24,7 @@ import numpy as np
 import pinocchio as pin
 import torch
 
-from graybox.robot import Robot
+from graybox.robot import Contact, Robot
 from graybox.torchop import to_torch
 
 REPO = Path(__file__).resolve().parents[1]
@@ -82,7 +82,7 @@ def main(argv=None) -> None:
     for name, robot, actuated, contact, dt in cases():
         ps = robot.parameters(masses=True)
         t0 = time.perf_counter()
-        step = robot.step(dt, actuated, contact=contact, params=ps)
+        step = robot.step(dt, actuated, params=ps, contact=Contact(frames=contact))
         t_gen = time.perf_counter() - t0
         with tempfile.TemporaryDirectory() as tmp:
             old = os.environ.get("GRAYBOX_CACHE")

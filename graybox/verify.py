@@ -15,6 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from graybox.errors import GrayboxError
+from graybox.robot.contact_choice import Contact
 from graybox.robot.parameter_choice import body_names
 from graybox.robot.robot import Robot, _random_configuration
 from graybox.symbolic.contact import DEFAULT_DAMPING
@@ -143,7 +144,7 @@ def verify_robot(
     fn = robot.rigid_body(ids)
     p = _nominal_p(robot, ids)
     modes = enumerate_modes(contacts)[:-1] if contacts else []
-    ddq_fns = {m: robot.forward_dynamics(contact=m) for m in modes}
+    ddq_fns = {m: robot.forward_dynamics(contact=Contact(frames=m)) for m in modes}
     errors: dict[tuple[str, str], float] = {}
     rng = np.random.default_rng(seed)
 

@@ -8,6 +8,7 @@ import pytest
 import scipy.linalg
 from conftest import load_robot
 
+from graybox.robot import Contact
 from graybox.symbolic.contact import DEFAULT_DAMPING, CompliantContact
 from graybox.verify import kkt_reference, random_state
 
@@ -37,7 +38,7 @@ def _terms(robot, frames, rows, q, v):
 def test_equals_the_papers_formula(rng):
     """ddq = A^-1 (N^T (tau - b - g) - J^T Lambda Jdot qdot) for the hopper's toe contact."""
     robot = load_robot("hopper")
-    fn = robot.forward_dynamics(contact=("toe",), damping=0.0)
+    fn = robot.forward_dynamics(Contact(frames=("toe",), damping=0.0))
     for _ in range(5):
         q, v, tau = random_state(robot.model, rng)
         _, _, a, h, jc, jdv = _terms(robot, ["toe"], (0, 2), q, v)
@@ -55,7 +56,7 @@ def test_solo12_feet_down_equal_kkt(feet, rng):
     """Solo12 with two to four feet down equals pin.forwardDynamics (KKT) to 1e-9."""
     robot = load_robot("solo12")
     frames = ("FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT")[:feet]
-    fn = robot.forward_dynamics(contact=frames)
+    fn = robot.forward_dynamics(Contact(frames=frames))
     model, data = robot.model, robot.model.createData()
     for _ in range(3):
         q, v, tau = random_state(model, rng)
@@ -67,7 +68,7 @@ def test_solo12_feet_down_equal_kkt(feet, rng):
 def test_rank_deficient_toe_and_heel_is_finite_and_consistent(rng):
     """Toe + heel of one rigid foot (4 rows, rank 3): finite ddq with J ddq + Jdot v ~ 0."""
     robot = load_robot("hopper")
-    fn = robot.forward_dynamics(contact=("toe", "heel"))
+    fn = robot.forward_dynamics(Contact(frames=("toe", "heel")))
     for _ in range(5):
         q, _, tau = random_state(robot.model, rng)
         _, _, _, _, jc, _ = _terms(robot, ["toe", "heel"], (0, 2), q, np.zeros(robot.nv))
@@ -98,7 +99,7 @@ def test_compliant_wall_adds_its_spring_damper_force(rng):
     robot = load_robot("hopper")
     wall = CompliantContact("toe", (0.0, 0.0, 1.0), 0.1, 2000.0, 30.0)
     free = robot.forward_dynamics()
-    walled = robot.forward_dynamics(compliant=[wall])
+    walled = robot.forward_dynamics(Contact(compliant=(wall,)))
     model, data = robot.model, robot.model.createData()
     for _ in range(3):
         q, v, tau = random_state(model, rng)

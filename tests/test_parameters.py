@@ -9,6 +9,7 @@ import pytest
 from conftest import load_robot
 
 from graybox.errors import GrayboxError
+from graybox.robot import Contact
 from graybox.robot.inertia import log_cholesky_to_pi, pi_to_log_cholesky
 from graybox.robot.parameter_choice import link_length
 from graybox.verify import random_state
@@ -47,7 +48,7 @@ def test_length_change_matches_a_longer_model(link, rng):
     ps = robot.parameters(masses=False, lengths=[link])
     s = 1.25
     frames = ("toe",)
-    fn = robot.forward_dynamics(contact=frames, params=ps)
+    fn = robot.forward_dynamics(Contact(frames=frames), params=ps)
     model = robot.model
     j = model.frames[model.getFrameId(link)].parentJoint
     inertia = model.inertias[j]
@@ -60,7 +61,7 @@ def test_length_change_matches_a_longer_model(link, rng):
             frame.placement.translation = s * frame.placement.translation
             model.frames[i] = frame
     scaled = load_robot("hopper").__class__(model)
-    ref = scaled.forward_dynamics(contact=frames)
+    ref = scaled.forward_dynamics(Contact(frames=frames))
     theta = ps.to_theta(ps.nominal * s)
     assert np.isclose(link_length(model, j), s * ps.nominal[0])
     for _ in range(3):
@@ -121,11 +122,42 @@ def test_inertia_parameters_reproduce_nominal(rng):
 
 def test_theta_round_trip_and_positivity():
     """physical(to_theta(values)) == values; non-positive masses are refused."""
-    ps = load_robot("hopper").parameters(masses=True, lengths=["thigh"], extra={"k": 1e3})
+    ps = load_robot("hopper").parameters(masses=True, lengths=["thigh"], scalars={"k": 1e3})
     assert ps.names[-1] == "k" and "length:thigh" in ps.names
     np.testing.assert_allclose(ps.physical(ps.to_theta(ps.nominal * 1.7)), ps.nominal * 1.7)
     with pytest.raises(GrayboxError, match="positive"):
         ps.to_theta(-ps.nominal)
+
+
+@pytest.mark.parametrize("value", [-1.0, 0.0, float("nan")])
+def test_plain_scalar_must_start_positive(value):
+    """A plain-named scalar (e.g. a wall's stiffness) must start positive, like every scalar."""
+    with pytest.raises(GrayboxError, match=r"scalar 'wall:k' must start positive") as info:
+        load_robot("hopper").parameters(masses=False, scalars={"wall:k": value})
+    assert "\n" not in str(info.value)
+
+
+def test_scalar_kinds_and_order():
+    """scalars: contact:/limit: names get that kind after the drives, other names kind
+    "scalar" before them (theta's layout of the former extra= entries)."""
+    ps = load_robot("hopper").parameters(
+        masses=False,
+        drives={"damping": {"thigh_joint": 1.0}},
+        scalars={"contact:stiffness": 2e3, "wall_stiffness": 500.0, "limit:damping": 5.0},
+    )
+    assert ps.names == (
+        "wall_stiffness",
+        "damping:thigh_joint",
+        "contact:stiffness",
+        "limit:damping",
+    )
+    assert ps.kinds == ("scalar", "damping", "contact", "limit")
+
+
+def test_unknown_choice_is_refused():
+    """A keyword that is no ParameterChoice field (e.g. the former extra=) lists the fields."""
+    with pytest.raises(GrayboxError, match="unknown parameter choice.*extra.*scalars"):
+        load_robot("hopper").parameters(extra={"k": 1.0})
 
 
 def test_unknown_link_lists_links():

@@ -6,7 +6,7 @@ import pytest
 from conftest import load_robot
 
 from graybox.errors import FrameNotFound, GrayboxError, URDFError
-from graybox.robot import Robot
+from graybox.robot import Contact, Robot
 from graybox.symbolic.modes import check_mode, enumerate_modes
 
 
@@ -82,3 +82,26 @@ def test_step_rejects_bad_actuation():
         robot.step(0.01, ["elbow"])
     with pytest.raises(GrayboxError, match="dt"):
         robot.step(0.0, ["thigh_joint"])
+
+
+@pytest.mark.parametrize("old", [("toe",), ["toe"], "toe"])
+def test_step_refuses_frames_for_contact(old):
+    """A step's contact is a Contact; the old form (frames as contact=) is refused in a line."""
+    robot = load_robot("hopper")
+    for build in (
+        lambda: robot.step(0.01, ["thigh_joint"], contact=old),
+        lambda: robot.forward_dynamics(contact=old),
+    ):
+        with pytest.raises(GrayboxError, match=r"pass Contact\(frames=\.\.\.\)") as info:
+            build()
+        assert "\n" not in str(info.value)
+
+
+def test_contact_copies_and_refuses_a_string():
+    """Contact holds tuples (copies of its inputs); frames="toe" is refused."""
+    frames, rows = ["toe"], [0, 2]
+    contact = Contact(frames=frames, rows=rows)
+    frames.append("heel"), rows.append(1)
+    assert contact.frames == ("toe",) and contact.rows == (0, 2) and contact.compliant == ()
+    with pytest.raises(GrayboxError, match="not a string"):
+        Contact(frames="toe")

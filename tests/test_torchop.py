@@ -16,6 +16,7 @@ import torch
 from conftest import load_robot
 
 from graybox.errors import CompilerError, DeviceError, GrayboxError, ShapeError
+from graybox.robot import Contact
 from graybox.torchop import c_backend, to_torch
 
 HOPPER_ACTUATED = ("thigh_joint", "leg_joint", "foot_joint")
@@ -32,7 +33,7 @@ def hopper_toe_step():
     """The hopper's toe-contact step with trainable masses: (x[12], u[3], theta[4]) -> x_next."""
     robot = load_robot("hopper")
     ps = robot.parameters(masses=True)
-    return robot.step(0.008, HOPPER_ACTUATED, contact=("toe",), params=ps), ps
+    return robot.step(0.008, HOPPER_ACTUATED, ps, Contact(frames=("toe",))), ps
 
 
 @cache
@@ -142,7 +143,7 @@ def hopper_two_contact_step():
     """The hopper's toe+heel step (dt 0.01): its near-singular contact inertia broke float32."""
     robot = load_robot("hopper")
     ps = robot.parameters(masses=True)
-    return robot.step(0.01, HOPPER_ACTUATED, contact=("toe", "heel"), params=ps)
+    return robot.step(0.01, HOPPER_ACTUATED, ps, Contact(frames=("toe", "heel")))
 
 
 @pytest.mark.parametrize("backend", ["c", "torch"])

@@ -21,7 +21,7 @@ import torch
 from graybox.kinds.physics import contact_radii, learned_entries, spec_physics, uses_ground
 from graybox.nn import WhiteBoxExpert
 from graybox.nn.step_bank import StepBank, combined_step
-from graybox.robot import ParameterSet, Robot
+from graybox.robot import Contact, ParameterSet, Robot
 from graybox.spec.schema import SystemSpec
 from graybox.symbolic.contact import CompliantContact
 from graybox.symbolic.physics import GroundContact
@@ -50,20 +50,19 @@ def spec_parameters(spec: SystemSpec, robot: Robot) -> ParameterSet:
     the x-z plane): a tilt delta makes the rail's effective incline theta_nominal + delta.
     """
     p = spec.parameters
-    extra = {}
+    wall = {}
     if spec.wall is not None and p.wall_stiffness:
-        extra[WALL_STIFFNESS] = spec.wall.stiffness
+        wall[WALL_STIFFNESS] = spec.wall.stiffness
     if spec.wall is not None and p.wall_damping:
-        extra[WALL_DAMPING] = spec.wall.damping
+        wall[WALL_DAMPING] = spec.wall.damping
     gravity = ("pitch",) if p.rail_angle else ()
     drives, scalars = learned_entries(spec, robot)
     return robot.parameters(
         masses=p.masses,
         lengths=p.lengths,
         gravity=gravity,
-        extra=extra,
         drives=drives,
-        scalars=scalars,
+        scalars={**wall, **scalars},
     )
 
 
@@ -109,18 +108,18 @@ def mode_steps(
     steps = []
     for mode in spec.modes:
         if spec.wall is not None and tuple(mode.contacts) == (spec.wall.frame,):
-            kwargs = {"contact": (), "compliant": [_wall(spec, params)]}
+            contact = Contact(compliant=(_wall(spec, params),))
         else:
-            kwargs = {"contact": tuple(mode.contacts)}
+            contact = Contact(frames=tuple(mode.contacts))
         steps.append(
             robot.step(
                 spec.simulation.dt,
                 spec.actuated_joints,
                 params=params,
-                name=_identifier(f"{spec.name}_{mode.name}{suffix}"),
+                contact=contact,
                 physics=physics,
+                name=_identifier(f"{spec.name}_{mode.name}{suffix}"),
                 generalized_force=generalized_force,
-                **kwargs,
             )
         )
     return tuple(steps)

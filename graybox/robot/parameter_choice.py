@@ -1,10 +1,12 @@
-"""Choosing a robot's trainable parameters: :func:`build_parameter_set` (see
-:meth:`graybox.robot.Robot.parameters`) and the link names and lengths it reads off the model.
+"""Choosing a robot's trainable parameters: a :class:`ParameterChoice`, the ParameterSet
+:func:`build_parameter_set` builds from it (see :meth:`graybox.robot.Robot.parameters`), and
+the link names and lengths it reads off the model.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
@@ -82,18 +84,56 @@ class _Entries:
         self.names.append(name), self.nominal.append(float(value)), self.kinds.append(kind)
 
 
-def build_parameter_set(
-    model: pin.Model,
-    masses: bool | Sequence[str] = True,
-    lengths: Sequence[str] = (),
-    inertias: bool | Sequence[str] = False,
-    gravity: Sequence[str] = (),
-    extra: dict[str, float] | None = None,
-    drives: Mapping[str, Mapping[str, float]] | None = None,
-    scalars: Mapping[str, float] | None = None,
-    raw_inertias: bool | Sequence[str] = False,
-) -> ParameterSet:
-    """Return the ParameterSet of the given choice (see ``Robot.parameters``)."""
+@dataclass(frozen=True)
+class ParameterChoice:
+    """Which physical parameters of a robot are trainable (see ``Robot.parameters``).
+
+    Attributes:
+        masses: True for every link with mass, or the link names.
+        lengths: link names whose length is trainable.
+        inertias: True or link names whose full 10 inertial parameters are trainable
+            (log-Cholesky, always physically valid).
+        raw_inertias: True or link names whose 10 raw dynamic parameters are trainable
+            (linear least squares; not constrained to a valid body).
+        gravity: tilt angles of gravity to identify, among "roll", "pitch".
+        drives: trainable drive terms, {term: {joint: start value}}, terms among
+            armature, damping, friction, stiffness, rest.
+        scalars: further trainable positive scalars by entry name and start value. A name
+            ``contact:<x>`` or ``limit:<x>`` is a compliant ground contact's or a joint
+            limit's coefficient (kind "contact" / "limit", e.g. {"contact:stiffness": 2632.0});
+            any other name is kind "scalar" (e.g. a wall's stiffness), a URDF-like value that
+            an initial model error perturbs. Every start must be positive.
+    """
+
+    masses: bool | Sequence[str] = True
+    lengths: Sequence[str] = ()
+    inertias: bool | Sequence[str] = False
+    raw_inertias: bool | Sequence[str] = False
+    gravity: Sequence[str] = ()
+    drives: Mapping[str, Mapping[str, float]] | None = None
+    scalars: Mapping[str, float] | None = None
+
+
+def scalar_kind(name: str) -> str:
+    """Return the kind of a ``scalars`` entry: contact or limit by its prefix, else scalar."""
+    kind = name.split(":", 1)[0]
+    return kind if ":" in name and kind in ("contact", "limit") else "scalar"
+
+
+def build_parameter_set(model: pin.Model, choice: ParameterChoice) -> ParameterSet:
+    """Return the ParameterSet of the given choice.
+
+    Its entries (theta's layout) come in the order masses, lengths, inertias, raw inertias,
+    gravity, plain-named scalars, drives, then contact and limit scalars.
+    """
+    if not isinstance(choice, ParameterChoice):
+        raise GrayboxError(f"choice must be a ParameterChoice, got {type(choice).__name__}")
+    masses, lengths, inertias = choice.masses, choice.lengths, choice.inertias
+    raw_inertias, gravity, drives = choice.raw_inertias, choice.gravity, choice.drives
+    scalars = dict(choice.scalars or {})
+    for name, value in scalars.items():
+        if not value > 0:
+            raise GrayboxError(f"scalar {name!r} must start positive, got {value}")
     bodies = body_names(model)
     e = _Entries()
     inertia_joints = pick_links(model, inertias, "inertias")
@@ -115,16 +155,13 @@ def build_parameter_set(
         if axis not in ("roll", "pitch"):
             raise GrayboxError(f"gravity tilt axis must be 'roll' or 'pitch', got {axis!r}")
         e.add(f"gravity:{axis}", 0.0, "gravity")
-    for name, value in (extra or {}).items():
-        e.add(name, value, "scalar")
+    for name, value in scalars.items():  # before the drives, where theta has always had them
+        if scalar_kind(name) == "scalar":
+            e.add(name, value, "scalar")
     _drive_entries(model, drives or {}, e)
-    for name, value in (scalars or {}).items():
-        kind = name.split(":", 1)[0]
-        if kind not in ("contact", "limit") or ":" not in name:
-            raise GrayboxError(f"scalar {name!r}: name it contact:<name> or limit:<name>")
-        if not value > 0:
-            raise GrayboxError(f"scalar {name!r} must start positive, got {value}")
-        e.add(name, value, kind)
+    for name, value in scalars.items():
+        if scalar_kind(name) != "scalar":
+            e.add(name, value, scalar_kind(name))
     return ParameterSet(
         tuple(e.names), np.array(e.nominal, dtype=float), tuple(e.kinds), model.copy(), bodies
     )

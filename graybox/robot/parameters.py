@@ -26,7 +26,8 @@ Entries, their physical value and their theta (so that every theta is physically
   stiffness, damping and friction coefficient; positive, theta = log(value).
   ``contact:radius:<frame>`` [m]: a contact frame's sphere radius (where its contact begins);
   positive, theta = log(value).
-- ``<name>`` for extra scalars (e.g. a wall's stiffness), positive; theta = log(value).
+- ``<name>``, any other name: a further scalar (e.g. a wall's stiffness), positive;
+  theta = log(value).
 
 Kinds: :data:`LOG_KINDS` are positive (theta is the log); the others are theta itself.
 :data:`GEOMETRIC_KINDS` are the URDF's own values (what an initial error perturbs).

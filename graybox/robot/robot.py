@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+import dataclasses
+from collections.abc import Sequence
 from pathlib import Path
 
 import casadi as cs
@@ -10,11 +11,11 @@ import numpy as np
 import pinocchio as pin
 
 from graybox.errors import FrameNotFound, GrayboxError, URDFError
-from graybox.robot.parameter_choice import build_parameter_set
+from graybox.robot.contact_choice import Contact, check_contact
+from graybox.robot.parameter_choice import ParameterChoice, build_parameter_set
 from graybox.robot.parameters import ParameterSet
 from graybox.robot.sources import resolve
 from graybox.symbolic import extension
-from graybox.symbolic.contact import DEFAULT_DAMPING, CompliantContact
 from graybox.symbolic.dynamics import (
     forward_dynamics_expr,
     frames_of,
@@ -119,36 +120,24 @@ class Robot:
             raise FrameNotFound(name, self.frame_names)
         return self._model.getFrameId(name)
 
-    def parameters(
-        self,
-        masses: bool | Sequence[str] = True,
-        lengths: Sequence[str] = (),
-        inertias: bool | Sequence[str] = False,
-        gravity: Sequence[str] = (),
-        extra: dict[str, float] | None = None,
-        drives: Mapping[str, Mapping[str, float]] | None = None,
-        scalars: Mapping[str, float] | None = None,
-        raw_inertias: bool | Sequence[str] = False,
-    ) -> ParameterSet:
+    def parameters(self, **fields) -> ParameterSet:
         """Return a ParameterSet: which physical parameters are trainable.
 
         Args:
-            masses: True for every link with mass, or the link names.
-            lengths: link names whose length is trainable.
-            inertias: True or link names whose full 10 inertial parameters are trainable
-                (log-Cholesky, always physically valid).
-            gravity: tilt angles of gravity to identify, among "roll", "pitch".
-            extra: further positive scalars by name and nominal value (e.g. wall stiffness).
-            drives: trainable drive terms, {term: {joint: start value}}, terms among
-                armature, damping, friction, stiffness, rest.
-            scalars: trainable contact and limit coefficients by entry name and start, e.g.
-                {"contact:stiffness": 2632.0, "limit:damping": 105.0}.
-            raw_inertias: True or link names whose 10 raw dynamic parameters are trainable
-                (linear least squares; not constrained to a valid body).
+            **fields: the fields of a :class:`~graybox.robot.ParameterChoice` (masses,
+                lengths, inertias, raw_inertias, gravity, drives, scalars), e.g.
+                ``parameters(masses=True, scalars={"wall_stiffness": 500.0})``.
+
+        Raises:
+            GrayboxError: a keyword that is none of those fields (the text lists them).
         """
-        return build_parameter_set(
-            self._model, masses, lengths, inertias, gravity, extra, drives, scalars, raw_inertias
-        )
+        known = [f.name for f in dataclasses.fields(ParameterChoice)]
+        unknown = [k for k in fields if k not in known]
+        if unknown:
+            raise GrayboxError(
+                f"unknown parameter choice(s) {', '.join(unknown)}; choose among {', '.join(known)}"
+            )
+        return build_parameter_set(self._model, ParameterChoice(**fields))
 
     def rigid_body(self, frame_ids: Sequence[int]) -> cs.Function:
         """Return the extension's rigid_body Function for these frames (cached)."""
@@ -184,23 +173,16 @@ class Robot:
         return tuple(int(r) for r in np.flatnonzero(used))
 
     def forward_dynamics(
-        self,
-        contact: Sequence[str] = (),
-        params: ParameterSet | None = None,
-        rows: Sequence[int] | None = None,
-        compliant: Sequence[CompliantContact] = (),
-        damping: float = DEFAULT_DAMPING,
+        self, contact: Contact | None = None, params: ParameterSet | None = None
     ) -> cs.Function:
         """Return ``ddq(q, v, tau, theta)``: the contact-projected forward dynamics of a mode.
 
         Args:
-            contact: frames held in point contact; () is plain ABA.
+            contact: the mode's rigid frames and compliant surfaces (:class:`Contact`);
+                None: free, plain ABA.
             params: trainable parameters (theta's meaning); None: none trainable (theta empty).
-            rows: constrained rows of each point contact (default: ``contact_rows``).
-            compliant: spring-damper surfaces acting in this mode.
-            damping: Tikhonov term of the contact solve (see graybox.symbolic.contact).
         """
-        fn = self._ddq_builder(contact, params, rows, compliant, damping)
+        fn = self._ddq_builder(check_contact(contact), params)
         q, v = cs.SX.sym("q", self.nq), cs.SX.sym("v", self.nv)
         tau, theta = cs.SX.sym("tau", self.nv), cs.SX.sym("theta", _n_theta(params))
         ddq = fn(q, v, tau, theta)
@@ -212,25 +194,25 @@ class Robot:
         self,
         dt: float,
         actuated: Sequence[str],
-        contact: Sequence[str] = (),
         params: ParameterSet | None = None,
-        rows: Sequence[int] | None = None,
-        compliant: Sequence[CompliantContact] = (),
-        damping: float = DEFAULT_DAMPING,
-        name: str = "step",
+        contact: Contact | None = None,
         physics: Physics | None = None,
+        *,
+        name: str = "step",
         contact_forces: bool = False,
         generalized_force: bool = False,
     ) -> cs.Function:
         """Return ``step(x, u, theta) -> x_next``, x = [q; v], u the actuated joints' efforts.
 
-        ``physics`` adds drives, joint limits, compliant ground contact, substeps and the
+        ``contact`` is the mode's rigid frames and compliant surfaces (:class:`Contact`; None:
+        free). ``physics`` adds drives, joint limits, compliant ground contact, substeps and the
         integrator (``graybox.symbolic.physics``); None is the paper's explicit Euler step of
         the rigid body. ``contact_forces`` (with compliant ground contact) appends each ground
         frame's largest normal force over the step [N] to the output. ``generalized_force``
         makes u = [efforts; F] with F (nv,) a generalized force added to S^T efforts, held
         over the step like the efforts (graybox.nn.force).
         """
+        contact = check_contact(contact)
         physics = physics if physics is not None else Physics()
         if physics.integrator not in INTEGRATORS or physics.substeps < 1:
             raise GrayboxError(
@@ -246,9 +228,7 @@ class Robot:
                 )
             if self._model.joints[self._model.getJointId(joint)].nv != 1:
                 raise GrayboxError(f"actuated joint {joint!r} must have one degree of freedom")
-        ddq_of = self._ddq_builder(
-            contact, params, rows, compliant, damping, physics, dt / physics.substeps
-        )
+        ddq_of = self._ddq_builder(contact, params, physics, dt / physics.substeps)
         st = selection_matrix(self._model, actuated)
         if generalized_force:
             st = np.hstack([st, np.eye(self.nv)])
@@ -288,10 +268,11 @@ class Robot:
             name, [x, theta], [cs.densify(cs.vertcat(phi, vn))], ["x", "theta"], ["features"]
         )
 
-    def _ddq_builder(self, contact, params, rows, compliant, damping, physics=None, h=None):
-        mode = check_mode(contact, self.frame_names)
+    def _ddq_builder(self, contact: Contact, params, physics=None, h=None):
+        mode = check_mode(contact.frames, self.frame_names)
         params = params if params is not None else self.parameters(masses=False)
-        rows = tuple(rows) if rows is not None else self.contact_rows(mode)
+        rows = contact.rows if contact.rows is not None else self.contact_rows(mode)
+        compliant, damping = contact.compliant, contact.damping
         ids = [self.frame_id(n) for n in mode]
 
         def value(entry, theta):
