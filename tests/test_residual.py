@@ -6,6 +6,7 @@ import pytest
 import torch
 from torch import nn
 
+from graybox.errors import ShapeError
 from graybox.fit.fallback import choose_residual, residual_modules
 from graybox.fit.split import validation_split, window_ids
 from graybox.nn import CooperativeMixture, Gate, MLPExpert, Normalizer
@@ -77,6 +78,30 @@ def test_actuator_network_sees_only_its_joint():
     assert float(jac_x[0, 1].abs()) == 0 and float(jac_x[0, 3].abs()) == 0
     assert float(jac_x[1, 0].abs()) == 0 and float(jac_u[1, 0].abs()) == 0
     assert float(jac_x[0, 0].abs()) > 0 and float(jac_u[0, 0].abs()) > 0
+
+
+def test_actuator_features_are_the_position_harmonics_then_q_v_u():
+    """Joint j's features: sin(k q_j), cos(k q_j) for k = 1..H, normalized q_j, v_j, u_j,
+    then the one-hot joint (H = 1 is the original sin q, cos q layout)."""
+    norm = _normalizer(4, 2)
+    x, u = torch.randn(5, 4, dtype=torch.float64), torch.randn(5, 2, dtype=torch.float64)
+    for h in (1, 3):
+        net = ActuatorNetwork([0, 1], [2, 3], norm, harmonics=h).double()
+        f = net.features(x, u)
+        assert f.shape == (5, 2, 2 * h + 3 + 2)
+        q = x[:, 1]
+        for k in range(1, h + 1):
+            torch.testing.assert_close(f[:, 1, k - 1], torch.sin(k * q), rtol=0, atol=1e-15)
+            torch.testing.assert_close(f[:, 1, h + k - 1], torch.cos(k * q), rtol=0, atol=1e-15)
+        vn = (x[:, 3] - norm.x_mean[3]) / norm.x_std[3]
+        torch.testing.assert_close(f[:, 1, 2 * h + 1], vn, rtol=0, atol=1e-15)
+        assert torch.equal(f[:, 1, -2:], torch.tensor([0.0, 1.0], dtype=torch.float64).expand(5, 2))
+
+
+@pytest.mark.parametrize("bad", [0, -2, 1.5])
+def test_actuator_harmonics_must_be_a_positive_integer(bad):
+    with pytest.raises(ShapeError, match="harmonics"):
+        ActuatorNetwork([0, 1], [2, 3], _normalizer(4, 2), harmonics=bad)
 
 
 def test_actuator_residual_gradcheck():

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -24,7 +25,7 @@ PAPER_MODES = {  # the paper's four systems keep the paper's modes
 def spec_text(name: str, tmp_path: Path, old: str = "", new: str = "") -> Path:
     """Copy models/<name>.toml into tmp_path (URDF path made absolute), replacing old by new."""
     text = (REPO / "models" / f"{name}.toml").read_text()
-    text = text.replace(f'"../urdf/{name}.urdf"', f'"{REPO / "urdf" / f"{name}.urdf"}"')
+    text = re.sub(r'"\.\./urdf/([^"]+)"', lambda m: f'"{REPO / "urdf" / m[1]}"', text)
     assert old in text
     path = tmp_path / f"{name}.toml"
     path.write_text(text.replace(old, new, 1))
@@ -225,3 +226,26 @@ def test_max_base_pitch_needs_a_ground_placed_base(tmp_path):
     with pytest.raises(SpecError) as err:
         load_spec(path)
     assert err.value.key == "reward.max_base_pitch"
+
+
+@pytest.mark.parametrize("harmonics", [2, 0, "4"])
+def test_nmoe_actuator_harmonics_is_a_checked_option(tmp_path, harmonics):
+    """``[networks.nmoe] actuator_harmonics`` sets the actuator network's position harmonics;
+    anything but an integer >= 1 is refused with the dotted key."""
+    from graybox.data import collect
+    from graybox.data import ops as D
+    from graybox.nn import Normalizer
+
+    old = 'nmoe = { hidden = [32], residual = "actuator" }'
+    value = f'"{harmonics}"' if isinstance(harmonics, str) else harmonics
+    new = f'nmoe = {{ hidden = [32], residual = "actuator", actuator_harmonics = {value} }}'
+    spec = load_spec(spec_text("hopper_actuators", tmp_path, old, new))
+    x, u, x_next = D.tensors(collect(spec, 32, seed=0))[:3]
+    built = assemble(spec)
+    if harmonics != 2:
+        with pytest.raises(SpecError) as err:
+            built.build("nmoe", Normalizer.fit(x, u, x_next))
+        assert err.value.key == "networks.nmoe.actuator_harmonics"
+        return
+    model = built.build("nmoe", Normalizer.fit(x, u, x_next))
+    assert model.net.orders.tolist() == [1.0, 2.0]

@@ -14,6 +14,7 @@ from graybox.fit.split import fit_split
 from graybox.kinds.context import BuildContext, WarmStart, contact_top_gate
 from graybox.kinds.registry import ModelKind, register
 from graybox.nn import builders
+from graybox.nn.actuator import HARMONICS
 from graybox.nn.expert import Expert
 from graybox.nn.losses import target_scale
 from graybox.vocabulary import Residual, choices
@@ -38,6 +39,7 @@ def build(ctx: BuildContext) -> Expert:
             seed=ctx.seed,
             features=features,
             top_gate=top_gate,
+            harmonics=actuator_harmonics(ctx),
         ).double()
     if ctx.options["residual"] == Residual.FORCE:
         return _force_nmoe(ctx, experts, features, top_gate)
@@ -53,6 +55,19 @@ def build(ctx: BuildContext) -> Expert:
         features=features,
         top_gate=top_gate,
     ).double()
+
+
+def actuator_harmonics(ctx: BuildContext) -> int:
+    """Return the option ``actuator_harmonics``: the actuator network's position harmonics
+    (sin(k q), cos(k q) for k = 1..H; :mod:`graybox.nn.actuator`)."""
+    h = ctx.options["actuator_harmonics"]
+    if isinstance(h, bool) or not isinstance(h, int) or h < 1:
+        raise SpecError(
+            ctx.spec.path,
+            "networks.nmoe.actuator_harmonics",
+            f"expected an integer >= 1, got {h!r}",
+        )
+    return h
 
 
 def white_box_prior(ctx: BuildContext) -> float | None:
@@ -170,6 +185,7 @@ KIND = register(
             "white_box_prior": 0.9,
             "residual": Residual.STATE.value,
             "actuator_hidden": (32, 32),
+            "actuator_harmonics": HARMONICS,
             "force_hidden": (64, 64),
         },
         choices={"residual": choices(Residual)},

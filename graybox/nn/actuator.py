@@ -3,10 +3,18 @@
 Effects that no rigid-body-plus-drive model holds sit mostly in the actuators: torque ripple
 sin(n q_j), Stribeck friction, torque-speed droop, gear losses, dead zones. Each is a
 function of one joint's own signals. A network over the whole (x, u) must find that
-one-dimensional structure in 18 or more dimensions; one over (sin q_j, cos q_j, q_j, v_j,
-u_j) of each joint, shared across joints with a one-hot joint embedding, is handed it (as
-ANYmal's actuator network is). Its output is a torque, so the white box integrates it
-through every substep, with the contacts, limits and drives it already has:
+one-dimensional structure in 18 or more dimensions; one over each joint's own signals,
+shared across joints with a one-hot joint embedding, is handed it (as ANYmal's actuator
+network is). Those signals are sin(k q_j), cos(k q_j) for k = 1..H (``harmonics``), the
+normalized q_j, v_j and u_j: a position-periodic torque (ripple, cogging, a cable's pull
+that repeats each turn) is then a sum of features instead of something the perceptron must
+build from sin q_j and cos q_j. Measured (UR5 truth with ripple of harmonics 6 and 8, 256
+samples, the true extra torques as targets, a (32, 32) tanh net): held-out relative error
+0.37-0.53 with H = 1, 0.08-0.09 with H = 4, 0.14-0.15 with H = 8; with ripple of harmonic 11,
+0.65-0.67 against 0.08 (H = 4); the end-to-end measurement is in docs/residual.md.
+
+Its output is a torque, so the white box integrates it through every substep, with the
+contacts, limits and drives it already has:
 
     x_next = f_WB(x, u + gain * du(x, u)),   du_j = u_std_j * net(features_j, onehot_j)
 
@@ -30,7 +38,12 @@ from graybox.nn.normalizer import Normalizer
 from graybox.nn.pretrain import fit_inputs
 from graybox.nn.wrapper import InnerMixture
 
-N_FEATURES = 5  # sin q_j, cos q_j, normalised q_j, v_j and u_j
+HARMONICS = 4  # the default H: sin(k q_j), cos(k q_j) for k = 1..H
+
+
+def n_features(harmonics: int) -> int:
+    """Return the number of a joint's own features: 2 H harmonics, normalized q, v and u."""
+    return 2 * harmonics + 3
 
 
 class ActuatorNetwork(nn.Module):
@@ -41,6 +54,7 @@ class ActuatorNetwork(nn.Module):
         normalizer: training statistics (shared, not copied); scales q, v, u and du.
         hidden: hidden widths of the perceptron.
         activation: its hidden activation class.
+        harmonics: H, the position harmonics among the features (>= 1; 1 is sin q, cos q).
     """
 
     def __init__(
@@ -50,8 +64,11 @@ class ActuatorNetwork(nn.Module):
         normalizer: Normalizer,
         hidden: Sequence[int] = (32, 32),
         activation: type[nn.Module] = nn.Tanh,
+        harmonics: int = HARMONICS,
     ):
         super().__init__()
+        if int(harmonics) != harmonics or harmonics < 1:
+            raise ShapeError("ActuatorNetwork: harmonics", "an integer >= 1", repr(harmonics))
         if len(q_index) != len(v_index) or len(q_index) != normalizer.nu:
             raise ShapeError(
                 "ActuatorNetwork: joint indices",
@@ -63,18 +80,21 @@ class ActuatorNetwork(nn.Module):
         self.register_buffer("q_index", torch.as_tensor(list(q_index), dtype=torch.long))
         self.register_buffer("v_index", torch.as_tensor(list(v_index), dtype=torch.long))
         self.register_buffer("embedding", torch.eye(self.nu))
-        self.mlp = perceptron(N_FEATURES + self.nu, 1, tuple(hidden), activation)
+        self.register_buffer("orders", torch.arange(1, int(harmonics) + 1, dtype=torch.float64))
+        self.mlp = perceptron(n_features(int(harmonics)) + self.nu, 1, tuple(hidden), activation)
         nn.init.zeros_(self.mlp[-1].weight)  # starts as the white box itself
         nn.init.zeros_(self.mlp[-1].bias)
 
     def features(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
-        """Return each joint's inputs, shape (B, nu, N_FEATURES + nu)."""
+        """Return each joint's inputs, shape (B, nu, 2 H + 3 + nu): sin(k q) for k = 1..H,
+        cos(k q) for k = 1..H, normalized q, v, u, then the one-hot joint."""
         n = self.normalizer
         q = x[:, self.q_index]
         qn = (q - n.x_mean[self.q_index]) / n.x_std[self.q_index]
         vn = (x[:, self.v_index] - n.x_mean[self.v_index]) / n.x_std[self.v_index]
         un = (u - n.u_mean) / n.u_std
-        own = torch.stack([torch.sin(q), torch.cos(q), qn, vn, un], dim=-1)
+        kq = q.unsqueeze(-1) * self.orders.to(q.dtype)
+        own = torch.cat([torch.sin(kq), torch.cos(kq), torch.stack([qn, vn, un], dim=-1)], dim=-1)
         onehot = self.embedding.to(x.dtype).expand(x.shape[0], -1, -1)
         return torch.cat([own.to(x.dtype), onehot], dim=-1)
 

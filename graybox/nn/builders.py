@@ -18,7 +18,7 @@ import torch
 from torch import nn
 
 from graybox.errors import GrayboxError
-from graybox.nn.actuator import ActuatorNetwork, ActuatorResidual
+from graybox.nn.actuator import HARMONICS, ActuatorNetwork, ActuatorResidual
 from graybox.nn.force import ForceResidual, ForceWhiteBox, GeneralizedForce
 from graybox.nn.gate import Gate
 from graybox.nn.mixtures import CompetitiveMixture, CooperativeMixture
@@ -108,14 +108,18 @@ def actuator_nmoe(
     seed: int | None = None,
     features: nn.Module | None = None,
     top_gate: Callable[[Normalizer], nn.Module] | None = None,
+    harmonics: int = HARMONICS,
 ) -> ActuatorResidual:
     """Return NMOE with the actuator residual: the competitive mixture of the modes' white
     boxes (as :func:`mwb`), its inputs corrected by one :class:`ActuatorNetwork` shared by
-    every mode (an actuator is the same in every contact mode)."""
+    every mode (an actuator is the same in every contact mode), with ``harmonics`` position
+    harmonics among its features."""
     nx, nu = normalizer.nx, normalizer.nu
     inner = mwb(white_boxes, nx, nu, normalizer, gate_hidden, seed, features, top_gate)
     with seeded(seed):
-        net = ActuatorNetwork(q_index, v_index, copy.deepcopy(normalizer), hidden)
+        net = ActuatorNetwork(
+            q_index, v_index, copy.deepcopy(normalizer), hidden, harmonics=harmonics
+        )
     return ActuatorResidual(inner, net)
 
 
