@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+
 import pytest
 import torch
 from torch import nn
@@ -322,6 +324,34 @@ def test_regression_reports_the_held_out_rows():
     held = torch.arange(100) % HOLDOUT == 0
     assert abs(float(w.detach()) - 3.0) < 0.02
     assert held_error == pytest.approx(float(((w.detach() * x - target)[held] ** 2).mean()))
+
+
+def test_stacked_regression_equals_one_regression_per_target():
+    """stacked_regress fits one copy per target as regress fits each alone (float64)."""
+    from graybox.nn.mlp import perceptron
+    from graybox.nn.pretrain import regress, stacked_regress
+
+    g = torch.Generator().manual_seed(3)
+    features = torch.randn(40, 2, 5, generator=g, dtype=torch.float64)
+    targets = [torch.randn(40, 2, generator=g, dtype=torch.float64) for _ in range(3)]
+    scale, out_scale = torch.tensor([1.0, 2.0], dtype=torch.float64), torch.tensor([0.5, 3.0])
+    torch.manual_seed(0)
+    mlp = perceptron(5, 1, (8, 8), nn.Tanh).double()
+    start = [p.detach().clone() for p in mlp.parameters()]
+    stacked = stacked_regress(mlp, features, out_scale, targets, scale, steps=50)
+    assert all(torch.equal(p, v) for p, v in zip(mlp.parameters(), start, strict=True))
+    for target, values in zip(targets, stacked, strict=True):
+        alone = copy.deepcopy(mlp)
+        regress(
+            lambda m=alone: m(features).squeeze(-1) * out_scale.double(),
+            target,
+            scale,
+            list(alone.parameters()),
+            steps=50,
+        )
+        for p, v in zip(alone.parameters(), values, strict=True):
+            torch.testing.assert_close(v, p.detach(), rtol=1e-9, atol=1e-10)
+    assert not torch.allclose(stacked[0][0], stacked[1][0])
 
 
 def test_pretraining_never_worsens_the_held_out_rows():

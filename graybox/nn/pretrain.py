@@ -34,6 +34,7 @@ LR = 3e-3
 HOLDOUT = 5  # every 5th training row is held out: it chooses the ridge
 
 Step = Callable[[torch.Tensor], torch.Tensor]
+RegressAll = Callable[[Sequence[torch.Tensor]], list[list[torch.Tensor]]]
 
 
 def input_jacobian(
@@ -77,34 +78,47 @@ def fit_inputs(
     dx_std: torch.Tensor,
     e_scale: torch.Tensor,
     ridges: Sequence[float] = RIDGES,
+    regress_all: RegressAll | None = None,
 ) -> float:
     """Fit the network ``predict() -> e`` (B, k) to e* at each ridge (from the same start)
     and keep the one whose white-box prediction ``step(predict())`` is best on the held-out
     rows; return that held-out state error [dx_std units, mean square]. The start itself
     (for graybox's networks e = 0: the white box) competes too, so pretraining never makes
-    the held-out rows worse.
+    the held-out rows worse. ``regress_all(targets) -> one list of values of params per
+    target`` fits every ridge's network at once (:func:`stacked_regress`); by default they
+    are fitted one after the other by :func:`regress`.
     """
     jac, resid = input_jacobian(step, e_scale.numel(), x_next, dx_std, e_scale)
     held = held_rows(x_next.shape[0])
+    targets = [solve_inputs(jac, resid, e_scale, ridge) for ridge in ridges]
 
     def held_error() -> float:
         with torch.no_grad():
             err = (x_next - step(predict())) / dx_std.to(x_next.dtype)
         return float(err[held].pow(2).mean())
 
-    start = [p.detach().clone() for p in params]
-    best_score, best = held_error(), start
-    for ridge in ridges:
+    def load(values) -> None:
         with torch.no_grad():
-            for p, v in zip(params, start, strict=True):
+            for p, v in zip(params, values, strict=True):
                 p.copy_(v)
-        regress(predict, solve_inputs(jac, resid, e_scale, ridge), e_scale, list(params))
+
+    start = [p.detach().clone() for p in params]
+    if regress_all is not None:
+        candidates = regress_all(targets)
+    else:
+        candidates = []
+        for target in targets:
+            load(start)
+            regress(predict, target, e_scale, list(params))
+            candidates.append([p.detach().clone() for p in params])
+    load(start)
+    best_score, best = held_error(), start
+    for values in candidates:
+        load(values)
         score = held_error()
         if score < best_score:
-            best_score, best = score, [p.detach().clone() for p in params]
-    with torch.no_grad():
-        for p, v in zip(params, best, strict=True):
-            p.copy_(v)
+            best_score, best = score, values
+    load(best)
     return best_score
 
 
@@ -129,3 +143,55 @@ def regress(
         opt.step()
     with torch.no_grad():
         return float(((predict() - target) / scale)[held].pow(2).mean())
+
+
+def stacked_regress(
+    mlp: nn.Sequential,
+    features: torch.Tensor,
+    out_scale: torch.Tensor,
+    targets: Sequence[torch.Tensor],
+    scale: torch.Tensor,
+    steps: int = STEPS,
+) -> list[list[torch.Tensor]]:
+    """Fit one copy of the perceptron ``mlp`` (Linear layers and elementwise activations)
+    per target at once, each from ``mlp``'s weights, as :func:`regress` would fit them one by
+    one: copy r predicts ``copy_r(features).squeeze(-1) * out_scale`` (features (B, ..., n_in),
+    fixed), trained on all but every HOLDOUT-th row of ``targets[r]`` in units of ``scale``.
+    The copies' weights are stacked and their layers run as one batched matmul, so R ridges
+    cost about one regression's kernel launches (Adam is elementwise: each copy takes the
+    steps it would take alone). Return each copy's values in ``mlp.parameters()`` order;
+    ``mlp`` itself is left unchanged."""
+    r = len(targets)
+    linears = [m for m in mlp if isinstance(m, nn.Linear)]
+    dtype = features.dtype
+    weights = [nn.Parameter(m.weight.detach().to(dtype).expand(r, -1, -1).clone()) for m in linears]
+    biases = [nn.Parameter(m.bias.detach().to(dtype).expand(r, -1).clone()) for m in linears]
+    train = ~held_rows(features.shape[0])  # only these rows enter the loss: select them once
+    lead = features[train].shape[:-1]
+    inputs = features[train].reshape(1, -1, features.shape[-1]).expand(r, -1, -1)
+    target = torch.stack([t.to(dtype)[train] for t in targets])  # (R, B_train, k)
+    scale, out_scale = scale.to(dtype), out_scale.to(dtype)
+
+    def predict() -> torch.Tensor:
+        h, k = inputs, 0
+        for m in mlp:
+            if isinstance(m, nn.Linear):
+                h = torch.baddbmm(biases[k].unsqueeze(1), h, weights[k].transpose(1, 2))
+                k += 1
+            else:
+                h = m(h)
+        return h.reshape(r, *lead, -1).squeeze(-1) * out_scale
+
+    opt = torch.optim.Adam([*weights, *biases], lr=LR)
+    for _ in range(steps):
+        opt.zero_grad()
+        ((predict() - target) / scale).pow(2).mean(dim=(1, 2)).sum().backward()
+        opt.step()
+    return [
+        [
+            t
+            for pair in zip(weights, biases, strict=True)
+            for t in (pair[0][i].detach(), pair[1][i].detach())
+        ]
+        for i in range(r)
+    ]
