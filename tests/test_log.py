@@ -274,13 +274,14 @@ def test_nonfinite_rows_dropped_on_request(tmp_path):
 
 
 def test_sysid_fits_from_logs_with_auto_delay(tmp_path):
-    """`graybox sysid reacher --data LOG --test LOG --input-delay auto` fits, finding delay 1."""
+    """`graybox sysid reacher --data LOG --test LOG --input-delay auto` fits, finding delay 1,
+    and plots the held-out episode's open-loop rollout (heldout_trajectory.png)."""
     train, test = tmp_path / "train.csv", tmp_path / "test.csv"
     write_log(train, corrupt(simulate_log(REACHER, 4, 100, seed=10, delay=1), seed=11), COLUMNS)
     write_log(test, simulate_log(REACHER, 1, 60, seed=12, delay=1), COLUMNS)
     argv = ["sysid", "reacher", "--data", str(train), "--test", str(test), "--models", "bb"]
     argv += ["--epochs", "1", "--n-train", "64", "--input-delay", "auto"]
-    code, _, err = run_cli([*argv, "--out", str(tmp_path / "o"), "--no-progress", "--no-plots"])
+    code, _, err = run_cli([*argv, "--out", str(tmp_path / "o"), "--no-progress"])
     assert code == 0, err
     assert "input delay 1 period(s) (auto" in err and (tmp_path / "o" / "report.json").is_file()
     assert "61 rows in 1 episode piece(s) -> 59 transitions" in err  # the test log, delay 1
@@ -290,6 +291,8 @@ def test_sysid_fits_from_logs_with_auto_delay(tmp_path):
     assert set(rollout) == {"1", "10", "50"}
     assert rollout["1"] == pytest.approx(report["models"]["bb"]["test_rmse"], rel=1e-9)
     assert rollout["50"] > rollout["1"]  # errors compound along the trajectory
+    assert (tmp_path / "o" / "heldout_trajectory.png").stat().st_size > 0
+    assert "heldout_trajectory.png" in (tmp_path / "o" / "report.html").read_text()
 
 
 def test_cli_velocity_choices_are_the_vocabulary():

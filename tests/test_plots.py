@@ -40,3 +40,13 @@ def test_every_parameter_has_its_own_style():
     """18 parameters get 18 different (colour, line style) pairs, 45 too."""
     for n in (18, 45):
         assert len(set(plots._styles(n))) == n
+
+
+def test_heldout_coordinates_skip_the_quaternion():
+    """A floating base's held-out subplots are its x, y, z and each one-dof joint's q,
+    never its quaternion (solo12: q indices 3..6)."""
+    from graybox.robot import Robot
+
+    coords = plots.position_coordinates(Robot.from_urdf("solo12", root_joint="auto"))
+    assert [i for i, _ in coords] == [0, 1, 2, *range(7, 19)]
+    assert coords[0][1] == "root_joint:x" and coords[3][1] == "FL_HAA"

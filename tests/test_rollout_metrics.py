@@ -8,7 +8,12 @@ import torch
 
 from graybox.data.log_prepare import transitions
 from graybox.data.log_simulate import simulate_log
-from graybox.fit.rollout_metrics import model_rollout_rmse, rollout_rmse
+from graybox.fit.rollout_metrics import (
+    episode_rollout,
+    model_episode_rollout,
+    model_rollout_rmse,
+    rollout_rmse,
+)
 from graybox.nn.expert import Expert
 from graybox.sim import Simulator
 from graybox.spec import resolve_spec
@@ -80,3 +85,58 @@ def test_model_rollout_rmse_is_rollout_rmse_of_the_model():
     with torch.no_grad():
         expected = rollout_rmse(lambda s, a: model(s, a), x, u, x_next, (1, 5))
     assert model_rollout_rmse(model, x, u, x_next, (1, 5)) == expected
+
+
+def linear_log(steps: int, *, linked: bool = True):
+    """Return (A, B, x, u, x_next) of x_next = A x + B u along one seeded episode of
+    ``steps`` transitions followed by a break; ``linked`` False: independent samples."""
+    gen = torch.Generator().manual_seed(4)
+
+    def randn(*shape):
+        return torch.randn(*shape, generator=gen, dtype=torch.float64)
+
+    a = torch.eye(3, dtype=torch.float64) + 0.1 * randn(3, 3)
+    b, u = randn(3, 2), randn(steps + 3, 2)
+    xs = [randn(3)]
+    for k in range(steps + 3):
+        xs.append(a @ xs[-1] + b @ u[k])
+    x, x_next = torch.stack(xs[:-1]), torch.stack(xs[1:])
+    x[steps] += 1.0  # a break: the log's next episode begins at transition `steps`
+    x_next[steps:] = x[steps:] @ a.T + u[steps:] @ b.T
+    if not linked:
+        x = x + randn(*x.shape)
+        x_next = x @ a.T + u @ b.T
+    return a, b, x, u, x_next
+
+
+def test_episode_rollout_is_the_hand_rolled_open_loop():
+    """episode_rollout follows the first episode (up to its break) from its first state on
+    the logged inputs, exactly as a hand-rolled loop does; the log is x_0 .. x_T."""
+    a, b, x, u, x_next = linear_log(7)
+    wrong = 0.9 * a  # a model that drifts, so prediction and log differ
+    logged, predicted = episode_rollout(lambda s, v: s @ wrong.T + v @ b.T, x, u, x_next)
+    expected = [x[:1]]
+    for k in range(7):
+        expected.append(expected[-1] @ wrong.T + u[k : k + 1] @ b.T)
+    assert logged.shape == predicted.shape == (8, 3)
+    np.testing.assert_array_equal(logged, torch.cat([x[:7], x_next[6:7]]).numpy())
+    np.testing.assert_array_equal(predicted, torch.cat(expected).numpy())
+    assert np.abs(predicted - logged).max() > 1e-3
+    exact, _ = episode_rollout(lambda s, v: s @ a.T + v @ b.T, x, u, x_next, max_steps=4)
+    assert exact.shape == (5, 3)  # capped at max_steps
+
+
+def test_episode_rollout_of_independent_samples_is_none():
+    """Independent samples hold no episode: None."""
+    _, _, x, u, x_next = linear_log(7, linked=False)
+    assert episode_rollout(lambda s, v: s, x, u, x_next) is None
+
+
+def test_model_episode_rollout_is_episode_rollout_of_the_model():
+    """model_episode_rollout rolls a graybox model out as episode_rollout rolls its forward."""
+    x, u, x_next = log_tensors(1, 20, seed=3)
+    model = _Linear(x.shape[1], u.shape[1])
+    expected = episode_rollout(lambda s, a: model(s, a), x, u, x_next, 10)
+    got = model_episode_rollout(model, x, u, x_next, 10)
+    for e, g in zip(expected, got):
+        np.testing.assert_array_equal(e, g)

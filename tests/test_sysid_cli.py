@@ -89,7 +89,8 @@ def check_identified_masses(run: Path, report: dict) -> None:
 
 
 def test_cart_run_writes_report_models_urdf_plots_and_table(cart_run):
-    """A cart run exits 0 and writes a schema-conformant report, models, URDF, plots, table."""
+    """A cart run exits 0 and writes a schema-conformant report, models, URDF, plots, table
+    (no heldout_trajectory.png: its uniform test samples hold no episode)."""
     run, code, stdout = cart_run
     assert code == 0
     report = json.loads((run / "report.json").read_text())
@@ -99,6 +100,7 @@ def test_cart_run_writes_report_models_urdf_plots_and_table(cart_run):
         assert (run / "models" / f"{kind}.pt").is_file()
     check_identified_masses(run, report)
     assert (run / "learning_curves.png").stat().st_size > 0
+    assert not (run / "heldout_trajectory.png").exists()  # uniform test samples: no episode
     assert "test RMSE" in stdout
     assert all(any(line.startswith(kind) for line in stdout.splitlines()) for kind in KINDS)
 

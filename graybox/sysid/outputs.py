@@ -37,8 +37,9 @@ def write_outputs(
         spec: the system the result was fitted on.
         result: a :class:`graybox.sysid.pipeline.SysidResult`.
         out: the run folder (it exists).
-        plots: also write learning_curves.png, parameters.png and (one-joint robots with
-            several modes) gating_phase.png.
+        plots: also write learning_curves.png, parameters.png, (one-joint robots with
+            several modes) gating_phase.png and (trajectory test data)
+            heldout_trajectory.png.
         log: receives a line when identified.xml cannot be written.
     """
     from graybox.sysid.files import run_recipe, save_model, write_json_atomic
@@ -97,4 +98,14 @@ def _figures(spec, result, out: Path) -> list[str]:
     if len(spec.modes) > 1 and len(spec.sampling.q) == 1 and "nmoe" in result.models:
         plots.gate_phase_plot(result.models["nmoe"], spec, out / "gating_phase.png")
         written.append("gating_phase.png")
+    robot = result.assembly.robot if result.assembly is not None else None
+    if robot is not None and plots.heldout_trajectory(
+        result.models,
+        result.test,
+        robot,
+        spec.simulation.dt,
+        out / "heldout_trajectory.png",
+        title=spec.name,
+    ):
+        written.append("heldout_trajectory.png")
     return written

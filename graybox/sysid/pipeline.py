@@ -34,13 +34,15 @@ from graybox.vocabulary import StopReason
 
 @dataclass
 class SysidResult:
-    """What :func:`identify` returns: the report, the fitted models and their fit records."""
+    """What :func:`identify` returns: the report, the fitted models and their fit records;
+    ``test``: the test transitions (x, u, x_next) as the models were evaluated on them."""
 
     report: SysidReport
     models: dict[str, Expert] = field(default_factory=dict)
     fits: dict[str, FitResult] = field(default_factory=dict)
     assembly: K.Assembly | None = None
     interrupted: bool = False
+    test: tuple[torch.Tensor, ...] | None = None
 
 
 def identify(
@@ -124,7 +126,7 @@ def _identify(
         normalized_quaternions=fixed_train + fixed_test,
         input_delay_steps=train.meta.get("input_delay_steps"),
     )
-    result = SysidResult(report, assembly=assembly)
+    result = SysidResult(report, assembly=assembly, test=test_t[:3])
     seconds: dict[str, float] = {}
     for kind in K.fit_order(kinds):
         model = assembly.build(kind, normalizer)

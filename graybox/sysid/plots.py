@@ -2,10 +2,13 @@
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
 import torch
+
+MAX_COORDINATES = 12  # subplots of heldout_trajectory.png
 
 
 def _pyplot():
@@ -142,3 +145,74 @@ def gate_phase_plot(model, spec, path: Path, n: int = 120) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=120)
     plt.close(fig)
+
+
+def heldout_trajectory(
+    models: dict, test, robot, dt: float, path: Path, *, title: str = ""
+) -> bool:
+    """Plot every model's open-loop rollout along the first held-out episode against the
+    log; False (nothing written) when the test data are no trajectories (fewer than
+    TRAJECTORY_SHARE of them linked, as for report.json's rollout_rmse).
+
+    Each model starts at the episode's first logged state and is fed its own predictions
+    and the logged inputs (``graybox.fit.rollout_metrics.model_episode_rollout``). One
+    subplot per position coordinate (at most MAX_COORDINATES): each one-dof joint's, a
+    floating base's x, y, z (not its quaternion); the log is black.
+
+    Args:
+        models: fitted models by kind.
+        test: the test transitions (x, u, x_next) as tensors in log order, or None.
+        robot: the :class:`graybox.robot.Robot` whose q the state begins with.
+        dt: sample interval [s].
+        path: the PNG file.
+        title: the figure's title prefix (e.g. the system's name).
+    """
+    from graybox.fit.rollout_metrics import model_episode_rollout
+    from graybox.fit.split import TRAJECTORY_SHARE, linked_share
+
+    # as report.json's rollout_rmse: a random share of a log (few links) is no trajectory
+    if test is None or not models or linked_share(test[0], test[2]) < TRAJECTORY_SHARE:
+        return False
+    rollouts = {kind: model_episode_rollout(m, *test[:3]) for kind, m in models.items()}
+    if any(r is None for r in rollouts.values()):
+        return False
+    coords = position_coordinates(robot)[:MAX_COORDINATES]
+    if not coords:
+        return False
+    logged = next(iter(rollouts.values()))[0]
+    t = dt * np.arange(logged.shape[0])
+    plt = _pyplot()
+    ncols = min(3, len(coords))
+    nrows = math.ceil(len(coords) / ncols)
+    fig, axes = plt.subplots(
+        nrows, ncols, figsize=(4.2 * ncols, 2.8 * nrows), squeeze=False, sharex=True
+    )
+    for ax, (i, name) in zip(axes.flat, coords):
+        ax.plot(t, logged[:, i], color="k", lw=1.6, label="log")
+        for kind, (_, predicted) in rollouts.items():
+            ax.plot(t, predicted[:, i], lw=1.1, label=kind)
+        ax.set(ylabel=f"q: {name}")
+    for ax in axes.flat[len(coords) :]:
+        ax.set_visible(False)
+    for ax in axes[-1]:
+        ax.set(xlabel="time [s]")
+    axes.flat[0].legend(fontsize=7)
+    steps = logged.shape[0] - 1
+    fig.suptitle(f"{title}: held-out episode, {steps} steps open loop from its first state")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return True
+
+
+def position_coordinates(robot) -> list[tuple[int, str]]:
+    """Return (index in q, label) of each plotted position coordinate: every one-dof
+    joint's, a floating base's x, y, z; quaternions and (cos, sin) pairs are left out."""
+    model = robot.model
+    out = []
+    for joint, name in zip(model.joints[1:], model.names[1:]):
+        if joint.nq == 7 and joint.nv == 6:  # free flyer: position, then the quaternion
+            out += [(joint.idx_q + k, f"{name}:{c}") for k, c in enumerate("xyz")]
+        elif joint.nq == joint.nv == 1:
+            out.append((joint.idx_q, name))
+    return out

@@ -18,7 +18,7 @@ from pathlib import Path
 
 from graybox.errors import DataError
 
-FIGURES = ("learning_curves.png", "parameters.png", "gating_phase.png")
+FIGURES = ("learning_curves.png", "parameters.png", "gating_phase.png", "heldout_trajectory.png")
 ROLLOUT_STEPS = ("1", "10", "50")
 CSS = """
 body{font-family:system-ui,sans-serif;margin:2em auto;max-width:1400px;padding:0 1em;color:#222}
