@@ -8,6 +8,7 @@ choices and error texts come from :func:`choices`; they cannot drift apart.
 from __future__ import annotations
 
 from enum import StrEnum
+from types import MappingProxyType
 
 
 class WhiteBoxVariant(StrEnum):
@@ -46,6 +47,8 @@ class DriveTerm(StrEnum):
     FRICTION = "friction"
     STIFFNESS = "stiffness"
     REST = "rest"
+    GAIN = "gain"  # applied effort = gain * commanded + offset (the command is rarely applied)
+    OFFSET = "offset"
 
 
 class Residual(StrEnum):
@@ -147,3 +150,6 @@ def parse(enum: type[StrEnum], value: object, what: str) -> StrEnum:
 
 
 DRIVE_TERMS = choices(DriveTerm)  # as strings: Robot.parameters' drive terms, [whitebox.drives]
+# A drive term's value where nothing is said (the others: 0); terms that may be negative.
+DRIVE_NEUTRAL = MappingProxyType({DriveTerm.GAIN.value: 1.0, DriveTerm.OFFSET.value: 0.0})
+SIGNED_DRIVE_TERMS = (DriveTerm.REST.value, DriveTerm.OFFSET.value)

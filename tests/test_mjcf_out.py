@@ -14,6 +14,7 @@ import json
 import re
 import xml.etree.ElementTree as ET
 from pathlib import Path
+from types import MappingProxyType
 
 import mujoco
 import numpy as np
@@ -25,6 +26,7 @@ from graybox.kinds.assemble import Assembly
 from graybox.kinds.physics import contact_radii, radius_entry
 from graybox.kinds.white_box import mode_steps
 from graybox.spec import load_spec
+from graybox.spec.whitebox_schema import TermSpec
 from graybox.symbolic.physics import IMPEDANCE, GroundContact
 from graybox.sysid.files import write_identified_urdf
 from graybox.sysid.identified_mjcf import SOLIMP, identified_mjcf
@@ -107,8 +109,9 @@ def test_identified_urdf_dynamics_tags_are_the_identified_drive_terms(hopper_run
         assert float(tag.get("friction")) == pytest.approx(values[f"friction:{joint}"], rel=1e-12)
 
 
-def _written(spec, tmp_path: Path, friction: float, seed: int = 0):
-    """Write identified.urdf and .xml at seeded values; return (MjModel, step, theta, values)."""
+def _written(spec, tmp_path: Path, friction: float, seed: int = 0, overrides=None):
+    """Write identified.urdf and .xml at seeded values (``overrides`` by name win); return
+    (MjModel, step, theta, values)."""
     assembly = Assembly(spec)
     params = assembly.params
     rng = np.random.default_rng(seed)
@@ -123,6 +126,7 @@ def _written(spec, tmp_path: Path, friction: float, seed: int = 0):
             values[name] = 1.5 * float(nominal)
         else:
             values[name] = friction if kind == "friction" else float(nominal)
+    values.update(overrides or {})
     urdf = tmp_path / "identified.urdf"
     write_identified_urdf(spec.urdf, urdf, params, [values[n] for n in params.names])
     model = mujoco.MjModel.from_xml_string(identified_mjcf(spec, urdf, values))
@@ -158,6 +162,36 @@ def test_mjcf_steps_as_the_white_box_without_contact(system, tmp_path):
     assert len(rows) >= 16
     for x, mj, white, _ in rows:
         assert np.abs(mj - white).max() <= TOL_STEP * (1 + np.abs(white - x).max())
+
+
+def test_input_gain_and_offset_step_as_mujocos_motor(tmp_path):
+    """A learned drive gain and offset (applied = gain * u + offset) written as the motor's
+    gear and affine bias: the MJCF steps as the white box, and differently from gain 1."""
+    spec = load_spec(UR5)
+    joints = spec.actuated_joints
+    learned = {
+        "gain": TermSpec(MappingProxyType(dict.fromkeys(joints, 1.0)), True),
+        "offset": TermSpec(MappingProxyType(dict.fromkeys(joints, 0.0)), True),
+    }
+    wb = spec.whitebox
+    spec = dataclasses.replace(
+        spec, whitebox=dataclasses.replace(wb, drives=MappingProxyType({**wb.drives, **learned}))
+    )
+    overrides = {f"gain:{j}": 0.7 + 0.1 * i for i, j in enumerate(joints)}
+    overrides |= {f"offset:{j}": (-1.0) ** i * 0.4 for i, j in enumerate(joints)}
+    model, step, theta, _ = _written(spec, tmp_path, NO_FRICTION, overrides=overrides)
+    act = [model.actuator(j) for j in joints]
+    assert [float(a.gear[0]) for a in act] == pytest.approx(
+        [overrides[f"gain:{j}"] for j in joints], rel=RTOL_XML
+    )
+    rows = [r for r in _compare(spec, model, step, theta, 64) if not r[3]]
+    assert len(rows) >= 16
+    for x, mj, white, _ in rows:
+        assert np.abs(mj - white).max() <= TOL_STEP * (1 + np.abs(white - x).max())
+    plain, _, _, _ = _written(spec, tmp_path, NO_FRICTION)  # gain 1, offset 0
+    gained = [r[1] for r in _compare(spec, model, step, theta, 16)]
+    same = [r[1] for r in _compare(spec, plain, step, theta, 16)]
+    assert min(np.abs(a - b).max() for a, b in zip(gained, same, strict=True)) > 1e-4
 
 
 @pytest.mark.parametrize("friction_model", ["constraint", "smooth"])

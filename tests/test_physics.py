@@ -297,3 +297,58 @@ def test_ur5_white_box_steps_as_the_mujoco_truth_with_friction_loss(speed):
         expected = sim.step(u)
         got = np.asarray(step(x, u, theta)).ravel()[:12]
         assert np.abs(got - expected).max() < 1e-6
+
+
+def test_input_gain_and_offset_map_the_commanded_effort():
+    """A drive's gain and offset (known or trainable) step as the white box fed
+    gain * u + offset; trainable ones start at 1 and 0, the white box unchanged there."""
+    from graybox.symbolic.physics import Drive
+
+    robot = Robot.from_urdf(REPO / "urdf" / "reacher.urdf")
+    model = robot.model
+    joints = robot.joint_names
+    idx = [
+        (model.joints[model.getJointId(j)].idx_q, model.joints[model.getJointId(j)].idx_v)
+        for j in joints
+    ]
+    gain, offset = np.array([0.8, 1.3]), np.array([0.05, -0.02])
+    damped = [Drive(j, iq, iv, damping=0.1) for j, (iq, iv) in zip(joints, idx)]
+    mapped = [dataclasses.replace(d, gain=g, offset=o) for d, g, o in zip(damped, gain, offset)]
+    plain = robot.step(0.01, joints, physics=Physics(drives=tuple(damped)))
+    known = robot.step(0.01, joints, physics=Physics(drives=tuple(mapped)))
+    starts = {"gain": dict.fromkeys(joints, 1.0), "offset": dict.fromkeys(joints, 0.0)}
+    params = robot.parameters(masses=False, drives=starts)
+    named = [
+        dataclasses.replace(d, gain=f"gain:{d.joint}", offset=f"offset:{d.joint}") for d in damped
+    ]
+    learned = robot.step(0.01, joints, params, physics=Physics(drives=tuple(named)))
+    rng = np.random.default_rng(0)
+    for _ in range(5):
+        x, u = rng.uniform(-1, 1, 4), rng.uniform(-0.1, 0.1, 2)
+        want = np.asarray(plain(x, gain * u + offset, [])).ravel()
+        np.testing.assert_allclose(np.asarray(known(x, u, [])).ravel(), want, rtol=0, atol=1e-14)
+        at_start = np.asarray(learned(x, u, params.theta_nominal)).ravel()
+        np.testing.assert_allclose(at_start, np.asarray(plain(x, u, [])).ravel(), atol=1e-14)
+        theta = params.to_theta([*gain, *offset])
+        np.testing.assert_allclose(np.asarray(learned(x, u, theta)).ravel(), want, atol=1e-13)
+    assert params.to_theta([*gain, *offset])[0] == pytest.approx(np.log(0.8))
+
+
+def test_spec_gain_defaults_to_one_and_its_prior_starts_at_one(tmp_path):
+    """[whitebox.drives] gain: a joint a table leaves out keeps gain 1; a prior starts at 1
+    clipped into it; an offset may be negative."""
+    text = (REPO / "models" / "reacher.toml").read_text()
+    text = text.replace('"../urdf/', f'"{REPO / "urdf"}/')
+    head = text[text.index("[whitebox.drives]") :].split("\n", 1)[0] + "\n"
+
+    def with_drives(lines: str) -> str:
+        return text.replace(head, head + lines, 1)
+
+    path = tmp_path / "r.toml"
+    offset = "offset = { value = -0.1, learn = true }\n"
+    path.write_text(with_drives("gain = { joint0 = 0.9 }\n" + offset))
+    wb = load_spec(path).whitebox
+    assert dict(wb.drives["gain"].values) == {"joint0": 0.9, "joint1": 1.0}
+    assert dict(wb.drives["offset"].values) == {"joint0": -0.1, "joint1": -0.1}
+    path.write_text(with_drives("gain = { prior = [1.2, 2.0] }\n"))
+    assert set(load_spec(path).whitebox.drives["gain"].values.values()) == {1.2}

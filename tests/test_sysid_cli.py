@@ -323,6 +323,31 @@ def test_own_robot_from_urdf_and_bare_npz(tmp_path, contacts):
     assert model.parameters() == pytest.approx({k: v["identified"] for k, v in params.items()})
 
 
+def test_input_gain_is_learned_reported_and_reloaded(tmp_path):
+    """--urdf ... --input-gain learns gain:<joint> (from 1) and offset:<joint> (from 0) on
+    every actuated joint; they are in report.json, and load() rebuilds the same model."""
+    spec = load_spec(REPO / "models" / "reacher.toml")
+    data = collect(spec, 40, seed=5)
+    path = tmp_path / "logs.npz"
+    np.savez(path, x=data.x, u=data.u, x_next=data.x_next)
+    out = tmp_path / "o"
+    argv = ["sysid", "--urdf", str(REPO / "urdf" / "reacher.urdf"), "--actuated"]
+    argv += ["joint0,joint1", "--dt", str(spec.simulation.dt), "--data", str(path)]
+    argv += ["--models", "mwb", "--epochs", "2", "--out", str(out), "--no-progress"]
+    code, _, err = run_cli([*argv, "--input-gain", "--no-plots"])
+    assert code == 0, err
+    params = json.loads((out / "report.json").read_text())["models"]["mwb"]["parameters"]
+    for joint in ("joint0", "joint1"):
+        assert params[f"gain:{joint}"]["initial"] == pytest.approx(1.0)
+        assert params[f"offset:{joint}"]["initial"] == 0.0
+    from graybox.sysid.load import load
+
+    model = load(out, "mwb")
+    assert model.parameters() == pytest.approx({k: v["identified"] for k, v in params.items()})
+    code, _, err = run_cli(["sysid", CART, "--input-gain", "--out", str(tmp_path / "c")])
+    assert_usage_error(code, err, "--input-gain", "[whitebox.drives]")
+
+
 def test_ctrl_c_keeps_report_and_checkpoint(tmp_path, monkeypatch):
     """Ctrl-C in epoch 2 exits 130 with the interrupted model in report.json and last.pt."""
     import graybox.fit as fitting

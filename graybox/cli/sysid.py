@@ -71,6 +71,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         "joint's input)",
     )
     p.add_argument(
+        "--input-gain",
+        action="store_true",
+        help="--urdf: learn a gain and an offset per actuated joint, applied effort = gain * "
+        "commanded + offset (a spec file sets [whitebox.drives] gain and offset)",
+    )
+    p.add_argument(
         "--contact-radius",
         default=None,
         help="--urdf: the contact frames' sphere radius [m], R (every frame) or frame=R,...; "

@@ -36,6 +36,10 @@ def _spec(args):
         raise GrayboxError(
             "--contact-radius is for --urdf: a spec file sets [whitebox.contact] radius"
         )
+    if args.spec and getattr(args, "input_gain", False):
+        raise GrayboxError(
+            "--input-gain is for --urdf: a spec file sets [whitebox.drives] gain and offset"
+        )
     if args.spec:
         return resolve_spec(args.spec), True
     if not args.urdf:
@@ -55,6 +59,7 @@ def _spec(args):
         root_joint=args.root_joint,
         modes=args.modes,
         contact_radius=args.contact_radius,
+        input_gain=getattr(args, "input_gain", False),
     )
     return spec, False
 

@@ -17,7 +17,7 @@ from graybox.robot import Robot
 from graybox.spec.schema import SystemSpec
 from graybox.spec.whitebox_schema import TermSpec
 from graybox.symbolic.physics import Drive, GroundContact, JointLimit, Physics
-from graybox.vocabulary import FrictionModel
+from graybox.vocabulary import DRIVE_NEUTRAL, FrictionModel
 
 _log = logging.getLogger(__name__)
 
@@ -68,15 +68,17 @@ def spec_physics(spec: SystemSpec, robot: Robot, names: tuple[str, ...]) -> Phys
     wb = spec.whitebox
     model = robot.model
 
-    def value(entry: str, term: TermSpec, key: str = ""):
+    def value(entry: str, term: TermSpec, key: str = "", neutral: float = 0.0):
         """A learned coefficient's entry name, else its known number."""
-        return entry if entry in names else term.values.get(key, 0.0)
+        return entry if entry in names else term.values.get(key, neutral)
 
     drives = []
     for joint in spec.actuated_joints:
         jm = model.joints[model.getJointId(joint)]
         terms = {
-            t: value(f"{t}:{joint}", wb.drives[t], joint) for t in wb.drives if t != "armature"
+            t: value(f"{t}:{joint}", wb.drives[t], joint, DRIVE_NEUTRAL.get(t, 0.0))
+            for t in wb.drives
+            if t != "armature"
         }
         drives.append(Drive(joint, jm.idx_q, jm.idx_v, **terms))
     limits = joint_limits(spec, robot) if wb.joint_limits else ()
@@ -108,7 +110,7 @@ def spec_physics(spec: SystemSpec, robot: Robot, names: tuple[str, ...]) -> Phys
 
 
 def _active(d: Drive) -> bool:
-    return any(v != 0.0 for v in (d.damping, d.friction, d.stiffness))
+    return any(v != 0.0 for v in (d.damping, d.friction, d.stiffness, d.offset)) or d.gain != 1.0
 
 
 def joint_limits(spec: SystemSpec, robot: Robot) -> tuple[JointLimit, ...]:

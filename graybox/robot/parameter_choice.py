@@ -14,7 +14,7 @@ import pinocchio as pin
 from graybox.errors import GrayboxError
 from graybox.robot.inertia import pi_to_log_cholesky
 from graybox.robot.parameters import ParameterSet
-from graybox.vocabulary import DRIVE_TERMS
+from graybox.vocabulary import DRIVE_TERMS, SIGNED_DRIVE_TERMS
 
 DUMMY_MASS_RATIO = 1e-4  # masses=True skips links lighter than this fraction of the heaviest
 
@@ -192,6 +192,6 @@ def _drive_entries(
         for joint, value in per_joint.items():
             if joint not in model.names or model.joints[model.getJointId(joint)].nv != 1:
                 raise GrayboxError(f"drive {term}: {joint!r} is not a one-dof joint of the robot")
-            if term != "rest" and not value > 0:
+            if term not in SIGNED_DRIVE_TERMS and not value > 0:
                 raise GrayboxError(f"drive {term} of {joint!r} must start positive, got {value}")
             e.add(f"{term}:{joint}", value, term)

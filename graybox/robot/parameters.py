@@ -22,6 +22,8 @@ Entries, their physical value and their theta (so that every theta is physically
   matrix's diagonal; ``damping:<joint>``, ``friction:<joint>``, ``stiffness:<joint>``: its
   viscous damping, Coulomb friction and spring (``graybox.symbolic.physics``); positive,
   theta = log(value). ``rest:<joint>``: the spring's rest position, theta itself.
+  ``gain:<joint>`` (positive, theta = log) and ``offset:<joint>`` [N m or N] (theta itself):
+  the applied effort is gain * commanded + offset.
 - ``contact:<name>``, ``limit:<name>``: the compliant ground contact's and joint limits'
   stiffness, damping and friction coefficient; positive, theta = log(value).
   ``contact:radius:<frame>`` [m]: a contact frame's sphere radius (where its contact begins);
@@ -53,6 +55,7 @@ LOG_KINDS = (
     "damping",
     "friction",
     "stiffness",
+    "gain",
     "contact",
     "limit",
 )

@@ -32,6 +32,7 @@ from graybox.symbolic.physics import (
     frame_kinematics,
     ground_geometry,
     implicit_damping,
+    input_effort,
 )
 from graybox.vocabulary import parse_root_joint
 
@@ -295,7 +296,8 @@ class Robot:
             return dict(zip(rigid.name_out(), rigid(q0, zero, zero, p)))["M"]
 
         def ddq_of(q, v, tau, theta, record=None):
-            if drives:  # the drives' torques join the inputs' (they depend on q, v only)
+            if drives:  # gain and offset on the inputs, then the drives' own torques (q, v)
+                tau = input_effort(drives, tau, lambda e: value(e, theta))
                 tau = tau + drive_torque(
                     drives, q, v, lambda e: value(e, theta), self.nv, friction=not friction_rows
                 )

@@ -42,7 +42,7 @@ from graybox.spec.schema import (
 )
 from graybox.spec.whitebox_schema import PRIOR_START, TermSpec, WhiteBoxSpec
 from graybox.symbolic.modes import enumerate_modes
-from graybox.vocabulary import WhiteBoxVariant, parse_root_joint
+from graybox.vocabulary import DRIVE_NEUTRAL, DriveTerm, WhiteBoxVariant, parse_root_joint
 
 _EMPTY = MappingProxyType({})
 PRIORS = {"armature": (0.0, 0.1), "damping": (0.0, 1.0), "friction": (0.0, 1.0)}
@@ -54,13 +54,20 @@ def default_whitebox(
     contacts: Sequence[str],
     dt: float,
     radius: Mapping[str, float] | None = None,
+    input_map: bool = False,
 ) -> WhiteBoxSpec:
     """Return graybox's white box for a robot known only by its URDF (see the module doc);
-    ``radius``: the user's contact radii by frame (the key "": every frame) [m]."""
+    ``radius``: the user's contact radii by frame (the key "": every frame) [m];
+    ``input_map``: each actuated joint's applied effort is gain * commanded + offset, both
+    learned from 1 and 0 (``--input-gain``)."""
     drives = {
         term: TermSpec(MappingProxyType(dict.fromkeys(actuated, PRIOR_START * hi)), True, (lo, hi))
         for term, (lo, hi) in PRIORS.items()
     }
+    if input_map:
+        for term in (DriveTerm.GAIN, DriveTerm.OFFSET):
+            start = DRIVE_NEUTRAL[term.value]
+            drives[term.value] = TermSpec(MappingProxyType(dict.fromkeys(actuated, start)), True)
     return WhiteBoxSpec.of(
         WhiteBoxVariant.GRAYBOX,
         substeps=max(1, math.ceil(dt / MAX_SUBSTEP - 1e-9)),
@@ -188,6 +195,7 @@ def spec_from_urdf(
     root_joint: str = "auto",
     modes: str | None = None,
     contact_radius: str | None = None,
+    input_gain: bool = False,
 ) -> SystemSpec:
     """Return a SystemSpec with graybox's defaults for a URDF (see the module docstring).
 
@@ -200,6 +208,8 @@ def spec_from_urdf(
             (:func:`parse_contact_radius`; default: estimated from the URDF). Not in the
             spec's hash: the radius is learned, and a model rebuilt without it (a saved
             run's recipe) gets it back from its theta.
+        input_gain: learn a gain and an offset on each actuated joint's commanded effort
+            (:func:`default_whitebox`'s ``input_map``).
     """
     from graybox.robot.sources import resolve
 
@@ -239,6 +249,6 @@ def spec_from_urdf(
         networks=NetworkSpec("elu", (16,), _EMPTY),
         mppi=MPPISpec(64, 64, 0.01, 0.1),
         reward=RewardSpec((), ()),
-        whitebox=default_whitebox(actuated, contacts, dt, radius),
+        whitebox=default_whitebox(actuated, contacts, dt, radius, input_gain),
         root_joint=root,
     )

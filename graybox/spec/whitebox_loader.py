@@ -9,8 +9,10 @@ A coefficient (a drive term, or the contact's and limits' stiffness, damping and
   ``low``: :data:`~graybox.spec.whitebox_schema.PRIOR_START`); log-parameterized, so it moves
   by factors and stays positive.
 
-Every value must be >= 0 (a rest position may be any number); errors name the dotted key and
-the valid values.
+Every value must be >= 0 (a rest position and an input offset may be any number); errors name
+the dotted key and the valid values. A drive's ``gain`` and ``offset`` map the commanded effort
+to the applied one, gain * u + offset; unsaid they are 1 and 0, and a gain's prior starts at 1
+(within the prior).
 """
 
 from __future__ import annotations
@@ -28,7 +30,9 @@ from graybox.spec.whitebox_schema import (
     WhiteBoxSpec,
 )
 from graybox.vocabulary import (
+    DRIVE_NEUTRAL,
     DRIVE_TERMS,
+    SIGNED_DRIVE_TERMS,
     ContactModel,
     FrictionModel,
     Integrator,
@@ -69,7 +73,8 @@ def _drives(t: Table, joints: tuple[str, ...]) -> Mapping[str, TermSpec]:
     out = {}
     for term in DRIVE_TERMS:
         if term in t.data:
-            out[term] = _term(t, term, joints, signed=term == "rest")
+            neutral = DRIVE_NEUTRAL.get(term, 0.0)
+            out[term] = _term(t, term, joints, term in SIGNED_DRIVE_TERMS, neutral)
     t.done()
     return MappingProxyType(out)
 
@@ -128,20 +133,23 @@ def _scalar(t: Table, name: str, default: TermSpec) -> TermSpec:
     return _term(t, name, ("",), signed=False)
 
 
-def _term(t: Table, name: str, joints: tuple[str, ...], signed: bool) -> TermSpec:
-    """Parse one coefficient (see the module docstring)."""
+def _term(
+    t: Table, name: str, joints: tuple[str, ...], signed: bool, neutral: float = 0.0
+) -> TermSpec:
+    """Parse one coefficient (see the module docstring); ``neutral`` is the value of a joint
+    a per-joint table leaves out (a gain's 1)."""
     raw = t.raw(name)
     conv = T.num if signed else T.nonneg
     expected = ("a number" if signed else "a number >= 0") + (
         ", a table joint -> number" if joints != ("",) else ""
     )
     if isinstance(raw, dict) and ("prior" in raw or "value" in raw or "learn" in raw):
-        return _learned(Table(t.path, raw, t.key(name)), joints, conv, expected)
-    values = t.get(name, lambda v: _values(v, joints, conv), expected)
+        return _learned(Table(t.path, raw, t.key(name)), joints, conv, expected, neutral)
+    values = t.get(name, lambda v: _values(v, joints, conv, neutral), expected)
     return TermSpec(values, False)
 
 
-def _learned(t: Table, joints, conv, expected: str) -> TermSpec:
+def _learned(t: Table, joints, conv, expected: str, neutral: float = 0.0) -> TermSpec:
     prior = t.get("prior", T.range_, "[low, high] with 0 <= low <= high", None)
     if prior is not None:
         if prior[0] < 0 or not prior[1] > 0:
@@ -152,9 +160,11 @@ def _learned(t: Table, joints, conv, expected: str) -> TermSpec:
         if "value" in t.data:
             t.fail("value", "give either a value or a prior, not both")
         start = max(prior[0], PRIOR_START * prior[1])
+        if neutral:  # a gain starts where commanded = applied, within its prior
+            start = min(max(neutral, prior[0]), prior[1])
         t.done()
         return TermSpec(MappingProxyType(dict.fromkeys(joints, start)), True, prior)
-    values = t.get("value", lambda v: _values(v, joints, conv), expected)
+    values = t.get("value", lambda v: _values(v, joints, conv, neutral), expected)
     learn = t.get("learn", T.bool_, "a boolean", True)
     t.done()
     if learn and any(v <= 0 for v in values.values()) and conv is T.nonneg:
@@ -162,12 +172,12 @@ def _learned(t: Table, joints, conv, expected: str) -> TermSpec:
     return TermSpec(values, learn)
 
 
-def _values(v: Any, joints: tuple[str, ...], conv) -> MappingProxyType:
+def _values(v: Any, joints: tuple[str, ...], conv, neutral: float = 0.0) -> MappingProxyType:
     if isinstance(v, dict):
         if joints == ("",):
             raise TypeError
         unknown = sorted(set(v) - set(joints))
         if unknown:
             raise ValueError(f"not an actuated joint: {unknown[0]}")
-        return MappingProxyType({j: conv(v.get(j, 0.0)) for j in joints})
+        return MappingProxyType({j: conv(v.get(j, neutral)) for j in joints})
     return MappingProxyType(dict.fromkeys(joints, conv(v)))

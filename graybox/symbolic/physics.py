@@ -56,6 +56,8 @@ class Drive:
         damping: viscous damping b [N m s/rad or N s/m].
         friction: Coulomb friction mu [N m or N].
         stiffness: spring k [N m/rad or N/m]; rest: its rest position q0 [rad or m].
+        gain, offset: the applied effort is gain * commanded + offset [-, N m or N]
+            (:func:`input_effort`).
     """
 
     joint: str
@@ -65,6 +67,8 @@ class Drive:
     friction: Value = 0.0
     stiffness: Value = 0.0
     rest: Value = 0.0
+    gain: Value = 1.0
+    offset: Value = 0.0
 
 
 @dataclass(frozen=True)
@@ -151,6 +155,18 @@ class Physics:
 
 
 INTEGRATORS = choices(Integrator)
+
+
+def input_effort(drives: Sequence[Drive], tau, value):
+    """Return the generalized input with each drive's gain and offset applied (nv, 1):
+    tau_j -> gain_j * tau_j + offset_j on the drive's velocity coordinate (tau = S^T u, plus
+    a generalized-force residual's F where there is one, which the gain then scales too)."""
+    if all(d.gain == 1.0 and d.offset == 0.0 for d in drives):
+        return tau
+    out = cs.SX(tau)
+    for d in drives:
+        out[d.idx_v] = value(d.gain) * tau[d.idx_v] + value(d.offset)
+    return out
 
 
 def drive_torque(drives: Sequence[Drive], q, v, value, nv: int, friction: bool = True):

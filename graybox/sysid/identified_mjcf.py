@@ -6,7 +6,8 @@ the white box's, identified or known, never the simulator's ``[effects]``:
 
 - each actuated joint: armature (the total the white box has), damping, friction loss,
   spring; one motor with gear 1, so ``ctrl`` is the joint effort u [N·m or N] in
-  ``[-limit, limit]``;
+  ``[-limit, limit]`` (with a drive ``gain`` / ``offset``: gear = gain and an affine bias, so
+  the motor applies gain * ctrl + offset);
 - the white box's joint limits (its ranges) with its limit softness, other URDF limits kept
   with MuJoCo's default softness;
 - compliant ground contact: each contact frame's sphere (the white box's radius) is the only
@@ -37,6 +38,7 @@ from graybox.kinds.white_box import spec_robot
 from graybox.sim.build import model_spec
 from graybox.spec.schema import SystemSpec
 from graybox.symbolic.physics import IMPEDANCE
+from graybox.vocabulary import DRIVE_NEUTRAL
 
 SOLIMP = (IMPEDANCE, IMPEDANCE, 0.001, 0.5, 2.0)  # constant impedance d, the white box's
 DRIVE_EFFECTS = (("damping", "damping"), ("friction", "frictionloss"))
@@ -64,6 +66,7 @@ def identified_mjcf(spec: SystemSpec, urdf: str | Path, values: Mapping[str, flo
         mj.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_EULERDAMP
     mj.option.gravity = _gravity(values)
     _set_limits(mj, spec, values)
+    _set_input_maps(mj, spec, values)
     if uses_ground(spec):
         _set_contact_geometry(mj, spec, values)
     mj.add_numeric(name="graybox_dt", data=[spec.simulation.dt], size=1)
@@ -75,6 +78,22 @@ def identified_mjcf(spec: SystemSpec, urdf: str | Path, values: Mapping[str, flo
     return mj.to_xml()
 
 
+def _set_input_maps(mj, spec: SystemSpec, values: Mapping[str, float]) -> None:
+    """Each motor applies gain * ctrl + offset, as the white box's drive: gear = gain and an
+    affine bias offset / gain (MuJoCo: torque = gear * (ctrl + bias)). The control range
+    stays the actuator's limit on ctrl, the commanded effort."""
+    for joint in spec.actuated_joints:
+        gain = white_box_value(spec, values, "gain", joint)
+        offset = white_box_value(spec, values, "offset", joint)
+        if gain == 1.0 and offset == 0.0:
+            continue
+        act = mj.actuator(joint)
+        act.gear[0] = gain
+        if offset != 0.0:
+            act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+            act.biasprm[0] = offset / gain
+
+
 def white_box_value(spec: SystemSpec, values: Mapping[str, float], term: str, joint: str):
     """Return a drive term's value on ``joint``: identified, else the white box's known one
     (armature: the actuator's plus a known ``[whitebox.drives] armature``)."""
@@ -82,7 +101,8 @@ def white_box_value(spec: SystemSpec, values: Mapping[str, float], term: str, jo
     if name in values:
         return float(values[name])
     drive = spec.whitebox.drives.get(term)
-    known = float(drive.values.get(joint, 0.0)) if drive is not None else 0.0
+    neutral = DRIVE_NEUTRAL.get(term, 0.0)
+    known = float(drive.values.get(joint, neutral)) if drive is not None else neutral
     if term == "armature":
         act = next(a for a in spec.actuators if a.joint == joint)
         return act.armature + known

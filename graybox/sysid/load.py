@@ -14,7 +14,7 @@ from graybox.spec import load_spec
 from graybox.spec.from_urdf import spec_from_urdf
 from graybox.spec.schema import SystemSpec
 from graybox.spec.variants import residual_of, with_residual, with_whitebox
-from graybox.vocabulary import Backend, RootJoint
+from graybox.vocabulary import Backend, DriveTerm, RootJoint
 
 
 def recipe(spec: SystemSpec) -> dict:
@@ -36,6 +36,7 @@ def recipe(spec: SystemSpec) -> dict:
         "root_joint": spec.root_joint or RootJoint.FIXED.value,
         "modes": ",".join(m.name for m in spec.modes),
         "residual": residual_of(spec),
+        "input_gain": DriveTerm.GAIN.value in spec.whitebox.drives,
     }
 
 
@@ -53,6 +54,7 @@ def spec_of(recipe: dict) -> SystemSpec:
         recipe["name"],
         root_joint=recipe.get("root_joint", RootJoint.FIXED.value),
         modes=recipe.get("modes"),
+        input_gain=recipe.get("input_gain", False),
     )
     return with_residual(spec, recipe.get("residual", "spec"))
 
