@@ -352,3 +352,13 @@ def test_spec_gain_defaults_to_one_and_its_prior_starts_at_one(tmp_path):
     assert dict(wb.drives["offset"].values) == {"joint0": -0.1, "joint1": -0.1}
     path.write_text(with_drives("gain = { prior = [1.2, 2.0] }\n"))
     assert set(load_spec(path).whitebox.drives["gain"].values.values()) == {1.2}
+
+
+def test_true_gain_is_the_simulators_actuator_gain():
+    """report.json's true value of gain:<joint> is the truth's [effects] actuator_gain (its
+    motors apply gain * u), of offset:<joint> 0."""
+    spec = spec_of("ur5")
+    spec = dataclasses.replace(spec, effects=dataclasses.replace(spec.effects, actuator_gain=0.8))
+    joint = spec.actuated_joints[0]
+    names = [f"gain:{joint}", f"offset:{joint}"]
+    assert true_values(spec, names, [1.0, 0.0]) == {names[0]: 0.8, names[1]: 0.0}

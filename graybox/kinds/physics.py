@@ -218,7 +218,8 @@ def true_values(spec: SystemSpec, names, nominal) -> dict[str, float]:
     The URDF's (the entries' nominal values) are the truth of its geometry and inertias; a
     drive term's truth is the simulator's ``[effects]`` (armature: the actuator's plus the
     effect's); the soft contact's and limits' coefficients have no counterpart in MuJoCo's
-    constraint solver and are left out.
+    constraint solver and are left out. A drive's gain is the simulator's ``actuator_gain``
+    (its motors apply gain * u) and its offset 0.
     """
     fx = spec.effects
     known_armature = {a.joint: a.armature for a in spec.actuators}
@@ -235,6 +236,10 @@ def true_values(spec: SystemSpec, names, nominal) -> dict[str, float]:
             out[name] = known_armature.get(rest, 0.0) + fx.armature.get(rest, 0.0)
         elif kind in effects:
             out[name] = effects[kind].get(rest, 0.0)
+        elif kind == "gain":
+            out[name] = float(fx.actuator_gain)
+        elif kind == "offset":
+            out[name] = 0.0
         elif kind not in ("contact", "limit"):
             out[name] = float(value)
     return out
