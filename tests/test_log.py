@@ -280,13 +280,15 @@ def test_sysid_fits_from_logs_with_auto_delay(tmp_path):
     write_log(train, corrupt(simulate_log(REACHER, 4, 100, seed=10, delay=1), seed=11), COLUMNS)
     write_log(test, simulate_log(REACHER, 1, 60, seed=12, delay=1), COLUMNS)
     argv = ["sysid", "reacher", "--data", str(train), "--test", str(test), "--models", "bb"]
-    argv += ["--epochs", "1", "--n-train", "64", "--input-delay", "auto"]
+    argv += ["--epochs", "1", "--n-train", "64", "--input-delay", "auto", "--rollout-horizon", "5"]
     code, _, err = run_cli([*argv, "--out", str(tmp_path / "o"), "--no-progress"])
     assert code == 0, err
     assert "input delay 1 period(s) (auto" in err and (tmp_path / "o" / "report.json").is_file()
     assert "61 rows in 1 episode piece(s) -> 59 transitions" in err  # the test log, delay 1
     report = json.loads((tmp_path / "o" / "report.json").read_text())
     assert report["input_delay_steps"] == 1
+    run_json = json.loads((tmp_path / "o" / "run.json").read_text())
+    assert run_json["rollout_horizon"] == 5  # the multi-step loss was on
     rollout = report["models"]["bb"]["rollout_rmse"]  # the held-out trajectory, open loop
     assert set(rollout) == {"1", "10", "50"}
     assert rollout["1"] == pytest.approx(report["models"]["bb"]["test_rmse"], rel=1e-9)

@@ -273,6 +273,14 @@ def test_urdf_without_data(tmp_path):
     assert_usage_error(code, err, "--data")
 
 
+@pytest.mark.parametrize("value", ["0", "-2"])
+def test_non_positive_rollout_horizon(tmp_path, value):
+    """--rollout-horizon below 1 exits 2 naming the value."""
+    argv = ["sysid", CART, "--rollout-horizon", value, "--out", str(tmp_path / "o")]
+    code, _, err = run_cli(argv)
+    assert_usage_error(code, err, "--rollout-horizon", value)
+
+
 @pytest.mark.parametrize("n_train", ["0", "-5"])
 def test_non_positive_n_train(tmp_path, n_train):
     """--n-train of 0 or less exits 2 naming the value."""

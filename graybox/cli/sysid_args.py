@@ -23,7 +23,7 @@ def check_args(args: argparse.Namespace) -> list[str] | None:
         UsageError: naming the argument (a count below 1, an empty or non-finite value, a
             ``--data`` or ``--test`` file that is missing or a folder).
     """
-    for name in ("epochs", "n_train", "n_test"):
+    for name in ("epochs", "n_train", "n_test", "rollout_horizon"):
         value = getattr(args, name)
         if value is not None and value < 1:
             raise UsageError(f"--{name.replace('_', '-')} must be positive, got {value}")

@@ -156,6 +156,8 @@ def _settings(args, spec, kinds) -> dict:
         "epochs": args.epochs,
         "data": files_digest(args.data),
         "test": files_digest(args.test),
+        # only when on, so that the run.json of earlier runs still matches on --resume
+        **({"rollout_horizon": args.rollout_horizon} if args.rollout_horizon != 1 else {}),
     }
 
 
@@ -201,6 +203,7 @@ def _execute(args, out, held: contextlib.ExitStack) -> int:
         n_test=args.n_test,
         sampler=args.sampler,
         epochs=args.epochs,
+        rollout_horizon=args.rollout_horizon,
         label_weight=args.label_weight,
         backend=args.backend,
         resume=args.resume,

@@ -91,6 +91,7 @@ def run(
     n_test: int = N_TEST,
     sampler: str = Sampler.UNIFORM.value,
     epochs: int | None = None,
+    rollout_horizon: int = 1,
     label_weight: float = 0.0,
     backend: str = "c",
     resume: bool = False,
@@ -113,6 +114,8 @@ def run(
         seed: the training data's, the initial guess's, the weights' and the fit's seed.
         n_train, n_test, sampler: sizes and sampler of simulated data.
         epochs: override the default fit's epochs.
+        rollout_horizon: the multi-step loss's window on trajectory data (1: off;
+            ``FitConfig.rollout_horizon``).
         label_weight: weight of the mode-label term of the loss (0: the paper's).
         backend: white-box op backend, "c" or "torch".
         resume: continue each kind from ``out/checkpoints``.
@@ -136,7 +139,7 @@ def run(
     )  # fmt: skip
     config = dataclasses.replace(
         default_fit_config(len(train), seed), label_weight=label_weight,
-        **({"epochs": epochs} if epochs else {}),
+        rollout_horizon=rollout_horizon, **({"epochs": epochs} if epochs else {}),
     )  # fmt: skip
     result = identify(
         spec, train, test, kinds, seed=seed, config=config, backend=backend,
