@@ -71,18 +71,6 @@ def register(sub: argparse._SubParsersAction) -> None:
         "joint's input)",
     )
     p.add_argument(
-        "--input-gain",
-        action="store_true",
-        help="--urdf: learn a gain and an offset per actuated joint, applied effort = gain * "
-        "commanded + offset (a spec file sets [whitebox.drives] gain and offset)",
-    )
-    p.add_argument(
-        "--contact-radius",
-        default=None,
-        help="--urdf: the contact frames' sphere radius [m], R (every frame) or frame=R,...; "
-        "the start of the learned radius instead of its estimate from the URDF's geometry",
-    )
-    p.add_argument(
         "--label-weight",
         type=float,
         default=0.0,
@@ -121,6 +109,18 @@ def _add_own_robot_arguments(p: argparse.ArgumentParser) -> None:
         "--modes",
         default=None,
         help="contact modes, e.g. a+b,a,b,free (default: every subset of up to 4 frames)",
+    )
+    own.add_argument(
+        "--input-gain",
+        action="store_true",
+        help="--urdf: learn a gain and an offset per actuated joint, applied effort = gain * "
+        "commanded + offset (a spec file sets [whitebox.drives] gain and offset)",
+    )
+    own.add_argument(
+        "--contact-radius",
+        default=None,
+        help="--urdf: the contact frames' sphere radius [m], R (every frame) or frame=R,...; "
+        "the start of the learned radius instead of its estimate from the URDF's geometry",
     )
 
 
