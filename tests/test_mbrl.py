@@ -119,6 +119,23 @@ def test_truth_model_predicts_its_own_episode_exactly():
     assert one_step_rmse(truth, result["data"]) == 0.0
 
 
+def test_truth_dynamics_steps_unmodelled_effects_as_the_simulator():
+    """The truth MPPI plans with is the simulator's step, unmodelled drive effects included
+    (mujoco.rollout alone would leave them out): rows equal Simulator.step exactly."""
+    from graybox.data import collect
+    from graybox.sim import Simulator
+
+    spec = load_spec(REPO / "models" / "hopper_actuators.toml")
+    data = collect(spec, 6, seed=1)
+    truth, sim = TruthDynamics(spec), Simulator(spec)
+    assert sim.applies_unmodelled
+    got = truth(torch.as_tensor(data.x), torch.as_tensor(data.u)).numpy()
+    for x, u, row in zip(data.x, data.u, got, strict=True):
+        sim.set_state(x)
+        np.testing.assert_array_equal(row, sim.step(u))
+    assert not Simulator(load_spec(REPO / "models" / "hopper.toml")).applies_unmodelled
+
+
 def test_controller_is_reproducible_and_leaves_torch_rng_alone():
     """Two controllers with one seed give the same input; the global torch RNG is untouched."""
     spec = load_spec(REACHER)

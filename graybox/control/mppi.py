@@ -53,9 +53,10 @@ class TruthDynamics:
     """The ground truth as an MPPI model: a Simulator stepped from each of the K rows.
 
     Rows whose state or input is not finite give NaN without stepping MuJoCo. Systems without
-    a wall step all K rows in one ``mujoco.rollout`` call (one thread; the same physics as
-    ``Simulator.step``, 1.5x faster than a Python loop on the Hopper); the wall's force is
-    applied between ``mj_step1`` and ``mj_step2``, so the cart loops.
+    a wall or unmodelled drive effects step all K rows in one ``mujoco.rollout`` call (one
+    thread; the same physics as ``Simulator.step``, 1.5x faster than a Python loop on the
+    Hopper); the wall's force and the unmodelled effects are applied between ``mj_step1`` and
+    ``mj_step2`` by ``Simulator.step``, so the cart and the ``*_actuators`` variants loop.
 
     Args:
         spec: the system spec.
@@ -64,7 +65,9 @@ class TruthDynamics:
 
     def __init__(self, spec: SystemSpec, *, effects: bool = True):
         self.sim = Simulator(spec, effects=effects)
-        self._batched = spec.wall is None
+        # mujoco.rollout steps MuJoCo alone: a wall's force or unmodelled drive effects (an
+        # input delay) are applied by Simulator.step only, so those systems loop over rows
+        self._batched = spec.wall is None and not self.sim.applies_unmodelled
 
     def __call__(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         xs, us = x.detach().cpu().double().numpy(), u.detach().cpu().double().numpy()

@@ -110,6 +110,12 @@ class Simulator:
             self._drive_limit = np.array([a.limit for a in spec.actuators])
             self._drive_gain = spec.effects.actuator_gain
 
+    @property
+    def applies_unmodelled(self) -> bool:
+        """Whether :meth:`step` adds the unmodelled drive effects or an input delay to what
+        MuJoCo's own step does (then only :meth:`step` is this simulator's physics)."""
+        return self._drive is not None or self.input_delay.periods > 0
+
     def set_state(self, x: np.ndarray, past_inputs: np.ndarray | None = None) -> None:
         """Set ``x = [q; v]``, shape (nq + nv,); resets time, controls and applied forces.
 
