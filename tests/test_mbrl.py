@@ -128,12 +128,12 @@ def test_truth_dynamics_steps_unmodelled_effects_as_the_simulator():
     spec = load_spec(REPO / "models" / "hopper_actuators.toml")
     data = collect(spec, 6, seed=1)
     truth, sim = TruthDynamics(spec), Simulator(spec)
-    assert sim.applies_unmodelled
+    assert not sim.steps_as_mujoco
     got = truth(torch.as_tensor(data.x), torch.as_tensor(data.u)).numpy()
     for x, u, row in zip(data.x, data.u, got, strict=True):
         sim.set_state(x)
         np.testing.assert_array_equal(row, sim.step(u))
-    assert not Simulator(load_spec(REPO / "models" / "hopper.toml")).applies_unmodelled
+    assert Simulator(load_spec(REPO / "models" / "hopper.toml")).steps_as_mujoco
 
 
 def test_controller_is_reproducible_and_leaves_torch_rng_alone():

@@ -36,7 +36,7 @@ def _spec(args):
         raise GrayboxError(
             "--contact-radius is for --urdf: a spec file sets [whitebox.contact] radius"
         )
-    if args.spec and getattr(args, "input_gain", False):
+    if args.spec and args.input_gain:
         raise GrayboxError(
             "--input-gain is for --urdf: a spec file sets [whitebox.drives] gain and offset"
         )
@@ -59,7 +59,7 @@ def _spec(args):
         root_joint=args.root_joint,
         modes=args.modes,
         contact_radius=args.contact_radius,
-        input_gain=getattr(args, "input_gain", False),
+        input_gain=args.input_gain,
     )
     return spec, False
 

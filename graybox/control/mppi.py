@@ -65,9 +65,7 @@ class TruthDynamics:
 
     def __init__(self, spec: SystemSpec, *, effects: bool = True):
         self.sim = Simulator(spec, effects=effects)
-        # mujoco.rollout steps MuJoCo alone: a wall's force or unmodelled drive effects (an
-        # input delay) are applied by Simulator.step only, so those systems loop over rows
-        self._batched = spec.wall is None and not self.sim.applies_unmodelled
+        self._batched = self.sim.steps_as_mujoco  # else only Simulator.step has the physics
 
     def __call__(self, x: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         xs, us = x.detach().cpu().double().numpy(), u.detach().cpu().double().numpy()

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import torch
 
+from graybox.fit.split import linked
 from graybox.nn.expert import Expert
 from graybox.nn.losses import target_scale
 
@@ -38,11 +39,11 @@ def window_starts(
     n = x.shape[0]
     if horizon < 2 or n < horizon:
         return torch.zeros(0, dtype=torch.long, device=x.device)
-    linked = torch.all(x_next[:-1] == x[1:], dim=-1)  # (N-1,): i -> i+1 consecutive
+    chain = linked(x, x_next)  # (N-1,): i -> i+1 consecutive
     ok = torch.ones(n, dtype=torch.bool, device=x.device) if allowed is None else allowed.clone()
     valid = ok[: n - horizon + 1].clone()
     for k in range(1, horizon):
-        valid &= linked[k - 1 : n - horizon + k] & ok[k : n - horizon + 1 + k]
+        valid &= chain[k - 1 : n - horizon + k] & ok[k : n - horizon + 1 + k]
     return torch.nonzero(valid).flatten()
 
 

@@ -23,6 +23,7 @@ import torch
 
 from graybox.fit.evaluate import predict
 from graybox.fit.rollout import window_starts
+from graybox.fit.split import linked
 from graybox.nn.expert import Expert
 from graybox.nn.manifold import state_rmse
 
@@ -82,12 +83,12 @@ def first_episode(x: torch.Tensor, x_next: torch.Tensor, max_steps: int) -> tupl
     x[i+1]``), T capped at ``max_steps``; (0, 0) when there is none (independent samples)."""
     if x.shape[0] < 2 or max_steps < 2:
         return 0, 0
-    linked = torch.all(x_next[:-1] == x[1:], dim=-1).cpu().numpy()  # (N-1,): i -> i+1
-    if not linked.any():
+    chain = linked(x, x_next).cpu().numpy()  # (N-1,): i -> i+1
+    if not chain.any():
         return 0, 0
-    start = int(np.argmax(linked))
-    breaks = np.flatnonzero(~linked[start:])
-    run = int(breaks[0]) if breaks.size else linked.size - start  # links from start on
+    start = int(np.argmax(chain))
+    breaks = np.flatnonzero(~chain[start:])
+    run = int(breaks[0]) if breaks.size else chain.size - start  # links from start on
     return start, min(run + 1, max_steps)
 
 

@@ -23,22 +23,28 @@ WINDOW = 32  # transitions per held-out window of a trajectory
 TRAJECTORY_SHARE = 0.5  # data count as trajectories when this share of rows is linked
 
 
+def linked(x: torch.Tensor, x_next: torch.Tensor) -> torch.Tensor:
+    """Return whether transition i+1 starts where transition i ends, boolean (N-1,): the
+    chain of a trajectory, broken between episodes (every test of "trajectory" uses it)."""
+    return torch.all(x_next[:-1] == x[1:], dim=-1)
+
+
 def linked_share(x: torch.Tensor, x_next: torch.Tensor) -> float:
     """Return the share of transitions i whose successor i+1 starts where i ends."""
     if x.shape[0] < 2:
         return 0.0
-    return float(torch.all(x_next[:-1] == x[1:], dim=-1).double().mean())
+    return float(linked(x, x_next).double().mean())
 
 
 def window_ids(x: torch.Tensor, x_next: torch.Tensor, window: int = WINDOW) -> torch.Tensor:
     """Return each transition's window number (N,): windows of ``window`` consecutive linked
     transitions, a new one at every break of the chain."""
     n = x.shape[0]
-    linked = torch.all(x_next[:-1] == x[1:], dim=-1).cpu()
+    chain = linked(x, x_next).cpu()
     ids = torch.zeros(n, dtype=torch.long)
     current, length = 0, 1
     for i in range(1, n):
-        if not bool(linked[i - 1]) or length >= window:
+        if not bool(chain[i - 1]) or length >= window:
             current, length = current + 1, 0
         ids[i] = current
         length += 1

@@ -111,10 +111,11 @@ class Simulator:
             self._drive_gain = spec.effects.actuator_gain
 
     @property
-    def applies_unmodelled(self) -> bool:
-        """Whether :meth:`step` adds the unmodelled drive effects or an input delay to what
-        MuJoCo's own step does (then only :meth:`step` is this simulator's physics)."""
-        return self._drive is not None or self.input_delay.periods > 0
+    def steps_as_mujoco(self) -> bool:
+        """Whether :meth:`step` is MuJoCo's own step of ``ctrl = u / gear`` and nothing else:
+        no wall force, no unmodelled drive effects, no input delay (only then does e.g.
+        ``mujoco.rollout`` reproduce this simulator's physics)."""
+        return self._wall is None and self._drive is None and self.input_delay.periods == 0
 
     def set_state(self, x: np.ndarray, past_inputs: np.ndarray | None = None) -> None:
         """Set ``x = [q; v]``, shape (nq + nv,); resets time, controls and applied forces.

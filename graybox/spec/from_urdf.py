@@ -54,17 +54,17 @@ def default_whitebox(
     contacts: Sequence[str],
     dt: float,
     radius: Mapping[str, float] | None = None,
-    input_map: bool = False,
+    input_gain: bool = False,
 ) -> WhiteBoxSpec:
     """Return graybox's white box for a robot known only by its URDF (see the module doc);
     ``radius``: the user's contact radii by frame (the key "": every frame) [m];
-    ``input_map``: each actuated joint's applied effort is gain * commanded + offset, both
+    ``input_gain``: each actuated joint's applied effort is gain * commanded + offset, both
     learned from 1 and 0 (``--input-gain``)."""
     drives = {
         term: TermSpec(MappingProxyType(dict.fromkeys(actuated, PRIOR_START * hi)), True, (lo, hi))
         for term, (lo, hi) in PRIORS.items()
     }
-    if input_map:
+    if input_gain:
         for term in (DriveTerm.GAIN, DriveTerm.OFFSET):
             start = DRIVE_NEUTRAL[term.value]
             drives[term.value] = TermSpec(MappingProxyType(dict.fromkeys(actuated, start)), True)
@@ -209,7 +209,7 @@ def spec_from_urdf(
             spec's hash: the radius is learned, and a model rebuilt without it (a saved
             run's recipe) gets it back from its theta.
         input_gain: learn a gain and an offset on each actuated joint's commanded effort
-            (:func:`default_whitebox`'s ``input_map``).
+            (:func:`default_whitebox`).
     """
     from graybox.robot.sources import resolve
 
