@@ -32,6 +32,13 @@ class Integrator(StrEnum):
     SEMI_IMPLICIT = "semi_implicit"  # q uses the new v (MuJoCo's)
 
 
+class ConstraintSolver(StrEnum):
+    """How the white box solves its soft constraints (``[whitebox] constraint_solver``)."""
+
+    COUPLED = "coupled"  # every row together, MuJoCo's problem (graybox.symbolic.soft_constraints)
+    INDEPENDENT = "independent"  # each limit and contact row alone (a Jacobi step)
+
+
 class FrictionModel(StrEnum):
     """How the white box models a drive's Coulomb friction mu (``[whitebox] friction_model``)."""
 

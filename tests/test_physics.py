@@ -216,10 +216,13 @@ def test_a_limit_override_on_a_missing_joint_names_it(tmp_path):
 def test_a_looped_step_equals_the_unrolled_one_on_both_backends():
     """Above its unroll limit the substeps become an MX loop over one substep function
     (small C for many contact frames); it must be the same step, with the same gradients,
-    on the c and torch backends."""
+    on the c and torch backends (the independent rows' Hopper: small enough to unroll)."""
     from graybox.kinds.white_box import mode_steps, spec_parameters, spec_robot
 
     spec = spec_of("hopper")
+    spec = dataclasses.replace(
+        spec, whitebox=dataclasses.replace(spec.whitebox, constraint_solver="independent")
+    )
     robot = spec_robot(spec)
     params = spec_parameters(spec, robot)
     (unrolled,) = mode_steps(spec, robot, params)

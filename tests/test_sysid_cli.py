@@ -113,9 +113,11 @@ def test_hopper_run_with_model_subset(hopper_run):
     check_report(report, ["nmoe", "mwb"], ["toe", "heel", "heel_toe", "free"], 64)
     assert sorted(p.name for p in (run / "models").iterdir()) == ["mwb.pt", "nmoe.pt"]
     params = report["models"]["nmoe"]["parameters"]
-    for name, row in params.items():  # the soft contact's and limits' have no MuJoCo truth
-        assert (row["true"] is None) == name.startswith(("contact:", "limit:")), name
+    for name, row in params.items():  # every entry has a truth: the coupled rows are MuJoCo's
+        assert row["true"] is not None, name
     assert params["damping:thigh_joint"]["true"] == 0.1  # the simulator's [effects]
+    assert params["contact:friction"]["true"] == 0.9  # the spec's contact_friction
+    assert params["contact:damping"]["true"] == pytest.approx(2 / (0.95 * 0.02))  # solref's B
     check_identified_masses(run, report)
     assert (run / "learning_curves.png").is_file() and "hopper" in stdout
 

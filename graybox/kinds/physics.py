@@ -17,7 +17,7 @@ from graybox.robot import Robot
 from graybox.spec.schema import SystemSpec
 from graybox.spec.whitebox_schema import TermSpec
 from graybox.symbolic.physics import Drive, GroundContact, JointLimit, Physics
-from graybox.vocabulary import DRIVE_NEUTRAL, FrictionModel
+from graybox.vocabulary import DRIVE_NEUTRAL, ConstraintSolver, FrictionModel
 
 _log = logging.getLogger(__name__)
 
@@ -106,6 +106,7 @@ def spec_physics(spec: SystemSpec, robot: Robot, names: tuple[str, ...]) -> Phys
         ground,
         implicit_damping=wb.implicit_damping,
         friction_constraint=wb.friction_model == FrictionModel.CONSTRAINT,
+        coupled=wb.constraint_solver == ConstraintSolver.COUPLED,
     )
 
 
@@ -217,8 +218,9 @@ def true_values(spec: SystemSpec, names, nominal) -> dict[str, float]:
 
     The URDF's (the entries' nominal values) are the truth of its geometry and inertias; a
     drive term's truth is the simulator's ``[effects]`` (armature: the actuator's plus the
-    effect's); the soft contact's and limits' coefficients have no counterpart in MuJoCo's
-    constraint solver and are left out. A drive's gain is the simulator's ``actuator_gain``
+    effect's). The soft contact's and limits' coefficients are MuJoCo's own with the coupled
+    solver (:func:`_soft_truth`); the independent solver's are effective values with no
+    counterpart in MuJoCo, and are left out. A drive's gain is the simulator's ``actuator_gain``
     (its motors apply gain * u) and its offset 0.
     """
     fx = spec.effects
@@ -240,6 +242,32 @@ def true_values(spec: SystemSpec, names, nominal) -> dict[str, float]:
             out[name] = float(fx.actuator_gain)
         elif kind == "offset":
             out[name] = 0.0
-        elif kind not in ("contact", "limit"):
+        elif kind in ("contact", "limit"):
+            if spec.whitebox.constraint_solver == ConstraintSolver.COUPLED:
+                soft = _soft_truth(spec)
+                if name in soft:
+                    out[name] = soft[name]
+        else:
             out[name] = float(value)
+    return out
+
+
+def _soft_truth(spec: SystemSpec) -> dict[str, float]:
+    """The coupled solver's contact and limit coefficients of the simulator: graybox's k is
+    MuJoCo's K dmax = 1 / (dmax tc^2 zeta^2), its b MuJoCo's B = 2 / (dmax tc); the joints'
+    limits keep MuJoCo's default solref (0.02 s, 1) and solimp. The contact's are the truth
+    only where the spec's solimp is MuJoCo's default, the one the white box assumes."""
+    from graybox.symbolic.soft_constraints import SOLIMP
+
+    def kb(solref, dmax):
+        tc, zeta = solref
+        return 1.0 / (dmax * tc**2 * zeta**2), 2.0 / (dmax * tc)
+
+    fx = spec.effects
+    k_lim, b_lim = kb((0.02, 1.0), SOLIMP[1])
+    out = {"limit:stiffness": k_lim, "limit:damping": b_lim}
+    if tuple(fx.contact_solimp) == SOLIMP:
+        k, b = kb(fx.contact_solref, SOLIMP[1])
+        out.update({"contact:stiffness": k, "contact:damping": b})
+    out["contact:friction"] = float(fx.contact_friction)
     return out

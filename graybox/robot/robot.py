@@ -289,11 +289,11 @@ class Robot:
         damped = [d for d in drives if d.damping != 0.0]
         implicit = physics is not None and physics.implicit_damping and bool(damped) and h
 
-        def reference_mass(frame_ids, p):
-            """M at the neutral configuration (MuJoCo's qpos0), with these parameters."""
+        def reference(frame_ids, p):
+            """The rigid body's outputs at the neutral configuration (MuJoCo's qpos0)."""
             rigid = self.rigid_body(frame_ids)
             q0, zero = pin.neutral(self._model), np.zeros(self.nv)
-            return dict(zip(rigid.name_out(), rigid(q0, zero, zero, p)))["M"]
+            return dict(zip(rigid.name_out(), rigid(q0, zero, zero, p)))
 
         def ddq_of(q, v, tau, theta, record=None):
             if drives:  # gain and offset on the inputs, then the drives' own torques (q, v)
@@ -321,7 +321,7 @@ class Robot:
                     ground_ids,
                     lambda e: value(e, theta),
                     record,
-                    reference_mass(frame_ids, p) if friction_rows else None,
+                    reference(frame_ids, p) if friction_rows or physics.coupled else None,
                 )
 
             return forward_dynamics_expr(

@@ -7,7 +7,13 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from types import MappingProxyType
 
-from graybox.vocabulary import ContactModel, FrictionModel, Integrator, WhiteBoxVariant
+from graybox.vocabulary import (
+    ConstraintSolver,
+    ContactModel,
+    FrictionModel,
+    Integrator,
+    WhiteBoxVariant,
+)
 
 
 @dataclass(frozen=True)
@@ -47,6 +53,7 @@ VARIANT_DEFAULTS: Mapping[WhiteBoxVariant, Mapping] = MappingProxyType(
                 "joint_limits": False,
                 "implicit_damping": False,
                 "friction_model": FrictionModel.SMOOTH,
+                "constraint_solver": ConstraintSolver.INDEPENDENT,
                 "gate_features": False,
             }
         ),
@@ -58,6 +65,7 @@ VARIANT_DEFAULTS: Mapping[WhiteBoxVariant, Mapping] = MappingProxyType(
                 "joint_limits": True,
                 "implicit_damping": True,
                 "friction_model": FrictionModel.CONSTRAINT,
+                "constraint_solver": ConstraintSolver.COUPLED,
                 "gate_features": None,
             }
         ),
@@ -90,6 +98,9 @@ class WhiteBoxSpec:
         friction_model: a drive's Coulomb friction as "smooth" (the torque -mu tanh(v/v_s))
             or "constraint" (MuJoCo's friction loss: a soft constraint row per joint whose
             force stays within +-mu; graybox.symbolic.physics).
+        constraint_solver: "coupled" (every friction-loss, limit and contact row solved
+            together, as MuJoCo does; graybox.symbolic.soft_constraints) or "independent"
+            (each limit and contact row alone, the friction rows among themselves).
         limit_joints: the joints whose limits act (None: every limited one-dof joint).
         limit_ranges: overrides of the URDF's ranges, joint -> (lower, upper).
         limit_stiffness, limit_damping: the limits' k [1/s^2] and b [1/s].
@@ -111,6 +122,7 @@ class WhiteBoxSpec:
     implicit_damping: bool
     friction_model: FrictionModel
     gate_features: bool
+    constraint_solver: ConstraintSolver = ConstraintSolver.INDEPENDENT
     drives: Mapping[str, TermSpec] = field(default_factory=lambda: MappingProxyType({}))
     limit_joints: tuple[str, ...] | None = None
     limit_ranges: Mapping[str, tuple[float, float]] = field(
@@ -142,6 +154,7 @@ class WhiteBoxSpec:
         settings["contact_model"] = ContactModel(settings["contact_model"])
         settings["integrator"] = Integrator(settings["integrator"])
         settings["friction_model"] = FrictionModel(settings["friction_model"])
+        settings["constraint_solver"] = ConstraintSolver(settings["constraint_solver"])
         if settings["gate_features"] is None:
             settings["gate_features"] = settings["contact_model"] is ContactModel.COMPLIANT
         return cls(variant=variant, **settings)
@@ -163,6 +176,7 @@ class WhiteBoxSpec:
             "joint_limits": self.joint_limits,
             "implicit_damping": self.implicit_damping,
             "friction_model": str(self.friction_model),
+            "constraint_solver": str(self.constraint_solver),
             "gate_features": self.gate_features,
             "drives": {t: ("learned" if d.learn else "known") for t, d in self.drives.items()},
         }

@@ -41,6 +41,7 @@ from dataclasses import dataclass
 
 import casadi as cs
 
+from graybox.symbolic.soft_constraints import coupled_acceleration
 from graybox.vocabulary import Integrator, choices
 
 FRICTION_SMOOTHING = 0.01  # v_s [rad/s or m/s] of the smoothed Coulomb friction (see above)
@@ -128,6 +129,9 @@ class Physics:
         friction_constraint: a drive's Coulomb friction is MuJoCo's friction loss, a soft
             constraint row on its joint (:func:`friction_acceleration`), not the smoothed
             torque of :func:`drive_torque`.
+        coupled: every friction-loss, limit and contact row solved together, as MuJoCo does
+            (:mod:`graybox.symbolic.soft_constraints`); False: each limit and contact row
+            alone, the friction rows among themselves.
         unroll_limit: above this many SX operations (one substep's times the substeps) the
             substeps are not unrolled: the step becomes an MX loop calling one SX substep
             function, so the generated C and its VJP hold one substep instead of all of them
@@ -144,6 +148,7 @@ class Physics:
     ground: GroundContact | None = None
     implicit_damping: bool = False
     friction_constraint: bool = False
+    coupled: bool = False
     unroll_limit: float = 40_000
 
     @property
@@ -240,7 +245,7 @@ def constraint_acceleration(
     ground_ids: Sequence[int],
     value,
     record: list | None = None,
-    mass0=None,
+    reference: dict | None = None,
 ):
     """Return the acceleration (nv, 1) the joint limits, the friction loss and the ground
     contact add.
@@ -256,9 +261,15 @@ def constraint_acceleration(
         frame_ids: the frames the rigid body was built for; ground_ids: the ground's frames.
         value: evaluates a Value (a number, or an entry of theta).
         record: receives (ground frame index, normal force [N]) per ground frame.
-        mass0: M at the reference (neutral) configuration, for the friction rows'
-            regularizer (MuJoCo's ``dof_invweight0``; None: the current inertia).
+        reference: the rigid body's outputs at the reference (neutral) configuration, for the
+            regularizers (MuJoCo's ``dof_invweight0`` and ``body_invweight0``; None: the
+            friction rows take the current inertia). Required when ``physics.coupled``.
     """
+    if physics.coupled:
+        return coupled_acceleration(
+            physics, out, q, v, frame_ids, ground_ids, value, record, reference
+        )
+    mass0 = reference["M"] if reference is not None else None
     a0 = out["ddq_chol"]
     dq = cs.SX.zeros(a0.shape[0], 1)
     factors: list = []
