@@ -188,6 +188,11 @@ def test_contact_gate_weights_are_products_of_frame_probabilities():
             "whitebox.drives.damping.prior",
         ),
         ("damping = { prior = [0.0, 1.0] }", "damping = -0.5", "whitebox.drives.damping"),
+        (
+            'integrator = "semi_implicit"',
+            'integrator = "semi_implicit"\nconstraint_solver = "jacobi"',
+            "whitebox.constraint_solver",
+        ),
     ],
 )
 def test_bad_whitebox_fields_name_the_key(tmp_path, old, new, key):
