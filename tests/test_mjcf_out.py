@@ -27,9 +27,10 @@ from graybox.kinds.physics import contact_radii, radius_entry
 from graybox.kinds.white_box import mode_steps
 from graybox.spec import load_spec
 from graybox.spec.whitebox_schema import TermSpec
-from graybox.symbolic.physics import IMPEDANCE, GroundContact
+from graybox.symbolic.physics import GroundContact
+from graybox.symbolic.soft_constraints import SOLIMP as MUJOCO_SOLIMP
 from graybox.sysid.files import write_identified_urdf
-from graybox.sysid.identified_mjcf import SOLIMP, identified_mjcf
+from graybox.sysid.identified_mjcf import identified_mjcf
 from graybox.vocabulary import FrictionModel
 
 REPO = Path(__file__).resolve().parents[1]
@@ -73,11 +74,10 @@ def test_identified_xml_holds_the_reports_values(hopper_run):
                 kind, m.dof_frictionloss
             )
             assert field[m.joint(rest).dofadr[0]] == pytest.approx(value, rel=RTOL_XML), name
-    d = IMPEDANCE
-    contact = -d * np.array([values["contact:stiffness"], values["contact:damping"]])
-    limit = -d * np.array([values["limit:stiffness"], values["limit:damping"]])
+    contact = _solref(values["contact:stiffness"], values["contact:damping"])
+    limit = _solref(values["limit:stiffness"], values["limit:damping"])
     np.testing.assert_allclose(m.geom_solref[m.geom("floor").id], contact, rtol=RTOL_XML)
-    np.testing.assert_allclose(m.geom_solimp[m.geom("floor").id], SOLIMP, rtol=RTOL_XML)
+    np.testing.assert_allclose(m.geom_solimp[m.geom("floor").id], MUJOCO_SOLIMP, rtol=RTOL_XML)
     assert m.geom_friction[m.geom("floor").id, 0] == pytest.approx(
         values["contact:friction"], rel=RTOL_XML
     )
@@ -88,6 +88,12 @@ def test_identified_xml_holds_the_reports_values(hopper_run):
         assert m.actuator_trnid[a.id, 0] == jnt and m.actuator_gear[a.id, 0] == 1.0
         np.testing.assert_allclose(m.actuator_ctrlrange[a.id], [-act.limit, act.limit])
     assert m.nu == len(spec.actuators)
+
+
+def _solref(k: float, b: float) -> np.ndarray:
+    """MuJoCo's (time constant, damping ratio) whose K dmax is k and B is b (dmax = 0.95)."""
+    tc = 2.0 / (0.95 * b)
+    return np.array([tc, 1.0 / (tc * np.sqrt(0.95 * k))])
 
 
 def _fixed_child(m: mujoco.MjModel, b: int, body: int) -> bool:
@@ -263,10 +269,23 @@ def test_contact_rows_have_the_white_box_reference_and_distance(variant, tmp_pat
             checked += 1
         rows = d.efc_type[: d.nefc] == mujoco.mjtConstraint.mjCNSTR_CONTACT_PYRAMIDAL
         kbip = d.efc_KBIP[: d.nefc][rows]
-        np.testing.assert_allclose(kbip[:, 0] * kbip[:, 2], values["contact:stiffness"], 1e-5)
+        np.testing.assert_allclose(kbip[:, 0] * 0.95, values["contact:stiffness"], 1e-5)
         np.testing.assert_allclose(kbip[:, 1], values["contact:damping"], rtol=1e-5)
-        np.testing.assert_allclose(kbip[:, 2], IMPEDANCE, rtol=1e-9)
+        assert np.all((kbip[:, 2] >= 0.9 - 1e-12) & (kbip[:, 2] <= 0.95 + 1e-12))
     assert checked >= 16
+
+
+def test_mjcf_steps_as_the_white_box_with_contact_and_limits(tmp_path):
+    """With the coupled rows (graybox's default) the Hopper's MJCF steps as its white box on
+    contact and limit steps too. Measured (benchmarks/mjcf_agreement.py, 200 states): limit
+    steps to 1.3e-5, contact steps median 5.4e-6 and at most 0.13 m/s or rad/s (the
+    solver's tolerance on a few states), where the independent rows differed by 0.37 and 11."""
+    spec = load_spec(HOPPER)
+    model, step, theta, _ = _written(spec, tmp_path, NO_FRICTION)
+    rows = [r for r in _compare(spec, model, step, theta, 96) if r[3]]
+    assert len(rows) >= 48
+    dv = np.array([np.abs(mj - white).max() for _, mj, white, _ in rows])
+    assert np.median(dv) < 1e-4 and np.percentile(dv, 90) < 1e-2 and dv.max() < 0.5
 
 
 @pytest.mark.parametrize("toml", sorted((REPO / "models").glob("*.toml")), ids=lambda p: p.stem)

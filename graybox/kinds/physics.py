@@ -256,7 +256,8 @@ def _soft_truth(spec: SystemSpec) -> dict[str, float]:
     """The coupled solver's contact and limit coefficients of the simulator: graybox's k is
     MuJoCo's K dmax = 1 / (dmax tc^2 zeta^2), its b MuJoCo's B = 2 / (dmax tc); the joints'
     limits keep MuJoCo's default solref (0.02 s, 1) and solimp. The contact's are the truth
-    only where the spec's solimp is MuJoCo's default, the one the white box assumes."""
+    only where the spec's solimp is MuJoCo's default, the one the white box assumes, and its
+    solref the (time constant, damping ratio) form."""
     from graybox.symbolic.soft_constraints import SOLIMP
 
     def kb(solref, dmax):
@@ -266,7 +267,7 @@ def _soft_truth(spec: SystemSpec) -> dict[str, float]:
     fx = spec.effects
     k_lim, b_lim = kb((0.02, 1.0), SOLIMP[1])
     out = {"limit:stiffness": k_lim, "limit:damping": b_lim}
-    if tuple(fx.contact_solimp) == SOLIMP:
+    if tuple(fx.contact_solimp) == SOLIMP and fx.contact_solref[0] > 0:
         k, b = kb(fx.contact_solref, SOLIMP[1])
         out.update({"contact:stiffness": k, "contact:damping": b})
     out["contact:friction"] = float(fx.contact_friction)

@@ -17,10 +17,13 @@ the white box's, identified or known, never the simulator's ``[effects]``:
   the white box's ``implicit_damping`` is; gravity tilted by identified ``gravity:roll`` /
   ``gravity:pitch``.
 
-Softness. The white box's soft constraint has the reference acceleration ``k r - b c_dot``
-at impedance d = :data:`graybox.symbolic.physics.IMPEDANCE`; MuJoCo's negative solref
-``(-K, -B)`` at constant impedance d (solimp ``(d, d, ...)``) gives ``K/d r - B/d c_dot``, so
-the MJCF's solref is ``(-k d, -b d)``.
+Softness. With the coupled solver (graybox's default) the white box's rows are MuJoCo's at
+its default solimp, k = 1 / (dmax tc^2 zeta^2) and b = 2 / (dmax tc): the MJCF gets the
+positive solref ``(tc, zeta) = (2 / (dmax b), 1 / (tc sqrt(dmax k)))`` and the default
+solimp. With the independent rows the soft constraint has the reference acceleration
+``k r - b c_dot`` at impedance d = :data:`graybox.symbolic.physics.IMPEDANCE`; MuJoCo's
+negative solref ``(-K, -B)`` at constant impedance d (solimp ``(d, d, ...)``) gives
+``K/d r - B/d c_dot``, so the MJCF's solref is ``(-k d, -b d)``.
 """
 
 from __future__ import annotations
@@ -38,9 +41,21 @@ from graybox.kinds.white_box import spec_robot
 from graybox.sim.build import model_spec
 from graybox.spec.schema import SystemSpec
 from graybox.symbolic.physics import IMPEDANCE
-from graybox.vocabulary import DRIVE_NEUTRAL
+from graybox.symbolic.soft_constraints import SOLIMP as MUJOCO_SOLIMP
+from graybox.vocabulary import DRIVE_NEUTRAL, ConstraintSolver
 
-SOLIMP = (IMPEDANCE, IMPEDANCE, 0.001, 0.5, 2.0)  # constant impedance d, the white box's
+SOLIMP = (IMPEDANCE, IMPEDANCE, 0.001, 0.5, 2.0)  # constant impedance d: the independent rows'
+
+
+def softness(spec: SystemSpec, k: float, b: float) -> tuple[tuple, tuple]:
+    """Return MuJoCo's (solref, solimp) of a white-box row with stiffness k and damping b."""
+    if spec.whitebox.constraint_solver == ConstraintSolver.COUPLED:
+        dmax = MUJOCO_SOLIMP[1]
+        tc = 2.0 / (dmax * b)
+        return (tc, 1.0 / (tc * np.sqrt(dmax * k))), MUJOCO_SOLIMP
+    return (-k * IMPEDANCE, -b * IMPEDANCE), SOLIMP
+
+
 DRIVE_EFFECTS = (("damping", "damping"), ("friction", "frictionloss"))
 SPRING_EFFECTS = (("stiffness", "stiffness"), ("rest", "springref"))
 
@@ -130,7 +145,7 @@ def _identified_spec(spec: SystemSpec, urdf: str, values: dict) -> SystemSpec:
         spec.effects,
         armature={},
         contact_solref=contact_solref(spec, values),
-        contact_solimp=SOLIMP,
+        contact_solimp=contact_softness(spec, values)[1],
         contact_friction=_contact_friction(spec, values),
         actuator_gain=1.0,
         **drives,
@@ -160,15 +175,15 @@ def _set_limits(mj: mujoco.MjSpec, spec: SystemSpec, values: Mapping[str, float]
     wb = spec.whitebox
     if not wb.joint_limits:
         return
-    d = IMPEDANCE
     k = values.get("limit:stiffness", wb.limit_stiffness.value)
     b = values.get("limit:damping", wb.limit_damping.value)
+    solref, solimp = softness(spec, k, b)
     for limit in joint_limits(spec, spec_robot(spec)):
         joint = mj.joint(limit.joint)
         joint.range = [limit.lower, limit.upper]
         joint.limited = mujoco.mjtLimited.mjLIMITED_TRUE
-        joint.solref_limit = [-k * d, -b * d]
-        joint.solimp_limit = list(SOLIMP)
+        joint.solref_limit = list(solref)
+        joint.solimp_limit = list(solimp)
 
 
 def _set_contact_geometry(mj: mujoco.MjSpec, spec: SystemSpec, values: Mapping[str, float]):
@@ -189,19 +204,25 @@ def _set_contact_geometry(mj: mujoco.MjSpec, spec: SystemSpec, values: Mapping[s
         if not spheres:  # a frame without its own sphere gets one, as the floor's other geoms
             sphere = body.add_geom(type=mujoco.mjtGeom.mjGEOM_SPHERE, name=f"{frame}_contact")
             sphere.contype, sphere.conaffinity = 1, 0
-            sphere.solref, sphere.solimp = list(contact_solref(spec, values)), list(SOLIMP)
+            solref, solimp = contact_softness(spec, values)
+            sphere.solref, sphere.solimp = list(solref), list(solimp)
             sphere.friction = [_contact_friction(spec, values), 0.005, 0.0001]
             spheres = [sphere]
         for g in spheres:
             g.size = [radius, 0.0, 0.0]
 
 
-def contact_solref(spec: SystemSpec, values: Mapping[str, float]) -> tuple[float, float]:
-    """Return MuJoCo's solref ``(-k d, -b d)`` of the white box's ground contact."""
+def contact_softness(spec: SystemSpec, values: Mapping[str, float]) -> tuple[tuple, tuple]:
+    """Return MuJoCo's (solref, solimp) of the white box's ground contact (:func:`softness`)."""
     wb = spec.whitebox
     k = values.get("contact:stiffness", wb.contact_stiffness.value)
     b = values.get("contact:damping", wb.contact_damping.value)
-    return (-k * IMPEDANCE, -b * IMPEDANCE)
+    return softness(spec, k, b)
+
+
+def contact_solref(spec: SystemSpec, values: Mapping[str, float]) -> tuple[float, float]:
+    """Return MuJoCo's solref of the white box's ground contact."""
+    return contact_softness(spec, values)[0]
 
 
 def _contact_friction(spec: SystemSpec, values: Mapping[str, float]) -> float:
