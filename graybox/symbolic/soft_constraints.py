@@ -31,6 +31,10 @@ accelerations from ``mj_forward``): Hopper and HalfCheetah joint accelerations t
 95th percentile and 3e-4 at most (MuJoCo's own tolerance). PGS alone needs about 200 sweeps
 for that: 30 left 1.1 rad/s^2 at the 95th percentile and 6.6 at most; with one candidate per
 active-set step instead of three, 4 of 366 HalfCheetah states kept errors of 20-120.
+Without ground contact (a fixed-base arm: friction loss and limits) :data:`FIXED_BASE_SWEEPS`
+sweeps alone are used, as the friction rows alone had been: the UR5 steps as MuJoCo to 1e-6
+(``tests/test_physics.py``) at about half the operations of the active-set steps (whose
+test RMSE on ur5_actuators was the same to 4 digits).
 """
 
 from __future__ import annotations
@@ -44,6 +48,7 @@ SOLIMP = (0.9, 0.95, 0.001, 0.5, 2.0)  # MuJoCo's default d0, dmax, width, mid, 
 FRICTION_LOSS_DAMPING = 2.0 / (0.95 * 0.02)  # MuJoCo's default B of a friction-loss row [1/s]
 SCHEDULE = (5, 3)  # PGS sweeps, each group followed by one active-set step
 STEP_LENGTHS = (1.0, 0.5, 0.25)  # an active-set step's candidates along its direction
+FIXED_BASE_SWEEPS = (12,)  # without ground contact: 12 PGS sweeps, no active-set step
 
 
 def impedance(pos, solimp: Sequence[float] = SOLIMP):
@@ -79,9 +84,10 @@ class Rows:
         return len(self.jac)
 
 
-def solve(rows: Rows, a0, schedule: Sequence[int] = SCHEDULE):
+def solve(rows: Rows, a0, schedule: Sequence[int] = SCHEDULE, active_set: bool = True):
     """Return the rows' forces (n, 1) that minimize MuJoCo's dual problem (module docstring);
-    ``a0`` (nv, 1) is the acceleration without them. An inactive row's force is 0."""
+    ``a0`` (nv, 1) is the acceleration without them. An inactive row's force is 0.
+    ``active_set`` False: the sweeps alone (no active-set step after each group)."""
     n = len(rows)
     jac = cs.vertcat(*rows.jac)
     cols = cs.horzcat(*rows.cols)
@@ -96,7 +102,8 @@ def solve(rows: Rows, a0, schedule: Sequence[int] = SCHEDULE):
             for i in range(n):
                 g = c[i] + sum(h[i, k] * f[k] for k in range(n))
                 f[i] = cs.fmin(cs.fmax(f[i] - g / h[i, i], lo[i]), hi[i])
-        f = _active_set_step(h, c, f, lo, hi, act)
+        if active_set:
+            f = _active_set_step(h, c, f, lo, hi, act)
     return cs.vertcat(*f)
 
 
@@ -205,7 +212,10 @@ def coupled_acceleration(physics, out, q, v, frame_ids, ground_ids, value, recor
         owners = _contact_rows(rows, g, out, v, frame_ids, ground_ids, value, reference)
     if not len(rows):
         return cs.SX.zeros(nv, 1)
-    f = solve(rows, a0)
+    if physics.ground is None:  # friction loss and limits only: sweeps suffice (docstring)
+        f = solve(rows, a0, FIXED_BASE_SWEEPS, active_set=False)
+    else:
+        f = solve(rows, a0)
     if record is not None:  # a frame's normal force: its edges' sum (each edge is n +- mu t)
         for c in range(len(ground_ids)):
             record.append((c, sum(f[row] for row, owner in owners if owner == c)))
