@@ -224,6 +224,7 @@ def true_values(spec: SystemSpec, names, nominal) -> dict[str, float]:
     (its motors apply gain * u) and its offset 0.
     """
     fx = spec.effects
+    soft = _soft_truth(spec) if spec.whitebox.constraint_solver == ConstraintSolver.COUPLED else {}
     known_armature = {a.joint: a.armature for a in spec.actuators}
     effects = {
         "damping": fx.damping,
@@ -243,10 +244,8 @@ def true_values(spec: SystemSpec, names, nominal) -> dict[str, float]:
         elif kind == "offset":
             out[name] = 0.0
         elif kind in ("contact", "limit"):
-            if spec.whitebox.constraint_solver == ConstraintSolver.COUPLED:
-                soft = _soft_truth(spec)
-                if name in soft:
-                    out[name] = soft[name]
+            if name in soft:
+                out[name] = soft[name]
         else:
             out[name] = float(value)
     return out
@@ -258,17 +257,13 @@ def _soft_truth(spec: SystemSpec) -> dict[str, float]:
     limits keep MuJoCo's default solref (0.02 s, 1) and solimp. The contact's are the truth
     only where the spec's solimp is MuJoCo's default, the one the white box assumes, and its
     solref the (time constant, damping ratio) form."""
-    from graybox.symbolic.soft_constraints import SOLIMP
-
-    def kb(solref, dmax):
-        tc, zeta = solref
-        return 1.0 / (dmax * tc**2 * zeta**2), 2.0 / (dmax * tc)
+    from graybox.symbolic.soft_constraints import SOLIMP, gains
 
     fx = spec.effects
-    k_lim, b_lim = kb((0.02, 1.0), SOLIMP[1])
+    k_lim, b_lim = gains()
     out = {"limit:stiffness": k_lim, "limit:damping": b_lim}
     if tuple(fx.contact_solimp) == SOLIMP and fx.contact_solref[0] > 0:
-        k, b = kb(fx.contact_solref, SOLIMP[1])
+        k, b = gains(fx.contact_solref)
         out.update({"contact:stiffness": k, "contact:damping": b})
     out["contact:friction"] = float(fx.contact_friction)
     return out

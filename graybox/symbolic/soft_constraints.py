@@ -45,10 +45,26 @@ from dataclasses import dataclass, field
 import casadi as cs
 
 SOLIMP = (0.9, 0.95, 0.001, 0.5, 2.0)  # MuJoCo's default d0, dmax, width, mid, power
-FRICTION_LOSS_DAMPING = 2.0 / (0.95 * 0.02)  # MuJoCo's default B of a friction-loss row [1/s]
+SOLREF = (0.02, 1.0)  # MuJoCo's default solref: time constant [s], damping ratio
 SCHEDULE = (5, 3)  # PGS sweeps, each group followed by one active-set step
 STEP_LENGTHS = (1.0, 0.5, 0.25)  # an active-set step's candidates along its direction
 FIXED_BASE_SWEEPS = (12,)  # without ground contact: 12 PGS sweeps, no active-set step
+
+
+def gains(solref: Sequence[float] = SOLREF) -> tuple[float, float]:
+    """Return graybox's (k, b) of MuJoCo's (time constant, damping ratio) at the default
+    solimp: k = K dmax = 1 / (dmax tc^2 zeta^2) [1/s^2], b = B = 2 / (dmax tc) [1/s]."""
+    tc, zeta = solref
+    dmax = SOLIMP[1]
+    return 1.0 / (dmax * tc**2 * zeta**2), 2.0 / (dmax * tc)
+
+
+def solref_of(k: float, b: float) -> tuple[float, float]:
+    """Return MuJoCo's (time constant, damping ratio) of graybox's (k, b): :func:`gains`'s
+    inverse."""
+    dmax = SOLIMP[1]
+    tc = 2.0 / (dmax * b)
+    return tc, 1.0 / (tc * (dmax * k) ** 0.5)
 
 
 def impedance(pos, solimp: Sequence[float] = SOLIMP):
@@ -181,12 +197,13 @@ def coupled_acceleration(physics, out, q, v, frame_ids, ground_ids, value, recor
         return e, cs.solve(r, cs.solve(r.T, e)), w0
 
     d0, dmax = SOLIMP[0], SOLIMP[1]
+    friction_damping = gains()[1]  # a friction-loss row's B at MuJoCo's default solref
     if physics.friction_constraint:
         for dr in physics.drives:
             if dr.friction != 0.0:
                 e, col, w0 = unit_row(dr.idx_v)
                 mu = value(dr.friction)
-                aref = -FRICTION_LOSS_DAMPING * v[dr.idx_v]
+                aref = -friction_damping * v[dr.idx_v]
                 rows.add(e.T, col, aref, (1 - d0) / d0 * w0, -mu, mu)
     k, b = value(physics.limit_stiffness), value(physics.limit_damping)
     for lim in physics.limits:
@@ -212,7 +229,7 @@ def coupled_acceleration(physics, out, q, v, frame_ids, ground_ids, value, recor
         owners = _contact_rows(rows, g, out, v, frame_ids, ground_ids, value, reference)
     if not len(rows):
         return cs.SX.zeros(nv, 1)
-    if physics.ground is None:  # friction loss and limits only: sweeps suffice (docstring)
+    if g is None:  # friction loss and limits only: sweeps suffice (docstring)
         f = solve(rows, a0, FIXED_BASE_SWEEPS, active_set=False)
     else:
         f = solve(rows, a0)

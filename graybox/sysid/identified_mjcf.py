@@ -42,6 +42,7 @@ from graybox.sim.build import model_spec
 from graybox.spec.schema import SystemSpec
 from graybox.symbolic.physics import IMPEDANCE
 from graybox.symbolic.soft_constraints import SOLIMP as MUJOCO_SOLIMP
+from graybox.symbolic.soft_constraints import solref_of
 from graybox.vocabulary import DRIVE_NEUTRAL, ConstraintSolver
 
 SOLIMP = (IMPEDANCE, IMPEDANCE, 0.001, 0.5, 2.0)  # constant impedance d: the independent rows'
@@ -50,9 +51,7 @@ SOLIMP = (IMPEDANCE, IMPEDANCE, 0.001, 0.5, 2.0)  # constant impedance d: the in
 def softness(spec: SystemSpec, k: float, b: float) -> tuple[tuple, tuple]:
     """Return MuJoCo's (solref, solimp) of a white-box row with stiffness k and damping b."""
     if spec.whitebox.constraint_solver == ConstraintSolver.COUPLED:
-        dmax = MUJOCO_SOLIMP[1]
-        tc = 2.0 / (dmax * b)
-        return (tc, 1.0 / (tc * np.sqrt(dmax * k))), MUJOCO_SOLIMP
+        return solref_of(k, b), MUJOCO_SOLIMP
     return (-k * IMPEDANCE, -b * IMPEDANCE), SOLIMP
 
 
@@ -141,11 +140,12 @@ def _identified_spec(spec: SystemSpec, urdf: str, values: dict) -> SystemSpec:
         effect: {j: white_box_value(spec, values, term, j) for j in joints}
         for term, effect in DRIVE_EFFECTS + SPRING_EFFECTS
     }
+    contact_solref, contact_solimp = contact_softness(spec, values)
     effects = dataclasses.replace(
         spec.effects,
         armature={},
-        contact_solref=contact_solref(spec, values),
-        contact_solimp=contact_softness(spec, values)[1],
+        contact_solref=contact_solref,
+        contact_solimp=contact_solimp,
         contact_friction=_contact_friction(spec, values),
         actuator_gain=1.0,
         **drives,
@@ -218,11 +218,6 @@ def contact_softness(spec: SystemSpec, values: Mapping[str, float]) -> tuple[tup
     k = values.get("contact:stiffness", wb.contact_stiffness.value)
     b = values.get("contact:damping", wb.contact_damping.value)
     return softness(spec, k, b)
-
-
-def contact_solref(spec: SystemSpec, values: Mapping[str, float]) -> tuple[float, float]:
-    """Return MuJoCo's solref of the white box's ground contact."""
-    return contact_softness(spec, values)[0]
 
 
 def _contact_friction(spec: SystemSpec, values: Mapping[str, float]) -> float:
