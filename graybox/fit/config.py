@@ -45,6 +45,9 @@ class FitConfig:
         white_box_fallback: after the fit, switch the model's residual off (its white boxes
             alone) unless it lowers the validation RMSE (:mod:`graybox.fit.fallback`; needs
             ``val_fraction`` > 0).
+        polish_iterations: after the fit of a model made of white boxes only (MWB), at most
+            this many Levenberg–Marquardt steps on theta (:mod:`graybox.fit.polish`), kept
+            only if the validation loss does not rise; 0: none.
     """
 
     epochs: int = 200
@@ -62,6 +65,7 @@ class FitConfig:
     checkpoint_seconds: float = 0.0
     seed: int = 0
     white_box_fallback: bool = True
+    polish_iterations: int = 0
 
     def __post_init__(self):
         if self.rollout_horizon < 1 or self.rollout_weight < 0:
@@ -111,7 +115,8 @@ class FitResult:
         message: a human-readable line on how the fit ended.
         residual: "kept", "off" or "reverted" (:func:`graybox.fit.fallback.choose_residual`),
             None for a model without a residual or a fit without a validation split.
-        details: a kind's own records of the fit for its report (LS: ``base_parameters``).
+        details: a kind's own records of the fit for its report (LS: ``base_parameters``;
+            a polished fit: ``polish``, :meth:`graybox.fit.polish.PolishRecord.to_dict`).
     """
 
     history: list[EpochRecord]
@@ -126,6 +131,9 @@ class FitResult:
     details: dict = field(default_factory=dict)
 
 
+POLISH_ITERATIONS = 20  # default_fit_config's Levenberg–Marquardt steps after an MWB fit
+
+
 def default_fit_config(n_train: int, seed: int, max_steps: int | None = None) -> FitConfig:
     """Return graybox's default fit settings for ``n_train`` samples.
 
@@ -133,6 +141,8 @@ def default_fit_config(n_train: int, seed: int, max_steps: int | None = None) ->
     per epoch) still train: at most ~20k steps, early stopping after ~1500 steps without
     validation improvement (at least 30 epochs), and the learning rate halved after a third of
     that. A 20 % validation split is held out. ``max_steps`` caps the budget (online refits).
+    A model of white boxes only (MWB) then takes up to :data:`POLISH_ITERATIONS`
+    Levenberg–Marquardt steps on theta (not in online refits: their budget is capped).
     """
     batch = 64
     steps_per_epoch = max(1, -(-int(0.8 * n_train) // batch))
@@ -150,4 +160,5 @@ def default_fit_config(n_train: int, seed: int, max_steps: int | None = None) ->
         grad_clip=10.0,
         checkpoint_seconds=2.0,
         seed=seed,
+        polish_iterations=POLISH_ITERATIONS if max_steps is None else 0,
     )

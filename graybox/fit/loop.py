@@ -23,7 +23,9 @@ from graybox.errors import DataError
 from graybox.fit.checkpoint import BEST, LAST, save_atomic
 from graybox.fit.config import EpochRecord, FitConfig, FitResult
 from graybox.fit.fallback import choose_residual
+from graybox.fit.polish import PolishRecord, polish
 from graybox.fit.trainer import Trainer, TrainState
+from graybox.fit.uncertainty import WHITE_BOX_ONLY, scope_of
 from graybox.nn.expert import Expert
 from graybox.vocabulary import StopReason
 
@@ -112,6 +114,10 @@ def fit(
     residual = None
     if config.white_box_fallback and config.val_fraction > 0 and reason != StopReason.INTERRUPTED:
         residual = choose_residual(model, trainer.monitor_errors, state.start_weights)
+    best_val, details = state.best_val, {}
+    if (record := _polish(model, trainer, config, reason, residual)) is not None:
+        details["polish"], seconds = record.to_dict(), seconds + record.seconds
+        best_val = min(best_val, record.val_after) if record.kept else best_val
     if checkpoint_dir is not None:
         save_atomic(copy.copy(model.state_dict()), Path(checkpoint_dir) / BEST)
     message = _message(reason, state)
@@ -123,13 +129,37 @@ def fit(
     return FitResult(
         history=list(state.history),
         best_epoch=state.best_epoch,
-        best_val_loss=state.best_val,
+        best_val_loss=best_val,
         initial_val_loss=state.initial_val,
         stopped_reason=reason,
         seconds=seconds,
         theta_trajectory=trajectory,
         message=message,
         residual=residual,
+        details=details,
+    )
+
+
+def _polish(
+    model: Expert, trainer: Trainer, config: FitConfig, reason: str, residual: str | None
+) -> PolishRecord | None:
+    """Polish the white-box theta (``config.polish_iterations`` steps) of a finished fit of a
+    model of white boxes only, or of one whose residual the fall-back switched off with the
+    fit's theta ("off": its white box alone, so polished as MWB is)."""
+    finished = reason in (StopReason.CONVERGED, StopReason.MAX_EPOCHS)
+    if not finished or config.polish_iterations < 1:
+        return None
+    if residual != "off" and scope_of(model) != WHITE_BOX_ONLY:
+        return None
+    idx = trainer.train_idx
+    return polish(
+        model,
+        trainer.x[idx],
+        trainer.u[idx],
+        trainer.x_next[idx],
+        trainer.train_loss,
+        lambda: trainer.monitor()[0],
+        config.polish_iterations,
     )
 
 

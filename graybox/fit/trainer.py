@@ -137,6 +137,16 @@ class Trainer:
         return value / len(idx), rmse
 
     @torch.no_grad()
+    def train_loss(self) -> float:
+        """Return the model's loss on the whole training split, in eval mode."""
+        model, idx = self.model, self.train_idx
+        model.eval()
+        value = 0.0
+        for chunk in idx.split(4096):
+            value += float(model.loss(*self._batch(chunk), self.config.label_weight)) * len(chunk)
+        return value / len(idx)
+
+    @torch.no_grad()
     def monitor_errors(self) -> torch.Tensor:
         """Return each monitored sample's squared next-state error (N_val,), in eval mode
         (:func:`graybox.nn.manifold.state_errors`)."""

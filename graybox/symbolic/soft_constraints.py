@@ -105,10 +105,8 @@ def solve(rows: Rows, a0, schedule: Sequence[int] = SCHEDULE, active_set: bool =
     ``a0`` (nv, 1) is the acceleration without them. An inactive row's force is 0.
     ``active_set`` False: the sweeps alone (no active-set step after each group)."""
     n = len(rows)
-    jac = cs.vertcat(*rows.jac)
-    cols = cs.horzcat(*rows.cols)
-    h = jac @ cols + cs.diag(cs.vertcat(*rows.reg))
-    c = jac @ a0 - cs.vertcat(*rows.aref)
+    h = _delassus(rows)
+    c = cs.vertcat(*rows.jac) @ a0 - cs.vertcat(*rows.aref)
     act = [cs.SX(a) for a in rows.active]
     lo = [cs.if_else(a, lo, 0) for a, lo in zip(act, rows.lo)]
     hi = [cs.if_else(a, hi, 0) for a, hi in zip(act, rows.hi)]
@@ -121,6 +119,18 @@ def solve(rows: Rows, a0, schedule: Sequence[int] = SCHEDULE, active_set: bool =
         if active_set:
             f = _active_set_step(h, c, f, lo, hi, act)
     return cs.vertcat(*f)
+
+
+def _delassus(rows: Rows):
+    """Return J M^-1 J^T + diag(R) (n, n): its upper triangle computed, mirrored below (the
+    matrix is symmetric; half of the products of ``jac @ cols``)."""
+    n = len(rows)
+    h = cs.SX.zeros(n, n)
+    for i in range(n):
+        for k in range(i, n):
+            h[i, k] = (rows.jac[i] @ rows.cols[k])[0, 0] + (rows.reg[i] if i == k else 0)
+            h[k, i] = h[i, k]
+    return h
 
 
 def _active_set_step(h, c, f, lo, hi, act):
@@ -154,10 +164,10 @@ def _active_set_step(h, c, f, lo, hi, act):
     r = cs.chol(m)  # m is symmetric positive definite: m = r^T r
     step = cs.solve(r, cs.solve(r.T, rhs)) - fv
 
-    def objective(z):
-        return 0.5 * z.T @ h @ z + c.T @ z
+    def objective(z):  # 1/2 z^T h z + c^T z with one product h z
+        return cs.dot(z, 0.5 * (h @ z) + c)
 
-    best, best_value = fv, objective(fv)
+    best, best_value = fv, cs.dot(fv, 0.5 * (g + c))  # the objective at fv, from g = h fv + c
     for alpha in STEP_LENGTHS:
         moved = fv + alpha * step
         cand = cs.vertcat(*[cs.fmin(cs.fmax(moved[i], lo[i]), hi[i]) for i in range(n)])

@@ -235,6 +235,7 @@ def model_report(
         uncertainty_seconds=spread.seconds if spread is not None else None,
         distance_to_optimum=spread.distance_to_optimum if spread is not None else None,
         base_parameters=fitted.details.get("base_parameters"),
+        polish=fitted.details.get("polish"),
     )
 
 

@@ -22,7 +22,9 @@ unidentifiable [names], combinations [{singular_value, loadings {name: weight}}]
 (graybox.fit.identifiability), uncertainty (what the covariance varies: "white box
 parameters" or "white box parameters, networks held fixed"), uncertainty_seconds,
 distance_to_optimum (the largest Gauss–Newton step from the fit, in std: about 0 where the
-fit reached the optimum its covariance assumes),
+fit reached the optimum its covariance assumes), polish {steps, train_before, train_after,
+val_before, val_after, kept, seconds} (MWB: the Levenberg–Marquardt steps on theta after
+its gradient fit, graybox.fit.polish),
 base_parameters {rank, n_columns, parameters [{combination, value}]} (LS:
 graybox.kinds.ls_base), warm_start, residual {structure: "state" | "force" | "actuator",
 network: "kept" | "off" | "reverted"} (a model with a network beside its white box: "off"
@@ -109,6 +111,7 @@ class ModelReport:
     uncertainty_seconds: float | None = None
     base_parameters: dict | None = None
     distance_to_optimum: float | None = None
+    polish: dict | None = None
 
     def to_dict(self) -> dict:
         out = {
@@ -144,6 +147,7 @@ class ModelReport:
             "uncertainty_seconds",
             "distance_to_optimum",
             "base_parameters",
+            "polish",
         ):
             if getattr(self, key) is not None:
                 out[key] = getattr(self, key)
