@@ -1,7 +1,8 @@
 """The worked example: a noisy UR5 log identified end to end by one ``graybox sysid`` command.
 
 Run: .venv/bin/python benchmarks/noisy_arm.py [--episodes 8] [--steps 300] [--test-episodes 2]
-     [--excitation fourier|random] [--logs DIR] [--logs-only] [--out results/noisy_arm]
+     [--excitation fourier|random] [--spec models/ur5.toml] [--velocity savgol|central|model]
+     [--logs DIR] [--logs-only] [--out results/noisy_arm]
 
 Writes three trajectory logs (CSV) of the UR5 simulated in MuJoCo at a 0.5 ms timestep,
 with a one-period (10 ms) input delay, into ``--logs`` (default: a temporary folder). The
@@ -60,11 +61,11 @@ EXCITATIONS = {"fourier": fourier_log, "random": simulate_log}
 
 
 def write_logs(
-    folder: Path, episodes: int, steps: int, test_episodes: int, excitation: str
+    folder: Path, episodes: int, steps: int, test_episodes: int, excitation: str, spec_file=SPEC
 ) -> dict[str, Path]:
     """Write noisy.csv, clean.csv and test.csv to ``folder``; return their paths."""
     simulate = EXCITATIONS[excitation]
-    spec = resolve_spec(SPEC)
+    spec = resolve_spec(spec_file)
     sim = dataclasses.replace(spec.simulation, substeps=OVERSAMPLE)
     truth = dataclasses.replace(spec, simulation=sim)
     columns = LogColumns.of(*(lambda s: (s.state_names, s.input_names))(Simulator(spec)))
@@ -82,10 +83,11 @@ def write_logs(
     return paths
 
 
-def identify(train: Path, test: Path, out: Path) -> dict:
+def identify(train: Path, test: Path, out: Path, spec_file=SPEC, velocity="savgol") -> dict:
     """Run the example's command; return its report.json."""
-    argv = ["sysid", str(SPEC), "--data", str(train), "--test", str(test), "--input-delay"]
+    argv = ["sysid", str(spec_file), "--data", str(train), "--test", str(test), "--input-delay"]
     argv += ["auto", "--models", "mwb,nmoe", "--out", str(out), "--overwrite", "--no-progress"]
+    argv += ["--velocity", velocity]
     with contextlib.redirect_stdout(io.StringIO()):
         code = graybox([*argv, "--no-plots"])
     if code != 0:
@@ -122,17 +124,28 @@ def main(argv=None) -> int:
     p.add_argument("--excitation", choices=tuple(EXCITATIONS), default="fourier")
     p.add_argument("--logs", help="folder for the logs and runs (default: a temporary one)")
     p.add_argument("--logs-only", action="store_true", help="write the logs and stop")
+    p.add_argument("--spec", default=str(SPEC), help="the arm's spec (its truth's effects too)")
+    p.add_argument(
+        "--velocity",
+        default="savgol",
+        help="graybox sysid --velocity for the noisy log (savgol, central or model)",
+    )
     p.add_argument("--out", default=str(REPO / "results" / "noisy_arm"))
     args = p.parse_args(argv)
     with contextlib.ExitStack() as stack:
         folder = Path(args.logs or stack.enter_context(tempfile.TemporaryDirectory()))
         folder.mkdir(parents=True, exist_ok=True)
-        paths = write_logs(folder, args.episodes, args.steps, args.test_episodes, args.excitation)
+        paths = write_logs(
+            folder, args.episodes, args.steps, args.test_episodes, args.excitation, args.spec
+        )
         print("wrote " + ", ".join(str(p) for p in paths.values()))
         if args.logs_only:
             return 0
         started = time.perf_counter()
-        reports = {k: identify(paths[k], paths["test"], folder / k) for k in ("noisy", "clean")}
+        reports = {
+            k: identify(paths[k], paths["test"], folder / k, args.spec, v)
+            for k, v in (("noisy", args.velocity), ("clean", "savgol"))  # clean: v logged
+        }
     lines = []
     for name, r in reports.items():
         m = r["models"]
@@ -145,7 +158,8 @@ def main(argv=None) -> int:
         )
     lines += target_lines(reports["noisy"], reports["clean"])
     lines.append(
-        f"logs: {args.excitation} excitation, {args.episodes} x {args.steps} training periods, "
+        f"logs: {Path(args.spec).stem}, {args.excitation} excitation, {args.episodes} x "
+        f"{args.steps} training periods, noisy velocities {args.velocity}, "
         f"{args.test_episodes} test "
         f"episodes; both runs {time.perf_counter() - started:.0f} s"
     )

@@ -358,3 +358,36 @@ def test_floating_base_log_reproduces_the_simulator(tmp_path):
     base = slice(sim.nq, sim.nq + 6)
     err = np.sqrt(np.mean((estimated.x[:, base] - data.x[:, base]) ** 2))
     assert err < 0.25 * data.x[:, base].std()
+
+
+def test_model_velocities_are_closer_to_the_truth_than_savgol(tmp_path):
+    """`--velocity model` on a quantized, position-only reacher log (a fresh torque every
+    period, so Savitzky–Golay smooths over each period's kink): the training transitions'
+    velocities are the white box's output-error fit, several times closer to the simulator's
+    than the Savitzky–Golay ones; a test log keeps its own (logged) velocities."""
+    import argparse
+
+    from graybox.cli.sysid_logs import load_data
+
+    episodes = simulate_log(REACHER, 2, 80, seed=20)
+    train, test = tmp_path / "train.csv", tmp_path / "test.csv"
+    write_log(train, corrupt(episodes, seed=21), COLUMNS)
+    write_log(test, simulate_log(REACHER, 1, 30, seed=22), COLUMNS)
+    write_log(tmp_path / "clean.csv", episodes, COLUMNS)
+    truth = load(tmp_path / "clean.csv")
+    errors = {}
+    for how in ("savgol", "model"):
+        args = argparse.Namespace(
+            dt=None, input_delay="0", velocity=how, drop_nonfinite=False, backend="c"
+        )
+        data, _ = load_data(args, REACHER, str(train))
+        errors[how] = np.sqrt(np.mean((data.x[:, 2:] - truth.x[:, 2:]) ** 2))
+        np.testing.assert_array_equal(data.x[:, :2], load(train).x[:, :2])  # positions kept
+        assert data.meta["log"]["velocities"] == how
+    assert errors["model"] < 0.3 * errors["savgol"], errors
+    argv = ["sysid", "reacher", "--data", str(train), "--test", str(test), "--models", "mwb"]
+    argv += ["--epochs", "1", "--velocity", "model", "--out", str(tmp_path / "o"), "--no-progress"]
+    code, _, err = run_cli(argv)
+    assert code == 0, err
+    assert "output-error velocities on 32 windows (160 rows)" in err
+    assert "31 rows in 1 episode piece(s) -> 30 transitions at dt 0.01 s; velocities logged" in err

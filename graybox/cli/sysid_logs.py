@@ -13,6 +13,7 @@ from graybox.cli.run_settings import file_digest
 # graybox.data.derivatives.VelocityEstimator's values (a test checks they agree); not imported
 # here, so that building the parser does not import scipy and MuJoCo.
 VELOCITY_ESTIMATORS = ("savgol", "central")
+MODEL = "model"  # Savitzky–Golay, then the white box's output-error fit (graybox.data.output_error)
 
 
 def add_data_arguments(p: argparse.ArgumentParser) -> None:
@@ -34,9 +35,11 @@ def add_data_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--velocity",
-        choices=VELOCITY_ESTIMATORS,
+        choices=(*VELOCITY_ESTIMATORS, MODEL),
         default=VELOCITY_ESTIMATORS[0],
-        help="logs without v: columns: how velocities are estimated from positions",
+        help="logs without v: columns: how velocities are estimated from positions (model: "
+        "Savitzky–Golay, then the training log's velocities refitted by the white box's "
+        "output-error fit to the positions)",
     )
 
 
@@ -58,9 +61,14 @@ def log_options(args, spec, train=None):
         dt=float(dt),
         dt_label="--dt" if args.dt else f"{spec.name}'s dt",
         input_delay=delay,
-        velocity=VelocityEstimator(getattr(args, "velocity", None) or LogOptions.velocity),
+        velocity=VelocityEstimator(_derivative(getattr(args, "velocity", None))),
         drop_nonfinite=args.drop_nonfinite,
     )
+
+
+def _derivative(velocity: str | None) -> str:
+    """The derivative estimator a ``--velocity`` starts from (model: Savitzky–Golay)."""
+    return VELOCITY_ESTIMATORS[0] if velocity in (None, MODEL) else velocity
 
 
 def load_data(args, spec, paths: str, train=None):
@@ -82,6 +90,10 @@ def load_data(args, spec, paths: str, train=None):
     data = load_transitions(paths, *names, log_options(args, spec, train))
     data, dropped = D.finite(data, paths, args.drop_nonfinite)
     log = data.meta.get("log")
+    if log and train is None and getattr(args, "velocity", None) == MODEL:
+        if log["velocities"] != "logged":
+            data = _model_velocities(args, spec, data, paths)
+            log = data.meta["log"]
     if log:
         dropped += log["dropped_nonfinite_rows"]
         how = "logged" if log["velocities"] == "logged" else _estimated(log)
@@ -92,6 +104,43 @@ def load_data(args, spec, paths: str, train=None):
             f"{data.meta['input_delay_steps']} period(s){auto}"
         )
     return data, dropped
+
+
+def _model_velocities(args, spec, data, paths: str):
+    """Return ``data`` with the white box's output-error velocities (training logs only)."""
+    import dataclasses
+
+    import numpy as np
+    import torch
+
+    from graybox.data.output_error import fit_velocities
+    from graybox.errors import UsageError
+    from graybox.kinds.white_box import spec_steps
+    from graybox.torchop import to_torch
+
+    robot, params, steps = spec_steps(spec)
+    if len(steps) != 1:
+        raise UsageError(
+            "--velocity model needs one white-box step for every contact mode (graybox's "
+            f"white box); {spec.name}'s has {len(steps)} (the paper's per-mode steps)"
+        )
+    op, nx = to_torch(steps[0], backend=args.backend), data.x.shape[1]
+
+    def step(x, u, theta):
+        with torch.no_grad():
+            rows = torch.as_tensor(theta, dtype=torch.float64).expand(len(x), -1)
+            return op(torch.from_numpy(x), torch.from_numpy(u), rows).numpy()[:, :nx]
+
+    x, x_next, _, record = fit_velocities(
+        step, data.x, np.asarray(data.u, dtype=float), data.x_next, robot.nq, params.theta_nominal
+    )
+    _say(
+        f"{paths}: output-error velocities on {record.windows} windows ({record.rows} rows): "
+        f"position cost {record.cost_before:.3g} -> {record.cost_after:.3g} in {record.steps} "
+        f"steps, velocities moved {record.velocity_change:.3g} (RMS), {record.seconds:.1f} s"
+    )
+    log = {**data.meta["log"], "velocities": MODEL, "output_error": record.to_dict()}
+    return dataclasses.replace(data, x=x, x_next=x_next, meta={**data.meta, "log": log})
 
 
 def _estimated(log: dict) -> str:

@@ -1,0 +1,205 @@
+"""Velocities of a position-only log from the white box: output-error fit of its windows.
+
+A Savitzky–Golay derivative of encoder positions is off by what 100 Hz positions cannot
+resolve: each period's acceleration follows its own torque, and the logged torque is noisy.
+Fitted to those velocities, a one-step model is an errors-in-variables regression, and its
+parameters are biased (the UR5's noisy log: armature 24 % off, masses 10 %). Positions are
+measured to 1e-4 rad; what the white box does with them is known. So:
+
+1. Cut the log's transitions into consecutive windows of :data:`WINDOW` rows.
+2. Fit the white box's theta and each window's initial velocity v0_w to the logged positions
+   alone, the output-error problem
+
+       min_{theta, v0}  sum_w sum_{k=1..K} || q^_{w,k}(theta, q_w, v0_w, u) - q_{w,k} ||^2,
+
+   q^ the white box's open-loop rollout from (q_w, v0_w) under the logged inputs. A
+   Levenberg–Marquardt step solves its normal equations through the Schur complement of
+   the windows' blocks (each v0_w moves only its own window's residuals), with
+   finite-difference Jacobians: one rollout of all windows per column of theta and of v0,
+   p + nv rollouts per iteration. It starts from the Savitzky–Golay velocities and the given
+   theta, and stops after :data:`ITERATIONS` steps or when the cost falls by less than
+   :data:`TOLERANCE` (relative).
+3. Give every window's rows the fitted rollout's velocities (v0_w, then the rollout's);
+   rows outside any window keep theirs.
+
+Positions are not changed, and only the velocities of the returned transitions come from the
+fit: the sysid that follows fits every model kind on them, from scratch. On the UR5's noisy log
+(``benchmarks/noisy_arm.py``) MWB's one-step error on the clean test log fell from 0.0126 to
+0.0040 (the true parameters' own: 0.0023), its masses to 0.1 % (median), armature 0.9 %,
+damping 0.4 %. The estimate is the white box's: effects it lacks are partly written into the
+velocities (docs/noisy_log.md measures what that costs a residual).
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+WINDOW = 5  # rows per window (measured on the UR5 log: 3 gave 0.0043, 5 gave 0.0040)
+ITERATIONS = 30
+TOLERANCE = 1e-6
+TRIES = 10  # refused steps (lambda x4 each) before the fit stops
+EPS = 1e-6  # finite-difference step (theta and velocity units)
+
+Step = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
+"""``step(x (B, nx), u (B, nu), theta (p,)) -> x_next (B, nx)``, the white box on a batch."""
+
+
+@dataclass(frozen=True)
+class OutputErrorRecord:
+    """What the fit did: windows, rows given velocities, LM steps, the cost (mean squared
+    position residual over the windows) before and after, the velocity change (RMS) and its
+    wall time [s]."""
+
+    windows: int
+    rows: int
+    steps: int
+    cost_before: float
+    cost_after: float
+    velocity_change: float
+    seconds: float
+
+    def to_dict(self) -> dict:
+        return asdict(self)
+
+
+def window_rows(x: np.ndarray, x_next: np.ndarray, nq: int, length: int = WINDOW) -> np.ndarray:
+    """Return the start rows of consecutive, non-overlapping windows of ``length`` linked
+    transitions (row i and i+1 linked: x_next[i] holds the positions of x[i+1])."""
+    n = len(x)
+    if n < length:
+        return np.zeros(0, dtype=int)
+    linked = np.all(x_next[:-1, :nq] == x[1:, :nq], axis=1)
+    starts, i = [], 0
+    while i + length <= n:
+        if linked[i : i + length - 1].all():
+            starts.append(i)
+            i += length
+        else:
+            i += 1 + int(np.argmin(linked[i : i + length - 1]))  # past the break
+    return np.asarray(starts, dtype=int)
+
+
+def fit_velocities(
+    step: Step,
+    x: np.ndarray,
+    u: np.ndarray,
+    x_next: np.ndarray,
+    nq: int,
+    theta0: np.ndarray,
+    length: int = WINDOW,
+    iterations: int = ITERATIONS,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, OutputErrorRecord]:
+    """Return (x, x_next with the fitted velocities, theta, record) (module docstring).
+
+    Args:
+        step: the white box on a batch.
+        x, u, x_next: the log's transitions in order, shapes (N, nq + nv), (N, nu).
+        nq: position coordinates of the state.
+        theta0: the white box's starting theta (p,).
+    """
+    t0 = time.perf_counter()
+    starts = window_rows(x, x_next, nq, length)
+    theta = np.asarray(theta0, dtype=float).copy()
+    if not len(starts):
+        record = OutputErrorRecord(0, 0, 0, np.nan, np.nan, 0.0, time.perf_counter() - t0)
+        return x, x_next, theta, record
+    problem = _Windows(step, x, u, x_next, nq, starts, length)
+    v0 = x[starts, nq:].astype(float).copy()
+    r = problem.residuals(theta, v0)
+    cost0 = cost = float((r**2).sum())
+    lam, steps = 1e-3, 0
+    for _ in range(iterations):
+        found = _lm_step(problem, theta, v0, r, cost, lam)
+        if found is None:
+            break
+        theta, v0, r, new, lam = found
+        steps += 1
+        done = cost - new < TOLERANCE * cost
+        cost = new
+        if done:
+            break
+    fitted_x, fitted_next = problem.velocities(theta, v0)
+    change = float(np.sqrt(np.mean((fitted_x[:, nq:] - x[:, nq:]) ** 2)))
+    record = OutputErrorRecord(
+        windows=len(starts),
+        rows=len(starts) * length,
+        steps=steps,
+        cost_before=cost0 / r.size,
+        cost_after=cost / r.size,
+        velocity_change=change,
+        seconds=time.perf_counter() - t0,
+    )
+    return fitted_x, fitted_next, theta, record
+
+
+class _Windows:
+    """The windows' rollouts: residuals and the velocities they give."""
+
+    def __init__(self, step, x, u, x_next, nq, starts, length):
+        self.step, self.x, self.u, self.x_next, self.nq = step, x, u, x_next, nq
+        self.starts, self.length = starts, length
+        self.targets = np.stack([x_next[starts + k, :nq] for k in range(length)], 1)
+
+    def rollout(self, theta, v0) -> list[np.ndarray]:
+        """Return the states after each of the windows' steps, K arrays (W, nx)."""
+        state = np.hstack([self.x[self.starts, : self.nq], v0])
+        out = []
+        for k in range(self.length):
+            state = self.step(state, self.u[self.starts + k], theta)
+            out.append(state)
+        return out
+
+    def residuals(self, theta, v0) -> np.ndarray:
+        """Return the position residuals (W, K * nq)."""
+        states = self.rollout(theta, v0)
+        return np.hstack([s[:, : self.nq] - self.targets[:, k] for k, s in enumerate(states)])
+
+    def velocities(self, theta, v0) -> tuple[np.ndarray, np.ndarray]:
+        """Return copies of (x, x_next) whose windows' velocities are the rollout's; a window's
+        last row's next velocity is the next window's v0 where the log goes on (linked)."""
+        x, x_next, nq = self.x.copy(), self.x_next.copy(), self.nq
+        states = self.rollout(theta, v0)
+        for k in range(self.length):
+            x[self.starts + k, nq:] = v0 if k == 0 else states[k - 1][:, nq:]
+            x_next[self.starts + k, nq:] = states[k][:, nq:]
+        # keep the chain: x_next[i] == x[i+1] wherever the log's rows are consecutive
+        follows = np.all(x_next[:-1, :nq] == x[1:, :nq], axis=1)
+        x_next[:-1][follows, nq:] = x[1:][follows, nq:]
+        return x, x_next
+
+
+def _lm_step(problem: _Windows, theta, v0, r, cost, lam):
+    """One Levenberg–Marquardt step on (theta, v0) by the windows' Schur complement; return
+    (theta, v0, residuals, cost, lambda) of a step that lowers the cost, None after TRIES."""
+    jt = np.stack(
+        [(problem.residuals(theta + EPS * e, v0) - r) / EPS for e in np.eye(len(theta))], -1
+    )
+    jv = np.stack(
+        [(problem.residuals(theta, v0 + EPS * e) - r) / EPS for e in np.eye(v0.shape[1])], -1
+    )
+    a = np.einsum("wri,wrj->wij", jv, jv)  # (W, nv, nv): each window's own block
+    b = np.einsum("wri,wrj->wij", jv, jt)  # (W, nv, p)
+    c = np.einsum("wri,wrj->ij", jt, jt)
+    gv, gt = -np.einsum("wri,wr->wi", jv, r), -np.einsum("wri,wr->i", jt, r)
+    eye = np.eye(v0.shape[1])
+    for _ in range(TRIES):
+        damped = a + lam * np.einsum("wii->wi", a)[:, :, None] * eye + 1e-12 * eye
+        try:
+            inv = np.linalg.inv(damped)
+            s = c - np.einsum("wji,wjk,wkl->il", b, inv, b) + lam * np.diag(np.diag(c))
+            g = gt - np.einsum("wji,wjk,wk->i", b, inv, gv)
+            dtheta = np.linalg.lstsq(s, g, rcond=None)[0]
+        except np.linalg.LinAlgError:
+            lam *= 4.0
+            continue
+        dv = np.einsum("wij,wj->wi", inv, gv - np.einsum("wij,j->wi", b, dtheta))
+        new_r = problem.residuals(theta + dtheta, v0 + dv)
+        new = float((new_r**2).sum())
+        if np.isfinite(new) and new < cost:
+            return theta + dtheta, v0 + dv, new_r, new, max(lam / 3.0, 1e-12)
+        lam *= 4.0
+    return None
