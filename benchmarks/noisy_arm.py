@@ -83,11 +83,11 @@ def write_logs(
     return paths
 
 
-def identify(train: Path, test: Path, out: Path, spec_file=SPEC, velocity="savgol") -> dict:
-    """Run the example's command; return its report.json."""
+def identify(train: Path, test: Path, out: Path, spec_file=SPEC, velocity=None) -> dict:
+    """Run the example's command (``--velocity`` only if given); return its report.json."""
     argv = ["sysid", str(spec_file), "--data", str(train), "--test", str(test), "--input-delay"]
     argv += ["auto", "--models", "mwb,nmoe", "--out", str(out), "--overwrite", "--no-progress"]
-    argv += ["--velocity", velocity]
+    argv += ["--velocity", velocity] if velocity else []
     with contextlib.redirect_stdout(io.StringIO()):
         code = graybox([*argv, "--no-plots"])
     if code != 0:
@@ -127,8 +127,8 @@ def main(argv=None) -> int:
     p.add_argument("--spec", default=str(SPEC), help="the arm's spec (its truth's effects too)")
     p.add_argument(
         "--velocity",
-        default="savgol",
-        help="graybox sysid --velocity for the noisy log (savgol, central or model)",
+        help="graybox sysid --velocity for the noisy log (savgol, central or model; default: "
+        "graybox's, model)",
     )
     p.add_argument("--out", default=str(REPO / "results" / "noisy_arm"))
     args = p.parse_args(argv)
@@ -144,7 +144,7 @@ def main(argv=None) -> int:
         started = time.perf_counter()
         reports = {
             k: identify(paths[k], paths["test"], folder / k, args.spec, v)
-            for k, v in (("noisy", args.velocity), ("clean", "savgol"))  # clean: v logged
+            for k, v in (("noisy", args.velocity), ("clean", None))  # clean: v logged
         }
     lines = []
     for name, r in reports.items():
@@ -159,7 +159,7 @@ def main(argv=None) -> int:
     lines += target_lines(reports["noisy"], reports["clean"])
     lines.append(
         f"logs: {Path(args.spec).stem}, {args.excitation} excitation, {args.episodes} x "
-        f"{args.steps} training periods, noisy velocities {args.velocity}, "
+        f"{args.steps} training periods, noisy velocities {args.velocity or 'default'}, "
         f"{args.test_episodes} test "
         f"episodes; both runs {time.perf_counter() - started:.0f} s"
     )

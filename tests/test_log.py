@@ -391,3 +391,26 @@ def test_model_velocities_are_closer_to_the_truth_than_savgol(tmp_path):
     assert code == 0, err
     assert "output-error velocities on 32 windows (160 rows)" in err
     assert "31 rows in 1 episode piece(s) -> 30 transitions at dt 0.01 s; velocities logged" in err
+
+
+def test_model_velocities_need_one_white_box_step(tmp_path, capsys):
+    """The paper's white box has a step per contact mode: `--velocity model` is refused
+    (a UsageError, exit 2 at the CLI), and the default keeps Savitzky–Golay, saying why."""
+    import argparse
+
+    from graybox.cli.sysid_logs import load_data
+    from graybox.errors import UsageError
+    from graybox.spec import with_whitebox
+
+    cart = with_whitebox(resolve_spec("cart_elastic_wall"), "paper")
+    sim = Simulator(cart)
+    log = tmp_path / "cart.csv"
+    columns = LogColumns.of(sim.state_names, sim.input_names)
+    write_log(log, corrupt(simulate_log(cart, 1, 30, seed=3), seed=4), columns)
+    args = argparse.Namespace(dt=None, input_delay="0", velocity="model", drop_nonfinite=False)
+    with pytest.raises(UsageError, match="one white-box step for every contact mode"):
+        load_data(args, cart, str(log))
+    args.velocity = None
+    data, _ = load_data(args, cart, str(log))
+    assert data.meta["log"]["velocities"] == "savgol"
+    assert "Savitzky–Golay velocities kept" in capsys.readouterr().err

@@ -36,10 +36,11 @@ def add_data_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--velocity",
         choices=(*VELOCITY_ESTIMATORS, MODEL),
-        default=VELOCITY_ESTIMATORS[0],
+        default=None,
         help="logs without v: columns: how velocities are estimated from positions (model: "
         "Savitzky–Golay, then the training log's velocities refitted by the white box's "
-        "output-error fit to the positions)",
+        "output-error fit to the positions; the default where the white box has one step "
+        "for every mode, else savgol)",
     )
 
 
@@ -90,10 +91,10 @@ def load_data(args, spec, paths: str, train=None):
     data = load_transitions(paths, *names, log_options(args, spec, train))
     data, dropped = D.finite(data, paths, args.drop_nonfinite)
     log = data.meta.get("log")
-    if log and train is None and getattr(args, "velocity", None) == MODEL:
-        if log["velocities"] != "logged":
-            data = _model_velocities(args, spec, data, paths)
-            log = data.meta["log"]
+    velocity = getattr(args, "velocity", None)
+    if log and train is None and velocity in (None, MODEL) and log["velocities"] != "logged":
+        data = _model_velocities(args, spec, data, paths, required=velocity == MODEL)
+        log = data.meta["log"]
     if log:
         dropped += log["dropped_nonfinite_rows"]
         how = "logged" if log["velocities"] == "logged" else _estimated(log)
@@ -106,8 +107,10 @@ def load_data(args, spec, paths: str, train=None):
     return data, dropped
 
 
-def _model_velocities(args, spec, data, paths: str):
-    """Return ``data`` with the white box's output-error velocities (training logs only)."""
+def _model_velocities(args, spec, data, paths: str, required: bool):
+    """Return ``data`` with the white box's output-error velocities (training logs only);
+    a white box with a step per mode (the paper's) refuses them when they were asked for
+    (``required``) and keeps the Savitzky–Golay ones otherwise."""
     import dataclasses
 
     import numpy as np
@@ -120,10 +123,14 @@ def _model_velocities(args, spec, data, paths: str):
 
     robot, params, steps = spec_steps(spec)
     if len(steps) != 1:
-        raise UsageError(
+        why = (
             "--velocity model needs one white-box step for every contact mode (graybox's "
             f"white box); {spec.name}'s has {len(steps)} (the paper's per-mode steps)"
         )
+        if required:
+            raise UsageError(why)
+        _say(f"{paths}: Savitzky–Golay velocities kept: {why}")
+        return data
     op, nx = to_torch(steps[0], backend=args.backend), data.x.shape[1]
 
     def step(x, u, theta):

@@ -24,10 +24,11 @@ measured to 1e-4 rad; what the white box does with them is known. So:
 
 Positions are not changed, and only the velocities of the returned transitions come from the
 fit: the sysid that follows fits every model kind on them, from scratch. On the UR5's noisy log
-(``benchmarks/noisy_arm.py``) MWB's one-step error on the clean test log fell from 0.0126 to
-0.0040 (the true parameters' own: 0.0023), its masses to 0.1 % (median), armature 0.9 %,
-damping 0.4 %. The estimate is the white box's: effects it lacks are partly written into the
-velocities (docs/noisy_log.md measures what that costs a residual).
+(``benchmarks/noisy_arm.py``) MWB's one-step error on the clean test log fell from 0.01255 to
+0.003432 (the true parameters' own: 0.0023), its worst damping error from 14.1 % to 0.7 %.
+The estimate is the white box's, so effects it lacks could be written into the
+velocities; on the out-of-class arm's noisy log the actuator residual's NMOE still did better
+with them (0.0259 against 0.0417 with Savitzky–Golay's; docs/noisy_log.md).
 """
 
 from __future__ import annotations
@@ -110,7 +111,11 @@ def fit_velocities(
     problem = _Windows(step, x, u, x_next, nq, starts, length)
     v0 = x[starts, nq:].astype(float).copy()
     r = problem.residuals(theta, v0)
-    cost0 = cost = float((r**2).sum())
+    with np.errstate(over="ignore"):
+        cost0 = cost = float((r**2).sum())
+    if not np.isfinite(cost):  # the white box diverges from the log's own states: no fit
+        record = OutputErrorRecord(len(starts), 0, 0, np.inf, np.inf, 0.0, time.perf_counter() - t0)
+        return x, x_next, theta, record
     lam, steps = 1e-3, 0
     for _ in range(iterations):
         found = _lm_step(problem, theta, v0, r, cost, lam)
@@ -154,9 +159,11 @@ class _Windows:
         return out
 
     def residuals(self, theta, v0) -> np.ndarray:
-        """Return the position residuals (W, K * nq)."""
-        states = self.rollout(theta, v0)
-        return np.hstack([s[:, : self.nq] - self.targets[:, k] for k, s in enumerate(states)])
+        """Return the position residuals (W, K * nq) (inf where a trial rollout diverged)."""
+        with np.errstate(over="ignore", invalid="ignore"):
+            states = self.rollout(theta, v0)
+            r = np.hstack([s[:, : self.nq] - self.targets[:, k] for k, s in enumerate(states)])
+        return np.where(np.isfinite(r), r, np.inf)
 
     def velocities(self, theta, v0) -> tuple[np.ndarray, np.ndarray]:
         """Return copies of (x, x_next) whose windows' velocities are the rollout's; a window's
@@ -181,6 +188,8 @@ def _lm_step(problem: _Windows, theta, v0, r, cost, lam):
     jv = np.stack(
         [(problem.residuals(theta, v0 + EPS * e) - r) / EPS for e in np.eye(v0.shape[1])], -1
     )
+    if not (np.isfinite(jt).all() and np.isfinite(jv).all()):
+        return None  # a rollout diverges next to this point: stop where the fit is
     a = np.einsum("wri,wrj->wij", jv, jv)  # (W, nv, nv): each window's own block
     b = np.einsum("wri,wrj->wij", jv, jt)  # (W, nv, p)
     c = np.einsum("wri,wrj->ij", jt, jt)
@@ -198,7 +207,8 @@ def _lm_step(problem: _Windows, theta, v0, r, cost, lam):
             continue
         dv = np.einsum("wij,wj->wi", inv, gv - np.einsum("wij,j->wi", b, dtheta))
         new_r = problem.residuals(theta + dtheta, v0 + dv)
-        new = float((new_r**2).sum())
+        with np.errstate(over="ignore"):
+            new = float((new_r**2).sum())
         if np.isfinite(new) and new < cost:
             return theta + dtheta, v0 + dv, new_r, new, max(lam / 3.0, 1e-12)
         lam *= 4.0
