@@ -3,7 +3,8 @@
 Prints three tables:
 
 1. reading + preparing a log of about 10,000 rows (CSV, positions only, velocities
-   estimated, ``--input-delay auto``) into transitions: target <= 2 s;
+   estimated, ``--input-delay auto``) into transitions: target <= 2 s; and the time of the
+   white box's output-error velocities that ``graybox sysid`` fits next by default;
 2. velocity error (RMS, rad/s) of each estimator on the reacher's random-input rollouts
    with 16-bit encoders plus Gaussian noise, at several periods (the default: Savitzky–Golay
    with the cross-validated window);
@@ -23,6 +24,7 @@ from pathlib import Path
 import numpy as np
 import scipy.interpolate
 
+from graybox.cli.sysid_logs import DEFAULT_BUDGET
 from graybox.data import log_prepare as P
 from graybox.data.derivatives import choose_window, derivative
 from graybox.data.log import LogColumns, write_log
@@ -30,10 +32,13 @@ from graybox.data.log_load import LogOptions, load_transitions
 from graybox.data.log_simulate import corrupt, fine_spec, simulate_log
 from graybox.sim import Simulator
 from graybox.spec import resolve_spec
+from graybox.sysid.velocities import refit_velocities
 
 
-def timing(system: str, rows: int) -> tuple[str, int, int, float, int]:
-    """Return (system, rows, columns, seconds to read + prepare, delay found)."""
+def timing(system: str, rows: int) -> tuple[str, int, int, float, int, str]:
+    """Return (system, rows, columns, seconds to read + prepare, delay found, seconds of the
+    white box's output-error velocities that ``graybox sysid`` then fits by default, or
+    "skipped" where they are estimated over its budget)."""
     spec = resolve_spec(system)
     sim = Simulator(spec)
     columns = LogColumns.of(sim.state_names, sim.input_names)
@@ -55,7 +60,13 @@ def timing(system: str, rows: int) -> tuple[str, int, int, float, int]:
             path, sim.state_names, sim.input_names, LogOptions(input_delay="auto")
         )
         seconds = time.perf_counter() - start
-    return system, episodes * (steps + 1), n_columns, seconds, data.meta["input_delay_steps"]
+    record = refit_velocities(spec, data, max_seconds=DEFAULT_BUDGET)[1]
+    refit = (
+        f"skipped (about {record.estimated_seconds:.0f})"
+        if record.skipped
+        else f"{record.seconds:.1f}"
+    )
+    return system, episodes * (steps + 1), n_columns, seconds, data.meta["input_delay_steps"], refit
 
 
 def spline_velocity(q: np.ndarray, dt: float) -> np.ndarray:
@@ -133,10 +144,12 @@ def main() -> None:
     args = parser.parse_args()
     rows = [timing(system, args.rows) for system in ("reacher", "solo12")]
     print("Reading + preparing a log (CSV, no velocities, --input-delay auto; target <= 2 s)")
+    print("and then the output-error velocities (graybox sysid's default for such logs)")
+    header = ["system", "rows", "columns", "seconds", "delay found (true 1)", "refit [s]"]
     print(
         table(
-            ["system", "rows", "columns", "seconds", "delay found (true 1)"],
-            [[s, str(n), str(c), f"{sec:.2f}", str(d)] for s, n, c, sec, d in rows],
+            header,
+            [[s, str(n), str(c), f"{t:.2f}", str(d), r] for s, n, c, t, d, r in rows],
         )
     )
     print("\nVelocity RMS error [rad/s], reacher random-input rollouts, 16-bit encoders + noise")

@@ -414,3 +414,22 @@ def test_model_velocities_need_one_white_box_step(tmp_path, capsys):
     data, _ = load_data(args, cart, str(log))
     assert data.meta["log"]["velocities"] == "savgol"
     assert "Savitzky–Golay velocities kept" in capsys.readouterr().err
+
+
+def test_default_model_velocities_keep_savgol_over_their_budget(tmp_path, capsys, monkeypatch):
+    """The default refit is skipped when it is estimated to exceed its budget (a large
+    robot's long log); an explicit `--velocity model` runs it anyway."""
+    import argparse
+
+    import graybox.cli.sysid_logs as logs
+
+    log = tmp_path / "train.csv"
+    write_log(log, corrupt(simulate_log(REACHER, 1, 40, seed=5), seed=6), COLUMNS)
+    monkeypatch.setattr(logs, "DEFAULT_BUDGET", 0.0)
+    args = argparse.Namespace(dt=None, input_delay="0", velocity=None, drop_nonfinite=False)
+    data, _ = logs.load_data(args, REACHER, str(log))
+    assert data.meta["log"]["velocities"] == "savgol"
+    assert "would take about" in capsys.readouterr().err
+    args.velocity = "model"
+    data, _ = logs.load_data(args, REACHER, str(log))
+    assert data.meta["log"]["velocities"] == "model"

@@ -78,3 +78,16 @@ def test_a_log_without_a_window_is_returned_unchanged(pendulum_log):
     np.testing.assert_array_equal(fx, x[:3])
     np.testing.assert_array_equal(theta, ps.theta_nominal)
     assert record.windows == 0 and record.steps == 0
+
+
+def test_a_fit_over_its_budget_is_skipped(pendulum_log):
+    """With a budget below the estimated time nothing is fitted and the record says so."""
+    step, ps, x, u, x_next = pendulum_log
+    noisy_next = x_next.copy()
+    noisy_next[:, 2:] += 0.01  # velocities off, positions (the windows' links) as logged
+    fx, fnext, theta, record = fit_velocities(
+        step, x, u, noisy_next, 2, ps.theta_nominal, max_seconds=0.0
+    )
+    np.testing.assert_array_equal(fnext, noisy_next)
+    np.testing.assert_array_equal(fx, x)
+    assert record.skipped and record.steps == 0 and record.estimated_seconds > 0

@@ -13,7 +13,8 @@ from graybox.cli.run_settings import file_digest
 # graybox.data.derivatives.VelocityEstimator's values (a test checks they agree); not imported
 # here, so that building the parser does not import scipy and MuJoCo.
 VELOCITY_ESTIMATORS = ("savgol", "central")
-MODEL = "model"  # Savitzky–Golay, then the white box's output-error fit (graybox.data.output_error)
+MODEL = "model"  # Savitzky–Golay, then graybox.sysid.velocities (not imported here: see above)
+DEFAULT_BUDGET = 300.0  # [s]: the default's output-error fit, estimated longer, is skipped
 
 
 def add_data_arguments(p: argparse.ArgumentParser) -> None:
@@ -40,7 +41,7 @@ def add_data_arguments(p: argparse.ArgumentParser) -> None:
         help="logs without v: columns: how velocities are estimated from positions (model: "
         "Savitzky–Golay, then the training log's velocities refitted by the white box's "
         "output-error fit to the positions; the default where the white box has one step "
-        "for every mode, else savgol)",
+        "for every mode and the fit is estimated under 5 minutes, else savgol)",
     )
 
 
@@ -111,43 +112,30 @@ def _model_velocities(args, spec, data, paths: str, required: bool):
     """Return ``data`` with the white box's output-error velocities (training logs only);
     a white box with a step per mode (the paper's) refuses them when they were asked for
     (``required``) and keeps the Savitzky–Golay ones otherwise."""
-    import dataclasses
-
-    import numpy as np
-    import torch
-
-    from graybox.data.output_error import fit_velocities
     from graybox.errors import UsageError
-    from graybox.kinds.white_box import spec_steps
-    from graybox.torchop import to_torch
+    from graybox.sysid.velocities import refit_velocities
 
-    robot, params, steps = spec_steps(spec)
-    if len(steps) != 1:
-        why = (
-            "--velocity model needs one white-box step for every contact mode (graybox's "
-            f"white box); {spec.name}'s has {len(steps)} (the paper's per-mode steps)"
-        )
+    budget = None if required else DEFAULT_BUDGET
+    try:
+        data, record = refit_velocities(spec, data, getattr(args, "backend", "c"), budget)
+    except UsageError as exc:
         if required:
-            raise UsageError(why)
-        _say(f"{paths}: Savitzky–Golay velocities kept: {why}")
+            raise
+        _say(f"{paths}: Savitzky–Golay velocities kept: {exc}")
         return data
-    op, nx = to_torch(steps[0], backend=args.backend), data.x.shape[1]
-
-    def step(x, u, theta):
-        with torch.no_grad():
-            rows = torch.as_tensor(theta, dtype=torch.float64).expand(len(x), -1)
-            return op(torch.from_numpy(x), torch.from_numpy(u), rows).numpy()[:, :nx]
-
-    x, x_next, _, record = fit_velocities(
-        step, data.x, np.asarray(data.u, dtype=float), data.x_next, robot.nq, params.theta_nominal
-    )
+    if record.skipped:
+        _say(
+            f"{paths}: Savitzky–Golay velocities kept: the output-error fit of "
+            f"{record.windows} windows would take about {record.estimated_seconds:.0f} s, over "
+            f"the default's {DEFAULT_BUDGET:.0f} s (--velocity model runs it)"
+        )
+        return data
     _say(
         f"{paths}: output-error velocities on {record.windows} windows ({record.rows} rows): "
         f"position cost {record.cost_before:.3g} -> {record.cost_after:.3g} in {record.steps} "
         f"steps, velocities moved {record.velocity_change:.3g} (RMS), {record.seconds:.1f} s"
     )
-    log = {**data.meta["log"], "velocities": MODEL, "output_error": record.to_dict()}
-    return dataclasses.replace(data, x=x, x_next=x_next, meta={**data.meta, "log": log})
+    return data
 
 
 def _estimated(log: dict) -> str:

@@ -52,8 +52,9 @@ Step = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 @dataclass(frozen=True)
 class OutputErrorRecord:
     """What the fit did: windows, rows given velocities, LM steps, the cost (mean squared
-    position residual over the windows) before and after, the velocity change (RMS) and its
-    wall time [s]."""
+    position residual over the windows) before and after, the velocity change (RMS), its
+    wall time [s], the time its iterations were estimated to take from the first rollout, and
+    whether it was skipped for exceeding its budget (nothing changed then)."""
 
     windows: int
     rows: int
@@ -62,6 +63,8 @@ class OutputErrorRecord:
     cost_after: float
     velocity_change: float
     seconds: float
+    estimated_seconds: float = 0.0
+    skipped: bool = False
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -93,6 +96,7 @@ def fit_velocities(
     theta0: np.ndarray,
     length: int = WINDOW,
     iterations: int = ITERATIONS,
+    max_seconds: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, OutputErrorRecord]:
     """Return (x, x_next with the fitted velocities, theta, record) (module docstring).
 
@@ -101,6 +105,9 @@ def fit_velocities(
         x, u, x_next: the log's transitions in order, shapes (N, nq + nv), (N, nu).
         nq: position coordinates of the state.
         theta0: the white box's starting theta (p,).
+        max_seconds: a budget: when ``iterations`` steps would take longer (estimated from
+            the first rollout: p + nv + 2 rollouts a step), nothing is fitted and the record
+            says ``skipped``; None: no budget.
     """
     t0 = time.perf_counter()
     starts = window_rows(x, x_next, nq, length)
@@ -110,7 +117,15 @@ def fit_velocities(
         return x, x_next, theta, record
     problem = _Windows(step, x, u, x_next, nq, starts, length)
     v0 = x[starts, nq:].astype(float).copy()
+    t_rollout = time.perf_counter()
     r = problem.residuals(theta, v0)
+    t_rollout = time.perf_counter() - t_rollout
+    estimate = iterations * (len(theta) + v0.shape[1] + 2) * t_rollout
+    if max_seconds is not None and estimate > max_seconds:
+        record = OutputErrorRecord(
+            len(starts), 0, 0, np.nan, np.nan, 0.0, time.perf_counter() - t0, estimate, True
+        )
+        return x, x_next, theta, record
     with np.errstate(over="ignore"):
         cost0 = cost = float((r**2).sum())
     if not np.isfinite(cost):  # the white box diverges from the log's own states: no fit
@@ -137,6 +152,7 @@ def fit_velocities(
         cost_after=cost / r.size,
         velocity_change=change,
         seconds=time.perf_counter() - t0,
+        estimated_seconds=estimate,
     )
     return fitted_x, fitted_next, theta, record
 

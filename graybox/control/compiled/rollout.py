@@ -28,9 +28,11 @@ log = logging.getLogger("graybox.control")
 
 # Larger steps plan with the torch loop. Measured on the Hopper (one core): BB's 256 x 256
 # layers are 220k SX instructions, which gcc compiled for 60 s of CPU and which ran no faster
-# than torch's batched matrix products (378 ms against 383-396 ms per command); the NMOE's
-# step is 24k instructions.
-MAX_INSTRUCTIONS = 100_000
+# than torch's batched matrix products (378 ms against 383-396 ms per command). With the
+# coupled constraint solver the NMOE's step is 72k instructions on the Hopper and 148k on the
+# HalfCheetah, whose lane code (31 s to compile, once) took 227 ms per command against the
+# torch loop's 942 ms (benchmarks/mppi.py, docs/realtime.md): the limit sits between them.
+MAX_INSTRUCTIONS = 200_000
 
 
 class CompiledRollout:
