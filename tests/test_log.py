@@ -424,7 +424,7 @@ def test_default_model_velocities_keep_savgol_over_their_budget(tmp_path, capsys
     import graybox.cli.sysid_logs as logs
 
     log = tmp_path / "train.csv"
-    write_log(log, corrupt(simulate_log(REACHER, 1, 40, seed=5), seed=6), COLUMNS)
+    write_log(log, corrupt(simulate_log(REACHER, 2, 80, seed=20), seed=21), COLUMNS)
     monkeypatch.setattr(logs, "DEFAULT_BUDGET", 0.0)
     args = argparse.Namespace(dt=None, input_delay="0", velocity=None, drop_nonfinite=False)
     data, _ = logs.load_data(args, REACHER, str(log))
@@ -433,3 +433,32 @@ def test_default_model_velocities_keep_savgol_over_their_budget(tmp_path, capsys
     args.velocity = "model"
     data, _ = logs.load_data(args, REACHER, str(log))
     assert data.meta["log"]["velocities"] == "model"
+
+
+@pytest.mark.parametrize("system", ["ur5", "solo12"])
+def test_log_names_are_the_simulators(system):
+    """A log is read with the white box's names, which are the MuJoCo simulator's (a fixed
+    base and a floating one), without building MuJoCo's model."""
+    from graybox.cli.sysid_logs import log_names
+
+    spec = resolve_spec(system)
+    sim = Simulator(spec, effects=False)
+    assert log_names(spec) == (sim.state_names, tuple(sim.input_names))
+
+
+def test_urdf_with_package_meshes_reads_logs(tmp_path):
+    """`graybox sysid --urdf ur5` (example-robot-data's URDF, meshes as package:// paths that
+    MuJoCo cannot open) fits from a position-only log; it used to fail building MuJoCo's
+    model only to name the log's columns."""
+    ur5 = resolve_spec("ur5")
+    sim = Simulator(ur5)
+    log = tmp_path / "arm.csv"
+    columns = LogColumns.of(sim.state_names, sim.input_names)
+    write_log(log, corrupt(simulate_log(ur5, 2, 30, seed=7), seed=8), columns)
+    argv = ["sysid", "--urdf", "ur5", "--actuated", ",".join(sim.input_names), "--data", str(log)]
+    argv += ["--models", "ls", "--velocity", "savgol", "--out", str(tmp_path / "o")]
+    code, _, err = run_cli([*argv, "--no-progress", "--no-plots"])
+    assert code == 0, err
+    assert "62 rows in 2 episode piece(s) -> 60 transitions" in err
+    report = json.loads((tmp_path / "o" / "report.json").read_text())
+    assert np.isfinite(report["models"]["ls"]["test_rmse"])

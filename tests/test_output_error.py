@@ -91,3 +91,16 @@ def test_a_fit_over_its_budget_is_skipped(pendulum_log):
     np.testing.assert_array_equal(fnext, noisy_next)
     np.testing.assert_array_equal(fx, x)
     assert record.skipped and record.steps == 0 and record.estimated_seconds > 0
+
+
+def test_convergence_is_reported(pendulum_log):
+    """Stopped by the iteration cap far from the optimum: not converged (the sysid then keeps
+    Savitzky–Golay's velocities); run to the end: converged."""
+    step, ps, x, u, x_next = pendulum_log
+    noisy_x = x.copy()
+    noisy_x[:, 2:] += 0.05
+    theta0 = perturbed_theta(ps, 0.3, torch.Generator().manual_seed(2)).numpy()
+    *_, capped = fit_velocities(step, noisy_x, u, x_next, 2, theta0, iterations=1)
+    *_, full = fit_velocities(step, noisy_x, u, x_next, 2, theta0)
+    assert capped.steps == 1 and not capped.converged
+    assert full.converged and full.cost_after < 1e-6 * capped.cost_after

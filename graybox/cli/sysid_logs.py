@@ -85,10 +85,7 @@ def load_data(args, spec, paths: str, train=None):
 
     names: tuple = ((), ())  # transition files need no names
     if any(is_log(p) for p in split_paths(paths)):
-        from graybox.sim import Simulator
-
-        sim = Simulator(spec, effects=False)
-        names = (sim.state_names, sim.input_names)
+        names = log_names(spec)
     data = load_transitions(paths, *names, log_options(args, spec, train))
     data, dropped = D.finite(data, paths, args.drop_nonfinite)
     log = data.meta.get("log")
@@ -106,6 +103,18 @@ def load_data(args, spec, paths: str, train=None):
             f"{data.meta['input_delay_steps']} period(s){auto}"
         )
     return data, dropped
+
+
+def log_names(spec) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    """Return the state and input names a log of ``spec`` is read with: the white box's
+    (Pinocchio's joints, in its order, the same as the simulator's). No MuJoCo model is
+    built: a URDF whose meshes MuJoCo cannot open (``package://`` paths) still reads logs."""
+    from graybox.kinds.white_box import spec_robot
+    from graybox.sim.simulator import state_names
+    from graybox.vocabulary import RootJoint
+
+    floating = spec.root_joint == RootJoint.FREE_FLYER
+    return state_names(spec_robot(spec).joint_names, floating), tuple(spec.actuated_joints)
 
 
 def _model_velocities(args, spec, data, paths: str, required: bool):
@@ -128,6 +137,13 @@ def _model_velocities(args, spec, data, paths: str, required: bool):
             f"{paths}: Savitzky–Golay velocities kept: the output-error fit of "
             f"{record.windows} windows would take about {record.estimated_seconds:.0f} s, over "
             f"the default's {DEFAULT_BUDGET:.0f} s (--velocity model runs it)"
+        )
+        return data
+    if not record.converged:
+        _say(
+            f"{paths}: Savitzky–Golay velocities kept: the output-error fit of "
+            f"{record.windows} windows did not converge in {record.steps} steps (position cost "
+            f"{record.cost_before:.3g} -> {record.cost_after:.3g})"
         )
         return data
     _say(

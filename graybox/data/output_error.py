@@ -53,8 +53,10 @@ Step = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 class OutputErrorRecord:
     """What the fit did: windows, rows given velocities, LM steps, the cost (mean squared
     position residual over the windows) before and after, the velocity change (RMS), its
-    wall time [s], the time its iterations were estimated to take from the first rollout, and
-    whether it was skipped for exceeding its budget (nothing changed then)."""
+    wall time [s], the time its iterations were estimated to take from the first rollout,
+    whether it was skipped for exceeding its budget (nothing changed then), and whether it
+    converged (stopped by :data:`TOLERANCE` or at a point no step improves, not by the
+    iteration cap)."""
 
     windows: int
     rows: int
@@ -65,6 +67,7 @@ class OutputErrorRecord:
     seconds: float
     estimated_seconds: float = 0.0
     skipped: bool = False
+    converged: bool = False
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -131,16 +134,17 @@ def fit_velocities(
     if not np.isfinite(cost):  # the white box diverges from the log's own states: no fit
         record = OutputErrorRecord(len(starts), 0, 0, np.inf, np.inf, 0.0, time.perf_counter() - t0)
         return x, x_next, theta, record
-    lam, steps = 1e-3, 0
+    lam, steps, converged = 1e-3, 0, False
     for _ in range(iterations):
         found = _lm_step(problem, theta, v0, r, cost, lam)
-        if found is None:
+        if found is None:  # no step lowers the cost: a minimum (or a stall next to one)
+            converged = steps > 0
             break
         theta, v0, r, new, lam = found
         steps += 1
-        done = cost - new < TOLERANCE * cost
+        converged = cost - new < TOLERANCE * cost
         cost = new
-        if done:
+        if converged:
             break
     fitted_x, fitted_next = problem.velocities(theta, v0)
     change = float(np.sqrt(np.mean((fitted_x[:, nq:] - x[:, nq:]) ** 2)))
@@ -153,6 +157,7 @@ def fit_velocities(
         velocity_change=change,
         seconds=time.perf_counter() - t0,
         estimated_seconds=estimate,
+        converged=converged,
     )
     return fitted_x, fitted_next, theta, record
 

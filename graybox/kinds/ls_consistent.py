@@ -59,7 +59,8 @@ def parameters(eta: np.ndarray, n_bodies: int) -> tuple[np.ndarray, np.ndarray]:
         s = slice(10 * b, 10 * b + 10)
         w[s], jac[s, s] = pi[:, b], dpi[:, s]
     drive = slice(10 * n_bodies, len(eta))
-    w[drive] = np.exp(eta[drive])
+    with np.errstate(over="ignore"):  # a trial point far out: inf (see the residual)
+        w[drive] = np.exp(eta[drive])
     jac[drive, drive] = np.diag(w[drive])
     return w, jac
 
@@ -98,11 +99,13 @@ def solve_consistent(
     lower = scipy.linalg.cholesky(gram + lam * np.eye(len(w0)), lower=True)
     target = scipy.linalg.solve_triangular(lower, phi.T @ tau + lam * w0, lower=True)
 
-    def residual(eta):
-        return lower.T @ parameters(eta, n_bodies)[0] - target
+    def residual(eta):  # a trial point far out gives inf/nan, which the solver refuses
+        with np.errstate(over="ignore", invalid="ignore"):
+            return lower.T @ parameters(eta, n_bodies)[0] - target
 
     def jacobian(eta):
-        return lower.T @ parameters(eta, n_bodies)[1]
+        with np.errstate(over="ignore", invalid="ignore"):
+            return lower.T @ parameters(eta, n_bodies)[1]
 
     fit = least_squares(
         residual,

@@ -23,8 +23,8 @@ def refit_velocities(
     """Return ``data`` with its velocities from ``spec``'s white box fitted to its positions
     (windows of consecutive transitions; the module above), and the fit's record; the log's
     meta says ``velocities: "model"`` and holds the record as ``output_error``. With
-    ``max_seconds``, a fit estimated to take longer is skipped: ``data`` comes back as it was
-    (``record.skipped``).
+    ``max_seconds``, a fit estimated to take longer is skipped, and a fit that did not converge
+    is not used: ``data`` comes back as it was (``record.skipped``, ``record.converged``).
 
     Raises:
         UsageError: a white box with a step per contact mode (the paper's): the fit needs one
@@ -47,7 +47,7 @@ def refit_velocities(
     x, x_next, _, record = fit_velocities(
         step, data.x, u, data.x_next, robot.nq, params.theta_nominal, max_seconds=max_seconds
     )
-    if record.skipped:
+    if record.skipped or not record.converged:
         return data, record
     log = {**data.meta.get("log", {}), "velocities": MODEL, "output_error": record.to_dict()}
     meta = {**data.meta, "log": log}
