@@ -118,3 +118,18 @@ def test_polish_holds_networks_fixed():
     np.testing.assert_allclose(model.white.theta.detach().numpy(), best, rtol=1e-8, atol=1e-10)
     for before, after in zip(net, model.net.parameters()):
         torch.testing.assert_close(before, after.detach(), rtol=0, atol=0)
+
+
+def test_the_fit_line_says_what_the_polish_did():
+    """`graybox sysid`'s line per model names the polish's steps and validation change."""
+    from types import SimpleNamespace
+
+    from graybox.sysid.pipeline import _polished
+
+    record = {"steps": 7, "kept": True, "val_before": 1.03e-5, "val_after": 1.55e-6}
+    assert _polished(SimpleNamespace(details={"polish": record})) == (
+        "; theta polished in 7 LM steps: validation loss 1.03e-05 -> 1.55e-06"
+    )
+    record = {**record, "kept": False, "val_after": 1.1e-5}
+    assert "refused" in _polished(SimpleNamespace(details={"polish": record}))
+    assert _polished(SimpleNamespace(details={})) == ""

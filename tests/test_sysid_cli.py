@@ -120,6 +120,12 @@ def test_hopper_run_with_model_subset(hopper_run):
     assert params["contact:damping"]["true"] == pytest.approx(2 / (0.95 * 0.02))  # solref's B
     check_identified_masses(run, report)
     assert (run / "learning_curves.png").is_file() and "hopper" in stdout
+    polish = report["models"]["mwb"]["polish"]  # MWB's theta after Adam (graybox.fit.polish)
+    assert set(polish) == {"steps", "train_before", "train_after", "val_before", "val_after"} | {
+        "kept",
+        "seconds",
+    }
+    assert polish["val_after"] <= polish["val_before"] or not polish["kept"]
 
 
 def test_loaded_model_reproduces_report_rmse(cart_run):

@@ -161,13 +161,24 @@ def _identify(
         result.models[kind], result.fits[kind] = model, fitted
         log(
             f"{kind}: test RMSE {entry.test_rmse:.4g} in {seconds[kind]:.1f} s "
-            f"({fitted.stopped_reason}, best epoch {fitted.best_epoch})"
+            f"({fitted.stopped_reason}, best epoch {fitted.best_epoch}{_polished(fitted)})"
         )
         if fitted.stopped_reason == StopReason.INTERRUPTED:
             result.interrupted, report.interrupted = True, kind
             break
     report.models = {k: report.models[k] for k in kinds if k in report.models}
     return result
+
+
+def _polished(fitted) -> str:
+    """The fit line's note on the Levenberg–Marquardt polish of theta, if one ran."""
+    p = fitted.details.get("polish")
+    if not p:
+        return ""
+    change = f"validation loss {p['val_before']:.3g} -> {p['val_after']:.3g}"
+    if not p["kept"]:
+        return f"; polish of theta refused: {change}"
+    return f"; theta polished in {p['steps']} LM steps: {change}"
 
 
 def _truth(assembly: K.Assembly, model: Expert, true_values: bool) -> dict[str, float] | None:
