@@ -163,7 +163,15 @@ def _model_sections(kind: str, entry: dict) -> list[str]:
             "condition number": ident.get("condition_number"),
             "not identifiable": ident.get("unidentifiable") or "none",
             "uncertainty seconds": entry.get("uncertainty_seconds"),
+            "distance to optimum [std]": entry.get("distance_to_optimum"),
         }
+        polish = entry.get("polish")
+        if polish:  # the Levenberg–Marquardt steps on theta after the gradient fit
+            facts["theta polished (LM steps)"] = polish.get("steps") if polish.get("kept") else 0
+            facts["validation loss before, after the polish"] = (
+                f"{_text(polish.get('val_before'))}, {_text(polish.get('val_after'))}"
+                + ("" if polish.get("kept") else " (refused)")
+            )
         parts.append(_key_values(facts))
         combos = ident.get("combinations") or []
         if combos:
