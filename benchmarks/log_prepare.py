@@ -24,7 +24,6 @@ from pathlib import Path
 import numpy as np
 import scipy.interpolate
 
-from graybox.cli.sysid_logs import DEFAULT_BUDGET
 from graybox.data import log_prepare as P
 from graybox.data.derivatives import choose_window, derivative
 from graybox.data.log import LogColumns, write_log
@@ -32,7 +31,7 @@ from graybox.data.log_load import LogOptions, load_transitions
 from graybox.data.log_simulate import corrupt, fine_spec, simulate_log
 from graybox.sim import Simulator
 from graybox.spec import resolve_spec
-from graybox.sysid.velocities import refit_velocities
+from graybox.sysid.velocities import DEFAULT_MAX_SECONDS, refit_velocities
 
 
 def timing(system: str, rows: int) -> tuple[str, int, int, float, int, str]:
@@ -60,7 +59,7 @@ def timing(system: str, rows: int) -> tuple[str, int, int, float, int, str]:
             path, sim.state_names, sim.input_names, LogOptions(input_delay="auto")
         )
         seconds = time.perf_counter() - start
-    record = refit_velocities(spec, data, max_seconds=DEFAULT_BUDGET)[1]
+    record = refit_velocities(spec, data, max_seconds=DEFAULT_MAX_SECONDS)[1]
     refit = (
         f"skipped (about {record.estimated_seconds:.0f})"
         if record.skipped

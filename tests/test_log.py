@@ -422,10 +422,11 @@ def test_default_model_velocities_keep_savgol_over_their_budget(tmp_path, capsys
     import argparse
 
     import graybox.cli.sysid_logs as logs
+    import graybox.sysid.velocities as velocities
 
     log = tmp_path / "train.csv"
     write_log(log, corrupt(simulate_log(REACHER, 2, 80, seed=20), seed=21), COLUMNS)
-    monkeypatch.setattr(logs, "DEFAULT_BUDGET", 0.0)
+    monkeypatch.setattr(velocities, "DEFAULT_MAX_SECONDS", 0.0)
     args = argparse.Namespace(dt=None, input_delay="0", velocity=None, drop_nonfinite=False)
     data, _ = logs.load_data(args, REACHER, str(log))
     assert data.meta["log"]["velocities"] == "savgol"
@@ -436,14 +437,13 @@ def test_default_model_velocities_keep_savgol_over_their_budget(tmp_path, capsys
 
 
 @pytest.mark.parametrize("system", ["ur5", "solo12"])
-def test_log_names_are_the_simulators(system):
-    """A log is read with the white box's names, which are the MuJoCo simulator's (a fixed
-    base and a floating one), without building MuJoCo's model."""
-    from graybox.cli.sysid_logs import log_names
+def test_state_names_without_mujoco_are_the_simulators(system):
+    """A log is read with the state names of the URDF's joints in Pinocchio's order, which
+    are the MuJoCo simulator's (a fixed base and a floating one), no MuJoCo model built."""
+    from graybox.sim.simulator import spec_state_names
 
     spec = resolve_spec(system)
-    sim = Simulator(spec, effects=False)
-    assert log_names(spec) == (sim.state_names, tuple(sim.input_names))
+    assert spec_state_names(spec) == Simulator(spec, effects=False).state_names
 
 
 def test_urdf_with_package_meshes_reads_logs(tmp_path):

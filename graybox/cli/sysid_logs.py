@@ -14,7 +14,6 @@ from graybox.cli.run_settings import file_digest
 # here, so that building the parser does not import scipy and MuJoCo.
 VELOCITY_ESTIMATORS = ("savgol", "central")
 MODEL = "model"  # Savitzky–Golay, then graybox.sysid.velocities (not imported here: see above)
-DEFAULT_BUDGET = 300.0  # [s]: the default's output-error fit, estimated longer, is skipped
 
 
 def add_data_arguments(p: argparse.ArgumentParser) -> None:
@@ -85,7 +84,9 @@ def load_data(args, spec, paths: str, train=None):
 
     names: tuple = ((), ())  # transition files need no names
     if any(is_log(p) for p in split_paths(paths)):
-        names = log_names(spec)
+        from graybox.sim.simulator import spec_state_names
+
+        names = (spec_state_names(spec), tuple(spec.actuated_joints))
     data = load_transitions(paths, *names, log_options(args, spec, train))
     data, dropped = D.finite(data, paths, args.drop_nonfinite)
     log = data.meta.get("log")
@@ -105,26 +106,14 @@ def load_data(args, spec, paths: str, train=None):
     return data, dropped
 
 
-def log_names(spec) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    """Return the state and input names a log of ``spec`` is read with: the white box's
-    (Pinocchio's joints, in its order, the same as the simulator's). No MuJoCo model is
-    built: a URDF whose meshes MuJoCo cannot open (``package://`` paths) still reads logs."""
-    from graybox.kinds.white_box import spec_robot
-    from graybox.sim.simulator import state_names
-    from graybox.vocabulary import RootJoint
-
-    floating = spec.root_joint == RootJoint.FREE_FLYER
-    return state_names(spec_robot(spec).joint_names, floating), tuple(spec.actuated_joints)
-
-
 def _model_velocities(args, spec, data, paths: str, required: bool):
     """Return ``data`` with the white box's output-error velocities (training logs only);
     a white box with a step per mode (the paper's) refuses them when they were asked for
     (``required``) and keeps the Savitzky–Golay ones otherwise."""
     from graybox.errors import UsageError
-    from graybox.sysid.velocities import refit_velocities
+    from graybox.sysid.velocities import DEFAULT_MAX_SECONDS, refit_velocities
 
-    budget = None if required else DEFAULT_BUDGET
+    budget = None if required else DEFAULT_MAX_SECONDS
     try:
         data, record = refit_velocities(spec, data, getattr(args, "backend", "c"), budget)
     except UsageError as exc:
@@ -136,7 +125,7 @@ def _model_velocities(args, spec, data, paths: str, required: bool):
         _say(
             f"{paths}: Savitzky–Golay velocities kept: the output-error fit of "
             f"{record.windows} windows would take about {record.estimated_seconds:.0f} s, over "
-            f"the default's {DEFAULT_BUDGET:.0f} s (--velocity model runs it)"
+            f"the default's {DEFAULT_MAX_SECONDS:.0f} s (--velocity model runs it)"
         )
         return data
     if not record.converged:

@@ -44,6 +44,7 @@ from graybox.nn.expert import Expert
 from graybox.robot import Robot
 from graybox.sim import Simulator
 from graybox.sim.floating import from_mujoco, to_mujoco
+from graybox.sim.simulator import spec_state_names
 from graybox.spec.schema import SystemSpec
 
 Dynamics = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
@@ -210,8 +211,7 @@ def make_controller(
             f"{spec.name}: the spec has no usable [mppi] settings (horizon, "
             "samples, temperature, noise)"
         )
-    sim = Simulator(spec, effects=False)
-    state_names = sim.state_names
+    state_names = spec_state_names(spec)
     if reward is None:
         reward = Reward(
             spec, state_names, Robot.from_urdf(spec.urdf, root_joint=spec.root_joint).model

@@ -45,7 +45,8 @@ class FitConfig:
         white_box_fallback: after the fit, switch the model's residual off (its white boxes
             alone) unless it lowers the validation RMSE (:mod:`graybox.fit.fallback`; needs
             ``val_fraction`` > 0).
-        polish_iterations: after the fit of a model made of white boxes only (MWB), at most
+        polish_iterations: after the fit of a model made of white boxes only (MWB), or of
+            one whose fall-back switched its residual off keeping the fitted theta, at most
             this many Levenberg–Marquardt steps on theta (:mod:`graybox.fit.polish`), kept
             only if the validation loss does not rise; 0: none.
     """

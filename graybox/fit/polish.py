@@ -29,7 +29,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import torch
 
-from graybox.fit.uncertainty import output_jacobian, spaced_rows
+from graybox.fit.uncertainty import output_jacobian, spaced_rows, white_box_at
 from graybox.nn.expert import Expert
 from graybox.nn.losses import target_scale
 
@@ -80,7 +80,7 @@ def polish(
     if path is None or iterations < 1:
         return None
     t0 = time.perf_counter()
-    theta = _theta(model, path)
+    theta = white_box_at(model, path).theta
     start = theta.detach().clone()
     rows = torch.as_tensor(spaced_rows(x.shape[0], max_rows), device=x.device)
     x, u, x_next = x[rows], u[rows], x_next[rows]
@@ -145,7 +145,3 @@ def _theta_path(model: Expert) -> str | None:
     if len({id(wb.theta) for wb in boxes.values()}) != 1:
         return None
     return next(iter(boxes))
-
-
-def _theta(model: Expert, path: str) -> torch.nn.Parameter:
-    return (model if path == "white_box" else model.get_submodule(path)).theta

@@ -125,26 +125,26 @@ class Trainer:
         return self.x[idx], self.u[idx], self.x_next[idx], mode
 
     @torch.no_grad()
-    def monitor(self) -> tuple[float, float]:
-        """Return (loss, RMSE in physical units) on the monitored split, in eval mode."""
-        model, idx = self.model, self.monitor_idx
-        model.eval()
+    def _loss(self, idx: torch.Tensor) -> float:
+        """Return the model's loss on the rows ``idx``, in eval mode (chunks of 4096)."""
+        self.model.eval()
         value = 0.0
         for chunk in idx.split(4096):
-            value += float(model.loss(*self._batch(chunk), self.config.label_weight)) * len(chunk)
-        x, u, x_next, _ = self._batch(idx)
-        rmse = state_rmse(predict(model, x, u), x_next, model.unit_blocks)
-        return value / len(idx), rmse
+            loss = self.model.loss(*self._batch(chunk), self.config.label_weight)
+            value += float(loss) * len(chunk)
+        return value / len(idx)
 
     @torch.no_grad()
+    def monitor(self) -> tuple[float, float]:
+        """Return (loss, RMSE in physical units) on the monitored split, in eval mode."""
+        value = self._loss(self.monitor_idx)
+        x, u, x_next, _ = self._batch(self.monitor_idx)
+        rmse = state_rmse(predict(self.model, x, u), x_next, self.model.unit_blocks)
+        return value, rmse
+
     def train_loss(self) -> float:
         """Return the model's loss on the whole training split, in eval mode."""
-        model, idx = self.model, self.train_idx
-        model.eval()
-        value = 0.0
-        for chunk in idx.split(4096):
-            value += float(model.loss(*self._batch(chunk), self.config.label_weight)) * len(chunk)
-        return value / len(idx)
+        return self._loss(self.train_idx)
 
     @torch.no_grad()
     def monitor_errors(self) -> torch.Tensor:

@@ -101,6 +101,12 @@ def spaced_rows(n: int, cap: int = MAX_ROWS) -> np.ndarray:
     return np.unique(np.linspace(0, n - 1, cap).round().astype(int))
 
 
+def white_box_at(model: Expert, path: str) -> Expert:
+    """Return the white-box expert at ``path`` of ``model.white_boxes()`` ("white_box": the
+    model itself)."""
+    return model if path == "white_box" else model.get_submodule(path)
+
+
 def output_jacobian(
     model: Expert, path: str, x: torch.Tensor, u: torch.Tensor
 ) -> tuple[torch.Tensor, torch.Tensor]:
@@ -112,7 +118,7 @@ def output_jacobian(
         path: the white box's module path in ``model.white_boxes()`` ("white_box": the model).
         x, u: inputs, shapes (B, nx), (B, nu).
     """
-    white = model if path == "white_box" else model.get_submodule(path)
+    white = white_box_at(model, path)
     name = "theta" if path == "white_box" else f"{path}.theta"
     theta = white.theta.detach()
     rows = theta.expand(x.shape[0], -1).clone().requires_grad_(True)  # one copy per row
@@ -188,7 +194,7 @@ def parameter_uncertainty(
 ) -> ParameterUncertainty:
     """Return the uncertainty of the white box at ``path`` from training rows (x, u, x_next)."""
     t0 = time.perf_counter()
-    white = model if path == "white_box" else model.get_submodule(path)
+    white = white_box_at(model, path)
     rows = torch.as_tensor(spaced_rows(x.shape[0], max_rows))
     x, u, x_next = x[rows], u[rows], x_next[rows]
     dtype, device = model_dtype(model), model_device(model)

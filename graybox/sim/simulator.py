@@ -48,6 +48,16 @@ def state_names(joints: tuple[str, ...], floating: bool) -> tuple[str, ...]:
     return q + tuple(f"q:{j}" for j in rest) + v + tuple(f"v:{j}" for j in rest)
 
 
+def spec_state_names(spec: SystemSpec) -> tuple[str, ...]:
+    """Return the state names of ``spec`` without building MuJoCo's model: its URDF's joints
+    in Pinocchio's order, which is the simulator's (a URDF whose meshes MuJoCo cannot open,
+    such as example-robot-data's ``package://`` paths, still names its states)."""
+    from graybox.robot import Robot
+
+    joints = Robot.from_urdf(spec.urdf, root_joint=spec.root_joint).joint_names
+    return state_names(joints, spec.root_joint == RootJoint.FREE_FLYER)
+
+
 class Simulator:
     """A MuJoCo simulator of one system, stepped at the spec's ``dt``.
 

@@ -41,7 +41,11 @@ from dataclasses import dataclass
 
 import casadi as cs
 
-from graybox.symbolic.soft_constraints import SOLIMP, coupled_acceleration, gains
+from graybox.symbolic.soft_constraints import (
+    FRICTION_LOSS_DAMPING,
+    SOLIMP,
+    coupled_acceleration,
+)
 from graybox.vocabulary import Integrator, choices
 
 FRICTION_SMOOTHING = 0.01  # v_s [rad/s or m/s] of the smoothed Coulomb friction (see above)
@@ -301,7 +305,6 @@ def constraint_acceleration(
 # MuJoCo's defaults for a joint's friction loss row: solref (0.02 s, damping ratio 1) and
 # solimp's d0 = 0.9 (a friction row has no violation, so its impedance is d0): the reference
 # acceleration is -b v with b = 2 / (d_max tc), d_max = 0.95.
-FRICTION_LOSS_DAMPING = gains()[1]  # b [1/s]
 FRICTION_LOSS_IMPEDANCE = SOLIMP[0]  # d
 
 

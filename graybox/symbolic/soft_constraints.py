@@ -67,6 +67,9 @@ def solref_of(k: float, b: float) -> tuple[float, float]:
     return tc, 1.0 / (tc * (dmax * k) ** 0.5)
 
 
+FRICTION_LOSS_DAMPING = gains()[1]  # a friction-loss row's B at MuJoCo's default solref [1/s]
+
+
 def impedance(pos, solimp: Sequence[float] = SOLIMP):
     """MuJoCo's impedance d of a row whose violation is ``pos`` (SX or float)."""
     d0, dmax, width, mid, power = solimp
@@ -207,13 +210,12 @@ def coupled_acceleration(physics, out, q, v, frame_ids, ground_ids, value, recor
         return e, cs.solve(r, cs.solve(r.T, e)), w0
 
     d0, dmax = SOLIMP[0], SOLIMP[1]
-    friction_damping = gains()[1]  # a friction-loss row's B at MuJoCo's default solref
     if physics.friction_constraint:
         for dr in physics.drives:
             if dr.friction != 0.0:
                 e, col, w0 = unit_row(dr.idx_v)
                 mu = value(dr.friction)
-                aref = -friction_damping * v[dr.idx_v]
+                aref = -FRICTION_LOSS_DAMPING * v[dr.idx_v]
                 rows.add(e.T, col, aref, (1 - d0) / d0 * w0, -mu, mu)
     k, b = value(physics.limit_stiffness), value(physics.limit_damping)
     for lim in physics.limits:
