@@ -4,7 +4,7 @@ Prints three tables:
 
 1. reading + preparing a log of about 10,000 rows (CSV, positions only, velocities
    estimated, ``--input-delay auto``) into transitions: target <= 2 s; and the time of the
-   white box's output-error velocities that ``graybox sysid`` fits next by default;
+   white box's output-error velocities (``graybox sysid --velocity model``);
 2. velocity error (RMS, rad/s) of each estimator on the reacher's random-input rollouts
    with 16-bit encoders plus Gaussian noise, at several periods (the default: Savitzky–Golay
    with the cross-validated window);
@@ -31,12 +31,14 @@ from graybox.data.log_load import LogOptions, load_transitions
 from graybox.data.log_simulate import corrupt, fine_spec, simulate_log
 from graybox.sim import Simulator
 from graybox.spec import resolve_spec
-from graybox.sysid.velocities import DEFAULT_MAX_SECONDS, refit_velocities
+from graybox.sysid.velocities import refit_velocities
+
+REFIT_BUDGET = 300.0  # [s]: a refit estimated to take longer is skipped (solo12: ~2900 s)
 
 
 def timing(system: str, rows: int) -> tuple[str, int, int, float, int, str]:
     """Return (system, rows, columns, seconds to read + prepare, delay found, seconds of the
-    white box's output-error velocities that ``graybox sysid`` then fits by default, or
+    white box's output-error velocities (``--velocity model``), or
     "skipped" where they are estimated over its budget)."""
     spec = resolve_spec(system)
     sim = Simulator(spec)
@@ -59,7 +61,7 @@ def timing(system: str, rows: int) -> tuple[str, int, int, float, int, str]:
             path, sim.state_names, sim.input_names, LogOptions(input_delay="auto")
         )
         seconds = time.perf_counter() - start
-    record = refit_velocities(spec, data, max_seconds=DEFAULT_MAX_SECONDS)[1]
+    record = refit_velocities(spec, data, max_seconds=REFIT_BUDGET)[1]
     refit = (
         f"skipped (about {record.estimated_seconds:.0f})"
         if record.skipped
@@ -143,7 +145,7 @@ def main() -> None:
     args = parser.parse_args()
     rows = [timing(system, args.rows) for system in ("reacher", "solo12")]
     print("Reading + preparing a log (CSV, no velocities, --input-delay auto; target <= 2 s)")
-    print("and then the output-error velocities (graybox sysid's default for such logs)")
+    print("and then the output-error velocities (--velocity model)")
     header = ["system", "rows", "columns", "seconds", "delay found (true 1)", "refit [s]"]
     print(
         table(

@@ -128,7 +128,7 @@ def main(argv=None) -> int:
     p.add_argument(
         "--velocity",
         help="graybox sysid --velocity for the noisy log (savgol, central or model; default: "
-        "graybox's, model)",
+        "graybox's, savgol)",
     )
     p.add_argument("--out", default=str(REPO / "results" / "noisy_arm"))
     args = p.parse_args(argv)

@@ -395,7 +395,7 @@ def test_model_velocities_are_closer_to_the_truth_than_savgol(tmp_path):
 
 def test_model_velocities_need_one_white_box_step(tmp_path, capsys):
     """The paper's white box has a step per contact mode: `--velocity model` is refused
-    (a UsageError, exit 2 at the CLI), and the default keeps Savitzky–Golay, saying why."""
+    (a UsageError, exit 2 at the CLI); the default (Savitzky–Golay) reads the log."""
     import argparse
 
     from graybox.cli.sysid_logs import load_data
@@ -413,24 +413,21 @@ def test_model_velocities_need_one_white_box_step(tmp_path, capsys):
     args.velocity = None
     data, _ = load_data(args, cart, str(log))
     assert data.meta["log"]["velocities"] == "savgol"
-    assert "Savitzky–Golay velocities kept" in capsys.readouterr().err
 
 
-def test_default_model_velocities_keep_savgol_over_their_budget(tmp_path, capsys, monkeypatch):
-    """The default refit is skipped when it is estimated to exceed its budget (a large
-    robot's long log); an explicit `--velocity model` runs it anyway."""
+def test_model_velocities_are_opt_in(tmp_path, capsys):
+    """Savitzky–Golay is the default (the refit made the untuned panda's velocities worse,
+    docs/noisy_log.md); `--velocity model` refits."""
     import argparse
 
     import graybox.cli.sysid_logs as logs
-    import graybox.sysid.velocities as velocities
 
     log = tmp_path / "train.csv"
     write_log(log, corrupt(simulate_log(REACHER, 2, 80, seed=20), seed=21), COLUMNS)
-    monkeypatch.setattr(velocities, "DEFAULT_MAX_SECONDS", 0.0)
     args = argparse.Namespace(dt=None, input_delay="0", velocity=None, drop_nonfinite=False)
     data, _ = logs.load_data(args, REACHER, str(log))
     assert data.meta["log"]["velocities"] == "savgol"
-    assert "would take about" in capsys.readouterr().err
+    assert "output-error" not in capsys.readouterr().err
     args.velocity = "model"
     data, _ = logs.load_data(args, REACHER, str(log))
     assert data.meta["log"]["velocities"] == "model"

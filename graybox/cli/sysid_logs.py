@@ -36,11 +36,10 @@ def add_data_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "--velocity",
         choices=(*VELOCITY_ESTIMATORS, MODEL),
-        default=None,
+        default=VELOCITY_ESTIMATORS[0],
         help="logs without v: columns: how velocities are estimated from positions (model: "
         "Savitzky–Golay, then the training log's velocities refitted by the white box's "
-        "output-error fit to the positions; the default where the white box has one step "
-        "for every mode and the fit is estimated under 5 minutes, else savgol)",
+        "output-error fit to the positions; opt-in, see docs/noisy_log.md)",
     )
 
 
@@ -91,8 +90,8 @@ def load_data(args, spec, paths: str, train=None):
     data, dropped = D.finite(data, paths, args.drop_nonfinite)
     log = data.meta.get("log")
     velocity = getattr(args, "velocity", None)
-    if log and train is None and velocity in (None, MODEL) and log["velocities"] != "logged":
-        data = _model_velocities(args, spec, data, paths, required=velocity == MODEL)
+    if log and train is None and velocity == MODEL and log["velocities"] != "logged":
+        data = _model_velocities(args, spec, data, paths)
         log = data.meta["log"]
     if log:
         dropped += log["dropped_nonfinite_rows"]
@@ -106,28 +105,12 @@ def load_data(args, spec, paths: str, train=None):
     return data, dropped
 
 
-def _model_velocities(args, spec, data, paths: str, required: bool):
-    """Return ``data`` with the white box's output-error velocities (training logs only);
-    a white box with a step per mode (the paper's) refuses them when they were asked for
-    (``required``) and keeps the Savitzky–Golay ones otherwise."""
-    from graybox.errors import UsageError
-    from graybox.sysid.velocities import DEFAULT_MAX_SECONDS, refit_velocities
+def _model_velocities(args, spec, data, paths: str):
+    """Return ``data`` with the white box's output-error velocities (training logs only; a
+    white box with a step per mode, the paper's, is refused by ``refit_velocities``)."""
+    from graybox.sysid.velocities import refit_velocities
 
-    budget = None if required else DEFAULT_MAX_SECONDS
-    try:
-        data, record = refit_velocities(spec, data, getattr(args, "backend", "c"), budget)
-    except UsageError as exc:
-        if required:
-            raise
-        _say(f"{paths}: Savitzky–Golay velocities kept: {exc}")
-        return data
-    if record.skipped:
-        _say(
-            f"{paths}: Savitzky–Golay velocities kept: the output-error fit of "
-            f"{record.windows} windows would take about {record.estimated_seconds:.0f} s, over "
-            f"the default's {DEFAULT_MAX_SECONDS:.0f} s (--velocity model runs it)"
-        )
-        return data
+    data, record = refit_velocities(spec, data, getattr(args, "backend", "c"))
     if not record.converged:
         _say(
             f"{paths}: Savitzky–Golay velocities kept: the output-error fit of "

@@ -44,6 +44,9 @@ ITERATIONS = 30
 TOLERANCE = 1e-6
 TRIES = 10  # refused steps (lambda x4 each) before the fit stops
 EPS = 1e-6  # finite-difference step (theta and velocity units)
+DAMPING_FLOOR = 1e-6  # of a block's largest diagonal: the least Marquardt damping of an entry
+MAX_STEP = 1.0  # the most one step moves any theta entry (an e-fold of a log-parameter)
+STALLED, DIVERGED = "stalled", "diverged"  # why _lm_step found no step
 
 Step = Callable[[np.ndarray, np.ndarray, np.ndarray], np.ndarray]
 """``step(x (B, nx), u (B, nu), theta (p,)) -> x_next (B, nx)``, the white box on a batch."""
@@ -137,8 +140,8 @@ def fit_velocities(
     lam, steps, converged = 1e-3, 0, False
     for _ in range(iterations):
         found = _lm_step(problem, theta, v0, r, cost, lam)
-        if found is None:  # no step lowers the cost: a minimum (or a stall next to one)
-            converged = steps > 0
+        if found in (STALLED, DIVERGED):  # stalled: no step lowers the cost, a minimum
+            converged = found == STALLED and steps > 0
             break
         theta, v0, r, new, lam = found
         steps += 1
@@ -202,7 +205,14 @@ class _Windows:
 
 def _lm_step(problem: _Windows, theta, v0, r, cost, lam):
     """One Levenberg–Marquardt step on (theta, v0) by the windows' Schur complement; return
-    (theta, v0, residuals, cost, lambda) of a step that lowers the cost, None after TRIES."""
+    (theta, v0, residuals, cost, lambda) of a step that lowers the cost, :data:`STALLED` after
+    TRIES refusals (a minimum), :data:`DIVERGED` when a rollout next to theta diverges.
+
+    The damping is Marquardt's, lambda diag(J^T J), with each diagonal floored at
+    :data:`DAMPING_FLOOR` of its block's largest (a parameter the positions stopped
+    determining, e.g. a friction driven to 0 through its log, has a zero diagonal and would
+    otherwise take an unbounded step), and a step moves theta by at most :data:`MAX_STEP` in
+    any entry (an e-fold of a log-parameter)."""
     jt = np.stack(
         [(problem.residuals(theta + EPS * e, v0) - r) / EPS for e in np.eye(len(theta))], -1
     )
@@ -210,22 +220,26 @@ def _lm_step(problem: _Windows, theta, v0, r, cost, lam):
         [(problem.residuals(theta, v0 + EPS * e) - r) / EPS for e in np.eye(v0.shape[1])], -1
     )
     if not (np.isfinite(jt).all() and np.isfinite(jv).all()):
-        return None  # a rollout diverges next to this point: stop where the fit is
+        return DIVERGED
     a = np.einsum("wri,wrj->wij", jv, jv)  # (W, nv, nv): each window's own block
     b = np.einsum("wri,wrj->wij", jv, jt)  # (W, nv, p)
     c = np.einsum("wri,wrj->ij", jt, jt)
     gv, gt = -np.einsum("wri,wr->wi", jv, r), -np.einsum("wri,wr->i", jt, r)
     eye = np.eye(v0.shape[1])
+    diag_a = np.einsum("wii->wi", a)
+    diag_a = np.maximum(diag_a, DAMPING_FLOOR * diag_a.max(axis=1, keepdims=True) + 1e-300)
+    diag_c = np.diag(c)
+    diag_c = np.maximum(diag_c, DAMPING_FLOOR * diag_c.max() + 1e-300)
     for _ in range(TRIES):
-        damped = a + lam * np.einsum("wii->wi", a)[:, :, None] * eye + 1e-12 * eye
         try:
-            inv = np.linalg.inv(damped)
-            s = c - np.einsum("wji,wjk,wkl->il", b, inv, b) + lam * np.diag(np.diag(c))
+            inv = np.linalg.inv(a + lam * diag_a[:, :, None] * eye + 1e-12 * eye)
+            s = c - np.einsum("wji,wjk,wkl->il", b, inv, b) + lam * np.diag(diag_c)
             g = gt - np.einsum("wji,wjk,wk->i", b, inv, gv)
             dtheta = np.linalg.lstsq(s, g, rcond=None)[0]
         except np.linalg.LinAlgError:
             lam *= 4.0
             continue
+        dtheta *= min(1.0, MAX_STEP / max(float(np.abs(dtheta).max()), 1e-300))
         dv = np.einsum("wij,wj->wi", inv, gv - np.einsum("wij,j->wi", b, dtheta))
         new_r = problem.residuals(theta + dtheta, v0 + dv)
         with np.errstate(over="ignore"):
@@ -233,4 +247,4 @@ def _lm_step(problem: _Windows, theta, v0, r, cost, lam):
         if np.isfinite(new) and new < cost:
             return theta + dtheta, v0 + dv, new_r, new, max(lam / 3.0, 1e-12)
         lam *= 4.0
-    return None
+    return STALLED

@@ -15,7 +15,6 @@ from graybox.spec import SystemSpec
 from graybox.torchop import to_torch
 
 MODEL = "model"  # the log's "velocities" entry once refitted
-DEFAULT_MAX_SECONDS = 300.0  # graybox sysid's default skips a fit estimated to take longer
 
 
 def refit_velocities(
