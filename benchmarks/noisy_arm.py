@@ -1,7 +1,7 @@
 """The worked example: a noisy UR5 log identified end to end by one ``graybox sysid`` command.
 
 Run: .venv/bin/python benchmarks/noisy_arm.py [--episodes 8] [--steps 300] [--test-episodes 2]
-     [--excitation fourier|random] [--spec models/ur5.toml] [--velocity savgol|central|model]
+     [--excitation fourier|random] [--spec models/ur5.toml] [--velocity savgol|central|model|auto]
      [--logs DIR] [--logs-only] [--out results/noisy_arm]
 
 Writes three trajectory logs (CSV) of the UR5 simulated in MuJoCo at a 0.5 ms timestep,
@@ -127,8 +127,8 @@ def main(argv=None) -> int:
     p.add_argument("--spec", default=str(SPEC), help="the arm's spec (its truth's effects too)")
     p.add_argument(
         "--velocity",
-        help="graybox sysid --velocity for the noisy log (savgol, central or model; default: "
-        "graybox's, savgol)",
+        help="graybox sysid --velocity for the noisy log (savgol, central, model or auto; "
+        "default: graybox's, auto)",
     )
     p.add_argument("--out", default=str(REPO / "results" / "noisy_arm"))
     args = p.parse_args(argv)

@@ -6,6 +6,7 @@ Setup (once; mujoco.sysid's extras go into build/sysid-extras, not into the proj
 
 Run: .venv/bin/python benchmarks/vs_mujoco_sysid.py [--episodes 8] [--steps 300]
      [--test-episodes 2] [--window 50] [--max-iters 50] [--epochs N]
+     [--in-class ur5|SPEC.toml|none] [--out-of-class ur5_actuators|SPEC.toml|none]
      [--out results/vs_mujoco_sysid]
 
 For each truth, ``models/ur5.toml`` (in MuJoCo's class: damping, friction loss and armature
@@ -54,15 +55,21 @@ from graybox.sim import Simulator
 from graybox.spec import resolve_spec
 
 REPO = Path(__file__).resolve().parents[1]
-TRUTHS = {"in-class": "ur5", "out-of-class": "ur5_actuators"}
+TRUTHS = {"in-class": "ur5", "out-of-class": "ur5_actuators"}  # models/<name>.toml
 KINDS = ("mwb", "nmoe", "ls")
 SHARED = ("mass", "armature", "damping", "friction")  # the parameters both tools identify
 HORIZONS = (1, 10, 50)
 
 
+def spec_path(system: str) -> Path:
+    """The spec of a truth: a bundled name (models/<name>.toml) or a TOML path."""
+    return Path(system) if system.endswith(".toml") else REPO / "models" / f"{system}.toml"
+
+
 def make_logs(system: str, folder: Path, args) -> tuple[Path, Path]:
     """Write the train and test logs of ``system``; return their paths."""
-    spec = resolve_spec(REPO / "models" / f"{system}.toml")
+    spec = resolve_spec(spec_path(system))
+    system = spec_path(system).stem
     sim = Simulator(spec)
     columns = LogColumns.of(sim.state_names, sim.input_names)
     paths = folder / f"{system}_train.csv", folder / f"{system}_test.csv"
@@ -73,8 +80,8 @@ def make_logs(system: str, folder: Path, args) -> tuple[Path, Path]:
 
 def graybox_models(system: str, train: Path, test: Path, folder: Path, epochs: int | None) -> dict:
     """Fit graybox's models through the CLI (``epochs``: its --epochs); return report.json."""
-    out = folder / f"{system}_graybox"
-    argv = [str(REPO / "models" / f"{system}.toml"), "--data", str(train), "--test", str(test)]
+    out = folder / f"{spec_path(system).stem}_graybox"
+    argv = [str(spec_path(system)), "--data", str(train), "--test", str(test)]
     argv += ["--models", ",".join(KINDS), "--out", str(out), "--no-progress", "--no-plots"]
     argv += ["--epochs", str(epochs)] if epochs else []
     code = graybox(["sysid", *argv, "--overwrite"])
@@ -85,7 +92,7 @@ def graybox_models(system: str, train: Path, test: Path, folder: Path, epochs: i
 
 def sysid_model(system: str, train: Path, test: Path, report: dict, args) -> dict:
     """Fit mujoco.sysid from MWB's start; return its row (and the true MJCF's, as a check)."""
-    spec = resolve_spec(REPO / "models" / f"{system}.toml")
+    spec = resolve_spec(spec_path(system))
     sim = Simulator(spec)
     columns = LogColumns.of(sim.state_names, sim.input_names)
     episodes, _ = read_log(train, columns)
@@ -162,14 +169,17 @@ def table(truth: str, system: str, rows: dict[str, dict]) -> list[str]:
 
 
 def targets(results: dict) -> list[str]:
-    """The issue's two target lines, with numbers."""
-    inc, out = results["in-class"]["rows"], results["out-of-class"]["rows"]
-    a, b = inc["mwb"]["rollout_rmse"]["50"], inc["mujoco.sysid"]["rollout_rmse"]["50"]
-    lines = [
-        f"in-class: MWB 50-step {a:.4g} <= 2 x mujoco.sysid's {b:.4g} (ratio {a / b:.3g}): "
-        + ("holds" if a <= 2 * b else "fails")
-    ]
-    for h, name in (("1", "one-step"), ("50", "50-step")):
+    """The issue's target lines of the truths run, with numbers."""
+    lines = []
+    if "in-class" in results:
+        inc = results["in-class"]["rows"]
+        a, b = inc["mwb"]["rollout_rmse"]["50"], inc["mujoco.sysid"]["rollout_rmse"]["50"]
+        lines.append(
+            f"in-class: MWB 50-step {a:.4g} <= 2 x mujoco.sysid's {b:.4g} (ratio {a / b:.3g}): "
+            + ("holds" if a <= 2 * b else "fails")
+        )
+    out = results.get("out-of-class", {}).get("rows")
+    for h, name in (("1", "one-step"), ("50", "50-step")) if out else ():
         a, b = out["nmoe"]["rollout_rmse"][h], out["mujoco.sysid"]["rollout_rmse"][h]
         lines.append(
             f"out-of-class: NMOE {name} {a:.4g} <= 0.5 x mujoco.sysid's {b:.4g} "
@@ -187,6 +197,13 @@ def main(argv=None) -> int:
     p.add_argument("--max-iters", type=int, default=50, help="mujoco.sysid's iterations")
     p.add_argument("--epochs", type=int, help="graybox's --epochs (default: its own, by size)")
     p.add_argument("--out", default=str(REPO / "results" / "vs_mujoco_sysid"))
+    for truth, system in TRUTHS.items():
+        p.add_argument(
+            f"--{truth}",
+            default=system,
+            help=f"the {truth} truth: a bundled name or a spec TOML path, or none (default: "
+            f"{system})",
+        )
     p.add_argument(
         "--reuse-mujoco",
         help="results.json of an earlier run with the same log settings: take mujoco.sysid's "
@@ -201,7 +218,8 @@ def main(argv=None) -> int:
     results, lines = {}, []
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp)
-        for truth, system in TRUTHS.items():
+        chosen = {t: getattr(args, t.replace("-", "_")) for t in TRUTHS}
+        for truth, system in ((t, s) for t, s in chosen.items() if s != "none"):
             train, test = make_logs(system, folder, args)
             with contextlib.redirect_stdout(io.StringIO()):
                 report = graybox_models(system, train, test, folder, args.epochs)
@@ -210,9 +228,10 @@ def main(argv=None) -> int:
             else:  # mujoco.sysid's rows as measured then, graybox's anew
                 kept = {k: r for k, r in saved[truth]["rows"].items() if k not in KINDS}
                 rows = {**rows_of(report, {}), **kept}
-            results[truth] = {"system": system, "rows": rows}
-            lines += [*table(truth, system, rows), ""]
-            print("\n".join(table(truth, system, rows)), "\n", flush=True)
+            name = spec_path(system).stem
+            results[truth] = {"system": name, "rows": rows}
+            lines += [*table(truth, name, rows), ""]
+            print("\n".join(table(truth, name, rows)), "\n", flush=True)
     lines += targets(results)
     settings = (
         f"logs: {args.episodes} training and {args.test_episodes} test episodes x {args.steps} "

@@ -395,7 +395,8 @@ def test_model_velocities_are_closer_to_the_truth_than_savgol(tmp_path):
 
 def test_model_velocities_need_one_white_box_step(tmp_path, capsys):
     """The paper's white box has a step per contact mode: `--velocity model` is refused
-    (a UsageError, exit 2 at the CLI); the default (Savitzky–Golay) reads the log."""
+    (a UsageError, exit 2 at the CLI); `auto` (the default) reads the log with Savitzky–Golay's
+    velocities and says why."""
     import argparse
 
     from graybox.cli.sysid_logs import load_data
@@ -410,27 +411,35 @@ def test_model_velocities_need_one_white_box_step(tmp_path, capsys):
     args = argparse.Namespace(dt=None, input_delay="0", velocity="model", drop_nonfinite=False)
     with pytest.raises(UsageError, match="one white-box step for every contact mode"):
         load_data(args, cart, str(log))
-    args.velocity = None
+    args.velocity = "auto"
     data, _ = load_data(args, cart, str(log))
     assert data.meta["log"]["velocities"] == "savgol"
+    assert "Savitzky–Golay velocities (--velocity auto)" in capsys.readouterr().err
 
 
-def test_model_velocities_are_opt_in(tmp_path, capsys):
-    """Savitzky–Golay is the default (the refit made the untuned panda's velocities worse,
-    docs/noisy_log.md); `--velocity model` refits."""
+def test_auto_velocities_refit_within_the_budget(tmp_path, capsys, monkeypatch):
+    """`--velocity auto` (the CLI's default) refits a position-only log by the white box's
+    output-error fit; `savgol` does not; over AUTO_BUDGET auto keeps Savitzky–Golay's and says
+    why (docs/noisy_log.md measures the default)."""
     import argparse
 
     import graybox.cli.sysid_logs as logs
 
     log = tmp_path / "train.csv"
     write_log(log, corrupt(simulate_log(REACHER, 2, 80, seed=20), seed=21), COLUMNS)
-    args = argparse.Namespace(dt=None, input_delay="0", velocity=None, drop_nonfinite=False)
+    args = argparse.Namespace(dt=None, input_delay="0", velocity="auto", drop_nonfinite=False)
+    data, _ = logs.load_data(args, REACHER, str(log))
+    assert data.meta["log"]["velocities"] == "model"
+    assert "output-error velocities on 32 windows" in capsys.readouterr().err
+    args.velocity = "savgol"
     data, _ = logs.load_data(args, REACHER, str(log))
     assert data.meta["log"]["velocities"] == "savgol"
     assert "output-error" not in capsys.readouterr().err
-    args.velocity = "model"
+    monkeypatch.setattr(logs, "AUTO_BUDGET", 0.0)
+    args.velocity = "auto"
     data, _ = logs.load_data(args, REACHER, str(log))
-    assert data.meta["log"]["velocities"] == "model"
+    assert data.meta["log"]["velocities"] == "savgol"
+    assert "over the budget of 0 s (--velocity model runs it)" in capsys.readouterr().err
 
 
 @pytest.mark.parametrize("system", ["ur5", "solo12"])

@@ -7,7 +7,7 @@ import pytest
 import torch
 from conftest import pendulum_samples
 
-from graybox.data.output_error import fit_velocities, window_rows
+from graybox.data.output_error import SCHEDULE, fit_velocities, window_rows
 from graybox.nn import perturbed_theta
 
 
@@ -94,13 +94,27 @@ def test_a_fit_over_its_budget_is_skipped(pendulum_log):
 
 
 def test_convergence_is_reported(pendulum_log):
-    """Stopped by the iteration cap far from the optimum: not converged (the sysid then keeps
-    Savitzky–Golay's velocities); run to the end: converged."""
+    """Stopped by the iteration cap (one step per window length) far from the optimum: not
+    converged (the sysid then keeps Savitzky–Golay's velocities); run to the end: converged."""
     step, ps, x, u, x_next = pendulum_log
     noisy_x = x.copy()
     noisy_x[:, 2:] += 0.05
     theta0 = perturbed_theta(ps, 0.3, torch.Generator().manual_seed(2)).numpy()
     *_, capped = fit_velocities(step, noisy_x, u, x_next, 2, theta0, iterations=1)
     *_, full = fit_velocities(step, noisy_x, u, x_next, 2, theta0)
-    assert capped.steps == 1 and not capped.converged
+    assert capped.steps == len(SCHEDULE) and not capped.converged
     assert full.converged and full.cost_after < 1e-6 * capped.cost_after
+
+
+def test_one_window_length_alone_fits_too(pendulum_log):
+    """The schedule's last length alone (no windows of 2 first) reaches the same exact fit, and
+    its record counts that length's windows."""
+    step, ps, x, u, x_next = pendulum_log
+    noisy_x = x.copy()
+    noisy_x[:, 2:] += 0.05
+    theta0 = perturbed_theta(ps, 0.3, torch.Generator().manual_seed(2)).numpy()
+    fx, _, theta, single = fit_velocities(step, noisy_x, u, x_next, 2, theta0, lengths=(5,))
+    *_, scheduled = fit_velocities(step, noisy_x, u, x_next, 2, theta0)
+    np.testing.assert_allclose(ps.physical(theta), ps.nominal, rtol=1e-6)
+    np.testing.assert_allclose(fx[:, 2:], x[:, 2:], atol=1e-6)
+    assert single.converged and scheduled.converged and single.windows == scheduled.windows == 24

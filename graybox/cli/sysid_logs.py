@@ -14,6 +14,8 @@ from graybox.cli.run_settings import file_digest
 # here, so that building the parser does not import scipy and MuJoCo.
 VELOCITY_ESTIMATORS = ("savgol", "central")
 MODEL = "model"  # Savitzky–Golay, then graybox.sysid.velocities (not imported here: see above)
+AUTO = "auto"  # MODEL where the white box allows it within AUTO_BUDGET, else Savitzky–Golay
+AUTO_BUDGET = 600.0  # s: the most the refit may be estimated to take under AUTO
 
 
 def add_data_arguments(p: argparse.ArgumentParser) -> None:
@@ -35,11 +37,13 @@ def add_data_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--velocity",
-        choices=(*VELOCITY_ESTIMATORS, MODEL),
-        default=VELOCITY_ESTIMATORS[0],
+        choices=(*VELOCITY_ESTIMATORS, MODEL, AUTO),
+        default=AUTO,
         help="logs without v: columns: how velocities are estimated from positions (model: "
         "Savitzky–Golay, then the training log's velocities refitted by the white box's "
-        "output-error fit to the positions; opt-in, see docs/noisy_log.md)",
+        "output-error fit to the positions; auto, the default: model where the white box has "
+        f"one step for every mode and the refit is estimated at <= {AUTO_BUDGET:.0f} s, else "
+        "savgol; see docs/noisy_log.md)",
     )
 
 
@@ -67,8 +71,8 @@ def log_options(args, spec, train=None):
 
 
 def _derivative(velocity: str | None) -> str:
-    """The derivative estimator a ``--velocity`` starts from (model: Savitzky–Golay)."""
-    return VELOCITY_ESTIMATORS[0] if velocity in (None, MODEL) else velocity
+    """The derivative estimator a ``--velocity`` starts from (model, auto: Savitzky–Golay)."""
+    return VELOCITY_ESTIMATORS[0] if velocity in (None, MODEL, AUTO) else velocity
 
 
 def load_data(args, spec, paths: str, train=None):
@@ -90,8 +94,8 @@ def load_data(args, spec, paths: str, train=None):
     data, dropped = D.finite(data, paths, args.drop_nonfinite)
     log = data.meta.get("log")
     velocity = getattr(args, "velocity", None)
-    if log and train is None and velocity == MODEL and log["velocities"] != "logged":
-        data = _model_velocities(args, spec, data, paths)
+    if log and train is None and velocity in (MODEL, AUTO) and log["velocities"] != "logged":
+        data = _model_velocities(args, spec, data, paths, velocity == AUTO)
         log = data.meta["log"]
     if log:
         dropped += log["dropped_nonfinite_rows"]
@@ -105,12 +109,29 @@ def load_data(args, spec, paths: str, train=None):
     return data, dropped
 
 
-def _model_velocities(args, spec, data, paths: str):
-    """Return ``data`` with the white box's output-error velocities (training logs only; a
-    white box with a step per mode, the paper's, is refused by ``refit_velocities``)."""
+def _model_velocities(args, spec, data, paths: str, auto: bool):
+    """Return ``data`` with the white box's output-error velocities (training logs only). A
+    white box with a step per mode, the paper's, is refused by ``refit_velocities`` (a
+    UsageError); under ``auto`` it, and a refit estimated over :data:`AUTO_BUDGET`, keep
+    Savitzky–Golay's velocities with a line saying why."""
+    from graybox.errors import UsageError
     from graybox.sysid.velocities import refit_velocities
 
-    data, record = refit_velocities(spec, data, getattr(args, "backend", "c"))
+    budget = AUTO_BUDGET if auto else None
+    try:
+        data, record = refit_velocities(spec, data, getattr(args, "backend", "c"), budget)
+    except UsageError as e:
+        if not auto:
+            raise
+        _say(f"{paths}: Savitzky–Golay velocities (--velocity auto): {e}")
+        return data
+    if record.skipped:
+        _say(
+            f"{paths}: Savitzky–Golay velocities (--velocity auto): the output-error fit of "
+            f"{record.windows} windows was estimated at up to {record.estimated_seconds:.0f} s, "
+            f"over the budget of {AUTO_BUDGET:.0f} s (--velocity model runs it)"
+        )
+        return data
     if not record.converged:
         _say(
             f"{paths}: Savitzky–Golay velocities kept: the output-error fit of "

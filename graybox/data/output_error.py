@@ -19,13 +19,22 @@ measured to 1e-4 rad; what the white box does with them is known. So:
    p + nv rollouts per iteration. It starts from the Savitzky–Golay velocities and the given
    theta, and stops after :data:`ITERATIONS` steps or when the cost falls by less than
    :data:`TOLERANCE` (relative).
+
+   The fit runs twice (:data:`SCHEDULE`): on windows of 2 transitions, then from its theta and
+   velocities on windows of :data:`WINDOW`. Windows of 2 hold one position after the
+   window's velocity fixes the first: the fit is close to the one-step regression on the
+   positions' second differences and is not trapped far from the optimum. From the nominal
+   theta alone, windows of 5 stalled on the Panda's noisy log (armature and damping 70 % low,
+   position cost 1.3e-5 against 2.0e-8 when started at the true theta); after windows of 2
+   the same fit reaches 2.06e-8, damping within 6 %, armature within 5 %.
 3. Give every window's rows the fitted rollout's velocities (v0_w, then the rollout's);
    rows outside any window keep theirs.
 
 Positions are not changed, and only the velocities of the returned transitions come from the
 fit: the sysid that follows fits every model kind on them, from scratch. On the UR5's noisy log
 (``benchmarks/noisy_arm.py``) MWB's one-step error on the clean test log fell from 0.01255 to
-0.003432 (the true parameters' own: 0.0023), its worst damping error from 14.1 % to 0.7 %.
+0.003378 (the true parameters' own: 0.0023), its worst damping error from 14.1 % to 0.5 %; on
+the Panda's from 0.02359 to 0.01784 (docs/noisy_log.md).
 The estimate is the white box's, so effects it lacks could be written into the
 velocities; on the out-of-class arm's noisy log the actuator residual's NMOE still did better
 with them (0.0259 against 0.0417 with Savitzky–Golay's; docs/noisy_log.md).
@@ -34,12 +43,13 @@ with them (0.0259 against 0.0417 with Savitzky–Golay's; docs/noisy_log.md).
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 
 import numpy as np
 
 WINDOW = 5  # rows per window (measured on the UR5 log: 3 gave 0.0043, 5 gave 0.0040)
+SCHEDULE = (2, WINDOW)  # window lengths fitted in turn (module docstring, step 2)
 ITERATIONS = 30
 TOLERANCE = 1e-6
 TRIES = 10  # refused steps (lambda x4 each) before the fit stops
@@ -100,7 +110,7 @@ def fit_velocities(
     x_next: np.ndarray,
     nq: int,
     theta0: np.ndarray,
-    length: int = WINDOW,
+    lengths: Sequence[int] = SCHEDULE,
     iterations: int = ITERATIONS,
     max_seconds: float | None = None,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, OutputErrorRecord]:
@@ -111,32 +121,65 @@ def fit_velocities(
         x, u, x_next: the log's transitions in order, shapes (N, nq + nv), (N, nu).
         nq: position coordinates of the state.
         theta0: the white box's starting theta (p,).
-        max_seconds: a budget: when ``iterations`` steps would take longer (estimated from
-            the first rollout: p + nv + 2 rollouts a step), nothing is fitted and the record
-            says ``skipped``; None: no budget.
+        lengths: the window lengths, one fit each, each from the one before; the last gives
+            the velocities and the record's costs (:data:`SCHEDULE`).
+        iterations: the most LM steps of each fit.
+        max_seconds: a budget: when the fits would take longer (estimated from the first
+            rollout: ``iterations`` steps of p + nv + 2 rollouts per length), nothing is fitted
+            and the record says ``skipped``; None: no budget.
     """
     t0 = time.perf_counter()
-    starts = window_rows(x, x_next, nq, length)
     theta = np.asarray(theta0, dtype=float).copy()
-    if not len(starts):
+    final = window_rows(x, x_next, nq, lengths[-1])
+    if not len(final):
         record = OutputErrorRecord(0, 0, 0, np.nan, np.nan, 0.0, time.perf_counter() - t0)
         return x, x_next, theta, record
-    problem = _Windows(step, x, u, x_next, nq, starts, length)
-    v0 = x[starts, nq:].astype(float).copy()
+    problem = _Windows(step, x, u, x_next, nq, final, lengths[-1])
     t_rollout = time.perf_counter()
-    r = problem.residuals(theta, v0)
+    r = problem.residuals(theta, x[final, nq:].astype(float))
     t_rollout = time.perf_counter() - t_rollout
-    estimate = iterations * (len(theta) + v0.shape[1] + 2) * t_rollout
+    estimate = len(lengths) * iterations * (len(theta) + x.shape[1] - nq + 2) * t_rollout
     if max_seconds is not None and estimate > max_seconds:
         record = OutputErrorRecord(
-            len(starts), 0, 0, np.nan, np.nan, 0.0, time.perf_counter() - t0, estimate, True
+            len(final), 0, 0, np.nan, np.nan, 0.0, time.perf_counter() - t0, estimate, True
         )
         return x, x_next, theta, record
     with np.errstate(over="ignore"):
-        cost0 = cost = float((r**2).sum())
-    if not np.isfinite(cost):  # the white box diverges from the log's own states: no fit
-        record = OutputErrorRecord(len(starts), 0, 0, np.inf, np.inf, 0.0, time.perf_counter() - t0)
-        return x, x_next, theta, record
+        cost0 = float((r**2).mean())
+    fitted_x, fitted_next, steps, cost, converged = x, x_next, 0, np.inf, False
+    for length in lengths:
+        starts = window_rows(fitted_x, fitted_next, nq, length)
+        if not len(starts):
+            continue
+        stage = _Windows(step, fitted_x, u, fitted_next, nq, starts, length)
+        theta, v0, cost, taken, converged = _fit(stage, theta, fitted_x[starts, nq:], iterations)
+        if np.isfinite(cost):  # else the white box diverges from the log's states: unchanged
+            fitted_x, fitted_next = stage.velocities(theta, v0)
+        steps += taken
+    change = float(np.sqrt(np.mean((fitted_x[:, nq:] - x[:, nq:]) ** 2)))
+    record = OutputErrorRecord(
+        windows=len(final),
+        rows=len(final) * lengths[-1] if np.isfinite(cost) else 0,
+        steps=steps,
+        cost_before=cost0,
+        cost_after=cost,
+        velocity_change=change,
+        seconds=time.perf_counter() - t0,
+        estimated_seconds=estimate,
+        converged=converged,
+    )
+    return fitted_x, fitted_next, theta, record
+
+
+def _fit(problem: _Windows, theta, v0, iterations: int):
+    """Run the LM steps on one window length; return (theta, v0, cost (mean squared position
+    residual; inf where the rollouts diverge from the start), steps, converged)."""
+    v0 = np.asarray(v0, dtype=float).copy()
+    r = problem.residuals(theta, v0)
+    with np.errstate(over="ignore"):
+        cost = float((r**2).sum())
+    if not np.isfinite(cost):
+        return theta, v0, np.inf, 0, False
     lam, steps, converged = 1e-3, 0, False
     for _ in range(iterations):
         found = _lm_step(problem, theta, v0, r, cost, lam)
@@ -149,20 +192,7 @@ def fit_velocities(
         cost = new
         if converged:
             break
-    fitted_x, fitted_next = problem.velocities(theta, v0)
-    change = float(np.sqrt(np.mean((fitted_x[:, nq:] - x[:, nq:]) ** 2)))
-    record = OutputErrorRecord(
-        windows=len(starts),
-        rows=len(starts) * length,
-        steps=steps,
-        cost_before=cost0 / r.size,
-        cost_after=cost / r.size,
-        velocity_change=change,
-        seconds=time.perf_counter() - t0,
-        estimated_seconds=estimate,
-        converged=converged,
-    )
-    return fitted_x, fitted_next, theta, record
+    return theta, v0, cost / r.size, steps, converged
 
 
 class _Windows:
