@@ -61,15 +61,22 @@ EXCITATIONS = {"fourier": fourier_log, "random": simulate_log}
 
 
 def write_logs(
-    folder: Path, episodes: int, steps: int, test_episodes: int, excitation: str, spec_file=SPEC
+    folder: Path,
+    episodes: int,
+    steps: int,
+    test_episodes: int,
+    excitation: str,
+    spec_file=SPEC,
+    oversample: int = OVERSAMPLE,
 ) -> dict[str, Path]:
-    """Write noisy.csv, clean.csv and test.csv to ``folder``; return their paths."""
+    """Write noisy.csv, clean.csv and test.csv to ``folder`` (the truth simulated with
+    ``oversample`` MuJoCo steps a period); return their paths."""
     simulate = EXCITATIONS[excitation]
     spec = resolve_spec(spec_file)
-    sim = dataclasses.replace(spec.simulation, substeps=OVERSAMPLE)
+    sim = dataclasses.replace(spec.simulation, substeps=oversample)
     truth = dataclasses.replace(spec, simulation=sim)
     columns = LogColumns.of(*(lambda s: (s.state_names, s.input_names))(Simulator(spec)))
-    run = dict(delay=DELAY, oversample=OVERSAMPLE)  # same seed: the same episodes
+    run = dict(delay=DELAY, oversample=oversample)  # same seed: the same episodes
     jittered = simulate(truth, episodes, steps, seed=0, jitter=JITTER, **run)
     logs = {
         "noisy": corrupt(jittered, seed=2, noise=ENCODER_NOISE, input_noise=TORQUE_NOISE),
@@ -130,13 +137,35 @@ def main(argv=None) -> int:
         help="graybox sysid --velocity for the noisy log (savgol, central, model or auto; "
         "default: graybox's, auto)",
     )
+    p.add_argument(
+        "--oversample",
+        type=int,
+        default=OVERSAMPLE,
+        help=f"the truth's MuJoCo steps per 10 ms period (default {OVERSAMPLE}: 0.5 ms)",
+    )
+    p.add_argument(
+        "--refit-finer",
+        type=int,
+        help="the output-error refit's substeps per the white box's (default: graybox's, "
+        "graybox.sysid.velocities.FINER)",
+    )
     p.add_argument("--out", default=str(REPO / "results" / "noisy_arm"))
     args = p.parse_args(argv)
+    if args.refit_finer:
+        import graybox.sysid.velocities as refit
+
+        refit.FINER = args.refit_finer
     with contextlib.ExitStack() as stack:
         folder = Path(args.logs or stack.enter_context(tempfile.TemporaryDirectory()))
         folder.mkdir(parents=True, exist_ok=True)
         paths = write_logs(
-            folder, args.episodes, args.steps, args.test_episodes, args.excitation, args.spec
+            folder,
+            args.episodes,
+            args.steps,
+            args.test_episodes,
+            args.excitation,
+            args.spec,
+            args.oversample,
         )
         print("wrote " + ", ".join(str(p) for p in paths.values()))
         if args.logs_only:
@@ -159,7 +188,9 @@ def main(argv=None) -> int:
     lines += target_lines(reports["noisy"], reports["clean"])
     lines.append(
         f"logs: {Path(args.spec).stem}, {args.excitation} excitation, {args.episodes} x "
-        f"{args.steps} training periods, noisy velocities {args.velocity or 'default'}, "
+        f"{args.steps} training periods, noisy velocities {args.velocity or 'default'}"
+        f"{f' (refit {args.refit_finer}x finer)' if args.refit_finer else ''}, truth "
+        f"{10 / args.oversample:g} ms steps, "
         f"{args.test_episodes} test "
         f"episodes; both runs {time.perf_counter() - started:.0f} s"
     )

@@ -468,3 +468,26 @@ def test_urdf_with_package_meshes_reads_logs(tmp_path):
     assert "62 rows in 2 episode piece(s) -> 60 transitions" in err
     report = json.loads((tmp_path / "o" / "report.json").read_text())
     assert np.isfinite(report["models"]["ls"]["test_rmse"])
+
+
+def test_the_refit_integrates_finer_than_the_white_box(tmp_path):
+    """A truth simulated at 0.5 ms (20 MuJoCo steps a period; the reacher's white box takes 5):
+    velocities refitted with 4x the white box's substeps (the default) are ten times closer to
+    the simulator's than those refitted at the white box's own steps."""
+    import dataclasses
+
+    from graybox.sysid.velocities import FINER, refit_velocities
+
+    assert FINER == 4
+    fine = dataclasses.replace(REACHER.simulation, substeps=20)
+    truth = dataclasses.replace(REACHER, simulation=fine)
+    episodes = simulate_log(truth, 2, 60, seed=30, oversample=20)
+    write_log(tmp_path / "clean.csv", episodes, COLUMNS)
+    write_log(tmp_path / "train.csv", corrupt(episodes, seed=31), COLUMNS)
+    exact, data = load(tmp_path / "clean.csv"), load(tmp_path / "train.csv")
+    errors = {}
+    for finer in (1, 4):
+        fitted, record = refit_velocities(REACHER, data, finer=finer)
+        assert record.converged and fitted.meta["log"]["velocities"] == "model"
+        errors[finer] = np.sqrt(np.mean((fitted.x[:, 2:] - exact.x[:, 2:]) ** 2))
+    assert errors[4] < 0.1 * errors[1], errors  # measured: 0.0010 against 0.169

@@ -33,8 +33,9 @@ measured to 1e-4 rad; what the white box does with them is known. So:
 Positions are not changed, and only the velocities of the returned transitions come from the
 fit: the sysid that follows fits every model kind on them, from scratch. On the UR5's noisy log
 (``benchmarks/noisy_arm.py``) MWB's one-step error on the clean test log fell from 0.01255 to
-0.003378 (the true parameters' own: 0.0023), its worst damping error from 14.1 % to 0.5 %; on
-the Panda's from 0.02359 to 0.01784 (docs/noisy_log.md).
+0.002005 (the clean log's: 0.00194), its worst damping error from 14.1 % to 3.9 %; on the
+Panda's from 0.02359 to 0.01524 (clean: 0.01528), with the refit integrating 4x finer than
+the white box (:mod:`graybox.sysid.velocities`; docs/noisy_log.md).
 The estimate is the white box's, so effects it lacks could be written into the
 velocities; on the out-of-class arm's noisy log the actuator residual's NMOE still did better
 with them (0.0259 against 0.0417 with Savitzky–Golay's; docs/noisy_log.md).
@@ -51,7 +52,7 @@ import numpy as np
 WINDOW = 5  # rows per window (measured on the UR5 log: 3 gave 0.0043, 5 gave 0.0040)
 SCHEDULE = (2, WINDOW)  # window lengths fitted in turn (module docstring, step 2)
 ITERATIONS = 30
-TOLERANCE = 1e-6
+TOLERANCE = 1e-4
 TRIES = 10  # refused steps (lambda x4 each) before the fit stops
 EPS = 1e-6  # finite-difference step (theta and velocity units)
 DAMPING_FLOOR = 1e-6  # of a block's largest diagonal: the least Marquardt damping of an entry
