@@ -16,7 +16,7 @@ VELOCITY_ESTIMATORS = ("savgol", "central")
 MODEL = "model"  # Savitzky–Golay, then graybox.sysid.velocities (not imported here: see above)
 AUTO = "auto"  # MODEL where the white box allows it within AUTO_BUDGET, else Savitzky–Golay
 AUTO_BUDGET = 1800.0  # s: the most the refit may be estimated to take under AUTO (a bound:
-# the estimate counts every LM step of both window lengths; UR5 and Panda took a fifth of it)
+# the estimate counts every LM step of both window lengths; UR5 and Panda took far less)
 
 
 def add_data_arguments(p: argparse.ArgumentParser) -> None:

@@ -51,7 +51,7 @@ import numpy as np
 
 WINDOW = 5  # rows per window (measured on the UR5 log: 3 gave 0.0043, 5 gave 0.0040)
 SCHEDULE = (2, WINDOW)  # window lengths fitted in turn (module docstring, step 2)
-ITERATIONS = 30
+ITERATIONS = 50  # per window length (30 discarded a --urdf ur5 fit that converged at 32)
 TOLERANCE = 1e-4
 TRIES = 10  # refused steps (lambda x4 each) before the fit stops
 EPS = 1e-6  # finite-difference step (theta and velocity units)
