@@ -298,11 +298,13 @@ def test_sysid_fits_from_logs_with_auto_delay(tmp_path):
 
 
 def test_cli_velocity_choices_are_the_vocabulary():
-    """The CLI's --velocity choices are VelocityEstimator's values, and auto's range is
-    MAX_AUTO_DELAY's."""
-    from graybox.cli.sysid_logs import VELOCITY_ESTIMATORS
+    """The CLI's --velocity choices are VelocityEstimator's values and the refit's name, and
+    auto's range is MAX_AUTO_DELAY's."""
+    from graybox.cli.sysid_logs import MODEL, VELOCITY_ESTIMATORS
+    from graybox.sysid import velocities
 
     assert VELOCITY_ESTIMATORS == tuple(m.value for m in VelocityEstimator)
+    assert MODEL == velocities.MODEL  # the log's "velocities" entry once refitted
     assert P.MAX_AUTO_DELAY == 4  # the --input-delay help says 0..4
 
 

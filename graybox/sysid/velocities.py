@@ -43,15 +43,14 @@ def refit_velocities(
             step for every mode.
     """
     finer = FINER if finer is None else finer
-    u = np.asarray(data.u, dtype=float)
-    nq, theta0, step = _white_box_step(spec, backend, data.x.shape[1], 1)
-    if finer > 1 and max_seconds is not None:  # the budget first, before a finer compile
+    u, nx = np.asarray(data.u, dtype=float), data.x.shape[1]
+    if finer > 1 and max_seconds is not None:  # the budget on the white box's own step first
+        nq, theta0, step = _white_box_step(spec, backend, nx, 1)
         probe = fit_velocities(step, data.x, u, data.x_next, nq, theta0, max_seconds=0.0)[3]
         estimate = finer * probe.estimated_seconds
-        if estimate > max_seconds:
+        if estimate > max_seconds:  # skipped before the finer step is compiled
             return data, dataclasses.replace(probe, estimated_seconds=estimate)
-    if finer > 1:
-        nq, theta0, step = _white_box_step(spec, backend, data.x.shape[1], finer)
+    nq, theta0, step = _white_box_step(spec, backend, nx, finer)
     x, x_next, _, record = fit_velocities(
         step, data.x, u, data.x_next, nq, theta0, max_seconds=max_seconds
     )
