@@ -106,7 +106,8 @@ def parse_root_joint(value: object, what: str, natural: str | None = None) -> st
         return None
     joint = parse(RootJoint, value, what)
     if joint == RootJoint.AUTO:
-        return natural
+        joint = RootJoint(natural) if natural is not None else RootJoint.FIXED
+    # a plain str: specs go into saved models' recipes, which torch loads with weights_only
     return None if joint == RootJoint.FIXED else RootJoint.FREE_FLYER.value
 
 

@@ -3,6 +3,7 @@ unit quaternions in the data and in every model's prediction, a sign-blind RMSE.
 
 from __future__ import annotations
 
+import io
 import json
 from pathlib import Path
 
@@ -103,6 +104,15 @@ def test_modes_default_to_every_subset_and_can_be_chosen():
 def test_root_joint_values_are_checked_and_named_robots_float():
     spec = spec_from_urdf("solo12", ("FL_FOOT",), ("FL_HAA",), 0.01, modes="FL_FOOT,free")
     assert spec.root_joint == "free_flyer"
+    # a plain str, not the enum: a saved model's recipe must load with torch's weights_only
+    # (graybox sysid --urdf go1 once wrote models that graybox.load refused)
+    assert type(spec.root_joint) is str
+    from graybox.sysid.load import recipe
+
+    buffer = io.BytesIO()
+    torch.save(recipe(spec), buffer)
+    buffer.seek(0)
+    assert torch.load(buffer, weights_only=True)["root_joint"] == "free_flyer"
     assert spec_from_urdf(LEG, ("foot",), ("hip",), 0.01).root_joint is None
     with pytest.raises(GrayboxError, match="auto, fixed, free_flyer"):
         spec_from_urdf(LEG, ("foot",), ("hip",), 0.01, root_joint="planar")

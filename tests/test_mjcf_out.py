@@ -305,3 +305,22 @@ def test_every_bundled_spec_writes_a_loadable_mjcf(toml, tmp_path):
     damping_explicit = bool(m.opt.disableflags & mujoco.mjtDisableBit.mjDSBL_EULERDAMP)
     assert damping_explicit == (not spec.whitebox.implicit_damping)
     assert m.numeric("graybox_substeps").data[0] == spec.whitebox.substeps
+
+
+def test_a_urdf_only_floating_robot_writes_a_loadable_mjcf(tmp_path):
+    """`graybox sysid --urdf go1`'s identified.xml: spec_from_urdf's drives have no effort
+    limit (the motors stay unlimited, not a range of "0 0"), and go1's dummy root link has a
+    rank-one inertia that MuJoCo refuses unless balanced."""
+    from graybox.spec.from_urdf import spec_from_urdf
+
+    feet = ("FL_foot", "FR_foot", "RL_foot", "RR_foot")
+    legs = [f"{leg}_{j}_joint" for leg in ("FL", "FR", "RL", "RR") for j in ("hip", "thigh")]
+    spec = spec_from_urdf("go1", feet, legs, 0.01, modes="free")
+    params = Assembly(spec).params
+    urdf = tmp_path / "identified.urdf"
+    write_identified_urdf(spec.urdf, urdf, params, params.nominal)
+    xml = identified_mjcf(spec, urdf, dict(zip(params.names, params.nominal)))
+    m = mujoco.MjModel.from_xml_string(xml)
+    assert [m.actuator(i).name for i in range(m.nu)] == legs
+    assert not m.actuator_ctrllimited.any()
+    assert m.nq == 19 and m.body_mass.sum() == pytest.approx(13.100529, rel=1e-6)

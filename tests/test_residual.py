@@ -413,3 +413,40 @@ def test_the_warm_start_stays_unless_the_fitted_white_box_is_clearly_better():
         return base - 0.01 + noise if moved else base  # the fit's theta: 1 % better, noisy
 
     assert choose_residual(model, errors, start) == "reverted"
+
+
+def test_the_refinement_trains_a_quarter_of_the_epochs_mwb_ran():
+    """NMOE's refinement: a quarter of MWB's epochs (rounded up, at least 10), never more
+    than a quarter of the budget, and a quarter of the patience."""
+    from graybox.fit import FitConfig
+    from graybox.kinds.nmoe import refinement
+
+    config = FitConfig(epochs=800, patience=60)
+    assert refinement(config, 96).epochs == 24
+    assert refinement(config, 97).epochs == 25
+    assert refinement(config, 8).epochs == 10
+    assert refinement(config, 5000).epochs == 200
+    assert refinement(config).epochs == 200 and refinement(config).patience == 15
+
+
+def test_nmoe_is_refined_for_a_quarter_of_its_runs_mwb(monkeypatch):
+    """identify hands NMOE's warm start the epochs the run's MWB took, and a refit MWB's
+    (NMOE alone, as MBRL's) counts the same way."""
+    import graybox.kinds.nmoe as nmoe_kind
+    from graybox.data import collect
+    from graybox.fit import FitConfig
+    from graybox.spec import load_spec, spec_path
+    from graybox.sysid.pipeline import identify
+
+    seen = []
+    real = nmoe_kind.refinement
+    monkeypatch.setattr(nmoe_kind, "refinement", lambda c, e=None: seen.append(e) or real(c, e))
+    spec = load_spec(spec_path("reacher"))
+    train, test = collect(spec, 48, seed=0), collect(spec, 16, seed=1)
+    config = FitConfig(epochs=80, patience=1, lr=0.3, seed=0, polish_iterations=0)
+    result = identify(spec, train, test, ["mwb", "nmoe"], config=config, progress=False)
+    ran = len(result.fits["mwb"].history)
+    assert seen == [ran] and ran < 40  # MWB stopped early: the budget's quarter would be 20
+    assert result.report.models["nmoe"].epochs == 10  # max(10, ran / 4)
+    identify(spec, train, test, ["nmoe"], config=config, progress=False)
+    assert seen[1] == ran

@@ -136,6 +136,7 @@ class Assembly:
         fitted: dict | None = None,
         fit_seconds: dict | None = None,
         progress: bool = False,
+        fit_epochs: dict | None = None,
     ) -> WarmStart:
         """Run ``kind``'s warm start on ``model``; return the context with ``seconds`` set to
         the reused fits' time (0 without a warm start)."""
@@ -146,6 +147,7 @@ class Assembly:
             config,
             dict(fitted or {}),
             dict(fit_seconds or {}),
+            dict(fit_epochs or {}),
             progress,
         )
         hook = registry.get(kind).warm_start

@@ -76,6 +76,7 @@ class WarmStart:
         config: the fit settings.
         fitted: models already fitted in this run, by kind.
         fit_seconds: their fit times [s].
+        fit_epochs: the epochs their fits ran.
         progress: whether fits show progress bars.
         seconds: the reused fits' time a warm start counts into the kind's fit time [s].
     """
@@ -86,6 +87,7 @@ class WarmStart:
     config: FitConfig
     fitted: dict[str, Expert] = field(default_factory=dict)
     fit_seconds: dict[str, float] = field(default_factory=dict)
+    fit_epochs: dict[str, int] = field(default_factory=dict)
     progress: bool = False
     seconds: float = 0.0
 

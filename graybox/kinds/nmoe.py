@@ -128,16 +128,17 @@ def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
     is one (its fit time is returned, to be counted into NMOE's); otherwise one is fitted.
     """
     mwb, seconds = ws.fitted.get("mwb"), ws.fit_seconds.get("mwb", 0.0)
+    epochs = ws.fit_epochs.get("mwb")
     if mwb is None:
         mwb, seconds = ws.build("mwb"), 0.0
-        ws.fit(mwb, desc="fit mwb (nmoe's warm start)")
+        epochs = len(ws.fit(mwb, desc="fit mwb (nmoe's warm start)").history)
     model.gate.load_state_dict(mwb.gate.state_dict())
     theta = next(iter(mwb.white_boxes().values())).theta
     with torch.no_grad():
         for wb in model.white_boxes().values():
             wb.theta.copy_(theta)
     _pretrain(model, ws)
-    ws.config = refinement(ws.config)
+    ws.config = refinement(ws.config, epochs)
     return seconds
 
 
@@ -155,20 +156,27 @@ def _pretrain(model: Expert, ws: WarmStart) -> None:
     pretrain(x, u, x_next, target_scale(model))
 
 
-REFINE = 4  # NMOE after its warm start trains 1/REFINE of MWB's budget (epochs, patience)
+REFINE = 4  # NMOE after its warm start trains 1/REFINE of MWB's epochs (and patience)
+MIN_REFINE_EPOCHS = 10  # however few epochs MWB ran
 
 
-def refinement(config: FitConfig) -> FitConfig:
+def refinement(config: FitConfig, mwb_epochs: int | None = None) -> FitConfig:
     """Return the fit settings of NMOE after its warm start: it starts at MWB's optimum, so
-    what is left to learn is the network's share, with a quarter of the epochs and of the
-    patience (and of the plateau's patience). NMOE's fit then costs at most about 1.25 x
-    MWB's, warm start included."""
+    what is left to learn is the network's share, with a quarter of the patience (and of the
+    plateau's patience) and a quarter of the epochs MWB ran (``mwb_epochs``; of MWB's budget
+    when unknown), at least MIN_REFINE_EPOCHS. The cap is on the epochs MWB *ran*, not on
+    its budget: with the budget's quarter the refinement kept finding small gains and ran
+    half as many epochs as MWB (hopper_actuators, 2048 samples: 52-72 epochs after MWB's
+    96-132, NMOE's fit 1.5-1.9 x MWB's); an epoch of it costs 1.2-1.5 x one of MWB's."""
     plateau = config.lr_schedule
     if plateau is not None:
         plateau = dataclasses.replace(plateau, patience=max(5, plateau.patience // REFINE))
+    epochs = max(1, config.epochs // REFINE)
+    if mwb_epochs is not None:
+        epochs = min(epochs, max(MIN_REFINE_EPOCHS, -(-mwb_epochs // REFINE)))
     return dataclasses.replace(
         config,
-        epochs=max(1, config.epochs // REFINE),
+        epochs=epochs,
         patience=None if config.patience is None else max(10, config.patience // REFINE),
         lr_schedule=plateau,
     )

@@ -29,7 +29,8 @@ import torch
 from torch import nn
 
 RIDGES = (1e-2, 1e-1, 1.0)  # relative to the e-scale prior; the best on held-out rows is kept
-STEPS = 2000  # regression steps (full batch, Adam)
+STEPS = 2000  # regression steps (Adam; full batch up to BATCH samples)
+BATCH = 512  # samples per regression step of stacked_regress: more are drawn at random
 LR = 3e-3
 HOLDOUT = 5  # every 5th training row is held out: it chooses the ridge
 
@@ -152,6 +153,7 @@ def stacked_regress(
     targets: Sequence[torch.Tensor],
     scale: torch.Tensor,
     steps: int = STEPS,
+    batch: int = BATCH,
 ) -> list[list[torch.Tensor]]:
     """Fit one copy of the perceptron ``mlp`` (Linear layers and elementwise activations)
     per target at once, each from ``mlp``'s weights, as :func:`regress` would fit them one by
@@ -159,33 +161,41 @@ def stacked_regress(
     fixed), trained on all but every HOLDOUT-th row of ``targets[r]`` in units of ``scale``.
     The copies' weights are stacked and their layers run as one batched matmul, so R ridges
     cost about one regression's kernel launches (Adam is elementwise: each copy takes the
-    steps it would take alone). Return each copy's values in ``mlp.parameters()`` order;
-    ``mlp`` itself is left unchanged."""
+    steps it would take alone). With more than ``batch`` training samples each step takes
+    ``batch`` of them at random (a seeded generator: the result is reproducible), so the cost
+    stops growing with the data (measured, hopper_actuators at 2048 samples: the
+    regression took 14 of the refinement's 46 s full-batch). Return each copy's values in
+    ``mlp.parameters()`` order; ``mlp`` itself is left unchanged."""
     r = len(targets)
     linears = [m for m in mlp if isinstance(m, nn.Linear)]
     dtype = features.dtype
     weights = [nn.Parameter(m.weight.detach().to(dtype).expand(r, -1, -1).clone()) for m in linears]
     biases = [nn.Parameter(m.bias.detach().to(dtype).expand(r, -1).clone()) for m in linears]
     train = ~held_rows(features.shape[0])  # only these rows enter the loss: select them once
-    lead = features[train].shape[:-1]
-    inputs = features[train].reshape(1, -1, features.shape[-1]).expand(r, -1, -1)
-    target = torch.stack([t.to(dtype)[train] for t in targets])  # (R, B_train, k)
+    inputs = features[train]  # (B_train, ..., n_in)
+    target = torch.stack([t.to(dtype)[train] for t in targets], dim=1)  # (B_train, R, k)
     scale, out_scale = scale.to(dtype), out_scale.to(dtype)
 
-    def predict() -> torch.Tensor:
-        h, k = inputs, 0
+    def predict(rows: torch.Tensor) -> torch.Tensor:  # (R, b, k) on inputs[rows]
+        picked = inputs[rows]
+        h, k = picked.reshape(1, -1, picked.shape[-1]).expand(r, -1, -1), 0
         for m in mlp:
             if isinstance(m, nn.Linear):
                 h = torch.baddbmm(biases[k].unsqueeze(1), h, weights[k].transpose(1, 2))
                 k += 1
             else:
                 h = m(h)
-        return h.reshape(r, *lead, -1).squeeze(-1) * out_scale
+        return h.reshape(r, *picked.shape[:-1], -1).squeeze(-1) * out_scale
 
+    n = inputs.shape[0]
+    every = torch.arange(n)
+    draw = torch.Generator().manual_seed(0)
     opt = torch.optim.Adam([*weights, *biases], lr=LR)
     for _ in range(steps):
+        rows = every if n <= batch else torch.randperm(n, generator=draw)[:batch]
         opt.zero_grad()
-        ((predict() - target) / scale).pow(2).mean(dim=(1, 2)).sum().backward()
+        err = (predict(rows) - target[rows].transpose(0, 1)) / scale
+        err.pow(2).mean(dim=(1, 2)).sum().backward()
         opt.step()
     return [
         [

@@ -72,6 +72,9 @@ def model_spec(spec: SystemSpec, *, effects: bool = True) -> mujoco.MjSpec:
     # Same settings as the URDF's <mujoco><compiler> tag, in case a user URDF lacks it.
     mj.compiler.boundmass = 1e-9
     mj.compiler.boundinertia = 1e-12
+    # A degenerate inertia that MuJoCo refuses (go1's dummy root link: every entry 1e-6, rank
+    # one) is made valid; a valid one is left as it is.
+    mj.compiler.balanceinertia = True
     mj.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
     mj.compiler.fusestatic = False
     mj.option.timestep = spec.simulation.timestep
@@ -111,8 +114,11 @@ def model_spec(spec: SystemSpec, *, effects: bool = True) -> mujoco.MjSpec:
         a = mj.add_actuator(name=act.joint, target=act.joint, trntype=mujoco.mjtTrn.mjTRN_JOINT)
         a.set_to_motor()
         a.gear[0] = act.gear * gain
-        a.ctrllimited = True
-        a.ctrlrange = [-act.limit / act.gear, act.limit / act.gear]
+        if np.isfinite(act.limit):  # an unlimited one (spec_from_urdf's) stays unlimited:
+            a.ctrllimited = True  # an infinite range would be written to MJCF as "0 0"
+            a.ctrlrange = [-act.limit / act.gear, act.limit / act.gear]
+        else:
+            a.ctrllimited = False
         joint = mj.joint(act.joint)
         # MuJoCo 4 joint damping is a polynomial in the velocity: [linear, quadratic, cubic].
         joint.damping = [fx.damping.get(act.joint, 0.0) if effects else 0.0, 0.0, 0.0]

@@ -133,8 +133,9 @@ def _identify(
         ckpt = out / "checkpoints" / kind if out is not None else None
         t0 = time.perf_counter()
         try:
+            epochs = {k: len(f.history) for k, f in result.fits.items()}
             ws = assembly.warm_start(
-                kind, model, normalizer, train_t, config, result.models, seconds, progress
+                kind, model, normalizer, train_t, config, result.models, seconds, progress, epochs
             )
         except K.FitInterrupted:
             result.interrupted, report.interrupted = True, kind
