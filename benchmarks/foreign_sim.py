@@ -20,7 +20,7 @@ Run: python benchmarks/foreign_sim.py --out DIR [--robot go1] [--n-train 2048]
      [--n-test 4096] [--radius 0.01] [--torque 0.15] [--seed 0]
 Writes DIR/train.npz and DIR/test.npz (x, u, x_next), DIR/test_contacts.npy (per test
 sample, which feet touch the floor at the step's end: a bitmask in the feet's order) and
-DIR/robot.json (the URDF, the feet, the actuated joints, dt).
+DIR/robot.json (the URDF within example-robot-data, the feet, the actuated joints, dt).
 """
 
 from __future__ import annotations
@@ -199,7 +199,7 @@ def main(argv=None) -> None:
     np.savez(out / "train.npz", x=train["x"], u=train["u"], x_next=train["x_next"])
     np.savez(out / "test.npz", x=test["x"], u=test["u"], x_next=test["x_next"])
     np.save(out / "test_contacts.npy", test["contacts"])
-    info = {"urdf": str(urdf), "feet": feet, "actuated": actuated, "dt": args.dt}
+    info = {"urdf": relative, "feet": feet, "actuated": actuated, "dt": args.dt}
     (out / "robot.json").write_text(json.dumps(info, indent=1))
     share = np.mean([bin(int(c)).count("1") for c in test["contacts"]])
     print(

@@ -102,3 +102,35 @@ def test_per_mode_ops_are_not_compiled_when_the_merged_op_serves_the_modes():
     x[:, 1] = 1.3
     assert torch.isfinite(model(x, u)).all()
     assert len(asm.white.ops) == 4 and not any(op.built for op in asm.white.ops)
+
+
+def test_the_bank_keeps_two_evaluations_and_never_serves_a_stale_one():
+    """Two callers asking in turn with different theta objects (the contact features and the
+    experts in an uncertainty Jacobian) cost two evaluations, not one per call; a modified
+    or another tensor is evaluated afresh, and the values are each input's own."""
+    from graybox.nn.step_bank import StepBank
+
+    _, white, ops = hopper()
+    combined = to_torch(combined_step(white.steps), "c")
+    calls = []
+
+    class Counting:
+        signature = combined.signature
+
+        def __call__(self, *args):
+            calls.append(args)
+            return combined(*args)
+
+    bank = StepBank(Counting(), len(ops))
+    x, u = _batch(3)
+    fitted = torch.tensor(white.params.theta_nominal)
+    per_row = fitted.expand(5, -1).clone()
+    for _ in range(3):
+        a, b = bank(x, u, fitted), bank(x, u, per_row)
+    assert len(calls) == 2
+    torch.testing.assert_close(a, b)  # the same theta, two objects
+    per_row.add_(0.01)  # in place: noticed
+    c = bank(x, u, per_row)
+    assert len(calls) == 3 and not torch.allclose(c, b)
+    bank(x.clone(), u, fitted)  # another tensor with the same values: evaluated
+    assert len(calls) == 4

@@ -32,16 +32,20 @@ def combined_step(steps: Sequence[cs.Function]) -> cs.Function:
 class StepBank:
     """Evaluates a combined step once per (x, u, theta) and serves every mode's slice.
 
-    The last inputs are held (not just their ids) and compared by identity and version, so a
-    cached result is never served for other or modified tensors.
+    The last :data:`KEEP` inputs are held (not just their ids) and compared by identity and
+    version, so a cached result is never served for other or modified tensors. Two, because
+    the gates' contact features and the experts can ask with different theta objects in
+    turn: the uncertainty's Jacobian hands the experts a per-row copy of theta while the
+    features keep the fitted one, and NMOE asks for features and an expert once per mode
+    (measured: with one entry, NMOE's Jacobian on the Hopper's 4 modes cost 4x MWB's, on
+    go1's 16 modes 20x: 2200 s against 110 s).
     """
 
     def __init__(self, op, n_modes: int):
         self.op, self.n_modes = op, n_modes
         self.nx = op.signature.in_dims[0]
         self.width = op.signature.out_dims[0] // n_modes  # nx, plus any extra outputs
-        self._inputs: tuple | None = None
-        self._out: torch.Tensor | None = None
+        self._cache: list[tuple[tuple, torch.Tensor]] = []  # (key, output), newest last
 
     def _key(self, x, u, theta) -> tuple:
         return (x, x._version, u, u._version, theta, theta._version, torch.is_grad_enabled())
@@ -50,15 +54,15 @@ class StepBank:
         """Return every mode's output, shape (B, M, width): x_next in [..., :nx], then any
         extra outputs of the step (the white box's contact forces)."""
         key = self._key(x, u, theta)
-        cached = self._inputs
-        if (
-            cached is None
-            or len(cached) != len(key)
-            or not all(
+        for cached, out in self._cache:
+            if len(cached) == len(key) and all(
                 a is b if isinstance(a, torch.Tensor) else a == b for a, b in zip(cached, key)
-            )
-        ):
-            out = self.op(x, u.to(x.dtype), theta.to(x.dtype))
-            self._out = out.reshape(*out.shape[:-1], self.n_modes, self.width)
-            self._inputs = key
-        return self._out
+            ):
+                return out
+        out = self.op(x, u.to(x.dtype), theta.to(x.dtype))
+        out = out.reshape(*out.shape[:-1], self.n_modes, self.width)
+        self._cache = [*self._cache[-(KEEP - 1) :], (key, out)]
+        return out
+
+
+KEEP = 2  # cached evaluations
