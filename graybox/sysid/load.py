@@ -54,15 +54,9 @@ def spec_of(recipe: dict) -> SystemSpec:
         recipe["name"],
         root_joint=recipe.get("root_joint", RootJoint.FIXED.value),
         modes=recipe.get("modes"),
-        # the saved theta holds the learned radii: a placeholder skips estimating them from
-        # the URDF's meshes (which a run folder's copy often cannot open, and says so per frame)
-        contact_radius=",".join(f"{c}={PLACEHOLDER_RADIUS}" for c in recipe["contacts"]) or None,
         input_gain=recipe.get("input_gain", False),
     )
     return with_residual(spec, recipe.get("residual", "spec"))
-
-
-PLACEHOLDER_RADIUS = 0.01  # [m] replaced by the saved model's theta
 
 
 class FittedModel:
