@@ -176,8 +176,8 @@ def stacked_regress(
     target = torch.stack([t.to(dtype)[train] for t in targets], dim=1)  # (B_train, R, k)
     scale, out_scale = scale.to(dtype), out_scale.to(dtype)
 
-    def predict(rows: torch.Tensor) -> torch.Tensor:  # (R, b, k) on inputs[rows]
-        picked = inputs[rows]
+    def predict(rows: torch.Tensor | None) -> torch.Tensor:  # (R, b, k) on inputs[rows]
+        picked = inputs if rows is None else inputs[rows]
         h, k = picked.reshape(1, -1, picked.shape[-1]).expand(r, -1, -1), 0
         for m in mlp:
             if isinstance(m, nn.Linear):
@@ -188,13 +188,13 @@ def stacked_regress(
         return h.reshape(r, *picked.shape[:-1], -1).squeeze(-1) * out_scale
 
     n = inputs.shape[0]
-    every = torch.arange(n)
     draw = torch.Generator().manual_seed(0)
+    whole = target.transpose(0, 1)  # (R, B_train, k): the full batch, taken as it is
     opt = torch.optim.Adam([*weights, *biases], lr=LR)
     for _ in range(steps):
-        rows = every if n <= batch else torch.randperm(n, generator=draw)[:batch]
+        rows = None if n <= batch else torch.randperm(n, generator=draw)[:batch]
         opt.zero_grad()
-        err = (predict(rows) - target[rows].transpose(0, 1)) / scale
+        err = (predict(rows) - (whole if rows is None else target[rows].transpose(0, 1))) / scale
         err.pow(2).mean(dim=(1, 2)).sum().backward()
         opt.step()
     return [

@@ -33,7 +33,7 @@ def recipe(spec: SystemSpec) -> dict:
         "actuated": list(spec.actuated_joints),
         "dt": spec.simulation.dt,
         "name": spec.name,
-        "root_joint": str(spec.root_joint or RootJoint.FIXED.value),
+        "root_joint": spec.root_joint or RootJoint.FIXED.value,
         "modes": ",".join(m.name for m in spec.modes),
         "residual": residual_of(spec),
         "input_gain": DriveTerm.GAIN.value in spec.whitebox.drives,
