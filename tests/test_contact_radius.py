@@ -226,3 +226,25 @@ def test_missing_mesh_file_falls_back_to_the_default(tmp_path, caplog):
     (est,) = estimate_radii(path, ["foot"], {})
     assert (est.radius, est.source) == (DEFAULT_RADIUS, RadiusSource.DEFAULT)
     assert any("missing.stl" in r.getMessage() for r in caplog.records)
+
+
+def test_saved_recipe_rebuilds_the_learned_radii_without_the_meshes(urdf, tmp_path_factory, caplog):
+    """A run's recipe carries the radii's starts: the URDF copied beside the run (no mesh
+    beside it) rebuilds the same learned frames from the same starts, without warnings."""
+    import shutil
+
+    from graybox.kinds.physics import learned_radii
+    from graybox.sysid.load import recipe, spec_of
+
+    spec = spec_from_urdf(urdf, ["foot", "sole", "bare"], ["slider_x", "slider"], 0.01)
+    saved = recipe(spec)
+    copy = tmp_path_factory.mktemp("run") / "ball_foot.urdf"
+    shutil.copy(urdf, copy)
+    caplog.clear()
+    rebuilt = spec_of({**saved, "urdf": str(copy)})
+    assert learned_radii(rebuilt) == learned_radii(spec)
+    assert learned_radii(spec)["foot"] == pytest.approx(BALL, rel=0.05)
+    assert rebuilt.hash == spec.hash
+    assert not [r for r in caplog.records if r.levelname == "WARNING"]
+    older = {k: v for k, v in saved.items() if k != "contact_radius"}  # a recipe of before
+    assert learned_radii(spec_of({**older, "urdf": str(copy)}))["foot"] != pytest.approx(BALL)

@@ -37,12 +37,23 @@ def recipe(spec: SystemSpec) -> dict:
         "modes": ",".join(m.name for m in spec.modes),
         "residual": residual_of(spec),
         "input_gain": DriveTerm.GAIN.value in spec.whitebox.drives,
+        "contact_radius": _start_radii(spec),
     }
+
+
+def _start_radii(spec: SystemSpec) -> str:
+    """The learned contact radii's starts as ``--contact-radius`` takes them ("" for none).
+
+    A model rebuilt from the recipe learns the same frames from the same starts without
+    estimating them again: the URDF copied beside a run has no meshes to fit."""
+    from graybox.kinds.physics import learned_radii
+
+    return ",".join(f"{frame}={start!r}" for frame, start in learned_radii(spec).items())
 
 
 def spec_of(recipe: dict) -> SystemSpec:
     """Return the spec a recipe describes (recipes of older versions lack the white-box
-    variant, the root joint and the modes: the defaults of then)."""
+    variant, the root joint, the modes and the radii's starts: the defaults of then)."""
     if "spec" in recipe:
         spec = with_whitebox(load_spec(recipe["spec"]), recipe.get("whitebox", "spec"))
         return with_residual(spec, recipe.get("residual", "spec"))
@@ -55,6 +66,7 @@ def spec_of(recipe: dict) -> SystemSpec:
         root_joint=recipe.get("root_joint", RootJoint.FIXED.value),
         modes=recipe.get("modes"),
         input_gain=recipe.get("input_gain", False),
+        contact_radius=recipe.get("contact_radius") or None,
     )
     return with_residual(spec, recipe.get("residual", "spec"))
 
