@@ -31,7 +31,7 @@ from graybox.fit import default_fit_config
 from graybox.kinds import check_kinds, get
 from graybox.kinds.options import kind_options
 from graybox.kinds.registry import ModelKind, registered
-from graybox.spec import load_spec, spec_path
+from graybox.spec import resolve_spec
 from graybox.sysid.files import write_json_atomic
 from graybox.sysid.pipeline import identify
 
@@ -61,8 +61,8 @@ def residual_kind(residual: str) -> ModelKind:
 def run_one(system, residuals, n_train, n_test, seed, out: Path) -> dict:
     """Return the report of one identification (from its JSON if it was run before): MWB,
     NMOE with each residual (kinds ``nmoe_<residual>``), BB and MBB."""
-    spec = load_spec(spec_path(system))
-    path = out / f"{system}-{spec.hash}-n{n_train}-seed{seed}.json"
+    spec = resolve_spec(system)  # a bundled name or a TOML file
+    path = out / f"{spec.name}-{spec.hash}-n{n_train}-seed{seed}.json"
     if path.is_file():
         return json.loads(path.read_text())
     train = collect(spec, n_train, seed=seed)

@@ -1,0 +1,91 @@
+"""The README's data-efficiency table: median test RMSE over seeds, per system and model.
+
+Run: .venv/bin/python benchmarks/sweep_table.py [--results results/data_efficiency_256]
+     [--paper results/data_efficiency_paper_256] [--n 256]
+
+Reads the ``results.csv`` of ``graybox bench data-efficiency`` runs (graybox's white box and,
+beside it, the paper's configuration ``--whitebox paper``), keeps the rows at ``--n``
+training samples, and prints a markdown table of each model's median test RMSE over the seeds
+it has (the count is printed per system; a model with fewer seeds than the others is marked),
+the best per row in bold, then the in-class target of the residual issue (NMOE <= MWB) per
+system, with the number of seeds where it holds.
+"""
+
+from __future__ import annotations
+
+import argparse
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+from graybox.bench.figures import current_rows
+from graybox.bench.results import ResultsStore
+
+MODELS = ("nmoe", "bb", "mbb", "mwb")
+
+
+def medians(path: Path, n: int) -> dict[str, dict[str, list[float]]]:
+    """Return {system: {model: [test RMSE per seed, in seed order]}} at ``n`` samples."""
+    out: dict[str, dict[str, dict[int, float]]] = defaultdict(lambda: defaultdict(dict))
+    for row in current_rows(ResultsStore(path).rows):  # each system's current spec
+        if int(row["n_train"]) == n and float(row["effects_scale"]) == 1.0:
+            out[row["system"]][row["model"]][int(row["seed"])] = float(row["test_rmse"])
+    return {s: {m: [v[k] for k in sorted(v)] for m, v in ms.items()} for s, ms in out.items()}
+
+
+def table(ours: dict, paper: dict) -> list[str]:
+    """Return the markdown table's lines."""
+    head = "| system | seeds | NMOE | NMOE, the paper's white box | BB | MBB | MWB |"
+    lines = [head, "| --- | --- | --- | --- | --- | --- | --- |"]
+    for system, runs in ours.items():
+        seeds = max(len(v) for v in runs.values())
+        cells = {m: float(np.median(runs[m])) for m in MODELS if m in runs}
+        best = min(cells.values())
+
+        def cell(m: str) -> str:
+            if m not in cells:
+                return "—"
+            text = f"{cells[m]:.4g}"
+            text = f"**{text}**" if cells[m] == best else text
+            return text if len(runs[m]) == seeds else f"{text} ({len(runs[m])} seeds)"
+
+        theirs = paper.get(system, {}).get("nmoe")
+        p = f"{np.median(theirs):.4g} ({len(theirs)} seeds)" if theirs else "—"
+        row = [system, str(seeds), cell("nmoe"), p, cell("bb"), cell("mbb"), cell("mwb")]
+        lines.append("| " + " | ".join(row) + " |")
+    return lines
+
+
+def in_class_targets(ours: dict) -> list[str]:
+    """Return one line per system: NMOE <= MWB on the median, and per seed."""
+    lines = []
+    for system, runs in ours.items():
+        if "nmoe" not in runs or "mwb" not in runs:
+            continue
+        a, b = np.median(runs["nmoe"]), np.median(runs["mwb"])
+        per_seed = sum(x <= y for x, y in zip(runs["nmoe"], runs["mwb"], strict=False))
+        verdict = "holds" if a <= b else "FAILS"
+        lines.append(
+            f"{system}: NMOE {a:.4g} <= MWB {b:.4g} ({a / b:.3f}): {verdict}; "
+            f"per seed {per_seed}/{min(len(runs['nmoe']), len(runs['mwb']))}"
+        )
+    return lines
+
+
+def main(argv=None) -> None:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--results", default="results/data_efficiency_256")
+    p.add_argument("--paper", default="results/data_efficiency_paper_256")
+    p.add_argument("--n", type=int, default=256)
+    args = p.parse_args(argv)
+    ours = medians(Path(args.results) / "results.csv", args.n)
+    paper_csv = Path(args.paper) / "results.csv"
+    paper = medians(paper_csv, args.n) if paper_csv.is_file() else {}
+    print("\n".join(table(ours, paper)))
+    print()
+    print("\n".join(in_class_targets(ours)))
+
+
+if __name__ == "__main__":
+    main()
