@@ -25,13 +25,13 @@ from graybox.bench.results import ResultsStore
 MODELS = ("nmoe", "bb", "mbb", "mwb")
 
 
-def medians(path: Path, n: int) -> dict[str, dict[str, list[float]]]:
-    """Return {system: {model: [test RMSE per seed, in seed order]}} at ``n`` samples."""
+def medians(path: Path, n: int) -> dict[str, dict[str, dict[int, float]]]:
+    """Return {system: {model: {seed: test RMSE}}} at ``n`` samples."""
     out: dict[str, dict[str, dict[int, float]]] = defaultdict(lambda: defaultdict(dict))
     for row in current_rows(ResultsStore(path).rows):  # each system's current spec
         if int(row["n_train"]) == n and float(row["effects_scale"]) == 1.0:
             out[row["system"]][row["model"]][int(row["seed"])] = float(row["test_rmse"])
-    return {s: {m: [v[k] for k in sorted(v)] for m, v in ms.items()} for s, ms in out.items()}
+    return out
 
 
 def table(ours: dict, paper: dict) -> list[str]:
@@ -40,7 +40,7 @@ def table(ours: dict, paper: dict) -> list[str]:
     lines = [head, "| --- | --- | --- | --- | --- | --- | --- |"]
     for system, runs in ours.items():
         seeds = max(len(v) for v in runs.values())
-        cells = {m: float(np.median(runs[m])) for m in MODELS if m in runs}
+        cells = {m: float(np.median(list(runs[m].values()))) for m in MODELS if m in runs}
         best = min(cells.values())
 
         def cell(m: str) -> str:
@@ -51,7 +51,7 @@ def table(ours: dict, paper: dict) -> list[str]:
             return text if len(runs[m]) == seeds else f"{text} ({len(runs[m])} seeds)"
 
         theirs = paper.get(system, {}).get("nmoe")
-        p = f"{np.median(theirs):.4g} ({len(theirs)} seeds)" if theirs else "—"
+        p = f"{np.median(list(theirs.values())):.4g} ({len(theirs)} seeds)" if theirs else "—"
         row = [system, str(seeds), cell("nmoe"), p, cell("bb"), cell("mbb"), cell("mwb")]
         lines.append("| " + " | ".join(row) + " |")
     return lines
@@ -63,12 +63,14 @@ def in_class_targets(ours: dict) -> list[str]:
     for system, runs in ours.items():
         if "nmoe" not in runs or "mwb" not in runs:
             continue
-        a, b = np.median(runs["nmoe"]), np.median(runs["mwb"])
-        per_seed = sum(x <= y for x, y in zip(runs["nmoe"], runs["mwb"], strict=False))
+        nmoe, mwb = runs["nmoe"], runs["mwb"]
+        a, b = np.median(list(nmoe.values())), np.median(list(mwb.values()))
+        common = sorted(set(nmoe) & set(mwb))  # per seed: the seeds both have
+        per_seed = sum(nmoe[k] <= mwb[k] for k in common)
         verdict = "holds" if a <= b else "FAILS"
         lines.append(
             f"{system}: NMOE {a:.4g} <= MWB {b:.4g} ({a / b:.3f}): {verdict}; "
-            f"per seed {per_seed}/{min(len(runs['nmoe']), len(runs['mwb']))}"
+            f"per seed {per_seed}/{len(common)}"
         )
     return lines
 

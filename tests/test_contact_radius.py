@@ -248,3 +248,34 @@ def test_saved_recipe_rebuilds_the_learned_radii_without_the_meshes(urdf, tmp_pa
     assert not [r for r in caplog.records if r.levelname == "WARNING"]
     older = {k: v for k, v in saved.items() if k != "contact_radius"}  # a recipe of before
     assert learned_radii(spec_of({**older, "urdf": str(copy)}))["foot"] != pytest.approx(BALL)
+
+
+def test_a_loaded_urdf_run_takes_its_radius_from_theta_without_reading_meshes(
+    urdf, tmp_path, caplog
+):
+    """graybox.load of a --urdf run: the learned radius comes from the saved theta, and the
+    URDF's meshes are not read again (a run folder's copy often cannot open them, and go1's
+    load printed a warning per foot)."""
+    import json
+
+    from graybox.sysid.load import load
+
+    out, data = tmp_path / "run", tmp_path / "log.npz"
+    rng = np.random.default_rng(0)
+    x = rng.uniform(-0.05, 0.05, size=(32, 4))  # the foot about the floor, in contact or not
+    np.savez(data, x=x, u=rng.normal(size=(32, 2)), x_next=x + 0.01 * rng.normal(size=(32, 4)))
+    argv = ["sysid", "--urdf", str(urdf), "--contacts", "foot", "--actuated", "slider_x,slider"]
+    argv += ["--dt", "0.01", "--data", str(data), "--epochs", "2"]
+    argv += ["--models", "mwb", "--contact-radius", "0.02", "--no-plots", "--no-progress"]
+    argv += ["--backend", "torch"]  # no C compile
+    assert main([*argv, "--out", str(out)]) == 0
+    report = json.loads((out / "report.json").read_text())
+    learned = report["models"]["mwb"]["parameters"][radius_entry("foot")]["identified"]
+    assert learned != pytest.approx(0.02, abs=1e-9)  # it moved
+    (tmp_path / "ball.stl").unlink()  # the mesh is gone: an estimate would warn
+    caplog.clear()
+    model = load(out, "mwb", backend="torch").module
+    wb = next(iter(model.white_boxes().values()))
+    radius = float(wb.physical()[list(wb.params.names).index(radius_entry("foot"))])
+    assert radius == pytest.approx(learned, rel=1e-12)
+    assert not [r for r in caplog.records if "radius" in r.getMessage()]
