@@ -8,6 +8,8 @@ MuJoCo model's mass matrix and bias forces equal Pinocchio's for the same URDF.
 
 from __future__ import annotations
 
+import xml.etree.ElementTree as ET
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import mujoco
@@ -15,6 +17,7 @@ import numpy as np
 
 from graybox.errors import FrameNotFound, URDFError
 from graybox.sim.floating import ROOT
+from graybox.sim.urdf_meshes import resolve_meshes
 from graybox.spec import SystemSpec
 from graybox.vocabulary import RootJoint
 
@@ -57,18 +60,26 @@ def build_model(spec: SystemSpec, *, effects: bool = True) -> BuiltModel:
     return BuiltModel(model, frame_bodies, frame_geoms, floor_geom)
 
 
-def model_spec(spec: SystemSpec, *, effects: bool = True) -> mujoco.MjSpec:
+def model_spec(
+    spec: SystemSpec,
+    *,
+    effects: bool = True,
+    mesh_search: Sequence[str] = (),
+    dropped: list[str] | None = None,
+) -> mujoco.MjSpec:
     """Return the uncompiled ``mujoco.MjSpec`` of ``spec`` (see :func:`build_model`), for
     callers that edit it further (graybox.sysid.identified_mjcf writes an identified one).
+
+    A URDF whose collision meshes MuJoCo cannot open as written (``package://`` URIs) is
+    read with them resolved (:mod:`graybox.sim.urdf_meshes`, also above ``mesh_search``).
+    With a ``dropped`` list, a collision mesh that is still not found or not readable is
+    left out and its reference appended there; without one, MuJoCo's error stands.
 
     Raises:
         URDFError: the URDF does not load.
         FrameNotFound: a contact frame or actuated joint the spec names is not in the URDF.
     """
-    try:
-        mj = mujoco.MjSpec.from_file(spec.urdf)
-    except Exception as exc:  # MuJoCo raises ValueError with its own message
-        raise URDFError(spec.urdf, str(exc)) from exc
+    mj = _load_urdf(spec.urdf, mesh_search, dropped)
     # Same settings as the URDF's <mujoco><compiler> tag, in case a user URDF lacks it.
     mj.compiler.boundmass = 1e-9
     mj.compiler.boundinertia = 1e-12
@@ -130,4 +141,21 @@ def model_spec(spec: SystemSpec, *, effects: bool = True) -> mujoco.MjSpec:
         # The URDF's effort limit would clip the (gain-scaled) actuator force; the
         # ctrlrange already bounds the input.
         joint.actfrclimited = mujoco.mjtLimited.mjLIMITED_FALSE
+    return mj
+
+
+def _load_urdf(urdf: str, mesh_search: Sequence[str], dropped: list[str] | None):
+    """MuJoCo's import of the URDF file, its meshes resolved where MuJoCo cannot open them."""
+    try:
+        resolved = resolve_meshes(urdf, mesh_search, drop=dropped is not None)
+    except (OSError, ET.ParseError):  # MuJoCo's own reading says what is wrong with the file
+        resolved = None
+    try:
+        if resolved is None or not resolved.needed:
+            return mujoco.MjSpec.from_file(urdf)
+        mj = mujoco.MjSpec.from_string(resolved.text)
+    except Exception as exc:  # MuJoCo raises ValueError with its own message
+        raise URDFError(urdf, str(exc)) from exc
+    if dropped is not None:
+        dropped.extend(resolved.dropped)
     return mj

@@ -59,8 +59,18 @@ DRIVE_EFFECTS = (("damping", "damping"), ("friction", "frictionloss"))
 SPRING_EFFECTS = (("stiffness", "stiffness"), ("rest", "springref"))
 
 
-def identified_mjcf(spec: SystemSpec, urdf: str | Path, values: Mapping[str, float]) -> str:
+def identified_mjcf(
+    spec: SystemSpec,
+    urdf: str | Path,
+    values: Mapping[str, float],
+    dropped: list[str] | None = None,
+) -> str:
     """Return the MJCF text of ``spec``'s white box at identified ``values``.
+
+    Collision meshes are the URDF's, found as :mod:`graybox.sim.urdf_meshes` finds them
+    (``package://`` URIs also above ``spec.urdf``, the source the identified URDF was written
+    from). One that is not found, or not a format MuJoCo reads, is left out: no geometry but
+    the contact spheres touches anything in the MJCF, and the inertias are the URDF's.
 
     Args:
         spec: the system spec the white box was built from.
@@ -68,13 +78,17 @@ def identified_mjcf(spec: SystemSpec, urdf: str | Path, values: Mapping[str, flo
         values: identified physical values by ParameterSet entry (``damping:<joint>``,
             ``contact:stiffness``, ...); an entry not given takes the white box's known value
             (a learned one: its start).
+        dropped: receives the references of the collision meshes left out.
 
     Raises:
         URDFError, FrameNotFound: the URDF does not load or lacks a joint or frame of spec.
     """
     values = dict(values)
     identified = _identified_spec(spec, str(urdf), values)
-    mj = model_spec(identified)
+    left_out: list[str] = []
+    mj = model_spec(identified, mesh_search=[spec.urdf], dropped=left_out)
+    if dropped is not None:
+        dropped.extend(left_out)
     mj.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
     if not spec.whitebox.implicit_damping:  # the white box's damping is explicit
         mj.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_EULERDAMP

@@ -77,13 +77,19 @@ def _identified_files(spec, result, wb_kind: str, out: Path, log) -> list[str]:
         drive_dynamics(spec, values),
     )
     written = [f"identified.urdf (from {wb_kind})"]
+    dropped: list[str] = []
     try:
-        xml = identified_mjcf(spec, out / "identified.urdf", values)
-    except GrayboxError as exc:  # e.g. meshes MuJoCo cannot find: the URDF still holds
+        xml = identified_mjcf(spec, out / "identified.urdf", values, dropped)
+    except GrayboxError as exc:  # e.g. a URDF MuJoCo refuses: the URDF still holds
         log(f"identified.xml not written: {exc}")
     else:
         atomic_write(out / "identified.xml", lambda fh: fh.write(xml), text=True)
         written.append("identified.xml")
+        if dropped:
+            log(
+                f"identified.xml: {len(dropped)} collision mesh(es) left out, not found or not"
+                f" a format MuJoCo reads (first: {dropped[0]}); the dynamics do not use them"
+            )
     return written
 
 
