@@ -493,3 +493,31 @@ def test_the_refit_integrates_finer_than_the_white_box(tmp_path):
         assert record.converged and fitted.meta["log"]["velocities"] == "model"
         errors[finer] = np.sqrt(np.mean((fitted.x[:, 2:] - exact.x[:, 2:]) ** 2))
     assert errors[4] < 0.1 * errors[1], errors  # measured: 0.0010 against 0.169
+
+
+def test_logged_efforts_beyond_the_urdfs_limit_get_a_line(capsys):
+    """A drive that saturates applies less than a log of the commanded effort says (no white
+    box fits that): a --urdf spec has no effort limit of its own, so the URDF's is checked."""
+    from graybox.cli.sysid_logs import _warn_saturation
+    from graybox.data import Dataset
+    from graybox.data.ops import effort_excess
+    from graybox.spec.from_urdf import spec_from_urdf
+
+    joints = ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint"]
+    joints += ["wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
+    spec = spec_from_urdf("ur5", [], actuated=joints, dt=0.01)
+    u = np.zeros((10, 6))
+    u[:4, 3] = [40.0, -30.0, 27.0, -29.0]  # wrist_1's URDF limit: 28 N m (3 rows of 10 beyond)
+    u[:, 0] = 149.0  # within 150
+    assert effort_excess(u, joints, [150.0, 150.0, 150.0, 28.0, 28.0, 28.0]) == [
+        ("wrist_1_joint", 28.0, 0.3, 40.0)
+    ]
+    assert effort_excess(u, joints, [np.inf] * 6) == []
+    x = np.zeros((10, 12))
+    _warn_saturation(spec, Dataset(x, u, x), "arm.csv")
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert err[0].startswith(
+        "arm.csv: efforts beyond the effort limits: u:wrist_1_joint on 30.0% of the rows "
+        "(largest 40 > 28); a drive that saturates"
+    )

@@ -6,6 +6,7 @@ Argument handling only; the work is :func:`graybox.data.log_load.load_transition
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 
 from graybox.cli.run_settings import file_digest
@@ -107,7 +108,47 @@ def load_data(args, spec, paths: str, train=None):
             f"transitions at dt {data.meta['dt']:g} s; velocities {how}; input delay "
             f"{data.meta['input_delay_steps']} period(s){auto}"
         )
+    _warn_saturation(spec, data, paths)
     return data, dropped
+
+
+def _warn_saturation(spec, data, paths: str) -> None:
+    """One line naming the actuated joints whose logged effort exceeds their limit (the
+    spec's, or the URDF's ``<limit effort>`` where the spec has none): a drive that saturates
+    applies less than the log says, and no white box fits that."""
+    from graybox.data.ops import effort_excess
+
+    joints = tuple(spec.actuated_joints)
+    if not joints or data.u.shape[1] < len(joints):
+        return
+    excess = effort_excess(data.u[:, : len(joints)], joints, _effort_limits(spec))
+    if excess:
+        each = ", ".join(
+            f"u:{joint} on {share:.1%} of the rows (largest {largest:.4g} > {limit:g})"
+            for joint, limit, share, largest in excess
+        )
+        _say(
+            f"{paths}: efforts beyond the effort limits: {each}; a drive that saturates "
+            "applies less than the log says (log the applied effort if the robot reports it)"
+        )
+
+
+def _effort_limits(spec) -> list[float]:
+    """Each actuated joint's effort limit: the spec's, else the URDF's (inf where neither)."""
+    from graybox.robot.sources import parse_urdf
+
+    limits = [float(a.limit) for a in spec.actuators]
+    if all(map(math.isfinite, limits)):
+        return limits
+    model, _ = parse_urdf(spec.urdf)
+    if model is None:
+        return limits
+    for i, act in enumerate(spec.actuators):
+        if not math.isfinite(limits[i]) and model.existJointName(act.joint):
+            joint = model.joints[model.getJointId(act.joint)]
+            if joint.nv == 1:
+                limits[i] = float(model.effortLimit[joint.idx_v]) or math.inf
+    return limits
 
 
 def _model_velocities(args, spec, data, paths: str, auto: bool):

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 
 import numpy as np
 import torch
@@ -185,3 +185,19 @@ def tensors(data: Dataset) -> tuple[torch.Tensor, ...]:
     if data.mode is not None:
         out.append(torch.tensor(data.mode))
     return tuple(out)
+
+
+def effort_excess(
+    u: np.ndarray, joints: Sequence[str], limits: Sequence[float]
+) -> list[tuple[str, float, float, float]]:
+    """Return (joint, limit, fraction of rows with |u| above it, largest |u|) for each joint
+    whose logged effort u (N, len(joints)) exceeds its finite, positive limit somewhere."""
+    out = []
+    for j, (joint, limit) in enumerate(zip(joints, limits, strict=True)):
+        if not (np.isfinite(limit) and limit > 0) or u.shape[0] == 0:
+            continue
+        size = np.abs(u[:, j])
+        above = size > limit * (1 + 1e-9)
+        if above.any():
+            out.append((joint, float(limit), float(above.mean()), float(size.max())))
+    return out
