@@ -122,6 +122,12 @@ def _add_own_robot_arguments(p: argparse.ArgumentParser) -> None:
         help="--urdf: the contact frames' sphere radius [m], R (every frame) or frame=R,...; "
         "the start of the learned radius instead of its estimate from the URDF's geometry",
     )
+    own.add_argument(
+        "--lock",
+        default=None,
+        help="--urdf: joints held fixed, NAME[=VALUE],... (a gripper the log does not hold; "
+        "VALUE default 0, or its limit nearest 0)",
+    )
 
 
 def run(args: argparse.Namespace) -> int:

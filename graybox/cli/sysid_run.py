@@ -27,6 +27,7 @@ def _say(line: str) -> None:
 
 def _spec(args):
     from graybox.data.log_load import data_dt
+    from graybox.robot.locked_joints import parse_locks
     from graybox.spec import resolve_spec
     from graybox.spec.from_urdf import spec_from_urdf
 
@@ -36,6 +37,8 @@ def _spec(args):
         raise GrayboxError(
             "--contact-radius is for --urdf: a spec file sets [whitebox.contact] radius"
         )
+    if args.spec and args.lock:
+        raise GrayboxError("--lock is for --urdf: edit a spec file's URDF to fix a joint")
     if args.spec and args.input_gain:
         raise GrayboxError(
             "--input-gain is for --urdf: a spec file sets [whitebox.drives] gain and offset"
@@ -60,6 +63,7 @@ def _spec(args):
         modes=args.modes,
         contact_radius=args.contact_radius,
         input_gain=args.input_gain,
+        locked=parse_locks(args.lock),
     )
     return spec, False
 

@@ -249,7 +249,15 @@ def _check_columns(path: str, names: list[str], columns: LogColumns) -> None:
         )
     missing = [n for n in (TIME, *columns.q, *columns.u) if n not in names]
     if missing:
-        raise DataError(f"{path}: missing columns: {', '.join(missing)}")
+        joints = [n.split(":", 1)[1] for n in missing if n in columns.q]
+        held = [j for j in joints if ":" not in j and f"u:{j}" not in columns.u]  # not a base
+        hint = (
+            f" (a joint the log does not hold can be fixed: graybox sysid --urdf ... --lock "
+            f"{','.join(held)})"
+            if held
+            else ""
+        )
+        raise DataError(f"{path}: missing columns: {', '.join(missing)}{hint}")
     v_given = [n for n in columns.v if n in names]
     if v_given and len(v_given) != len(columns.v):
         absent = [n for n in columns.v if n not in names]

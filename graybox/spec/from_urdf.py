@@ -196,6 +196,7 @@ def spec_from_urdf(
     modes: str | None = None,
     contact_radius: str | None = None,
     input_gain: bool = False,
+    locked: Mapping[str, float | None] | None = None,
 ) -> SystemSpec:
     """Return a SystemSpec with graybox's defaults for a URDF (see the module docstring).
 
@@ -210,10 +211,15 @@ def spec_from_urdf(
             run's recipe) gets it back from its theta.
         input_gain: learn a gain and an offset on each actuated joint's commanded effort
             (:func:`default_whitebox`).
+        locked: joints held fixed, {name: position or None (0, or its limit nearest 0)}:
+            the spec's URDF is then :func:`graybox.robot.locked_joints.lock_joints`'s copy.
     """
+    from graybox.robot.locked_joints import lock_joints
     from graybox.robot.sources import resolve
 
     path, natural = resolve(urdf)
+    if locked:
+        path = lock_joints(path, locked)
     root = root_joint_of(root_joint, natural)
     if dt <= 0:
         raise GrayboxError(f"dt must be positive, got {dt}")
