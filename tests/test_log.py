@@ -521,3 +521,81 @@ def test_logged_efforts_beyond_the_urdfs_limit_get_a_line(capsys):
         "arm.csv: efforts beyond the effort limits: u:wrist_1_joint on 30.0% of the rows "
         "(largest 40 > 28); a drive that saturates"
     )
+
+
+def _kinova_log(path, wrap: bool, seed: int = 0, n: int = 60, torque: float = 0.5) -> list[str]:
+    """MuJoCo's kinova (three continuous joints: 1, 4, 6), random torques, the continuous
+    joints' angles logged as a robot reports them (wrapped into [-pi, pi) with ``wrap``)."""
+    import re
+
+    import mujoco
+
+    from graybox.robot.sources import example_robot_data_dir
+
+    urdf = example_robot_data_dir() / "kinova_description" / "robots" / "kinova.urdf"
+    text = re.sub(
+        r"<visual>.*?</visual>|<collision>.*?</collision>", "", urdf.read_text(), flags=re.S
+    )
+    spec = mujoco.MjSpec.from_string(text)
+    joints = [j.name for j in spec.joints]
+    for j in joints:
+        spec.add_actuator(name=j, target=j, trntype=mujoco.mjtTrn.mjTRN_JOINT).set_to_motor()
+    spec.option.timestep = 0.002
+    m = spec.compile()
+    d = mujoco.MjData(m)
+    rng = np.random.default_rng(seed)
+    d.qpos[:] = [3.0, 3.0, 1.5, 2.5, 3.0, 3.1]  # continuous joints 1, 4, 6 near +-pi
+    d.qvel[:] = [0.5, 0.0, 0.0, 0.5, 0.0, 0.5]
+    rows = []
+    for k in range(n):
+        u = rng.normal(0.0, torque, m.nu)
+        q = d.qpos.copy()
+        if wrap:  # the continuous joints' angles
+            q[[0, 3, 5]] = (q[[0, 3, 5]] + np.pi) % (2 * np.pi) - np.pi
+        rows.append([k * 0.01, *q, *d.qvel, *u])
+        d.ctrl[:] = u
+        mujoco.mj_step(m, d, nstep=5)
+    header = ["t", *(f"{c}:{j}" for c in "qvu" for j in joints)]
+    np.savetxt(path, np.array(rows), delimiter=",", header=",".join(header), comments="")
+    return joints
+
+
+def test_a_logged_continuous_joint_is_unwrapped_and_given_as_cos_sin(tmp_path):
+    """Kinova's joints 1, 4 and 6 are continuous: Pinocchio's q holds their (cos, sin), a log
+    their angle, which robots report wrapped at +-pi. Both logs give the same transitions,
+    and the nominal white box steps them as MuJoCo did (the oracle: an angle read as a cosine
+    would be off by O(1)); `graybox sysid --urdf` fits them (LS)."""
+    import argparse
+
+    from graybox.cli.sysid_logs import load_data
+    from graybox.kinds.white_box import spec_steps
+    from graybox.robot.sources import example_robot_data_dir
+    from graybox.spec.from_urdf import spec_from_urdf
+
+    urdf = str(example_robot_data_dir() / "kinova_description" / "robots" / "kinova.urdf")
+    args = argparse.Namespace(dt=None, input_delay="0", velocity="savgol", drop_nonfinite=False)
+    loaded = {}
+    for wrap in (False, True):
+        joints = _kinova_log(tmp_path / f"k{wrap}.csv", wrap, n=40, torque=0.02)
+        spec = spec_from_urdf(urdf, [], actuated=joints, dt=0.01)
+        loaded[wrap], _ = load_data(args, spec, str(tmp_path / f"k{wrap}.csv"))
+    data = loaded[True]
+    assert data.x.shape == (39, 15)
+    np.testing.assert_allclose(data.x, loaded[False].x, atol=1e-12)
+    np.testing.assert_allclose(data.x_next, loaded[False].x_next, atol=1e-12)
+    assert data.meta["state_names"][:3] == [
+        f"q:{joints[0]}:cos",
+        f"q:{joints[0]}:sin",
+        f"q:{joints[1]}",
+    ]
+    _, params, (step,) = spec_steps(spec)
+    small = {"armature": 1e-9, "damping": 1e-9, "friction": 1e-9}
+    theta = params.to_theta(
+        [small.get(n.split(":")[0], params.nominal[i]) for i, n in enumerate(params.names)]
+    )
+    pred = np.stack([np.asarray(step(x, u, theta)).ravel()[:15] for x, u in zip(data.x, data.u)])
+    assert np.abs(pred - data.x_next).max() < 1e-3  # measured 2.2e-7 (q), 4.0e-5 (v)
+    argv = ["sysid", "--urdf", urdf, "--actuated", ",".join(joints), "--models", "ls"]
+    argv += ["--data", str(tmp_path / "kTrue.csv"), "--out", str(tmp_path / "o")]
+    code, _, err = run_cli([*argv, "--no-progress", "--no-plots"])
+    assert code == 0, err

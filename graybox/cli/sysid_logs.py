@@ -53,9 +53,10 @@ def _say(line: str) -> None:
     print(line, file=sys.stderr)
 
 
-def log_options(args, spec, train=None):
+def log_options(args, spec, train=None, logs: bool = True):
     """Return the :class:`~graybox.data.log_load.LogOptions` of ``args`` for ``spec``; a test
-    log takes the input delay the training data used (``train.meta``) unless it is given."""
+    log takes the input delay the training data used (``train.meta``) unless it is given.
+    ``logs``: the files are logs (their continuous joints' angles are named from the URDF)."""
     from graybox.data.derivatives import VelocityEstimator
     from graybox.data.log_load import LogOptions, parse_input_delay
 
@@ -69,6 +70,7 @@ def log_options(args, spec, train=None):
         input_delay=delay,
         velocity=VelocityEstimator(_derivative(getattr(args, "velocity", None))),
         drop_nonfinite=args.drop_nonfinite,
+        angles=_angles(spec) if logs else (),
     )
 
 
@@ -88,11 +90,12 @@ def load_data(args, spec, paths: str, train=None):
     from graybox.data.log_load import load_transitions, split_paths
 
     names: tuple = ((), ())  # transition files need no names
-    if any(is_log(p) for p in split_paths(paths)):
+    logs = any(is_log(p) for p in split_paths(paths))
+    if logs:
         from graybox.sim.simulator import spec_state_names
 
         names = (spec_state_names(spec), tuple(spec.actuated_joints))
-    data = load_transitions(paths, *names, log_options(args, spec, train))
+    data = load_transitions(paths, *names, log_options(args, spec, train, logs))
     data, dropped = D.finite(data, paths, args.drop_nonfinite)
     log = data.meta.get("log")
     velocity = getattr(args, "velocity", None)
@@ -149,6 +152,12 @@ def _effort_limits(spec) -> list[float]:
             if joint.nv == 1:
                 limits[i] = float(model.effortLimit[joint.idx_v]) or math.inf
     return limits
+
+
+def _angles(spec) -> tuple[int, ...]:
+    from graybox.robot import Robot
+
+    return Robot.from_urdf(spec.urdf, root_joint=spec.root_joint).angle_coordinates
 
 
 def _model_velocities(args, spec, data, paths: str, auto: bool):

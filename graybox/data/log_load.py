@@ -8,6 +8,7 @@ is detected per file. Logs become transitions as :mod:`graybox.data.log_prepare`
 
 from __future__ import annotations
 
+import dataclasses
 import os
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -17,6 +18,7 @@ import numpy as np
 
 from graybox._version import __version__
 from graybox.data import log_prepare as P
+from graybox.data import ops as D
 from graybox.data.dataset import Dataset, load_npz
 from graybox.data.derivatives import VelocityEstimator, choose_window, velocities
 from graybox.data.log import LogColumns, Trajectory, is_log, read_log, read_table
@@ -39,6 +41,9 @@ class LogOptions:
             :func:`graybox.data.derivatives.choose_window`.
         positions: how positions are interpolated when resampling.
         drop_nonfinite: drop log rows holding NaN or inf (else refuse them).
+        angles: the q columns that are continuous joints' angles: unwrapped per episode
+            before resampling, and each given to the transitions as (cos, sin), Pinocchio's
+            coordinates (``Robot.angle_coordinates``).
     """
 
     dt: float | None = None
@@ -49,6 +54,7 @@ class LogOptions:
     window: int | None = None
     positions: P.PositionInterpolation = P.PositionInterpolation.CUBIC
     drop_nonfinite: bool = False
+    angles: tuple[int, ...] = ()
 
 
 def parse_input_delay(text: str | int) -> int | Literal["auto"]:
@@ -156,7 +162,7 @@ def _from_logs(files: list[str], columns: LogColumns, options: LogOptions) -> Da
     dropped = 0
     for path in files:
         more, n_bad = read_log(path, columns, drop_nonfinite=options.drop_nonfinite)
-        episodes += more
+        episodes += [_unwrapped(tr, options.angles) for tr in more]
         dropped += n_bad
     what = ", ".join(files)
     period = P.median_period(episodes)
@@ -196,7 +202,16 @@ def _from_logs(files: list[str], columns: LogColumns, options: LogOptions) -> Da
             "delay_errors": errors,
         },
     }
-    return Dataset(x, u, x_next, None, meta)
+    return D.angles_to_unit(Dataset(x, u, x_next, None, meta), len(columns.q), options.angles)
+
+
+def _unwrapped(tr: Trajectory, angles: tuple[int, ...]) -> Trajectory:
+    """``tr`` with its continuous joints' angles unwrapped (a log that wraps them at +-pi)."""
+    if not angles:
+        return tr
+    q = tr.q.copy()
+    q[:, list(angles)] = np.unwrap(q[:, list(angles)], axis=0)
+    return dataclasses.replace(tr, q=q)
 
 
 def _with_velocities(

@@ -201,3 +201,24 @@ def effort_excess(
         if above.any():
             out.append((joint, float(limit), float(above.mean()), float(size.max())))
     return out
+
+
+def angles_to_unit(data: Dataset, n_angles_q: int, angles: Sequence[int]) -> Dataset:
+    """Return ``data`` whose x and x_next hold each continuous joint's (cos, sin) where a log
+    holds its angle: ``angles`` index q's first ``n_angles_q`` columns (the log's q)."""
+    if not angles:
+        return data
+
+    def expand(x: np.ndarray) -> np.ndarray:
+        parts, start = [], 0
+        for k in angles:
+            parts += [x[:, start:k], np.cos(x[:, k : k + 1]), np.sin(x[:, k : k + 1])]
+            start = k + 1
+        return np.concatenate([*parts, x[:, start:]], axis=1)
+
+    names = list(data.meta.get("state_names", []))
+    if len(names) >= n_angles_q:
+        for k in sorted(angles, reverse=True):
+            names[k : k + 1] = [f"{names[k]}:cos", f"{names[k]}:sin"]
+    meta = {**data.meta, "state_names": names} if names else dict(data.meta)
+    return Dataset(expand(data.x), data.u, expand(data.x_next), data.mode, meta)

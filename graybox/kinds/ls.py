@@ -145,11 +145,15 @@ def regression(params, train, spec: SystemSpec, nx: int):
     joints = [model.joints[model.getJointId(j)] for j in spec.actuated_joints]
     for i, jm in enumerate(joints):
         st[jm.idx_v, i] = 1.0
-    lo, hi = model.lowerPositionLimit, model.upperPositionLimit
+    scalar = [jm.idx_q for jm in model.joints[1:] if jm.nq == jm.nv == 1]  # limited kinds
+    lo, hi = model.lowerPositionLimit[scalar], model.upperPositionLimit[scalar]
     rows, targets = [], []
     for k in range(len(x)):
-        q, v = 0.5 * (x[k, :nq] + x_next[k, :nq]), 0.5 * (x[k, nq:] + x_next[k, nq:])
-        if np.any(q < lo) or np.any(q > hi):
+        # the midpoint on the configuration manifold: a continuous joint's (cos, sin) and a
+        # quaternion stay unit
+        q = pin.interpolate(model, x[k, :nq], x_next[k, :nq], 0.5)
+        v = 0.5 * (x[k, nq:] + x_next[k, nq:])
+        if np.any(q[scalar] < lo) or np.any(q[scalar] > hi):
             continue  # a joint past its limit: limit forces are not in the regressor
         a = (x_next[k, nq:] - x[k, nq:]) / dt
         y = pin.computeJointTorqueRegressor(model, data, q, v, a)

@@ -115,6 +115,19 @@ class Robot:
                 blocks.append((joint.idx_q, joint.nq))
         return tuple(blocks)
 
+    @property
+    def angle_coordinates(self) -> tuple[int, ...]:
+        """Return, in a log's q (one angle per continuous joint, Pinocchio's q otherwise), the
+        index of each continuous joint's angle: Pinocchio's q holds its (cos, sin)."""
+        out, k = [], 0
+        for joint in self._model.joints[1:]:
+            if joint.nq == 2 and joint.nv == 1:
+                out.append(k)
+                k += 1
+            else:
+                k += joint.nq
+        return tuple(out)
+
     def frame_id(self, name: str) -> int:
         """Return a frame's index; raise FrameNotFound listing the frames otherwise."""
         if not self._model.existFrame(name):
