@@ -44,6 +44,11 @@ ROBOTS = {  # example-robot-data's file, its feet, its actuated joints
             f"{leg}_{j}_joint" for leg in ("FL", "FR", "RL", "RR") for j in ("hip", "thigh", "calf")
         ),
     ),
+    "anymal_c": (
+        "anymal_c_simple_description/urdf/anymal.urdf",
+        ("LF_FOOT", "LH_FOOT", "RF_FOOT", "RH_FOOT"),
+        tuple(f"{leg}_{j}" for leg in ("LF", "LH", "RF", "RH") for j in ("HAA", "HFE", "KFE")),
+    ),
     "solo12": (
         "solo_description/robots/solo12.urdf",
         ("FL_FOOT", "FR_FOOT", "HL_FOOT", "HR_FOOT"),

@@ -50,8 +50,9 @@ def run_seed(robot: str, seed: int, n_train: int, n_test: int, models: str, out:
         )
     info = json.loads((folder / "robot.json").read_text())
     feet, actuated = info["feet"], info["actuated"]
+    urdf = str(foreign_sim.find_urdf(foreign_sim.ROBOTS[robot][0]))  # any example-robot-data
     if not report.is_file():
-        args = ["sysid", "--urdf", robot, "--contacts", ",".join(feet)]
+        args = ["sysid", "--urdf", urdf, "--root-joint", "free_flyer", "--contacts", ",".join(feet)]
         args += ["--actuated", ",".join(actuated), "--dt", str(info["dt"])]
         args += ["--data", str(folder / "train.npz"), "--test", str(folder / "test.npz")]
         args += ["--models", models, "--seed", str(seed), "--out", str(folder / "run")]
@@ -59,7 +60,7 @@ def run_seed(robot: str, seed: int, n_train: int, n_test: int, models: str, out:
             raise SystemExit(f"seed {seed}: graybox sysid failed")
     nominal_file = folder / "nominal.json"
     if not nominal_file.is_file():
-        spec = spec_from_urdf(robot, feet, actuated, info["dt"])
+        spec = spec_from_urdf(urdf, feet, actuated, info["dt"], root_joint="free_flyer")
         contacts = np.load(folder / "test_contacts.npy")
         test = labelled(spec, load_npz(folder / "test.npz"), contacts, feet)
         nominal_file.write_text(json.dumps(nominal_errors(spec, test), indent=1))

@@ -1,14 +1,16 @@
 """The README's data-efficiency table: median test RMSE over seeds, per system and model.
 
 Run: .venv/bin/python benchmarks/sweep_table.py [--results results/data_efficiency_256]
-     [--paper results/data_efficiency_paper_256] [--n 256]
+     [--paper results/data_efficiency_paper_256] [--n 256] [--out-of-class]
 
 Reads the ``results.csv`` of ``graybox bench data-efficiency`` runs (graybox's white box and,
 beside it, the paper's configuration ``--whitebox paper``), keeps the rows at ``--n``
 training samples, and prints a markdown table of each model's median test RMSE over the seeds
 it has (the count is printed per system; a model with fewer seeds than the others is marked),
 the best per row in bold, then the in-class target of the residual issue (NMOE <= MWB) per
-system, with the number of seeds where it holds.
+system, with the number of seeds where it holds. With ``--out-of-class`` (systems whose truth
+holds effects outside the white box's class) it prints that issue's out-of-class targets
+instead: NMOE <= 0.8 x MWB at 256 samples (0.5 x from 2048), NMOE <= 0.5 x min(BB, MBB).
 """
 
 from __future__ import annotations
@@ -75,18 +77,49 @@ def in_class_targets(ours: dict) -> list[str]:
     return lines
 
 
+def out_of_class_targets(ours: dict, n: int) -> list[str]:
+    """Return two lines per system: NMOE against MWB and against the better black box, on the
+    medians (the issue's statistic), with the seeds where each holds."""
+    factor = 0.8 if n < 2048 else 0.5
+    lines = []
+    for system, runs in ours.items():
+        if not all(m in runs for m in MODELS):
+            continue
+        med = {m: float(np.median(list(runs[m].values()))) for m in MODELS}
+        common = sorted(set.intersection(*(set(runs[m]) for m in MODELS)))
+        for ref, value, limit, per in (
+            ("MWB", med["mwb"], factor, lambda k: runs["mwb"][k]),
+            (
+                "min(BB, MBB)",
+                min(med["bb"], med["mbb"]),
+                0.5,
+                lambda k: min(runs["bb"][k], runs["mbb"][k]),
+            ),
+        ):
+            ratio = med["nmoe"] / value
+            held = sum(runs["nmoe"][k] <= limit * per(k) for k in common)
+            verdict = "holds" if ratio <= limit else "FAILS"
+            lines.append(
+                f"{system}: NMOE {med['nmoe']:.4g} <= {limit} x {ref} {value:.4g} "
+                f"({ratio:.3f}): {verdict}; per seed {held}/{len(common)}"
+            )
+    return lines
+
+
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--results", default="results/data_efficiency_256")
     p.add_argument("--paper", default="results/data_efficiency_paper_256")
     p.add_argument("--n", type=int, default=256)
+    p.add_argument("--out-of-class", action="store_true", help="the out-of-class targets")
     args = p.parse_args(argv)
     ours = medians(Path(args.results) / "results.csv", args.n)
     paper_csv = Path(args.paper) / "results.csv"
     paper = medians(paper_csv, args.n) if paper_csv.is_file() else {}
     print("\n".join(table(ours, paper)))
     print()
-    print("\n".join(in_class_targets(ours)))
+    targets = out_of_class_targets(ours, args.n) if args.out_of_class else in_class_targets(ours)
+    print("\n".join(targets))
 
 
 if __name__ == "__main__":
