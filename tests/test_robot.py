@@ -105,3 +105,17 @@ def test_contact_copies_and_refuses_a_string():
     assert contact.frames == ("toe",) and contact.rows == (0, 2) and contact.compliant == ()
     with pytest.raises(GrayboxError, match="not a string"):
         Contact(frames="toe")
+
+
+def test_any_example_robot_data_urdf_is_a_robot_name():
+    """Beyond the curated names (their natural root joints known), the stem of any of
+    example-robot-data's URDF files names it, on a fixed base; an ambiguous stem does not."""
+    from graybox.errors import URDFError
+    from graybox.robot.sources import example_robot_data_dir, resolve
+
+    path, root = resolve("z1")
+    assert path == example_robot_data_dir() / "z1_description" / "urdf" / "z1.urdf"
+    assert root is None
+    assert Robot.from_urdf("xarm7").model.nv == 7
+    with pytest.raises(URDFError, match="an example-robot-data URDF file such as z1"):
+        resolve("anymal")  # anymal_b's and anymal_c's

@@ -56,9 +56,23 @@ def robot_names() -> list[str]:
     return sorted({*bundled_urdfs(), *EXAMPLE_ROBOTS})
 
 
+def example_robot_file(name: str) -> Path | None:
+    """Return example-robot-data's only URDF file named ``<name>.urdf`` (``z1``, ``xarm7``,
+    ``a1``, ...), or None (not installed, no such file, or several)."""
+    if not name or "/" in name or name.startswith("."):
+        return None
+    try:
+        hits = sorted(example_robot_data_dir().rglob(f"{name}.urdf"))
+    except URDFError:
+        return None
+    return hits[0] if len(hits) == 1 else None
+
+
 def resolve(source: str | Path) -> tuple[Path, str | None]:
     """Return (URDF path, natural root joint) for a path, a bundled URDF's name (fixed base;
-    the planar robots carry their root chain) or an example-robot-data name.
+    the planar robots carry their root chain), an example-robot-data name of
+    :data:`EXAMPLE_ROBOTS`, or the stem of any other example-robot-data URDF (fixed base unless
+    ``--root-joint free_flyer``).
 
     Raises:
         URDFError: the path does not exist and is not a known robot name.
@@ -73,7 +87,14 @@ def resolve(source: str | Path) -> tuple[Path, str | None]:
     bundled = bundled_urdfs()
     if text in bundled:
         return bundled[text], None
-    raise URDFError(text, f"no such file (nor a robot name: {', '.join(robot_names())})")
+    found = example_robot_file(text)
+    if found is not None:
+        return found, None
+    raise URDFError(
+        text,
+        f"no such file (nor a robot name: {', '.join(robot_names())}, or the name of an "
+        "example-robot-data URDF file such as z1 or xarm7)",
+    )
 
 
 def parse_urdf(
