@@ -135,3 +135,9 @@ def test_sysid_with_lock_reads_a_log_without_the_locked_joint(tmp_path):
         assert main([*argv, "--lock", "jointGripper", "--out", str(tmp_path / "b")]) == 0
     model = load(tmp_path / "b", "ls")
     assert model.spec.urdf.startswith(str(tmp_path / "b"))
+    # the run keeps the test transitions it split from --data: export checks against them
+    out = io.StringIO()
+    casadi_file = str(tmp_path / "ls.casadi")
+    with contextlib.redirect_stderr(io.StringIO()), contextlib.redirect_stdout(out):
+        assert main(["export", str(tmp_path / "b"), "--kind", "ls", "--casadi", casadi_file]) == 0
+    assert "on the run's 8 test samples" in out.getvalue()

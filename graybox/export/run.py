@@ -17,7 +17,7 @@ from graybox.export.function import max_deviation, to_casadi
 from graybox.export.registry import NoCasadiForm
 
 TOLERANCE = 1e-9  # the largest |casadi - torch| an export may have on the test set
-TEST_SET = Path("data") / "test.npz"  # where graybox sysid keeps a simulated test set
+TEST_SETS = (Path("data") / "test.npz", Path("data") / "heldout.npz")  # graybox sysid's
 
 
 class ExportMismatch(RuntimeError):
@@ -64,8 +64,9 @@ def export_run(
 ) -> ExportReport:
     """Write the fitted ``kind`` of a ``graybox sysid`` run folder to ``path``.
 
-    The function is checked against the torch model on the run's test set
-    (``data/test.npz``, when the run simulated one) before it is written.
+    The function is checked against the torch model on the run's test set before it is
+    written: ``data/test.npz`` (simulated) or ``data/heldout.npz`` (the test transitions of a
+    run given ``--data``, split from it or from ``--test``).
 
     Raises:
         GrayboxError: no such run folder or fitted kind, a kind with no CasADi form (naming
@@ -89,13 +90,14 @@ def export_run(
     except NoCasadiForm as exc:
         raise GrayboxError(f"--kind {kind}: {exc}") from None
     n_test, error = 0, float("nan")
-    if (run / TEST_SET).is_file():
-        test = load_npz(run / TEST_SET)
+    found = [run / name for name in TEST_SETS if (run / name).is_file()]
+    if found:
+        test = load_npz(found[0])
         n_test, error = len(test.x), max_deviation(fn, model.module, test.x, test.u)
         if not error <= TOLERANCE:
             raise ExportMismatch(
                 f"the exported {kind} differs from the torch model by {error:.3g} "
-                f"(> {TOLERANCE:g}) on {run / TEST_SET}"
+                f"(> {TOLERANCE:g}) on {found[0]}"
             )
     write_function(fn, path)
     return ExportReport(path, fn, kind, n_test, error)

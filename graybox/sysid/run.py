@@ -38,6 +38,10 @@ class RunResult:
         return self.result.models
 
 
+TEST_SET = Path("data") / "test.npz"  # a simulated test set (read back on --resume)
+HELDOUT_SET = Path("data") / "heldout.npz"  # the test transitions of a run given its data
+
+
 def simulate_missing(
     spec: SystemSpec,
     train: Dataset | None,
@@ -137,6 +141,10 @@ def run(
         spec, train, test, simulated=simulated, seed=seed, out=out, progress=progress, log=log,
         **sizes,
     )  # fmt: skip
+    if not (out / TEST_SET).is_file():  # given or split from --data: kept beside the report
+        from graybox.data.dataset import save_npz
+
+        save_npz(out / HELDOUT_SET, test)
     config = dataclasses.replace(
         default_fit_config(len(train), seed), label_weight=label_weight,
         rollout_horizon=rollout_horizon, **({"epochs": epochs} if epochs else {}),
