@@ -74,10 +74,21 @@ def strip_geometry(urdf: str) -> str:
     dummy inertia diagonal."""
     urdf = re.sub(r"<visual>.*?</visual>", "", urdf, flags=re.S)
     urdf = re.sub(r"<collision>.*?</collision>", "", urdf, flags=re.S)
-    # go1's dummy root link has a singular inertia (every entry 1e-6), which MuJoCo refuses
-    return urdf.replace(
-        'ixy="1e-6" ixz="1e-6" iyy="1e-6" iyz="1e-6"', 'ixy="0" ixz="0" iyy="1e-6" iyz="0"'
-    )
+    # go1's dummy root link has a singular inertia (every entry 1e-6), and anymal_c's hatch
+    # every entry 0.001, which MuJoCo refuses: their diagonal instead
+    return re.sub(r"<inertia [^>]*/>", _valid_inertia, urdf)
+
+
+def _valid_inertia(match: re.Match) -> str:
+    tag = match.group(0)
+    value = {k: float(v) for k, v in re.findall(r'(i[xyz]{2})="([^"]+)"', tag)}
+    ixx, iyy, izz = value.get("ixx", 0.0), value.get("iyy", 0.0), value.get("izz", 0.0)
+    ixy, ixz, iyz = value.get("ixy", 0.0), value.get("ixz", 0.0), value.get("iyz", 0.0)
+    tensor = np.array([[ixx, ixy, ixz], [ixy, iyy, iyz], [ixz, iyz, izz]])
+    if np.linalg.eigvalsh(tensor).min() > 1e-12 * max(1.0, abs(tensor).max()):
+        return tag
+    return f'<inertia ixx="{ixx!r}" ixy="0" ixz="0" iyy="{iyy!r}" iyz="0" izz="{izz!r}"/>'
+
 
 
 def build(urdf_path: Path, feet, actuated, radius: float, timestep: float) -> mujoco.MjModel:
@@ -86,6 +97,7 @@ def build(urdf_path: Path, feet, actuated, radius: float, timestep: float) -> mu
     spec.compiler.fusestatic = False
     spec.compiler.discardvisual = True
     spec.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
+    spec.compiler.balanceinertia = True  # anymal_c's camera links break A + B >= C
     spec.option.timestep = timestep
     base = spec.worldbody.first_body()
     base.add_freejoint()
