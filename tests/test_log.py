@@ -217,10 +217,10 @@ BAD_LOGS = {
         [f"{0.01 * k:.2f},0.1,0,0" for k in range(5)],
         ["missing columns: q:joint1"],
     ),
-    "unknown column": (
-        HEADER + ",temp,i:joint0",
+    "unknown column": (  # the system's prefixes: a typo, not a column to ignore
+        HEADER + ",temp,v:jiont0",
         [r + ",1,2" for r in GOOD],
-        ["unknown columns: temp, i:joint0"],
+        ["unknown columns: v:jiont0"],
     ),
     "non-numeric cell": (
         HEADER,
@@ -248,6 +248,24 @@ BAD_LOGS = {
         ["period", "0.02", "reacher's dt"],
     ),
 }
+
+
+def test_a_robots_other_columns_are_ignored_with_a_line(tmp_path):
+    """A robot's log carries more than graybox reads (currents, temperatures, a status word):
+    such columns are not parsed, whatever they hold, and one line names them."""
+    import argparse
+
+    from graybox.cli.sysid_logs import load_data
+
+    plain = write_csv(tmp_path / "plain.csv", HEADER, GOOD * 1)
+    rows = [r + f",{k},ok,nan" for k, r in enumerate(GOOD)]
+    extra = write_csv(tmp_path / "extra.csv", HEADER + ",current:joint0,status,temp", rows)
+    args = argparse.Namespace(dt=None, input_delay="0", velocity="savgol", drop_nonfinite=False)
+    a, _ = load_data(args, REACHER, str(plain))
+    b, _ = load_data(args, REACHER, str(extra))
+    np.testing.assert_array_equal(a.x, b.x)
+    np.testing.assert_array_equal(a.u, b.u)
+    assert b.meta["log"]["ignored_columns"] == ["current:joint0", "status", "temp"]
 
 
 @pytest.mark.parametrize("name", BAD_LOGS)

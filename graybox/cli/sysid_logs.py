@@ -111,6 +111,11 @@ def load_data(args, spec, paths: str, train=None):
             f"transitions at dt {data.meta['dt']:g} s; velocities {how}; input delay "
             f"{data.meta['input_delay_steps']} period(s){auto}"
         )
+        if log.get("ignored_columns"):
+            _say(
+                f"{paths}: columns ignored (none of {spec.name}'s): "
+                + ", ".join(log["ignored_columns"])
+            )
     _warn_saturation(spec, data, paths)
     return data, dropped
 

@@ -127,14 +127,24 @@ def is_log(path: str | os.PathLike) -> bool:
 
 
 def read_log(
-    path: str | os.PathLike, columns: LogColumns, *, drop_nonfinite: bool = False
+    path: str | os.PathLike,
+    columns: LogColumns,
+    *,
+    drop_nonfinite: bool = False,
+    ignored: list[str] | None = None,
 ) -> tuple[list[Trajectory], int]:
     """Read a log file (CSV or NPZ) into its episodes.
+
+    A column that is none of the system's and does not look like one (``q:``, ``v:``, ``u:``
+    prefixes, ``t``, ``episode``) is ignored, whatever it holds: a robot's logs carry
+    currents, temperatures, status words. One with such a prefix that the system lacks is an
+    error (a typo, or a log of another robot).
 
     Args:
         path: the file.
         columns: the columns of the system the log is of.
         drop_nonfinite: drop rows that hold NaN or inf (else refuse them).
+        ignored: receives the names of the ignored columns.
 
     Returns:
         (the episodes in order of first appearance, how many rows were dropped).
@@ -145,7 +155,11 @@ def read_log(
             that does not increase, or an episode of one row; each names the column or row.
     """
     path = os.fspath(path)
-    names, table = read_table(path)
+    names, table = read_table(path, skip=lambda n: _foreign(n, columns))
+    used = [i for i, n in enumerate(names) if not _foreign(n, columns)]
+    if ignored is not None:
+        ignored.extend(n for n in names if _foreign(n, columns))
+    names, table = [names[i] for i in used], table[:, used]
     _check_columns(path, names, columns)
     rows = np.arange(1, table.shape[0] + 1)
     bad = ~np.isfinite(table).all(axis=1)
@@ -174,13 +188,20 @@ def read_log(
     return out, int(bad.sum())
 
 
-def read_table(path: str | os.PathLike) -> tuple[list[str], np.ndarray]:
-    """Return (column names, float table (rows, columns)) of a CSV or NPZ log, unchecked."""
+def _foreign(name: str, columns: LogColumns) -> bool:
+    """A column that is none of the system's and does not look like one: ignored."""
+    return name not in columns.known and not name.startswith(("q:", "v:", "u:"))
+
+
+def read_table(path: str | os.PathLike, skip=None) -> tuple[list[str], np.ndarray]:
+    """Return (column names, float table (rows, columns)) of a CSV or NPZ log, unchecked;
+    the columns whose name ``skip(name)`` is true are not parsed (NaN)."""
     path = os.fspath(path)
-    return _read_csv(path) if path.lower().endswith(".csv") else _read_npz(path)
+    skip = skip or (lambda name: False)
+    return _read_csv(path, skip) if path.lower().endswith(".csv") else _read_npz(path, skip)
 
 
-def _read_csv(path: str) -> tuple[list[str], np.ndarray]:
+def _read_csv(path: str, skip) -> tuple[list[str], np.ndarray]:
     """Return (header names, float table) of a CSV file; empty cells are NaN."""
     try:
         with open(path, encoding="utf-8") as fh:
@@ -195,20 +216,24 @@ def _read_csv(path: str) -> tuple[list[str], np.ndarray]:
     try:
         table = np.loadtxt(lines, delimiter=",", dtype=np.float64, ndmin=2)
     except ValueError:
-        table = _parse_slowly(path, names, lines)
+        table = _parse_slowly(path, names, lines, skip)
     if table.shape[1] != len(names):
         raise DataError(f"{path}: rows have {table.shape[1]} cells, the header {len(names)}")
     return names, table
 
 
-def _parse_slowly(path: str, names: list[str], lines: list[str]) -> np.ndarray:
-    """Parse cell by cell (empty: NaN), naming the first cell that is not a number."""
-    table = np.empty((len(lines), len(names)))
+def _parse_slowly(path: str, names: list[str], lines: list[str], skip) -> np.ndarray:
+    """Parse cell by cell (empty: NaN), naming the first cell that is not a number; the
+    columns ``skip`` names are left NaN."""
+    parsed = [not skip(n) for n in names]
+    table = np.full((len(lines), len(names)), np.nan)
     for r, line in enumerate(lines):
         cells = line.split(",")
         if len(cells) != len(names):
             raise DataError(f"{path}: row {r + 1} has {len(cells)} cells, the header {len(names)}")
         for c, cell in enumerate(cells):
+            if not parsed[c]:
+                continue
             cell = cell.strip()
             try:
                 table[r, c] = float(cell) if cell else np.nan
@@ -219,13 +244,14 @@ def _parse_slowly(path: str, names: list[str], lines: list[str]) -> np.ndarray:
     return table
 
 
-def _read_npz(path: str) -> tuple[list[str], np.ndarray]:
+def _read_npz(path: str, skip) -> tuple[list[str], np.ndarray]:
     """Return (array names, float table) of an NPZ log: one 1-D array per column."""
     try:
         with open(path, "rb") as fh, np.load(fh, allow_pickle=False) as npz:
             arrays = {k: npz[k] for k in npz.files}
     except (OSError, ValueError, zipfile.BadZipFile) as exc:
         raise DataError(f"cannot read log {path!r} (an .npz archive): {exc}") from exc
+    arrays = {k: a if not skip(k) else np.full(len(a), np.nan) for k, a in arrays.items()}
     lengths = {k: a.shape for k, a in arrays.items()}
     if any(len(s) != 1 for s in lengths.values()) or len(set(lengths.values())) != 1:
         raise DataError(f"{path}: a log's arrays must be 1-D of one length, got {lengths}")

@@ -97,7 +97,7 @@ def data_dt(paths) -> float | None:
 
 
 def _times(path: str):
-    names, table = read_table(path)
+    names, table = read_table(path, skip=lambda name: name != "t")
     if "t" not in names:
         raise DataError(f"{path}: missing columns: t")
     return names, table[:, names.index("t")]
@@ -159,9 +159,11 @@ def _concat(sets: list[Dataset], files: list[str]) -> Dataset:
 
 def _from_logs(files: list[str], columns: LogColumns, options: LogOptions) -> Dataset:
     episodes: list[Trajectory] = []
-    dropped = 0
+    dropped, ignored = 0, []
     for path in files:
-        more, n_bad = read_log(path, columns, drop_nonfinite=options.drop_nonfinite)
+        more, n_bad = read_log(
+            path, columns, drop_nonfinite=options.drop_nonfinite, ignored=ignored
+        )
         episodes += [_unwrapped(tr, options.angles) for tr in more]
         dropped += n_bad
     what = ", ".join(files)
@@ -200,6 +202,7 @@ def _from_logs(files: list[str], columns: LogColumns, options: LogOptions) -> Da
             "velocities": "logged" if logged_v else str(options.velocity),
             "savgol_window": None if logged_v else window,
             "delay_errors": errors,
+            "ignored_columns": sorted(set(ignored)),
         },
     }
     return D.angles_to_unit(Dataset(x, u, x_next, None, meta), len(columns.q), options.angles)
