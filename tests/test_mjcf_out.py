@@ -200,6 +200,65 @@ def test_input_gain_and_offset_step_as_mujocos_motor(tmp_path):
     assert min(np.abs(a - b).max() for a, b in zip(gained, same, strict=True)) > 1e-4
 
 
+def test_saturating_drives_step_as_mujocos_actuator_force_range(tmp_path):
+    """Drives that saturate (``[whitebox] effort_limits``: the applied effort clipped at 5 N m)
+    are written as each joint's actuatorfrcrange: the MJCF steps as the white box, and
+    differently from drives without the limit (collect's inputs reach 150 N m)."""
+    spec = load_spec(UR5)
+    limits = MappingProxyType(dict.fromkeys(spec.actuated_joints, 5.0))
+    spec = dataclasses.replace(
+        spec, whitebox=dataclasses.replace(spec.whitebox, effort_limits=limits)
+    )
+    model, step, theta, _ = _written(spec, tmp_path, NO_FRICTION)
+    ranges = [tuple(model.jnt_actfrcrange[model.joint(j).id]) for j in spec.actuated_joints]
+    assert ranges == [(-5, 5)] * 6
+    rows = [r for r in _compare(spec, model, step, theta, 64) if not r[3]]
+    assert len(rows) >= 16
+    for x, mj, white, _ in rows:
+        assert np.abs(mj - white).max() <= TOL_STEP * (1 + np.abs(white - x).max())
+    free = dataclasses.replace(
+        spec, whitebox=dataclasses.replace(spec.whitebox, effort_limits=MappingProxyType({}))
+    )
+    plain, _, _, _ = _written(free, tmp_path, NO_FRICTION)
+    clipped = [r[1] for r in _compare(spec, model, step, theta, 16)]
+    same = [r[1] for r in _compare(spec, plain, step, theta, 16)]
+    assert min(np.abs(a - b).max() for a, b in zip(clipped, same, strict=True)) > 1e-4
+
+
+def test_effort_limits_from_the_urdf_and_the_spec_table(tmp_path):
+    """``--saturate`` (``effort_limits = "urdf"``) takes the URDF's <limit effort>; a table
+    sets them per joint; a limit <= 0 or an unknown joint is refused naming the key."""
+    from graybox.errors import SpecError
+    from graybox.kinds.physics import effort_limit
+    from graybox.spec.from_urdf import spec_from_urdf
+
+    ur5 = load_spec(UR5)
+    joints = ur5.actuated_joints
+    spec = spec_from_urdf("ur5", [], joints, 0.01, saturate=True)
+    assert spec.hash != spec_from_urdf("ur5", [], joints, 0.01).hash
+    assert effort_limit(spec, joints[0], 150.0) == 150.0
+    assert effort_limit(spec, joints[0], 0.0) == np.inf  # a URDF without one: none
+    text = (REPO / "models" / "ur5.toml").read_text()
+    text = re.sub(
+        r'^urdf = "(.*)"', lambda m: f'urdf = "{REPO / "models" / m.group(1)}"', text, flags=re.M
+    )
+    text = re.sub(r"^\[whitebox\].*$", "[whitebox]", text, flags=re.M)
+    for value, expected in (
+        ('"urdf"', None),
+        ("12.5", dict.fromkeys(joints, 12.5)),
+        (f"{{ {joints[1]} = 3.0 }}", {joints[1]: 3.0}),
+    ):
+        path = tmp_path / "ur5.toml"
+        path.write_text(text.replace("[whitebox]\n", f"[whitebox]\neffort_limits = {value}\n"))
+        wb = load_spec(str(path)).whitebox
+        assert wb.effort_limits_from_urdf == (expected is None)
+        assert dict(wb.effort_limits) == (expected or {})
+    for bad in ("0.0", "{ nope = 1.0 }", '"mjcf"'):
+        path.write_text(text.replace("[whitebox]\n", f"[whitebox]\neffort_limits = {bad}\n"))
+        with pytest.raises(SpecError, match="whitebox.effort_limits"):
+            load_spec(str(path))
+
+
 @pytest.mark.parametrize("friction_model", ["constraint", "smooth"])
 def test_friction_loss_steps_as_mujocos(friction_model, tmp_path):
     """With drive friction (0.5 N m) the UR5's white box steps as MuJoCo's friction loss: with

@@ -123,6 +123,12 @@ def _add_own_robot_arguments(p: argparse.ArgumentParser) -> None:
         "the start of the learned radius instead of its estimate from the URDF's geometry",
     )
     own.add_argument(
+        "--saturate",
+        action="store_true",
+        help="--urdf: each drive's applied effort saturates at the URDF's <limit effort>, as "
+        "MuJoCo's actuatorfrcrange (a spec file sets [whitebox] effort_limits)",
+    )
+    own.add_argument(
         "--lock",
         default=None,
         help="--urdf: joints held fixed, NAME[=VALUE],... (a gripper the log does not hold; "

@@ -37,6 +37,8 @@ def _spec(args):
         raise GrayboxError(
             "--contact-radius is for --urdf: a spec file sets [whitebox.contact] radius"
         )
+    if args.spec and args.saturate:
+        raise GrayboxError("--saturate is for --urdf: a spec file sets [whitebox] effort_limits")
     if args.spec and args.lock:
         raise GrayboxError("--lock is for --urdf: edit a spec file's URDF to fix a joint")
     if args.spec and args.input_gain:
@@ -64,6 +66,7 @@ def _spec(args):
         contact_radius=args.contact_radius,
         input_gain=args.input_gain,
         locked=parse_locks(args.lock),
+        saturate=args.saturate,
     )
     return spec, False
 

@@ -80,7 +80,8 @@ def spec_physics(spec: SystemSpec, robot: Robot, names: tuple[str, ...]) -> Phys
             for t in wb.drives
             if t != "armature"
         }
-        drives.append(Drive(joint, jm.idx_q, jm.idx_v, **terms))
+        limit = effort_limit(spec, joint, float(model.effortLimit[jm.idx_v]))
+        drives.append(Drive(joint, jm.idx_q, jm.idx_v, **terms, effort_limit=limit))
     limits = joint_limits(spec, robot) if wb.joint_limits else ()
     ground = None
     if uses_ground(spec):
@@ -111,7 +112,23 @@ def spec_physics(spec: SystemSpec, robot: Robot, names: tuple[str, ...]) -> Phys
 
 
 def _active(d: Drive) -> bool:
-    return any(v != 0.0 for v in (d.damping, d.friction, d.stiffness, d.offset)) or d.gain != 1.0
+    return (
+        any(v != 0.0 for v in (d.damping, d.friction, d.stiffness, d.offset))
+        or d.gain != 1.0
+        or math.isfinite(d.effort_limit)
+    )
+
+
+def effort_limit(spec: SystemSpec, joint: str, urdf_limit: float) -> float:
+    """Return the largest effort ``joint``'s drive applies (inf: none): the white box's
+    ``effort_limits`` entry, else the URDF's ``urdf_limit`` with ``effort_limits = "urdf"``
+    (where it is > 0)."""
+    wb = spec.whitebox
+    if joint in wb.effort_limits:
+        return float(wb.effort_limits[joint])
+    if wb.effort_limits_from_urdf and urdf_limit > 0 and math.isfinite(urdf_limit):
+        return urdf_limit
+    return math.inf
 
 
 def joint_limits(spec: SystemSpec, robot: Robot) -> tuple[JointLimit, ...]:

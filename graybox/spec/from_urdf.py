@@ -55,11 +55,13 @@ def default_whitebox(
     dt: float,
     radius: Mapping[str, float] | None = None,
     input_gain: bool = False,
+    saturate: bool = False,
 ) -> WhiteBoxSpec:
     """Return graybox's white box for a robot known only by its URDF (see the module doc);
     ``radius``: the user's contact radii by frame (the key "": every frame) [m];
     ``input_gain``: each actuated joint's applied effort is gain * commanded + offset, both
-    learned from 1 and 0 (``--input-gain``)."""
+    learned from 1 and 0 (``--input-gain``); ``saturate``: each drive's applied effort is
+    clipped at the URDF's effort limit (``--saturate``)."""
     drives = {
         term: TermSpec(MappingProxyType(dict.fromkeys(actuated, PRIOR_START * hi)), True, (lo, hi))
         for term, (lo, hi) in PRIORS.items()
@@ -75,6 +77,7 @@ def default_whitebox(
         gate_features=bool(contacts),
         contact_radius=MappingProxyType(dict(radius or {})),
         contact_radius_learn=True,
+        effort_limits_from_urdf=saturate,
     )
 
 
@@ -197,6 +200,7 @@ def spec_from_urdf(
     contact_radius: str | None = None,
     input_gain: bool = False,
     locked: Mapping[str, float | None] | None = None,
+    saturate: bool = False,
 ) -> SystemSpec:
     """Return a SystemSpec with graybox's defaults for a URDF (see the module docstring).
 
@@ -213,6 +217,7 @@ def spec_from_urdf(
             (:func:`default_whitebox`).
         locked: joints held fixed, {name: position or None (0, or its limit nearest 0)}:
             the spec's URDF is then :func:`graybox.robot.locked_joints.lock_joints`'s copy.
+        saturate: the drives saturate at the URDF's effort limits (:func:`default_whitebox`).
     """
     from graybox.robot.locked_joints import lock_joints
     from graybox.robot.sources import resolve
@@ -236,6 +241,7 @@ def spec_from_urdf(
             str(dt),
             str(root),
             ";".join(m.name for m in mode_specs),
+            *(["saturate"] if saturate else []),  # unsaid: the hash of before
             length=16,
         ),
         urdf=str(path),
@@ -255,6 +261,6 @@ def spec_from_urdf(
         networks=NetworkSpec("elu", (16,), _EMPTY),
         mppi=MPPISpec(64, 64, 0.01, 0.1),
         reward=RewardSpec((), ()),
-        whitebox=default_whitebox(actuated, contacts, dt, radius, input_gain),
+        whitebox=default_whitebox(actuated, contacts, dt, radius, input_gain, saturate),
         root_joint=root,
     )

@@ -64,6 +64,7 @@ def parse_whitebox(t: Table, joints: tuple[str, ...]) -> WhiteBoxSpec:
         friction_model=t.choice("friction_model", FrictionModel, d["friction_model"]),
         constraint_solver=t.choice("constraint_solver", ConstraintSolver, d["constraint_solver"]),
         gate_features=t.get("gate_features", T.bool_, "a boolean", gate_default),
+        **_effort_limits(t, joints),
         **_limits(t.table("limits"), scalars),
         **_contact(t.table("contact"), scalars),
     )
@@ -79,6 +80,27 @@ def _drives(t: Table, joints: tuple[str, ...]) -> Mapping[str, TermSpec]:
             out[term] = _term(t, term, joints, term in SIGNED_DRIVE_TERMS, neutral)
     t.done()
     return MappingProxyType(out)
+
+
+def _effort_limits(t: Table, joints: tuple[str, ...]) -> dict:
+    """``effort_limits``: "urdf" (each actuated joint's URDF ``<limit effort>``), a number
+    (every actuated joint) or a table joint -> number [N m or N], each > 0."""
+    expected = '"urdf", a limit > 0 [N m or N] or a table joint -> limit'
+    raw = t.raw("effort_limits") if "effort_limits" in t.data else None
+    if raw is None:
+        return {}
+    if raw == "urdf":
+        return {"effort_limits_from_urdf": True}
+
+    def limits(v: Any) -> MappingProxyType:
+        table = v if isinstance(v, dict) else dict.fromkeys(joints, v)
+        out = {T.str_(k): T.nonneg(x) for k, x in table.items()}
+        unknown = [k for k in out if k not in joints]
+        if unknown or any(x <= 0 for x in out.values()):
+            raise ValueError("not an actuated joint" if unknown else "a limit must be > 0")
+        return MappingProxyType(out)
+
+    return {"effort_limits": t.get("effort_limits", limits, expected, MappingProxyType({}))}
 
 
 def _limits(t: Table, d: WhiteBoxSpec) -> dict:

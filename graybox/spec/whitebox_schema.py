@@ -110,6 +110,10 @@ class WhiteBoxSpec:
             estimated from the URDF's geometry, ``graybox.robot.contact_radius``).
         contact_radius_learn: whether each frame's radius is a trainable entry
             ``contact:radius:<frame>`` starting at its value (or estimate).
+        effort_limits: joint -> the largest applied effort |gain u + offset| [N m or N]:
+            the drive saturates there, as MuJoCo's ``actuatorfrcrange`` clips it.
+        effort_limits_from_urdf: the actuated joints not in ``effort_limits`` saturate at the
+            URDF's ``<limit effort>`` (where it is > 0).
         gate_features: whether the gates see the contact frames' heights and normal
             velocities (computed by forward kinematics) beside (x, u).
     """
@@ -145,6 +149,8 @@ class WhiteBoxSpec:
     )
     contact_radius: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
     contact_radius_learn: bool = False
+    effort_limits: Mapping[str, float] = field(default_factory=lambda: MappingProxyType({}))
+    effort_limits_from_urdf: bool = False
 
     @classmethod
     def of(cls, variant: WhiteBoxVariant | str, **overrides) -> WhiteBoxSpec:
@@ -179,6 +185,10 @@ class WhiteBoxSpec:
             "constraint_solver": str(self.constraint_solver),
             "gate_features": self.gate_features,
             "drives": {t: ("learned" if d.learn else "known") for t, d in self.drives.items()},
+            "effort_limits": {
+                **({"*": "urdf"} if self.effort_limits_from_urdf else {}),
+                **dict(self.effort_limits),
+            },
         }
 
     @property

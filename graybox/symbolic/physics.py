@@ -36,6 +36,7 @@ constant 0.02 s, damping ratio 1) at d = 0.95: k = 1 / (d tc)^2 * d = 2632, b = 
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from dataclasses import dataclass
 
@@ -63,6 +64,8 @@ class Drive:
         stiffness: spring k [N m/rad or N/m]; rest: its rest position q0 [rad or m].
         gain, offset: the applied effort is gain * commanded + offset [-, N m or N]
             (:func:`input_effort`).
+        effort_limit: the applied effort is clipped into [-limit, limit] (a drive that
+            saturates, as MuJoCo's ``actuatorfrcrange``); inf: never.
     """
 
     joint: str
@@ -74,6 +77,7 @@ class Drive:
     rest: Value = 0.0
     gain: Value = 1.0
     offset: Value = 0.0
+    effort_limit: float = math.inf
 
 
 @dataclass(frozen=True)
@@ -169,12 +173,17 @@ INTEGRATORS = choices(Integrator)
 def input_effort(drives: Sequence[Drive], tau, value):
     """Return the generalized input with each drive's gain and offset applied (nv, 1):
     tau_j -> gain_j * tau_j + offset_j on the drive's velocity coordinate (tau = S^T u, plus
-    a generalized-force residual's F where there is one, which the gain then scales too)."""
-    if all(d.gain == 1.0 and d.offset == 0.0 for d in drives):
+    a generalized-force residual's F where there is one, which the gain then scales too),
+    clipped into the drive's effort limit where it has one."""
+    mapped = [d for d in drives if d.gain != 1.0 or d.offset != 0.0]
+    limited = [d for d in drives if math.isfinite(d.effort_limit)]
+    if not mapped and not limited:
         return tau
     out = cs.SX(tau)
-    for d in drives:
+    for d in mapped:
         out[d.idx_v] = value(d.gain) * tau[d.idx_v] + value(d.offset)
+    for d in limited:
+        out[d.idx_v] = cs.fmin(cs.fmax(out[d.idx_v], -d.effort_limit), d.effort_limit)
     return out
 
 

@@ -36,7 +36,13 @@ import mujoco
 import numpy as np
 
 from graybox.errors import URDFError
-from graybox.kinds.physics import contact_radii, joint_limits, radius_entry, uses_ground
+from graybox.kinds.physics import (
+    contact_radii,
+    effort_limit,
+    joint_limits,
+    radius_entry,
+    uses_ground,
+)
 from graybox.kinds.white_box import spec_robot
 from graybox.sim.build import model_spec
 from graybox.spec.schema import SystemSpec
@@ -109,7 +115,15 @@ def identified_mjcf(
 def _set_input_maps(mj, spec: SystemSpec, values: Mapping[str, float]) -> None:
     """Each motor applies gain * ctrl + offset, as the white box's drive: gear = gain and an
     affine bias offset / gain (MuJoCo: torque = gear * (ctrl + bias)). The control range
-    stays the actuator's limit on ctrl, the commanded effort."""
+    stays the actuator's limit on ctrl, the commanded effort. A drive that saturates gets its
+    joint's ``actuatorfrcrange``, which clips the applied effort as the white box does."""
+    model = spec_robot(spec).model
+    for joint in spec.actuated_joints:
+        jm = model.joints[model.getJointId(joint)]
+        limit = effort_limit(spec, joint, float(model.effortLimit[jm.idx_v]))
+        if np.isfinite(limit):
+            mj.joint(joint).actfrclimited = mujoco.mjtLimited.mjLIMITED_TRUE
+            mj.joint(joint).actfrcrange = [-limit, limit]
     for joint in spec.actuated_joints:
         gain = white_box_value(spec, values, "gain", joint)
         offset = white_box_value(spec, values, "offset", joint)

@@ -37,6 +37,7 @@ def recipe(spec: SystemSpec) -> dict:
         "modes": ",".join(m.name for m in spec.modes),
         "residual": residual_of(spec),
         "input_gain": DriveTerm.GAIN.value in spec.whitebox.drives,
+        "saturate": spec.whitebox.effort_limits_from_urdf,
         "contact_radius": _start_radii(spec),
     }
 
@@ -67,6 +68,7 @@ def spec_of(recipe: dict) -> SystemSpec:
         modes=recipe.get("modes"),
         input_gain=recipe.get("input_gain", False),
         contact_radius=recipe.get("contact_radius") or None,
+        saturate=recipe.get("saturate", False),
     )
     return with_residual(spec, recipe.get("residual", "spec"))
 
