@@ -539,6 +539,14 @@ def test_logged_efforts_beyond_the_urdfs_limit_get_a_line(capsys):
         "arm.csv: efforts beyond the effort limits: u:wrist_1_joint on 30.0% of the rows "
         "(largest 40 > 28); a drive that saturates"
     )
+    assert err[0].endswith("or let the white box saturate (--saturate)")
+    saturating = spec_from_urdf("ur5", [], actuated=joints, dt=0.01, saturate=True)
+    _warn_saturation(saturating, Dataset(x, u, x), "arm.csv")
+    assert (
+        capsys.readouterr()
+        .err.strip()
+        .endswith("the white box's drives saturate there (effort limits)")
+    )
 
 
 def _kinova_log(path, wrap: bool, seed: int = 0, n: int = 60, torque: float = 0.5) -> list[str]:

@@ -135,10 +135,16 @@ def _warn_saturation(spec, data, paths: str) -> None:
             f"u:{joint} on {share:.1%} of the rows (largest {largest:.4g} > {limit:g})"
             for joint, limit, share, largest in excess
         )
-        _say(
-            f"{paths}: efforts beyond the effort limits: {each}; a drive that saturates "
-            "applies less than the log says (log the applied effort if the robot reports it)"
-        )
+        wb = spec.whitebox
+        if wb.effort_limits_from_urdf or set(joints) <= set(wb.effort_limits):
+            then = "the white box's drives saturate there (effort limits)"
+        else:
+            how = "--saturate" if not spec.path else "[whitebox] effort_limits"
+            then = (
+                "a drive that saturates applies less than the log says: log the applied "
+                f"effort if the robot reports it, or let the white box saturate ({how})"
+            )
+        _say(f"{paths}: efforts beyond the effort limits: {each}; {then}")
 
 
 def _effort_limits(spec) -> list[float]:
