@@ -180,6 +180,10 @@ def _model_velocities(args, spec, data, paths: str, auto: bool):
     from graybox.sysid.velocities import refit_velocities
 
     budget = AUTO_BUDGET if auto else None
+    _say(
+        f"{paths}: estimating velocities: Savitzky–Golay's, refitted by the white box's "
+        "output-error fit to the logged positions (--velocity savgol skips the refit)"
+    )
     try:
         data, record = refit_velocities(spec, data, getattr(args, "backend", "c"), budget)
     except UsageError as e:
