@@ -383,3 +383,18 @@ def test_a_urdf_only_floating_robot_writes_a_loadable_mjcf(tmp_path):
     assert [m.actuator(i).name for i in range(m.nu)] == legs
     assert not m.actuator_ctrllimited.any()
     assert m.nq == 19 and m.body_mass.sum() == pytest.approx(13.100529, rel=1e-6)
+
+
+def test_a_saved_recipe_keeps_saturate():
+    """A --urdf --saturate run's models rebuild with saturating drives (the recipe says so;
+    the spec's hash, which the saved model is checked against, differs without it)."""
+    from graybox.spec.from_urdf import spec_from_urdf
+    from graybox.sysid.load import recipe, spec_of
+
+    joints = load_spec(UR5).actuated_joints
+    spec = spec_from_urdf("ur5", [], joints, 0.01, saturate=True)
+    rebuilt = spec_of(recipe(spec))
+    assert rebuilt.whitebox.effort_limits_from_urdf and rebuilt.hash == spec.hash
+    assert not spec_of(
+        recipe(spec_from_urdf("ur5", [], joints, 0.01))
+    ).whitebox.effort_limits_from_urdf
