@@ -73,7 +73,7 @@ def test_meshes_stay_readable_from_the_cached_copy():
     are made absolute (the z1's package:// collision meshes included)."""
     import mujoco
 
-    from graybox.sim.urdf_meshes import resolve_meshes
+    from graybox.robot.urdf_meshes import resolve_meshes
 
     copy = lock_joints(Z1, {"jointGripper": 0.0})
     assert not resolve_meshes(copy, drop=True).needed

@@ -10,7 +10,7 @@ import numpy as np
 import pinocchio as pin
 
 from graybox.robot.sources import example_robot_data_dir
-from graybox.sim.urdf_meshes import find_mesh, resolve_meshes
+from graybox.robot.urdf_meshes import find_mesh, resolve_meshes
 
 TETRAHEDRON = "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0 0 0.1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
 

@@ -9,7 +9,7 @@ same rigid body. Pinocchio's ``buildReducedModel`` is the oracle (tests/test_loc
 
 The derived URDF is written once into graybox's cache, named by a hash of the source's bytes
 and the locks, with the source's file name. Its mesh references are made absolute where the
-file is found (:mod:`graybox.sim.urdf_meshes`), so it reads the source's meshes from there.
+file is found (:mod:`graybox.robot.urdf_meshes`), so it reads the source's meshes from there.
 """
 
 from __future__ import annotations
@@ -25,7 +25,7 @@ import pinocchio as pin
 from graybox.atomic import atomic_write
 from graybox.cache import cache_dir, content_hash
 from graybox.errors import GrayboxError
-from graybox.sim.urdf_meshes import find_mesh
+from graybox.robot.urdf_meshes import find_mesh
 
 MOVING = ("revolute", "continuous", "prismatic")
 

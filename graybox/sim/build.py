@@ -16,8 +16,8 @@ import mujoco
 import numpy as np
 
 from graybox.errors import FrameNotFound, URDFError
+from graybox.robot.urdf_meshes import resolve_meshes
 from graybox.sim.floating import ROOT
-from graybox.sim.urdf_meshes import resolve_meshes
 from graybox.spec import SystemSpec
 from graybox.vocabulary import RootJoint
 
@@ -70,24 +70,16 @@ def model_spec(
     """Return the uncompiled ``mujoco.MjSpec`` of ``spec`` (see :func:`build_model`), for
     callers that edit it further (graybox.sysid.identified_mjcf writes an identified one).
 
-    A URDF whose collision meshes MuJoCo cannot open as written (``package://`` URIs) is
-    read with them resolved (:mod:`graybox.sim.urdf_meshes`, also above ``mesh_search``).
-    With a ``dropped`` list, a collision mesh that is still not found or not readable is
-    left out and its reference appended there; without one, MuJoCo's error stands.
+    Collision meshes MuJoCo cannot open as written (``package://`` URIs) are resolved
+    (:mod:`graybox.robot.urdf_meshes`, also above ``mesh_search``); with a ``dropped`` list,
+    one still not found or not readable is left out and named there.
 
     Raises:
         URDFError: the URDF does not load.
         FrameNotFound: a contact frame or actuated joint the spec names is not in the URDF.
     """
     mj = _load_urdf(spec.urdf, mesh_search, dropped)
-    # Same settings as the URDF's <mujoco><compiler> tag, in case a user URDF lacks it.
-    mj.compiler.boundmass = 1e-9
-    mj.compiler.boundinertia = 1e-12
-    # A degenerate inertia that MuJoCo refuses (go1's dummy root link: every entry 1e-6, rank
-    # one) is made valid; a valid one is left as it is.
-    mj.compiler.balanceinertia = True
-    mj.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
-    mj.compiler.fusestatic = False
+    _compiler_settings(mj)
     mj.option.timestep = spec.simulation.timestep
     mj.option.integrator = mujoco.mjtIntegrator.mjINT_EULER
 
@@ -142,6 +134,17 @@ def model_spec(
         # ctrlrange already bounds the input.
         joint.actfrclimited = mujoco.mjtLimited.mjLIMITED_FALSE
     return mj
+
+
+def _compiler_settings(mj: mujoco.MjSpec) -> None:
+    """The settings of the URDF's <mujoco><compiler> tag, in case a user URDF lacks it."""
+    mj.compiler.boundmass = 1e-9
+    mj.compiler.boundinertia = 1e-12
+    # A degenerate inertia that MuJoCo refuses (go1's dummy root link: every entry 1e-6, rank
+    # one) is made valid; a valid one is left as it is.
+    mj.compiler.balanceinertia = True
+    mj.compiler.inertiafromgeom = mujoco.mjtInertiaFromGeom.mjINERTIAFROMGEOM_FALSE
+    mj.compiler.fusestatic = False
 
 
 def _load_urdf(urdf: str, mesh_search: Sequence[str], dropped: list[str] | None):

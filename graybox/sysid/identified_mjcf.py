@@ -73,7 +73,7 @@ def identified_mjcf(
 ) -> str:
     """Return the MJCF text of ``spec``'s white box at identified ``values``.
 
-    Collision meshes are the URDF's, found as :mod:`graybox.sim.urdf_meshes` finds them
+    Collision meshes are the URDF's, found as :mod:`graybox.robot.urdf_meshes` finds them
     (``package://`` URIs also above ``spec.urdf``, the source the identified URDF was written
     from). One that is not found, or not a format MuJoCo reads, is left out: no geometry but
     the contact spheres touches anything in the MJCF, and the inertias are the URDF's.
