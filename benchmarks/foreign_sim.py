@@ -90,7 +90,6 @@ def _valid_inertia(match: re.Match) -> str:
     return f'<inertia ixx="{ixx!r}" ixy="0" ixz="0" iyy="{iyy!r}" iyz="0" izz="{izz!r}"/>'
 
 
-
 def build(urdf_path: Path, feet, actuated, radius: float, timestep: float) -> mujoco.MjModel:
     """Return the MuJoCo model (see the module docstring)."""
     spec = mujoco.MjSpec.from_string(strip_geometry(urdf_path.read_text()))
