@@ -121,48 +121,50 @@ def load_data(args, spec, paths: str, train=None):
 
 
 def _warn_saturation(spec, data, paths: str) -> None:
-    """One line naming the actuated joints whose logged effort exceeds their limit (the
-    spec's, or the URDF's ``<limit effort>`` where the spec has none): a drive that saturates
-    applies less than the log says, and no white box fits that."""
+    """One line naming the actuated joints whose logged effort exceeds their limit (the white
+    box's effort limit where it has one, else the spec's, else the URDF's ``<limit effort>``):
+    a drive that saturates applies less than the log says, and a white box without that
+    limit does not fit it."""
     from graybox.data.ops import effort_excess
 
     joints = tuple(spec.actuated_joints)
     if not joints or data.u.shape[1] < len(joints):
         return
-    excess = effort_excess(data.u[:, : len(joints)], joints, _effort_limits(spec))
-    if excess:
-        each = ", ".join(
-            f"u:{joint} on {share:.1%} of the rows (largest {largest:.4g} > {limit:g})"
-            for joint, limit, share, largest in excess
+    limits, saturating = _effort_limits(spec)
+    excess = effort_excess(data.u[:, : len(joints)], joints, limits)
+    if not excess:
+        return
+    each = ", ".join(
+        f"u:{joint} on {share:.1%} of the rows (largest {largest:.4g} > {limit:g})"
+        for joint, limit, share, largest in excess
+    )
+    if all(saturating[joint] for joint, *_ in excess):
+        then = "the white box's drives saturate there (effort limits)"
+    else:
+        how = "--saturate" if not spec.path else "[whitebox] effort_limits"
+        then = (
+            "a drive that saturates applies less than the log says: log the applied "
+            f"effort if the robot reports it, or let the white box saturate ({how})"
         )
-        wb = spec.whitebox
-        if wb.effort_limits_from_urdf or set(joints) <= set(wb.effort_limits):
-            then = "the white box's drives saturate there (effort limits)"
-        else:
-            how = "--saturate" if not spec.path else "[whitebox] effort_limits"
-            then = (
-                "a drive that saturates applies less than the log says: log the applied "
-                f"effort if the robot reports it, or let the white box saturate ({how})"
-            )
-        _say(f"{paths}: efforts beyond the effort limits: {each}; {then}")
+    _say(f"{paths}: efforts beyond the effort limits: {each}; {then}")
 
 
-def _effort_limits(spec) -> list[float]:
-    """Each actuated joint's effort limit: the spec's, else the URDF's (inf where neither)."""
-    from graybox.robot.sources import parse_urdf
+def _effort_limits(spec) -> tuple[list[float], dict[str, bool]]:
+    """Each actuated joint's effort limit (inf where none) and whether the white box
+    saturates there (:func:`graybox.kinds.physics.effort_limit`)."""
+    from graybox.kinds.physics import effort_limit
+    from graybox.robot import Robot
 
-    limits = [float(a.limit) for a in spec.actuators]
-    if all(map(math.isfinite, limits)):
-        return limits
-    model, _ = parse_urdf(spec.urdf)
-    if model is None:
-        return limits
-    for i, act in enumerate(spec.actuators):
-        if not math.isfinite(limits[i]) and model.existJointName(act.joint):
-            joint = model.joints[model.getJointId(act.joint)]
-            if joint.nv == 1:
-                limits[i] = float(model.effortLimit[joint.idx_v]) or math.inf
-    return limits
+    model = Robot.from_urdf(spec.urdf, root_joint=spec.root_joint).model
+    limits, saturating = [], {}
+    for act in spec.actuators:
+        joint = model.joints[model.getJointId(act.joint)]
+        urdf = float(model.effortLimit[joint.idx_v]) if joint.nv == 1 else 0.0
+        own = effort_limit(spec, act.joint, urdf)
+        saturating[act.joint] = math.isfinite(own)
+        fallback = act.limit if math.isfinite(act.limit) else (urdf or math.inf)
+        limits.append(own if math.isfinite(own) else float(fallback))
+    return limits, saturating
 
 
 def _angles(spec) -> tuple[int, ...]:

@@ -106,6 +106,7 @@ def _load_files(args, spec, out: Path):
     from graybox.cli.sysid_logs import load_data
     from graybox.data import ops as D
     from graybox.data.dataset import load_npz
+    from graybox.sysid.run import TEST_SET, TRAIN_SET
 
     train = test = None
     dropped = 0
@@ -113,14 +114,14 @@ def _load_files(args, spec, out: Path):
         train, dropped = load_data(args, spec, args.data)
         train = D.align_modes(train, spec, args.data)
         train = D.take(train, args.n_train, args.seed, log=_say)
-    elif args.resume and (out / "data" / "train.npz").is_file():
-        train = load_npz(out / "data" / "train.npz")
+    elif args.resume and (out / TRAIN_SET).is_file():
+        train = load_npz(out / TRAIN_SET)
         _say(f"resuming with the run's {len(train)} training transitions")
     if args.test:
         test, more = load_data(args, spec, args.test, train)
         test, dropped = D.align_modes(test, spec, args.test), dropped + more
-    elif args.resume and (out / "data" / "test.npz").is_file():
-        test = load_npz(out / "data" / "test.npz")
+    elif args.resume and (out / TEST_SET).is_file():
+        test = load_npz(out / TEST_SET)
     return train, test, dropped
 
 

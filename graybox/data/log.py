@@ -158,7 +158,7 @@ def read_log(
     names, table = read_table(path, skip=lambda n: _foreign(n, columns))
     used = [i for i, n in enumerate(names) if not _foreign(n, columns)]
     if ignored is not None:
-        ignored.extend(n for n in names if _foreign(n, columns))
+        ignored.extend(n for i, n in enumerate(names) if i not in used)
     names, table = [names[i] for i in used], table[:, used]
     _check_columns(path, names, columns)
     rows = np.arange(1, table.shape[0] + 1)
@@ -251,7 +251,7 @@ def _read_npz(path: str, skip) -> tuple[list[str], np.ndarray]:
             arrays = {k: npz[k] for k in npz.files}
     except (OSError, ValueError, zipfile.BadZipFile) as exc:
         raise DataError(f"cannot read log {path!r} (an .npz archive): {exc}") from exc
-    arrays = {k: a if not skip(k) else np.full(len(a), np.nan) for k, a in arrays.items()}
+    arrays = {k: np.full(a.shape, np.nan) if skip(k) else a for k, a in arrays.items()}
     lengths = {k: a.shape for k, a in arrays.items()}
     if any(len(s) != 1 for s in lengths.values()) or len(set(lengths.values())) != 1:
         raise DataError(f"{path}: a log's arrays must be 1-D of one length, got {lengths}")

@@ -205,7 +205,7 @@ def _from_logs(files: list[str], columns: LogColumns, options: LogOptions) -> Da
             "ignored_columns": sorted(set(ignored)),
         },
     }
-    return D.angles_to_unit(Dataset(x, u, x_next, None, meta), len(columns.q), options.angles)
+    return D.angles_to_unit(Dataset(x, u, x_next, None, meta), options.angles)
 
 
 def _unwrapped(tr: Trajectory, angles: tuple[int, ...]) -> Trajectory:

@@ -203,9 +203,10 @@ def effort_excess(
     return out
 
 
-def angles_to_unit(data: Dataset, n_angles_q: int, angles: Sequence[int]) -> Dataset:
-    """Return ``data`` whose x and x_next hold each continuous joint's (cos, sin) where a log
-    holds its angle: ``angles`` index q's first ``n_angles_q`` columns (the log's q)."""
+def angles_to_unit(data: Dataset, angles: Sequence[int]) -> Dataset:
+    """Return ``data`` (read from a log: ``meta["state_names"]`` are its q, then v) whose x
+    and x_next hold each continuous joint's (cos, sin) where the log holds its angle;
+    ``angles`` index the log's q."""
     if not angles:
         return data
 
@@ -216,9 +217,8 @@ def angles_to_unit(data: Dataset, n_angles_q: int, angles: Sequence[int]) -> Dat
             start = k + 1
         return np.concatenate([*parts, x[:, start:]], axis=1)
 
-    names = list(data.meta.get("state_names", []))
-    if len(names) >= n_angles_q:
-        for k in sorted(angles, reverse=True):
-            names[k : k + 1] = [f"{names[k]}:cos", f"{names[k]}:sin"]
-    meta = {**data.meta, "state_names": names} if names else dict(data.meta)
+    names = list(data.meta["state_names"])  # the log's: q (angles) then v
+    for k in sorted(angles, reverse=True):
+        names[k : k + 1] = [f"{names[k]}:cos", f"{names[k]}:sin"]
+    meta = {**data.meta, "state_names": names}
     return Dataset(expand(data.x), data.u, expand(data.x_next), data.mode, meta)

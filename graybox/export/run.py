@@ -17,7 +17,6 @@ from graybox.export.function import max_deviation, to_casadi
 from graybox.export.registry import NoCasadiForm
 
 TOLERANCE = 1e-9  # the largest |casadi - torch| an export may have on the test set
-TEST_SETS = (Path("data") / "test.npz", Path("data") / "heldout.npz")  # graybox sysid's
 
 
 class ExportMismatch(RuntimeError):
@@ -75,6 +74,7 @@ def export_run(
     """
     from graybox.data import load_npz
     from graybox.sysid.load import load
+    from graybox.sysid.run import HELDOUT_SET, TEST_SET
 
     run, path = Path(run), Path(path)
     check_symbolic(symbolic)
@@ -90,7 +90,7 @@ def export_run(
     except NoCasadiForm as exc:
         raise GrayboxError(f"--kind {kind}: {exc}") from None
     n_test, error = 0, float("nan")
-    found = [run / name for name in TEST_SETS if (run / name).is_file()]
+    found = [run / name for name in (TEST_SET, HELDOUT_SET) if (run / name).is_file()]
     if found:
         test = load_npz(found[0])
         n_test, error = len(test.x), max_deviation(fn, model.module, test.x, test.u)

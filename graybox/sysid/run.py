@@ -38,6 +38,7 @@ class RunResult:
         return self.result.models
 
 
+TRAIN_SET = Path("data") / "train.npz"  # simulated training data (read back on --resume)
 TEST_SET = Path("data") / "test.npz"  # a simulated test set (read back on --resume)
 HELDOUT_SET = Path("data") / "heldout.npz"  # the test transitions of a run given its data
 
@@ -59,7 +60,8 @@ def simulate_missing(
     """Return (train, test): missing training data are simulated with ``sampler`` and seed
     ``seed``, a missing test set uniformly with ``holdout_seed(seed)`` (the same test set for
     every run of that seed); without a simulator (``simulated`` False), a missing test set
-    is VAL_SHARE of the training data. Simulated sets are saved under ``out/data/``."""
+    is VAL_SHARE of the training data. Simulated sets are saved under ``out/data/``, a given or
+    split test set as HELDOUT_SET (which ``graybox export`` checks against)."""
     from graybox.data import collect, holdout_seed
     from graybox.data import ops as D
     from graybox.data.dataset import save_npz
@@ -69,16 +71,19 @@ def simulate_missing(
         log(f"simulating {n} training transitions of {spec.name} ({sampler} sampler)")
         train = collect(spec, n, seed=seed, sampler=sampler, progress=progress)
         if out is not None:
-            save_npz(out / "data" / "train.npz", train)
+            save_npz(out / TRAIN_SET, train)
     if test is None and simulated:
         log(f"simulating {n_test} test transitions")
         test = collect(
             spec, n_test, seed=holdout_seed(seed), sampler=Sampler.UNIFORM, progress=progress
         )
         if out is not None:
-            save_npz(out / "data" / "test.npz", test)
-    elif test is None:
+            save_npz(out / TEST_SET, test)
+        return train, test
+    if test is None:
         train, test = D.split(train, VAL_SHARE, seed)
+    if out is not None and not (out / TEST_SET).is_file():  # given, or split from the data
+        save_npz(out / HELDOUT_SET, test)
     return train, test
 
 
@@ -141,10 +146,6 @@ def run(
         spec, train, test, simulated=simulated, seed=seed, out=out, progress=progress, log=log,
         **sizes,
     )  # fmt: skip
-    if not (out / TEST_SET).is_file():  # given or split from --data: kept beside the report
-        from graybox.data.dataset import save_npz
-
-        save_npz(out / HELDOUT_SET, test)
     config = dataclasses.replace(
         default_fit_config(len(train), seed), label_weight=label_weight,
         rollout_horizon=rollout_horizon, **({"epochs": epochs} if epochs else {}),
