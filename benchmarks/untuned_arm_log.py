@@ -33,7 +33,10 @@ import sys
 import mujoco
 import numpy as np
 
-ROBOTS = {"z1": ("z1_description/urdf/z1.urdf", ("jointGripper",))}  # file, joints fixed
+ROBOTS = {  # file, joints fixed
+    "z1": ("z1_description/urdf/z1.urdf", ("jointGripper",)),
+    "xarm7": ("xarm_description/urdf/xarm7.urdf", ()),
+}
 
 
 def urdf_of(robot: str) -> str:
