@@ -1,7 +1,7 @@
 """MPPI control-step latency at the paper's settings (K = T = 128), one core, side by side.
 
 Run: .venv/bin/python benchmarks/mppi.py [--systems hopper,half_cheetah] [--models LIST]
-     [--steps 5] [--truth-steps 3]
+     [--steps 5] [--truth-steps 3] [--threads N]
 
 For each system, builds untrained NMOE and BB models of its spec (``graybox.kinds.assemble``,
 white-box backend "c", normalizer fitted on 256 uniform samples) and the MuJoCo truth
@@ -15,6 +15,9 @@ rollout is single-threaded), after one warm-up step. The candidates:
   says which; its build (export, code generation, compiling or the cache) is timed on its own;
 - ``nmoe-torch``, ``bb-torch``: pytorch_mppi's Python loop over T on the model's
   ``planner()`` (the fused NMOE), the path before the compiled rollout;
+- ``mwb``: the white boxes alone (MWB, compiled): the floor under NMOE's compiled step;
+- ``nmoe-threads``: NMOE's compiled rollout with its K samples shared by ``--threads``
+  threads (default: every core; the same commands bit for bit);
 - ``nmoe-casadi``: CasADi's ``mapaccum`` over T and ``map`` over K of the same planning
   step, code-generated to C (:mod:`graybox.control.compiled.casadi_loop`);
 - ``nmoe-inductor`` (not in the default list: minutes of compiling): the torch loop with
@@ -29,6 +32,7 @@ nmoe/truth (goal <= 0.05) and bb/nmoe (goal <= 1).
 from __future__ import annotations
 
 import argparse
+import os
 import time
 from pathlib import Path
 
@@ -46,17 +50,22 @@ from graybox.nn import Normalizer
 from graybox.spec import load_spec
 
 REPO = Path(__file__).resolve().parents[1]
-MODELS = "truth,nmoe-torch,nmoe,nmoe-casadi,bb-torch,bb"
+MODELS = "truth,nmoe-torch,nmoe,nmoe-threads,mwb,nmoe-casadi,bb-torch,bb"
 
 
-def controller_of(candidate: str, spec, env, normalizer):
+def controller_of(candidate: str, spec, env, normalizer, threads: int):
     """Return the MPPI controller of one candidate (see the module docstring)."""
     kind, _, path = candidate.partition("-")
     if kind == "truth":
         return make_controller(spec, TruthDynamics(spec), reward=env.reward_fn, seed=0)
     model = assemble(spec, "c", 0).build(kind, normalizer).eval()
     controller = make_controller(
-        spec, model, reward=env.reward_fn, seed=0, compiled=path == "" or path == "casadi"
+        spec,
+        model,
+        reward=env.reward_fn,
+        seed=0,
+        compiled=path in ("", "casadi", "threads"),
+        threads=threads if path == "threads" else 1,
     )
     if path == "casadi":
         plan = controller.mppi.rollout.plan
@@ -69,7 +78,9 @@ def controller_of(candidate: str, spec, env, normalizer):
     return controller
 
 
-def time_system(name: str, candidates: list[str], steps: int, truth_steps: int) -> dict:
+def time_system(
+    name: str, candidates: list[str], steps: int, truth_steps: int, threads: int
+) -> dict:
     """Time every candidate on one system; print a line each; return {candidate: ms}."""
     spec = load_spec(REPO / "models" / f"{name}.toml")
     env = SystemEnv(spec)
@@ -80,7 +91,7 @@ def time_system(name: str, candidates: list[str], steps: int, truth_steps: int) 
     results, cpu_ms, first = {}, {}, {}
     for candidate in candidates:
         t0 = time.perf_counter()
-        controller = controller_of(candidate, spec, env, normalizer)
+        controller = controller_of(candidate, spec, env, normalizer, threads)
         build = time.perf_counter() - t0
         first[candidate] = controller.act(x)  # warm-up
         n = truth_steps if candidate == "truth" else steps
@@ -95,10 +106,13 @@ def time_system(name: str, candidates: list[str], steps: int, truth_steps: int) 
         ref = (
             first.get(candidate.partition("-")[0] + "-torch") if "-torch" not in candidate else None
         )
+        ref = first.get("nmoe") if candidate == "nmoe-threads" else ref
+        other = "1 thread's" if candidate == "nmoe-threads" else "torch's"
         same = (
-            "" if ref is None else f"; first u - torch's {np.abs(first[candidate] - ref).max():.0e}"
+            "" if ref is None else f"; first u - {other} {np.abs(first[candidate] - ref).max():.0e}"
         )
         path = "compiled" if getattr(controller.mppi, "rollout", None) else "torch loop"
+        path = f"{threads} thr." if candidate == "nmoe-threads" else path
         path = "mujoco" if candidate == "truth" else path
         print(
             f"  {candidate:12s} {path:10s} {results[candidate]:7.1f} ms per control step, CPU "
@@ -115,16 +129,25 @@ def main() -> None:
     parser.add_argument("--models", default=MODELS)
     parser.add_argument("--steps", type=int, default=5, help="timed steps per learned model")
     parser.add_argument("--truth-steps", type=int, default=3, help="timed steps for the truth")
+    parser.add_argument(
+        "--threads", type=int, default=os.cpu_count(), help="threads of nmoe-threads"
+    )
     args = parser.parse_args()
     torch.set_num_threads(1)
     candidates = args.models.split(",")
     summary = []
     for name in args.systems.split(","):
-        timings = time_system(name, candidates, args.steps, args.truth_steps)
+        timings = time_system(name, candidates, args.steps, args.truth_steps, args.threads)
         for clock, r in timings.items():
             ratios = [f"{name} ({clock}):"]
             if "nmoe" in r and "truth" in r:
                 ratios.append(f"nmoe/truth {r['nmoe'] / r['truth']:.3f} (goal <= 0.05)")
+            if "nmoe-threads" in r and "truth" in r:
+                ratios.append(
+                    f"nmoe ({args.threads} threads)/truth {r['nmoe-threads'] / r['truth']:.3f}"
+                )
+            if "mwb" in r and "truth" in r:
+                ratios.append(f"mwb/truth {r['mwb'] / r['truth']:.3f}")
             if "bb" in r and "nmoe" in r:
                 ratios.append(f"bb/nmoe {r['bb'] / r['nmoe']:.2f} (goal <= 1)")
             for kind in ("nmoe", "bb"):

@@ -11,13 +11,14 @@ from torch import nn
 from graybox.control import make_controller
 from graybox.control.compiled import lanes
 from graybox.control.compiled.cost import planning_step
-from graybox.control.compiled.library import RolloutLibrary
+from graybox.control.compiled.library import RolloutLibrary, _shares
 from graybox.control.compiled.rollout import CompiledRollout
 from graybox.control.mppi import NONFINITE_COST, running_cost, speed_limits
 from graybox.data import collect
 from graybox.data import ops as D
 from graybox.envs import SystemEnv
 from graybox.envs.system_env import fall_limits
+from graybox.errors import UsageError
 from graybox.kinds import assemble
 from graybox.nn import Normalizer
 from graybox.nn.mlp import MLPExpert
@@ -114,3 +115,31 @@ def test_without_a_c_compiler_mppi_plans_with_the_torch_loop(tmp_path, monkeypat
         controller = make_controller(spec, model, seed=0, horizon=3, samples=4)
     assert controller.mppi.rollout is None
     assert len(caplog.records) == 1 and "C compiler" in caplog.records[0].getMessage()
+
+
+def test_threads_give_the_same_costs_bit_for_bit():
+    """K samples split over threads (K not a multiple of the lanes) cost exactly as one
+    thread's, and each thread's share is whole lane blocks."""
+    spec, env, model = untrained("hopper", "mwb")
+    names = env.sim.state_names
+    v_max, fall = speed_limits(spec, names), fall_limits(spec, names)
+    costs = []
+    g = torch.Generator().manual_seed(1)
+    u = 40.0 * torch.randn(13, 4, model.nu, generator=g, dtype=torch.float64)
+    x0 = torch.as_tensor(env.reset(seed=0)[0])
+    for threads in (1, 2, 3, 8):
+        rollout = CompiledRollout(model, env.reward_fn, v_max, fall, threads=threads)
+        costs.append(rollout(x0, u).numpy())
+    for other in costs[1:]:
+        np.testing.assert_array_equal(other, costs[0])
+    assert _shares(13, 3) == [(0, 4), (4, 4), (8, 5)]
+    assert _shares(13, 8) == [(0, 4), (4, 4), (8, 4), (12, 1)]
+    assert _shares(0, 2) == []
+
+
+@pytest.mark.parametrize("threads", [0, -1, 1.5, True])
+def test_a_thread_count_below_one_is_refused(threads):
+    """A thread count that is no integer >= 1 is a UsageError, not a silent fall-back."""
+    spec, env, model = untrained("reacher", "mwb")
+    with pytest.raises(UsageError, match="threads"):
+        make_controller(spec, model, seed=0, horizon=3, samples=4, threads=threads)

@@ -184,6 +184,7 @@ def make_controller(
     samples: int | None = None,
     fuse: bool = True,
     compiled: bool = True,
+    threads: int | None = None,
 ) -> Controller:
     """Return an MPPI controller of ``spec`` planning with ``dynamics``.
 
@@ -201,6 +202,8 @@ def make_controller(
             (:class:`~graybox.control.compiled.rollout.RolloutMPPI`; the same commands to
             rounding); False, or a model without a compiled form (a one-line notice), loops
             over T in torch.
+        threads: threads of the compiled rollout, each on its share of the K samples (the
+            same commands for every count); None: torch's own, ``torch.get_num_threads()``.
 
     Raises:
         GrayboxError: the spec has no usable MPPI settings.
@@ -229,9 +232,10 @@ def make_controller(
     v_max = speed_limits(spec, state_names)
     rollout_of = None
     if compiled and device.type == "cpu":
+        threads = torch.get_num_threads() if threads is None else threads
 
         def rollout_of(model):
-            return compiled_rollout(model, reward, v_max, fall)
+            return compiled_rollout(model, reward, v_max, fall, threads)
 
     mppi = RolloutMPPI(
         plan,

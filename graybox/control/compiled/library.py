@@ -5,17 +5,26 @@ compiler and its flags, a content-addressed cache checked before loading), with 
 ``-O1`` (the Hopper NMOE's rollout compiled in 5 s instead of 7 s and ran no slower than at
 ``-O2``), and glibc's vector math library where it links (``-DGB_MVEC -lmvec``; otherwise the
 scalar libm on each lane).
+
+``costs`` can split the K samples over threads: each thread runs ``gb_rollout`` on its own
+contiguous share of the samples (ctypes releases the GIL for the call). A sample's cost is
+computed on its own SIMD lane whatever block it is in, so every thread count gives the same
+costs bit for bit.
 """
 
 from __future__ import annotations
 
 import ctypes
+import os
+from concurrent.futures import ThreadPoolExecutor
+from functools import cache
 from pathlib import Path
 
 import numpy as np
 import torch
 
-from graybox.errors import CompilerError
+from graybox.control.compiled.lanes import LANES
+from graybox.errors import CompilerError, UsageError
 from graybox.torchop.c_backend import CFLAGS, compile_library, load_checked
 
 FLAGS = (*CFLAGS, "-O1")  # the last -O wins
@@ -39,11 +48,14 @@ class RolloutLibrary:
     Args:
         source: the C source (:func:`graybox.control.compiled.lanes.generate`).
         ns, nu: sizes of the planning state [x; alive] and of the input.
+        threads: threads that share the K samples of one call (1: the calling thread).
     """
 
-    def __init__(self, source: str, ns: int, nu: int):
+    def __init__(self, source: str, ns: int, nu: int, threads: int = 1):
+        if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+            raise UsageError(f"rollout threads must be an integer >= 1, got {threads!r}")
         self.path, self.key = compile_rollout(source)
-        self.ns, self.nu = ns, nu
+        self.ns, self.nu, self.threads = ns, nu, threads
         self._lib = load_checked(self.path, self.key)
         p = ctypes.c_void_p
         self._lib.gb_rollout.argtypes = [ctypes.c_longlong, ctypes.c_longlong, p, p, p, p]
@@ -65,7 +77,40 @@ class RolloutLibrary:
             )
         out = torch.empty(K, dtype=torch.float64)
         k = np.ascontiguousarray(constants, dtype=float)
-        rc = self._lib.gb_rollout(K, T, x0.data_ptr(), u.data_ptr(), k.ctypes.data, out.data_ptr())
-        if rc:
-            raise CompilerError(f"{self.path}: gb_rollout failed (code {rc})")
+        shares = _shares(K, self.threads)
+
+        def run(share: tuple[int, int]) -> int:
+            start, n = share
+            u_at = u.data_ptr() + start * T * nu * 8
+            return self._lib.gb_rollout(
+                n, T, x0.data_ptr(), u_at, k.ctypes.data, out.data_ptr() + start * 8
+            )
+
+        if len(shares) > 1:
+            codes = list(_pool(self.threads).map(run, shares))
+        else:
+            codes = [run(share) for share in shares]  # none when K = 0
+        if any(codes):
+            raise CompilerError(f"{self.path}: gb_rollout failed (codes {codes})")
         return out
+
+
+def _pool(threads: int) -> ThreadPoolExecutor:
+    """Return this process's pool of ``threads`` workers, shared by every library (a forked
+    child gets its own: it inherits the parent's pool without its threads)."""
+    return _pool_of(os.getpid(), threads)
+
+
+@cache
+def _pool_of(pid: int, threads: int) -> ThreadPoolExecutor:
+    return ThreadPoolExecutor(threads, thread_name_prefix="gb_rollout")
+
+
+def _shares(K: int, threads: int) -> list[tuple[int, int]]:
+    """Return (first sample, count) of each thread's contiguous share of K samples: whole
+    blocks of :data:`~graybox.control.compiled.lanes.LANES`, as even as they go, none empty."""
+    blocks = -(-K // LANES)
+    n = max(1, min(threads, blocks))
+    cuts = [LANES * (blocks * i // n) for i in range(n + 1)]
+    cuts[-1] = K
+    return [(a, b - a) for a, b in zip(cuts, cuts[1:]) if b > a]

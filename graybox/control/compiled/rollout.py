@@ -43,6 +43,8 @@ class CompiledRollout:
         reward, v_max, fall: the running cost's terms
             (:func:`graybox.control.running_cost.running_cost`).
         step: the model's exported step, if already at hand (:func:`graybox.export.to_casadi`).
+        threads: threads that share the K samples of one rollout (the same costs, bit for bit,
+            for every count; :class:`~graybox.control.compiled.library.RolloutLibrary`).
 
     Raises:
         NoCasadiForm: a part of the model has no CasADi form.
@@ -51,13 +53,19 @@ class CompiledRollout:
     """
 
     def __init__(
-        self, model: Expert, reward: Reward, v_max: np.ndarray, fall, step: cs.Function = None
+        self,
+        model: Expert,
+        reward: Reward,
+        v_max: np.ndarray,
+        fall,
+        step: cs.Function = None,
+        threads: int = 1,
     ):
         model.eval()
         step = to_casadi(model, "sx") if step is None else step
         self.plan: cs.Function = planning_step(step, reward, v_max, fall)
         source, self.constants = lanes.generate(self.plan)
-        self.library = RolloutLibrary(source, self.plan.size1_in(0), self.plan.size1_in(1))
+        self.library = RolloutLibrary(source, self.plan.size1_in(0), self.plan.size1_in(1), threads)
 
     def __call__(self, x0: torch.Tensor, u: torch.Tensor) -> torch.Tensor:
         """Return the summed cost (K,) of the rollouts from x0 (nx,) under u (K, T, nu)."""
@@ -90,13 +98,16 @@ class RolloutMPPI(MPPI):
         return self.rollout(self.state, self.u_scale * perturbed_actions), None, None
 
 
-def rollout_of(dynamics, reward: Reward, v_max: np.ndarray, fall) -> CompiledRollout | None:
+def rollout_of(
+    dynamics, reward: Reward, v_max: np.ndarray, fall, threads: int = 1
+) -> CompiledRollout | None:
     """Return the compiled rollout of a graybox model (an Expert or a FittedModel), or None.
 
     None for dynamics that are no graybox model (the MuJoCo truth, a user's callable), for a
     model whose step exceeds :data:`MAX_INSTRUCTIONS` (an info line), and, after a one-line
     notice (a warning) on the ``graybox.control`` logger, for a model without a compiled form
     (a part without a CasADi form, no C compiler): MPPI then plans with its torch loop.
+    ``threads``: :class:`CompiledRollout`'s.
     """
     from graybox.sysid.load import FittedModel
 
@@ -114,7 +125,7 @@ def rollout_of(dynamics, reward: Reward, v_max: np.ndarray, fall) -> CompiledRol
                 MAX_INSTRUCTIONS,
             )
             return None
-        return CompiledRollout(module, reward, v_max, fall, step)
+        return CompiledRollout(module, reward, v_max, fall, step, threads)
     except (NoCasadiForm, lanes.NoLaneForm, CompilerError) as err:
         reason = str(err).splitlines()[0]
         log.warning(
