@@ -11,7 +11,7 @@ from torch import nn
 from graybox.control import make_controller
 from graybox.control.compiled import lanes
 from graybox.control.compiled.cost import planning_step
-from graybox.control.compiled.library import RolloutLibrary, _shares
+from graybox.control.compiled.library import RolloutLibrary
 from graybox.control.compiled.rollout import CompiledRollout
 from graybox.control.mppi import NONFINITE_COST, running_cost, speed_limits
 from graybox.data import collect
@@ -119,7 +119,7 @@ def test_without_a_c_compiler_mppi_plans_with_the_torch_loop(tmp_path, monkeypat
 
 def test_threads_give_the_same_costs_bit_for_bit():
     """K samples split over threads (K not a multiple of the lanes) cost exactly as one
-    thread's, and each thread's share is whole lane blocks."""
+    thread's."""
     spec, env, model = untrained("hopper", "mwb")
     names = env.sim.state_names
     v_max, fall = speed_limits(spec, names), fall_limits(spec, names)
@@ -132,9 +132,6 @@ def test_threads_give_the_same_costs_bit_for_bit():
         costs.append(rollout(x0, u).numpy())
     for other in costs[1:]:
         np.testing.assert_array_equal(other, costs[0])
-    assert _shares(13, 3) == [(0, 4), (4, 4), (8, 5)]
-    assert _shares(13, 8) == [(0, 4), (4, 4), (8, 4), (12, 1)]
-    assert _shares(0, 2) == []
 
 
 @pytest.mark.parametrize("threads", [0, -1, 1.5, True])

@@ -81,7 +81,10 @@ def _check_reachable(address: str, timeout: float = 3.0) -> None:
 def _call(fn, *args):
     import torch
 
-    torch.set_num_threads(1)
+    from graybox.torchop.threads import set_threads
+
+    torch.set_num_threads(1)  # one worker per core: torch and graybox's C calls on one thread
+    set_threads(1)
     return fn(*args)
 
 

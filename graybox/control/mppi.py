@@ -46,6 +46,7 @@ from graybox.sim import Simulator
 from graybox.sim.floating import from_mujoco, to_mujoco
 from graybox.sim.simulator import spec_state_names
 from graybox.spec.schema import SystemSpec
+from graybox.torchop.threads import get_threads
 
 Dynamics = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 
@@ -202,8 +203,8 @@ def make_controller(
             (:class:`~graybox.control.compiled.rollout.RolloutMPPI`; the same commands to
             rounding); False, or a model without a compiled form (a one-line notice), loops
             over T in torch.
-        threads: threads of the compiled rollout, each on its share of the K samples (the
-            same commands for every count); None: torch's own, ``torch.get_num_threads()``.
+        threads: threads sharing the compiled rollout's K samples (the same commands on
+            any count); None: :func:`graybox.torchop.threads.get_threads` (every core).
 
     Raises:
         GrayboxError: the spec has no usable MPPI settings.
@@ -232,7 +233,7 @@ def make_controller(
     v_max = speed_limits(spec, state_names)
     rollout_of = None
     if compiled and device.type == "cpu":
-        threads = torch.get_num_threads() if threads is None else threads
+        threads = get_threads() if threads is None else threads
 
         def rollout_of(model):
             return compiled_rollout(model, reward, v_max, fall, threads)

@@ -77,6 +77,8 @@ def identify(
         log: receives one line per finished model.
         threads: torch intra-op threads during the fits (None: leave torch's setting). The
             networks are small: one thread is several times faster than two contending ones.
+            The white box's C calls use graybox's own threads
+            (:func:`graybox.torchop.threads.get_threads`), whatever torch's are.
         resume: continue each kind's fit from ``out/checkpoints/<kind>/last.pt`` if present.
         tests: further test sets by name (e.g. "onpolicy"); each model reports its RMSE on
             them as ``test_rmse_<name>``.

@@ -5,7 +5,8 @@ generated into one C file with a small batch-loop wrapper, compiled with the sys
 into graybox's cache (keyed by a hash of the source and flags; a cached library is checked
 against its manifest before it is loaded, see :mod:`graybox.cache`), and called through ctypes
 on the tensors' raw buffers. Inputs are validated before any C code runs; float32 tensors are
-evaluated in float64 and cast back.
+evaluated in float64 and cast back. A batch is split over graybox's threads
+(:mod:`graybox.torchop.threads`); every thread count gives the same bits.
 """
 
 from __future__ import annotations
@@ -23,11 +24,16 @@ from filelock import FileLock
 from graybox.cache import cache_dir, cached_library, content_hash, install_library
 from graybox.errors import CompilerError, DeviceError
 from graybox.torchop.signature import Signature
+from graybox.torchop.threads import get_threads, run_shares, shares
 
 # -march=native: the kernels run on the machine that compiled them (27 % faster on the Hopper's
 # compliant step than without); the cache key holds this CPU's signature, so a cache shared
 # between machines of other CPUs compiles their own.
 CFLAGS = ("-O2", "-march=native", "-fPIC", "-shared", "-fno-math-errno")
+# A batch is split over torch's threads in shares of at least this many SX instructions
+# (about 70 us of one core): smaller shares cost more to hand out than they save. An MX
+# Function (a looped step, above the unroll limit) counts as this much per row.
+SHARE_WORK = 200_000
 
 
 def cpu_signature() -> str:
@@ -221,6 +227,7 @@ class COp:
     def __init__(self, fn: cs.Function):
         self.signature = Signature.of(fn)
         self.fn = fn  # the casadi Function this op evaluates
+        self.work = fn.n_instructions() if fn.is_a("SXFunction") else SHARE_WORK  # one row's
         self.library, self.key = compile_library(generate_source(fn))
         self._lib = _load(self.library, self.key)
 
@@ -243,26 +250,56 @@ class COp:
     def forward_raw(self, batch: int | None, xs: list[torch.Tensor]) -> list[torch.Tensor]:
         rows = 1 if batch is None else batch
         ys = [torch.empty(rows, d, dtype=torch.float64) for d in self.signature.out_dims]
-        rc = self._lib.gb_forward(rows, _ptrs(xs), _strides(xs), _ptrs(ys))
-        if rc:
-            raise CompilerError(f"{self.signature.name}: C evaluation failed (code {rc})")
+        strides = _strides(xs)
+
+        def run(start: int, n: int) -> int:
+            return self._lib.gb_forward(n, _ptrs(xs, start), strides, _ptrs(ys, start))
+
+        codes = run_shares(run, self._shares(rows))
+        if any(codes):
+            raise CompilerError(f"{self.signature.name}: C evaluation failed (codes {codes})")
         return [y if batch is not None else y[0] for y in ys]
 
     def backward_raw(self, batch, xs, ybars) -> list[torch.Tensor]:
+        """Return the input cotangents. A broadcast input's is the sum over the rows, in row
+        order: split over threads, each row's is computed and the rows summed in order
+        (``cumsum``'s last row), so that every thread count gives the same bits."""
         rows = 1 if batch is None else batch
         ybars = [(g.reshape(rows, -1)).to(torch.float64).contiguous() for g in ybars]
+        parts = self._shares(rows)
+        split = len(parts) > 1
+        dims = self.signature.in_dims
+        shared = [x.ndim != 2 for x in xs]  # broadcast inputs (stride 0)
+        if split:  # each row's cotangent of a broadcast input, summed below
+            xs = [x.expand(rows, d).contiguous() if b else x for x, d, b in zip(xs, dims, shared)]
         xbars = [
             torch.zeros((rows, d) if x.ndim == 2 else (d,), dtype=torch.float64)
-            for x, d in zip(xs, self.signature.in_dims)
+            for x, d in zip(xs, dims)
         ]
-        rc = self._lib.gb_backward(rows, _ptrs(xs), _strides(xs), _ptrs(ybars), _ptrs(xbars))
-        if rc:
-            raise CompilerError(f"{self.signature.name}: C VJP failed (code {rc})")
+        strides = _strides(xs)
+
+        def run(start: int, n: int) -> int:
+            return self._lib.gb_backward(
+                n, _ptrs(xs, start), strides, _ptrs(ybars, start), _ptrs(xbars, start)
+            )
+
+        codes = run_shares(run, parts)
+        if any(codes):
+            raise CompilerError(f"{self.signature.name}: C VJP failed (codes {codes})")
+        if split:
+            xbars = [xb.cumsum(0)[-1] if b else xb for xb, b in zip(xbars, shared)]
         return xbars
 
+    def _shares(self, rows: int) -> list[tuple[int, int]]:
+        """Return the threads' shares of ``rows``: graybox's thread count, each share at
+        least :data:`SHARE_WORK` SX instructions (one row's: the step's count)."""
+        return shares(rows, get_threads(), least=-(-SHARE_WORK // self.work))
 
-def _ptrs(tensors) -> ctypes.Array:
-    return (ctypes.c_void_p * max(len(tensors), 1))(*[t.data_ptr() for t in tensors])
+
+def _ptrs(tensors, row: int = 0) -> ctypes.Array:
+    """Return the tensors' addresses at ``row`` (a broadcast tensor's at its start)."""
+    at = [t.data_ptr() + (row * t.shape[1] * 8 if t.ndim == 2 else 0) for t in tensors]
+    return (ctypes.c_void_p * max(len(tensors), 1))(*at)
 
 
 def _strides(tensors) -> ctypes.Array:

@@ -6,26 +6,24 @@ compiler and its flags, a content-addressed cache checked before loading), with 
 ``-O2``), and glibc's vector math library where it links (``-DGB_MVEC -lmvec``; otherwise the
 scalar libm on each lane).
 
-``costs`` can split the K samples over threads: each thread runs ``gb_rollout`` on its own
-contiguous share of the samples (ctypes releases the GIL for the call). A sample's cost is
-computed on its own SIMD lane whatever block it is in, so every thread count gives the same
-costs bit for bit.
+``costs`` can split the K samples over threads (:mod:`graybox.torchop.threads`): each
+runs ``gb_rollout`` on its own share of whole lane blocks. A sample's cost is computed on
+its own SIMD lane whatever block it is in, so every thread count gives the same costs bit
+for bit.
 """
 
 from __future__ import annotations
 
 import ctypes
-import os
-from concurrent.futures import ThreadPoolExecutor
-from functools import cache
 from pathlib import Path
 
 import numpy as np
 import torch
 
 from graybox.control.compiled.lanes import LANES
-from graybox.errors import CompilerError, UsageError
+from graybox.errors import CompilerError
 from graybox.torchop.c_backend import CFLAGS, compile_library, load_checked
+from graybox.torchop.threads import check_threads, run_shares, shares
 
 FLAGS = (*CFLAGS, "-O1")  # the last -O wins
 MVEC = ("-DGB_MVEC", "-lmvec")
@@ -52,8 +50,7 @@ class RolloutLibrary:
     """
 
     def __init__(self, source: str, ns: int, nu: int, threads: int = 1):
-        if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
-            raise UsageError(f"rollout threads must be an integer >= 1, got {threads!r}")
+        check_threads(threads, "rollout threads")
         self.path, self.key = compile_rollout(source)
         self.ns, self.nu, self.threads = ns, nu, threads
         self._lib = load_checked(self.path, self.key)
@@ -77,40 +74,15 @@ class RolloutLibrary:
             )
         out = torch.empty(K, dtype=torch.float64)
         k = np.ascontiguousarray(constants, dtype=float)
-        shares = _shares(K, self.threads)
+        parts = shares(K, self.threads, LANES)
 
-        def run(share: tuple[int, int]) -> int:
-            start, n = share
+        def run(start: int, n: int) -> int:
             u_at = u.data_ptr() + start * T * nu * 8
             return self._lib.gb_rollout(
                 n, T, x0.data_ptr(), u_at, k.ctypes.data, out.data_ptr() + start * 8
             )
 
-        if len(shares) > 1:
-            codes = list(_pool(self.threads).map(run, shares))
-        else:
-            codes = [run(share) for share in shares]  # none when K = 0
+        codes = run_shares(run, parts)  # none when K = 0
         if any(codes):
             raise CompilerError(f"{self.path}: gb_rollout failed (codes {codes})")
         return out
-
-
-def _pool(threads: int) -> ThreadPoolExecutor:
-    """Return this process's pool of ``threads`` workers, shared by every library (a forked
-    child gets its own: it inherits the parent's pool without its threads)."""
-    return _pool_of(os.getpid(), threads)
-
-
-@cache
-def _pool_of(pid: int, threads: int) -> ThreadPoolExecutor:
-    return ThreadPoolExecutor(threads, thread_name_prefix="gb_rollout")
-
-
-def _shares(K: int, threads: int) -> list[tuple[int, int]]:
-    """Return (first sample, count) of each thread's contiguous share of K samples: whole
-    blocks of :data:`~graybox.control.compiled.lanes.LANES`, as even as they go, none empty."""
-    blocks = -(-K // LANES)
-    n = max(1, min(threads, blocks))
-    cuts = [LANES * (blocks * i // n) for i in range(n + 1)]
-    cuts[-1] = K
-    return [(a, b - a) for a, b in zip(cuts, cuts[1:]) if b > a]

@@ -1,0 +1,78 @@
+"""Batched C calls shared among threads: one process-wide pool, and the shares of a batch.
+
+ctypes releases the GIL while a C function runs, so threads that each call a compiled
+function on their own rows of a batch run on separate cores. The rows are independent in
+every graybox kernel (a white-box step per row, a rollout per sample), so the split changes
+no result, only where it is computed.
+
+How many threads: :func:`get_threads`, by default the cores this process may use (or the
+environment variable ``GRAYBOX_THREADS``), set with :func:`set_threads`. It is graybox's own
+setting, apart from torch's: graybox's networks are small, and torch at one thread beside
+graybox's threads is the fast combination (a busy torch pool spins on the cores the white
+box needs). Workers of a parallel sweep set both to 1.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Sequence
+from concurrent.futures import ThreadPoolExecutor
+from functools import cache
+
+from graybox.errors import UsageError
+
+
+def shares(rows: int, threads: int, block: int = 1, least: int = 1) -> list[tuple[int, int]]:
+    """Return (first row, count) of each thread's contiguous share of ``rows``: whole blocks
+    of ``block`` rows, as even as they go, none empty, and no more shares than leave each
+    ``least`` rows (a share smaller than that costs more to hand out than it saves)."""
+    blocks = -(-rows // block)
+    n = max(1, min(threads, blocks, rows // max(least, 1)))
+    cuts = [block * (blocks * i // n) for i in range(n + 1)]
+    cuts[-1] = rows
+    return [(a, b - a) for a, b in zip(cuts, cuts[1:]) if b > a]
+
+
+def run_shares(call: Callable[[int, int], int], parts: Sequence[tuple[int, int]]) -> list[int]:
+    """Return ``call(first, count)`` of every share, the shares on the pool's threads when
+    there are several (in order of ``parts``)."""
+    if len(parts) < 2:
+        return [call(*p) for p in parts]
+    return list(pool(len(parts)).map(lambda p: call(*p), parts))
+
+
+_threads: int | None = None  # set_threads's count; None: the default
+
+
+def get_threads() -> int:
+    """Return the threads of graybox's batched C calls (see the module docstring)."""
+    if _threads is not None:
+        return _threads
+    env = os.environ.get("GRAYBOX_THREADS", "")
+    if env:
+        return check_threads(int(env) if env.strip().isdigit() else env, "GRAYBOX_THREADS")
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+
+
+def set_threads(threads: int | None) -> None:
+    """Set the threads of graybox's batched C calls (None: back to the default)."""
+    global _threads
+    _threads = None if threads is None else check_threads(threads)
+
+
+def check_threads(threads, what: str = "threads") -> int:
+    """Return ``threads`` if it is an integer >= 1, else raise a UsageError naming ``what``."""
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+        raise UsageError(f"{what} must be an integer >= 1, got {threads!r}")
+    return threads
+
+
+def pool(threads: int) -> ThreadPoolExecutor:
+    """Return this process's pool of ``threads`` workers (a forked child gets its own: it
+    inherits the parent's pool without its threads)."""
+    return _pool_of(os.getpid(), threads)
+
+
+@cache
+def _pool_of(pid: int, threads: int) -> ThreadPoolExecutor:
+    return ThreadPoolExecutor(threads, thread_name_prefix="graybox_c")
