@@ -1,11 +1,13 @@
 """MBRL with the compiled MPPI rollout against the torch loop: the same episodes, how much faster.
 
 Run: .venv/bin/python benchmarks/mbrl_compiled.py [--system hopper] [--model nmoe] [--seed 0]
-     [--episodes 6]
+     [--episodes 6] [--threads 1]
 
 Runs the committed study's configuration of one (system, model, seed)
 (``graybox.bench.mbrl.study_config``: the spec's ``[study]`` table) twice in fresh temporary
-run folders, one thread: with ``make_controller``'s default (the compiled rollout) and with
+run folders, torch at one thread and ``--threads`` graybox threads (the white box's C calls
+and the compiled rollout, :mod:`graybox.torchop.threads`; default 1): with
+``make_controller``'s default (the compiled rollout) and with
 ``compiled=False`` (pytorch_mppi's Python loop over T). Prints each episode's return, steps
 and one-step model RMSE on both paths, their largest differences, and the MPPI episode time
 (``episode_seconds``: the episode without its refits) of both, with their ratio. The study's
@@ -24,6 +26,7 @@ from graybox.bench.mbrl import study_config
 from graybox.control import make_controller, online
 from graybox.control.run_folder import run_online
 from graybox.spec import load_spec, spec_path
+from graybox.torchop.threads import set_threads
 
 REPO = Path(__file__).resolve().parents[1]
 KEYS = ("return", "steps", "model_rmse")
@@ -54,10 +57,12 @@ def main() -> None:
     parser.add_argument("--model", default="nmoe")
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--episodes", type=int, default=None, help="default: the study's")
+    parser.add_argument("--threads", type=int, default=1, help="graybox threads")
     args = parser.parse_args()
+    set_threads(args.threads)
     spec = load_spec(spec_path(args.system))
     config = study_config(spec, args.seed, episodes=args.episodes)
-    print(f"{args.system} {args.model} seed {args.seed}: {config}")
+    print(f"{args.system} {args.model} seed {args.seed}, {args.threads} threads: {config}")
     rows = {c: run(spec, args.model, config, c) for c in (False, True)}
     study = committed(args.system, args.model, args.seed)
     print("episode  return: torch | compiled | study   steps   model RMSE: torch | compiled   s")

@@ -68,3 +68,18 @@ def test_graybox_threads_from_the_environment(monkeypatch):
         threads.get_threads()
     monkeypatch.delenv("GRAYBOX_THREADS")
     assert threads.get_threads() >= 1
+
+
+def test_shares_run_in_order_and_a_nested_call_stays_on_its_thread():
+    """Results come back in the shares' order; a call from a pool thread runs its shares
+    there (with one pool thread busy waiting, handing them to the pool would never return)."""
+
+    def inner(start, n):
+        return start + 10 * n
+
+    def outer(start, n):
+        return sum(threads.run_shares(inner, [(start, n), (start + n, n)]))
+
+    assert threads.run_shares(inner, [(0, 1), (1, 2), (3, 3)]) == [10, 21, 33]
+    assert threads.run_shares(outer, [(0, 1), (1, 1)]) == [10 + 11, 11 + 12]
+    assert threads.run_shares(inner, []) == []

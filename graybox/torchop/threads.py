@@ -15,6 +15,7 @@ box needs). Workers of a parallel sweep set both to 1.
 from __future__ import annotations
 
 import os
+import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from functools import cache
@@ -34,11 +35,14 @@ def shares(rows: int, threads: int, block: int = 1, least: int = 1) -> list[tupl
 
 
 def run_shares(call: Callable[[int, int], int], parts: Sequence[tuple[int, int]]) -> list[int]:
-    """Return ``call(first, count)`` of every share, the shares on the pool's threads when
-    there are several (in order of ``parts``)."""
-    if len(parts) < 2:
+    """Return ``call(first, count)`` of every share, in order of ``parts``: the first on the
+    calling thread, the others on the pool's. Called from a pool thread, all run there (a
+    nested call must not wait for the threads that wait for it)."""
+    if len(parts) < 2 or threading.current_thread().name.startswith(PREFIX):
         return [call(*p) for p in parts]
-    return list(pool(len(parts)).map(lambda p: call(*p), parts))
+    futures = [pool(len(parts) - 1).submit(call, *p) for p in parts[1:]]
+    first = call(*parts[0])
+    return [first, *(f.result() for f in futures)]
 
 
 _threads: int | None = None  # set_threads's count; None: the default
@@ -73,6 +77,9 @@ def pool(threads: int) -> ThreadPoolExecutor:
     return _pool_of(os.getpid(), threads)
 
 
+PREFIX = "graybox_c"  # the pool threads' names
+
+
 @cache
 def _pool_of(pid: int, threads: int) -> ThreadPoolExecutor:
-    return ThreadPoolExecutor(threads, thread_name_prefix="graybox_c")
+    return ThreadPoolExecutor(threads, thread_name_prefix=PREFIX)
