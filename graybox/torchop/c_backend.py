@@ -30,7 +30,7 @@ from graybox.torchop.threads import get_threads, run_shares, shares
 # compliant step than without); the cache key holds this CPU's signature, so a cache shared
 # between machines of other CPUs compiles their own.
 CFLAGS = ("-O2", "-march=native", "-fPIC", "-shared", "-fno-math-errno")
-# A batch is split over torch's threads in shares of at least this many SX instructions
+# A batch is split over graybox's threads in shares of at least this many SX instructions
 # (about 70 us of one core): smaller shares cost more to hand out than they save. An MX
 # Function (a looped step, above the unroll limit) counts as this much per row.
 SHARE_WORK = 200_000
