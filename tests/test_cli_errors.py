@@ -93,3 +93,21 @@ def test_internal_errors_are_one_line_with_exit_1(monkeypatch, capsys):
     assert len(err) == 1 and "RuntimeError: kaput" in err[0] and "--debug" in err[0]
     with pytest.raises(RuntimeError):
         main(["--debug", "verify", "double_pendulum", "--n", "1"])
+
+
+def test_threads_below_one_are_one_line_with_exit_2(capsys):
+    """``graybox --threads 0 ...`` is refused before the command runs."""
+    assert main(["--threads", "0", "report", "no-such-run"]) == 2
+    lines = capsys.readouterr().err.strip().splitlines()
+    assert len(lines) == 1 and "threads must be an integer >= 1" in lines[0]
+
+
+def test_threads_set_graybox_s_thread_count(capsys):
+    """``graybox --threads 3 ...`` sets graybox's thread count for the command."""
+    from graybox.torchop import threads
+
+    try:
+        main(["--threads", "3", "report", "no-such-run"])
+        assert threads.get_threads() == 3
+    finally:
+        threads.set_threads(None)

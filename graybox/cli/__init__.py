@@ -55,6 +55,12 @@ def build_parser(only: str | None = None) -> argparse.ArgumentParser:
     parser = OneLineParser(prog="graybox", description=__doc__.splitlines()[0])
     parser.add_argument("--version", action="version", version=f"graybox {__version__}")
     parser.add_argument("--debug", action="store_true", help="show tracebacks on errors")
+    parser.add_argument(
+        "--threads",
+        type=int,
+        help="threads of graybox's C calls: the white box, the compiled MPPI rollout "
+        "(default: every core, or GRAYBOX_THREADS; any count gives the same results)",
+    )
     sub = parser.add_subparsers(dest="command", required=True)
     for name in SUBCOMMANDS if only not in SUBCOMMANDS else (only,):
         if importlib.util.find_spec(f"graybox.cli.{name.replace('-', '_')}") is not None:
@@ -97,7 +103,11 @@ def main(argv: Sequence[str] | None = None) -> int:
 
 def _run(args: argparse.Namespace) -> int:
     """Call the subcommand's handler; turn exceptions into one line on stderr and a code."""
+    from graybox.torchop.threads import set_threads
+
     try:
+        if args.threads is not None:
+            set_threads(args.threads)
         return int(args.handler(args) or 0)
     except GrayboxError as exc:
         if args.debug:
