@@ -106,7 +106,7 @@ def _run(args: argparse.Namespace) -> int:
     from graybox.torchop.threads import set_threads
 
     try:
-        if args.threads is not None:
+        if getattr(args, "threads", None) is not None:
             set_threads(args.threads)
         return int(args.handler(args) or 0)
     except GrayboxError as exc:
