@@ -58,6 +58,7 @@ def check_report(report: dict, kinds: list[str], modes: list[str], n_train: int)
     assert report["n_train"] == n_train and report["seed"] == 0
     assert report["modes"] == modes and report["dropped_nonfinite"] == 0
     assert list(report["models"]) == kinds
+    assert report["threads"]["torch"] == 1 and report["threads"]["graybox"] >= 1
     for kind, entry in report["models"].items():
         assert np.isfinite(entry["test_rmse"]) and entry["test_rmse"] > 0
         assert set(entry["test_rmse_per_mode"]) <= set(modes)

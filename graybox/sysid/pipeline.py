@@ -29,6 +29,7 @@ from graybox.kinds.physics import true_values as simulator_truth
 from graybox.nn import Expert, Normalizer
 from graybox.spec.schema import SystemSpec
 from graybox.sysid.report import ModelReport, ParameterRow, SysidReport
+from graybox.torchop.threads import get_threads
 from graybox.vocabulary import StopReason
 
 
@@ -127,6 +128,7 @@ def _identify(
         whitebox=spec.whitebox.summary(),
         normalized_quaternions=fixed_train + fixed_test,
         input_delay_steps=train.meta.get("input_delay_steps"),
+        threads={"torch": torch.get_num_threads(), "graybox": get_threads()},
     )
     result = SysidResult(report, assembly=assembly, test=test_t[:3])
     seconds: dict[str, float] = {}

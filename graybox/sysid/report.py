@@ -174,6 +174,7 @@ class SysidReport:
     whitebox: dict = field(default_factory=dict)
     normalized_quaternions: int = 0
     input_delay_steps: int | None = None
+    threads: dict = field(default_factory=dict)  # {"torch": n, "graybox": n} during the fits
 
     def to_dict(self) -> dict:
         out = {
@@ -194,6 +195,8 @@ class SysidReport:
         out["normalized_quaternions"] = self.normalized_quaternions
         if self.input_delay_steps is not None:
             out["input_delay_steps"] = self.input_delay_steps
+        if self.threads:
+            out["threads"] = dict(self.threads)
         return out
 
 

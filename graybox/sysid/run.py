@@ -150,12 +150,9 @@ def run(
         default_fit_config(len(train), seed), label_weight=label_weight,
         rollout_horizon=rollout_horizon, **({"epochs": epochs} if epochs else {}),
     )  # fmt: skip
-    # torch at one thread, the white box's C calls on graybox's threads (every core by
-    # default): a busy torch pool spins on the cores the white box needs (Hopper MWB, 2 cores:
-    # 8.4 ms per step against 14.5 with torch at 2 threads; the same bits either way)
     result = identify(
         spec, train, test, kinds, seed=seed, config=config, backend=backend,
-        true_values=simulated, out=out, progress=progress, log=log, resume=resume, threads=1,
+        true_values=simulated, out=out, progress=progress, log=log, resume=resume,
     )  # fmt: skip
     result.report.dropped_nonfinite = dropped_nonfinite
     result.report.label_weight = label_weight
