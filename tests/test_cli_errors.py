@@ -104,6 +104,7 @@ def test_threads_below_one_are_one_line_with_exit_2(capsys):
 
 def test_threads_set_graybox_s_thread_count(capsys):
     """``graybox --threads 3 ...`` sets graybox's thread count for the command."""
+    from graybox.cli import _subcommand
     from graybox.torchop import threads
 
     try:
@@ -111,3 +112,5 @@ def test_threads_set_graybox_s_thread_count(capsys):
         assert threads.get_threads() == 3
     finally:
         threads.set_threads(None)
+    assert _subcommand(["--threads", "3", "report", "x"]) == "report"  # not "3"
+    assert _subcommand(["--debug", "--threads=3", "sysid"]) == "sysid"

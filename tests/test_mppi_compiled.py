@@ -138,5 +138,8 @@ def test_threads_give_the_same_costs_bit_for_bit():
 def test_a_thread_count_below_one_is_refused(threads):
     """A thread count that is no integer >= 1 is a UsageError, not a silent fall-back."""
     spec, env, model = untrained("reacher", "mwb")
-    with pytest.raises(UsageError, match="threads"):
-        make_controller(spec, model, seed=0, horizon=3, samples=4, threads=threads)
+    for compiled in (True, False):
+        with pytest.raises(UsageError, match="threads"):
+            make_controller(
+                spec, model, seed=0, horizon=3, samples=4, threads=threads, compiled=compiled
+            )

@@ -1,6 +1,10 @@
 """graybox's batched C calls over threads (graybox.torchop.threads): the same bits for every
 thread count, a broadcast input's cotangent summed in row order, and bad counts refused."""
 
+import threading
+
+import casadi as cs
+import numpy as np
 import pytest
 import torch
 from conftest import pendulum_samples
@@ -38,6 +42,7 @@ def test_the_white_box_op_gives_the_same_bits_on_any_thread_count(monkeypatch, t
     results = []
     for n in (1, 2, 3):
         thread_count(n)
+        assert len(op._shares(37)) == n  # the batch is split n ways
         inputs = [t.clone().requires_grad_() for t in (x, u, theta)]
         y = op(*inputs)
         (y * torch.linspace(-1, 1, y.shape[1], dtype=y.dtype)).sum().backward()
@@ -74,12 +79,34 @@ def test_shares_run_in_order_and_a_nested_call_stays_on_its_thread():
     """Results come back in the shares' order; a call from a pool thread runs its shares
     there (with one pool thread busy waiting, handing them to the pool would never return)."""
 
+    names = []
+
     def inner(start, n):
+        names.append((start, threading.current_thread().name))
         return start + 10 * n
 
     def outer(start, n):
         return sum(threads.run_shares(inner, [(start, n), (start + n, n)]))
 
     assert threads.run_shares(inner, [(0, 1), (1, 2), (3, 3)]) == [10, 21, 33]
+    names.clear()
     assert threads.run_shares(outer, [(0, 1), (1, 1)]) == [10 + 11, 11 + 12]
+    on_pool = {start for start, name in names if name.startswith(threads.PREFIX)}
+    assert on_pool == {1, 2}  # outer's second share and both of its nested shares: one thread
+    assert len({name for start, name in names if start in on_pool}) == 1
     assert threads.run_shares(inner, []) == []
+
+
+def test_an_op_without_instructions_runs():
+    """A step whose outputs are structural zeros (no SX instructions) still evaluates."""
+    op = c_backend.COp(cs.Function("zeros", [cs.SX.sym("x", 3)], [cs.SX(2, 1)]))
+    assert torch.equal(op(torch.ones(4, 3, dtype=torch.float64)), torch.zeros(4, 2))
+
+
+def test_numpy_integers_count_and_the_environment_needs_digits(monkeypatch, thread_count):
+    thread_count(np.int64(2))
+    assert threads.get_threads() == 2 and type(threads.get_threads()) is int
+    thread_count(None)
+    monkeypatch.setenv("GRAYBOX_THREADS", "\u00b2")  # a digit to str.isdigit, not to int
+    with pytest.raises(UsageError, match="GRAYBOX_THREADS"):
+        threads.get_threads()

@@ -92,13 +92,24 @@ def main(argv: Sequence[str] | None = None) -> int:
     verify`` finds an error above its tolerance, 130 on Ctrl-C.
     """
     argv = list(sys.argv[1:] if argv is None else argv)
-    parser = build_parser(next((a for a in argv if not a.startswith("-")), None))
+    parser = build_parser(_subcommand(argv))
     try:
         args = parser.parse_args(argv)
     except SystemExit as exc:  # --help, --version, or a usage error (already printed)
         return exc.code if isinstance(exc.code, int) else 0 if exc.code is None else 2
     with _log_to_stderr():
         return _run(args)
+
+
+def _subcommand(argv: Sequence[str]) -> str | None:
+    """Return the first argument that is not an option or the value of ``--threads``."""
+    words = iter(argv)
+    for word in words:
+        if word == "--threads":
+            next(words, None)
+        elif not word.startswith("-"):
+            return word
+    return None
 
 
 def _run(args: argparse.Namespace) -> int:

@@ -46,7 +46,7 @@ from graybox.sim import Simulator
 from graybox.sim.floating import from_mujoco, to_mujoco
 from graybox.sim.simulator import spec_state_names
 from graybox.spec.schema import SystemSpec
-from graybox.torchop.threads import get_threads
+from graybox.torchop.threads import check_threads, get_threads
 
 Dynamics = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 
@@ -209,6 +209,7 @@ def make_controller(
     Raises:
         GrayboxError: the spec has no usable MPPI settings.
     """
+    threads = get_threads() if threads is None else check_threads(threads, "controller threads")
     m = spec.mppi
     if m is None or not (m.horizon >= 1 and m.samples >= 1 and m.temperature > 0 and m.noise > 0):
         raise GrayboxError(
@@ -233,7 +234,6 @@ def make_controller(
     v_max = speed_limits(spec, state_names)
     rollout_of = None
     if compiled and device.type == "cpu":
-        threads = get_threads() if threads is None else threads
 
         def rollout_of(model):
             return compiled_rollout(model, reward, v_max, fall, threads)

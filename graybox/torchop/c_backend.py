@@ -227,7 +227,8 @@ class COp:
     def __init__(self, fn: cs.Function):
         self.signature = Signature.of(fn)
         self.fn = fn  # the casadi Function this op evaluates
-        self.work = fn.n_instructions() if fn.is_a("SXFunction") else SHARE_WORK  # one row's
+        sx = fn.is_a("SXFunction")
+        self.work = max(1, fn.n_instructions()) if sx else SHARE_WORK  # one row's
         self.library, self.key = compile_library(generate_source(fn))
         self._lib = _load(self.library, self.key)
 

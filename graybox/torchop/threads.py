@@ -14,11 +14,12 @@ box needs). Workers of a parallel sweep set both to 1.
 
 from __future__ import annotations
 
+import operator
 import os
+import re
 import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
-from functools import cache
 
 from graybox.errors import UsageError
 
@@ -36,11 +37,15 @@ def shares(rows: int, threads: int, block: int = 1, least: int = 1) -> list[tupl
 
 def run_shares(call: Callable[[int, int], int], parts: Sequence[tuple[int, int]]) -> list[int]:
     """Return ``call(first, count)`` of every share, in order of ``parts``: the first on the
-    calling thread, the others on the pool's. Called from a pool thread, all run there (a
-    nested call must not wait for the threads that wait for it)."""
+    calling thread, the others on the pool's. Called from a pool thread, or once the pool is
+    shut down (at interpreter exit), all run on the calling thread (a nested call must not
+    wait for the threads that wait for it)."""
     if len(parts) < 2 or threading.current_thread().name.startswith(PREFIX):
         return [call(*p) for p in parts]
-    futures = [pool(len(parts) - 1).submit(call, *p) for p in parts[1:]]
+    try:
+        futures = [pool(len(parts) - 1).submit(call, *p) for p in parts[1:]]
+    except RuntimeError:  # "cannot schedule new futures after (interpreter) shutdown"
+        return [call(*p) for p in parts]
     first = call(*parts[0])
     return [first, *(f.result() for f in futures)]
 
@@ -54,7 +59,8 @@ def get_threads() -> int:
         return _threads
     env = os.environ.get("GRAYBOX_THREADS", "")
     if env:
-        return check_threads(int(env) if env.strip().isdigit() else env, "GRAYBOX_THREADS")
+        value = int(env) if re.fullmatch(r"\s*[0-9]+\s*", env) else env
+        return check_threads(value, "GRAYBOX_THREADS")
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
 
 
@@ -65,21 +71,32 @@ def set_threads(threads: int | None) -> None:
 
 
 def check_threads(threads, what: str = "threads") -> int:
-    """Return ``threads`` if it is an integer >= 1, else raise a UsageError naming ``what``."""
-    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+    """Return ``threads`` as an int if it is an integer >= 1 (numpy's too), else raise a
+    UsageError naming ``what``."""
+    try:
+        count = operator.index(threads) if not isinstance(threads, bool) else 0
+    except TypeError:
+        count = 0
+    if count < 1:
         raise UsageError(f"{what} must be an integer >= 1, got {threads!r}")
-    return threads
+    return count
 
 
-def pool(threads: int) -> ThreadPoolExecutor:
-    """Return this process's pool of ``threads`` workers (a forked child gets its own: it
-    inherits the parent's pool without its threads)."""
-    return _pool_of(os.getpid(), threads)
+def pool(workers: int) -> ThreadPoolExecutor:
+    """Return this process's pool, with at least ``workers`` threads: one pool, replaced by a
+    larger one when a call needs more (a forked child gets its own: it inherits the parent's
+    pool without its threads)."""
+    global _pool
+    with _pool_lock:
+        pid, size, executor = _pool
+        if pid != os.getpid() or size < workers:
+            if pid == os.getpid() and executor is not None:
+                executor.shutdown(wait=False)  # its queued shares still run
+            executor = ThreadPoolExecutor(workers, thread_name_prefix=PREFIX)
+            _pool = (os.getpid(), workers, executor)
+        return executor
 
 
 PREFIX = "graybox_c"  # the pool threads' names
-
-
-@cache
-def _pool_of(pid: int, threads: int) -> ThreadPoolExecutor:
-    return ThreadPoolExecutor(threads, thread_name_prefix=PREFIX)
+_pool: tuple[int, int, ThreadPoolExecutor | None] = (-1, 0, None)  # (pid, workers, pool)
+_pool_lock = threading.Lock()

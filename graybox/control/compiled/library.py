@@ -50,9 +50,9 @@ class RolloutLibrary:
     """
 
     def __init__(self, source: str, ns: int, nu: int, threads: int = 1):
-        check_threads(threads, "rollout threads")
+        self.threads = check_threads(threads, "rollout threads")
         self.path, self.key = compile_rollout(source)
-        self.ns, self.nu, self.threads = ns, nu, threads
+        self.ns, self.nu = ns, nu
         self._lib = load_checked(self.path, self.key)
         p = ctypes.c_void_p
         self._lib.gb_rollout.argtypes = [ctypes.c_longlong, ctypes.c_longlong, p, p, p, p]
