@@ -114,10 +114,10 @@ def _subcommand(argv: Sequence[str]) -> str | None:
 
 def _run(args: argparse.Namespace) -> int:
     """Call the subcommand's handler; turn exceptions into one line on stderr and a code."""
-    from graybox.torchop.threads import set_threads
-
     try:
-        if getattr(args, "threads", None) is not None:
+        if getattr(args, "threads", None) is not None:  # imported only then (torch, casadi)
+            from graybox.torchop.threads import set_threads
+
             set_threads(args.threads)
         return int(args.handler(args) or 0)
     except GrayboxError as exc:
