@@ -6,8 +6,9 @@ Run: .venv/bin/python benchmarks/mppi.py [--systems hopper,half_cheetah] [--mode
 For each system, builds untrained NMOE and BB models of its spec (``graybox.kinds.assemble``,
 white-box backend "c", normalizer fitted on 256 uniform samples) and the MuJoCo truth
 (``TruthDynamics``), then times ``Controller.act`` (one MPPI command: K x T model steps plus
-costs) from the environment's start state under ``torch.set_num_threads(1)`` (the compiled
-rollout is single-threaded), after one warm-up step. The candidates:
+costs) from the environment's start state on one core (``torch.set_num_threads(1)`` and
+graybox's threads at 1, :mod:`graybox.torchop.threads`; only ``nmoe-threads`` uses more),
+after one warm-up step. The candidates:
 
 - ``nmoe``, ``bb``: what ``make_controller`` plans with: the compiled rollout (lane C code,
   :mod:`graybox.control.compiled`), or the torch loop for a step above
@@ -48,6 +49,7 @@ from graybox.envs import SystemEnv
 from graybox.kinds import assemble
 from graybox.nn import Normalizer
 from graybox.spec import load_spec
+from graybox.torchop.threads import set_threads
 
 REPO = Path(__file__).resolve().parents[1]
 MODELS = "truth,nmoe-torch,nmoe,nmoe-threads,mwb,nmoe-casadi,bb-torch,bb"
@@ -134,6 +136,7 @@ def main() -> None:
     )
     args = parser.parse_args()
     torch.set_num_threads(1)
+    set_threads(1)  # the white box's C calls too; nmoe-threads passes its own count
     candidates = args.models.split(",")
     summary = []
     for name in args.systems.split(","):

@@ -26,6 +26,7 @@ import torch
 
 from graybox.robot import Contact, Robot
 from graybox.torchop import to_torch
+from graybox.torchop.threads import set_threads
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -77,6 +78,7 @@ def main(argv=None) -> None:
     args = parser.parse_args(argv)
     batches = [int(b) for b in args.batches.split(",")]
     torch.set_num_threads(1)
+    set_threads(1)  # one core: graybox's C calls on one thread too (graybox.torchop.threads)
     rng = np.random.default_rng(0)
     rows, ratios = [], []
     for name, robot, actuated, contact, dt in cases():
