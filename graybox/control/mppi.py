@@ -46,7 +46,7 @@ from graybox.sim import Simulator
 from graybox.sim.floating import from_mujoco, to_mujoco
 from graybox.sim.simulator import spec_state_names
 from graybox.spec.schema import SystemSpec
-from graybox.torchop.threads import check_threads, get_threads
+from graybox.torchop.threads import check_threads
 
 Dynamics = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 
@@ -204,12 +204,12 @@ def make_controller(
             rounding); False, or a model without a compiled form (a one-line notice), loops
             over T in torch.
         threads: threads sharing the compiled rollout's K samples (the same commands on
-            any count); None: :func:`graybox.torchop.threads.get_threads` (every core).
+            any count); None: :func:`graybox.torchop.threads.get_threads` at each command.
 
     Raises:
         GrayboxError: the spec has no usable MPPI settings.
     """
-    threads = get_threads() if threads is None else check_threads(threads, "controller threads")
+    threads = None if threads is None else check_threads(threads, "controller threads")
     m = spec.mppi
     if m is None or not (m.horizon >= 1 and m.samples >= 1 and m.temperature > 0 and m.noise > 0):
         raise GrayboxError(

@@ -20,6 +20,7 @@ import re
 import threading
 from collections.abc import Callable, Sequence
 from concurrent.futures import ThreadPoolExecutor
+from functools import cache
 
 from graybox.errors import UsageError
 
@@ -61,6 +62,12 @@ def get_threads() -> int:
     if env:
         value = int(env) if re.fullmatch(r"\s*[0-9]+\s*", env) else env
         return check_threads(value, "GRAYBOX_THREADS")
+    return _cores(os.getpid())
+
+
+@cache
+def _cores(pid: int) -> int:
+    """The cores this process may use (once per process: it is asked on every C call)."""
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
 
 

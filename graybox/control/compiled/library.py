@@ -23,7 +23,7 @@ import torch
 from graybox.control.compiled.lanes import LANES
 from graybox.errors import CompilerError
 from graybox.torchop.c_backend import CFLAGS, compile_library, load_checked
-from graybox.torchop.threads import check_threads, run_shares, shares
+from graybox.torchop.threads import check_threads, get_threads, run_shares, shares
 
 FLAGS = (*CFLAGS, "-O1")  # the last -O wins
 MVEC = ("-DGB_MVEC", "-lmvec")
@@ -46,11 +46,12 @@ class RolloutLibrary:
     Args:
         source: the C source (:func:`graybox.control.compiled.lanes.generate`).
         ns, nu: sizes of the planning state [x; alive] and of the input.
-        threads: threads that share the K samples of one call (1: the calling thread).
+        threads: threads that share the K samples of one call (None: graybox's setting at
+            the call, :func:`graybox.torchop.threads.get_threads`; 1: the calling thread).
     """
 
-    def __init__(self, source: str, ns: int, nu: int, threads: int = 1):
-        self.threads = check_threads(threads, "rollout threads")
+    def __init__(self, source: str, ns: int, nu: int, threads: int | None = None):
+        self.threads = None if threads is None else check_threads(threads, "rollout threads")
         self.path, self.key = compile_rollout(source)
         self.ns, self.nu = ns, nu
         self._lib = load_checked(self.path, self.key)
@@ -74,7 +75,7 @@ class RolloutLibrary:
             )
         out = torch.empty(K, dtype=torch.float64)
         k = np.ascontiguousarray(constants, dtype=float)
-        parts = shares(K, self.threads, LANES)
+        parts = shares(K, self.threads or get_threads(), LANES)
 
         def run(start: int, n: int) -> int:
             u_at = u.data_ptr() + start * T * nu * 8

@@ -44,7 +44,8 @@ class CompiledRollout:
             (:func:`graybox.control.running_cost.running_cost`).
         step: the model's exported step, if already at hand (:func:`graybox.export.to_casadi`).
         threads: threads that share the K samples of one rollout (the same costs, bit for bit,
-            for every count; :class:`~graybox.control.compiled.library.RolloutLibrary`).
+            for every count; None: graybox's setting;
+            :class:`~graybox.control.compiled.library.RolloutLibrary`).
 
     Raises:
         NoCasadiForm: a part of the model has no CasADi form.
@@ -59,7 +60,7 @@ class CompiledRollout:
         v_max: np.ndarray,
         fall,
         step: cs.Function = None,
-        threads: int = 1,
+        threads: int | None = None,
     ):
         model.eval()
         step = to_casadi(model, "sx") if step is None else step
@@ -99,7 +100,7 @@ class RolloutMPPI(MPPI):
 
 
 def rollout_of(
-    dynamics, reward: Reward, v_max: np.ndarray, fall, threads: int = 1
+    dynamics, reward: Reward, v_max: np.ndarray, fall, threads: int | None = None
 ) -> CompiledRollout | None:
     """Return the compiled rollout of a graybox model (an Expert or a FittedModel), or None.
 
