@@ -13,6 +13,11 @@ The truth differs from the URDF as a real arm would: link masses scaled by facto
 N(0, 0.5 N m) on the applied effort (logged as applied). MuJoCo clips each joint's
 actuator force at the URDF's effort limit (``actuatorfrcrange``), as a drive saturates.
 
+``--cable K`` adds an effect that is not any joint's own: a cable (a hose, a dress pack)
+pulling the last link's centre of mass towards a fixed anchor with a spring of K N/m, applied
+at every MuJoCo step (``xfrc_applied`` between ``mj_step1`` and ``mj_step2``). Its torque on
+each joint depends on the whole configuration, so a per-joint actuator network cannot hold it.
+
 Run (docs: README, "Trajectory logs"):
     graybox excite --urdf Z1_URDF --actuated joint1,...,joint6 --duration 10 --starts 1 \
         --iterations 40 --random 10 --out z1/traj.csv
@@ -66,6 +71,19 @@ def truth(robot: str, joints: list[str], seed: int) -> mujoco.MjModel:
     return spec.compile()
 
 
+def step(m: mujoco.MjModel, d: mujoco.MjData, n: int, cable: float, anchor: np.ndarray) -> None:
+    """Advance n MuJoCo steps; with ``cable`` > 0, the last body's spring force towards
+    ``anchor`` at each step, from that step's positions."""
+    if cable == 0.0:
+        mujoco.mj_step(m, d, nstep=n)
+        return
+    body = m.nbody - 1
+    for _ in range(n):
+        mujoco.mj_step1(m, d)
+        d.xfrc_applied[body, :3] = -cable * (d.xipos[body] - anchor)
+        mujoco.mj_step2(m, d)
+
+
 def main() -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--traj", help="trajectory CSV (t, q:, v:, u: per joint)")
@@ -75,6 +93,8 @@ def main() -> None:
     p.add_argument("--kd", type=float, default=2.0)
     p.add_argument("--substeps", type=int, default=5, help="MuJoCo steps per logged period")
     p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--cable", type=float, default=0.0, help="cable stiffness [N/m] (0: none)")
+    p.add_argument("--anchor", default="0.3,0.0,0.0", help="the cable's anchor x,y,z [m]")
     p.add_argument("--where", action="store_true", help="print the robot's URDF and exit")
     args = p.parse_args()
     if args.where:
@@ -91,6 +111,7 @@ def main() -> None:
     va = [m.joint(j).dofadr[0] for j in joints]
     d.qpos[qa] = q_ref[0]
     rng = np.random.default_rng(args.seed + 1)
+    anchor = np.array([float(c) for c in args.anchor.split(",")])
     with open(args.out, "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["t", *(f"{c}:{j}" for c in "qvu" for j in joints)])
@@ -99,7 +120,7 @@ def main() -> None:
             u = u + rng.normal(0.0, 0.5, len(joints))
             w.writerow([f"{d.time:.6f}", *d.qpos[qa], *d.qvel[va], *u])
             d.ctrl[:] = u
-            mujoco.mj_step(m, d, nstep=args.substeps)
+            step(m, d, args.substeps, args.cable, anchor)
     print(f"wrote {args.out}: {len(rows) - 1} rows; true masses {np.round(m.body_mass[1:], 4)}")
 
 

@@ -64,6 +64,10 @@ class Residual(StrEnum):
     STATE = "state"  # the paper's eq. 1: g f_MLP(x, u) + (1 - g) f_WB(x, u), whole states mixed
     FORCE = "force"  # a network's generalized force, integrated by the white box's step
     ACTUATOR = "actuator"  # a per-joint network's torque added to each actuated joint's input
+    AUTO = "auto"  # each of AUTO_RESIDUALS fitted; the one with the lower validation error kept
+
+
+AUTO_RESIDUALS = (Residual.ACTUATOR, Residual.FORCE)  # what ``residual = "auto"`` compares
 
 
 class Symbolic(StrEnum):

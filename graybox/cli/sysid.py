@@ -67,8 +67,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         default="spec",
         help="where NMOE's network enters: the spec's [networks.nmoe] residual, 'state' (the "
         "paper's eq. 1: whole next states mixed by g), 'force' (a generalized force the white "
-        "box integrates) or 'actuator' (a per-joint network's torque added to each actuated "
-        "joint's input)",
+        "box integrates), 'actuator' (a per-joint network's torque added to each actuated "
+        "joint's input) or 'auto' (NMOE fitted with each of 'actuator' and 'force', the one "
+        "with the lower validation error kept)",
     )
     p.add_argument(
         "--label-weight",

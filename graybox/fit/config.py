@@ -118,6 +118,10 @@ class FitResult:
             None for a model without a residual or a fit without a validation split.
         details: a kind's own records of the fit for its report (LS: ``base_parameters``;
             a polished fit: ``polish``, :meth:`graybox.fit.polish.PolishRecord.to_dict`).
+        val_error: the mean squared next-state error on the validation split of the model
+            as returned (after the fall-back and the polish), the measure that compares fits
+            of different structures on the same split (``residual = "auto"``); None without
+            a validation split.
     """
 
     history: list[EpochRecord]
@@ -130,6 +134,7 @@ class FitResult:
     message: str = ""
     residual: str | None = None
     details: dict = field(default_factory=dict)
+    val_error: float | None = None
 
 
 POLISH_ITERATIONS = 20  # default_fit_config's Levenberg–Marquardt steps after an MWB fit

@@ -137,7 +137,16 @@ def fit(
         message=message,
         residual=residual,
         details=details,
+        val_error=_val_error(trainer, config, reason),
     )
+
+
+def _val_error(trainer: Trainer, config: FitConfig, reason: str) -> float | None:
+    """The returned model's mean squared next-state error on the validation split
+    (``FitResult.val_error``); None without one."""
+    if config.val_fraction <= 0 or reason == StopReason.INTERRUPTED:
+        return None
+    return float(trainer.monitor_errors().double().mean())
 
 
 def _polish(

@@ -107,14 +107,15 @@ class Assembly:
         theta = expert.theta if expert is not None else torch.as_tensor(self.params.theta_nominal)
         return GeometricFeatures(self._geometry, theta, self.spec.simulation.dt)
 
-    def build(self, kind: str, normalizer: Normalizer) -> Expert:
-        """Return an untrained model of ``kind`` normalized by ``normalizer``."""
+    def build(self, kind: str, normalizer: Normalizer, overrides=None) -> Expert:
+        """Return an untrained model of ``kind`` normalized by ``normalizer``; ``overrides``:
+        options in place of the spec's (one of the kind's ``variants``)."""
         k = registry.get(kind)
         ctx = BuildContext(
             self.spec,
             normalizer,
             self.seed,
-            kind_options(self.spec, kind),
+            kind_options(self.spec, kind, overrides),
             self.gate_hidden,
             self.white if k.uses_white_box else None,
             self.features,

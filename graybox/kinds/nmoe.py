@@ -17,13 +17,21 @@ from graybox.nn import builders
 from graybox.nn.actuator import HARMONICS
 from graybox.nn.expert import Expert
 from graybox.nn.losses import target_scale
-from graybox.vocabulary import Residual, choices
+from graybox.vocabulary import AUTO_RESIDUALS, Residual, choices
 
 
 def build(ctx: BuildContext) -> Expert:
     """Return an untrained NMOE over the spec's modes. When the spec gives the gates
     features they see them; with the white box's contact forces h is the factorized
-    ContactGate. Its ``residual`` option says where the network enters (:class:`Residual`)."""
+    ContactGate. Its ``residual`` option says where the network enters (:class:`Residual`);
+    "auto" is no model of its own: the pipeline fits each of :func:`variants`."""
+    if ctx.options["residual"] == Residual.AUTO:
+        raise SpecError(
+            ctx.spec.path,
+            "networks.nmoe.residual",
+            "'auto' is chosen by fitting (graybox sysid, graybox bench data-efficiency); "
+            f"build one of {', '.join(AUTO_RESIDUALS)} here",
+        )
     experts = ctx.white.experts(len(ctx.spec.modes))
     features = ctx.features(experts[0])
     top_gate = contact_top_gate(ctx.spec, features, ctx.nx + ctx.nu)
@@ -55,6 +63,15 @@ def build(ctx: BuildContext) -> Expert:
         features=features,
         top_gate=top_gate,
     ).double()
+
+
+def variants(options) -> tuple[dict, ...]:
+    """Return the option sets ``residual = "auto"`` fits: one per residual of
+    :data:`~graybox.vocabulary.AUTO_RESIDUALS` (the physics-consistent ones: the network's
+    torque or generalized force integrated by the white box); none for a named residual."""
+    if options["residual"] != Residual.AUTO:
+        return ()
+    return tuple({"residual": r.value} for r in AUTO_RESIDUALS)
 
 
 def actuator_harmonics(ctx: BuildContext) -> int:
@@ -200,5 +217,6 @@ KIND = register(
         warm_start=warm_start_from_mwb,
         reuses=("mwb",),
         color="C3",
+        variants=variants,
     )
 )

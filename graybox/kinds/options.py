@@ -15,10 +15,13 @@ from graybox.kinds import registry
 from graybox.spec.schema import SystemSpec
 
 
-def kind_options(spec: SystemSpec, name: str) -> Mapping[str, Any]:
-    """Return the options of kind ``name`` for ``spec``."""
+def kind_options(
+    spec: SystemSpec, name: str, overrides: Mapping[str, Any] | None = None
+) -> Mapping[str, Any]:
+    """Return the options of kind ``name`` for ``spec``, with ``overrides`` (one of the
+    kind's ``variants``) in place of the spec's entries."""
     kind = registry.get(name)
-    given = spec.networks.kinds.get(name, {})
+    given = {**spec.networks.kinds.get(name, {}), **(overrides or {})}
     out = dict(kind.options)
     for key, value in given.items():
         where = f"networks.{name}.{key}"

@@ -48,6 +48,10 @@ class ModelKind:
         default: whether ``graybox sysid`` and the sweep fit it when no kinds are given.
         color: its matplotlib colour in figures.
         choices: the valid values of its string options.
+        variants: ``variants(options) -> option overrides``: when the options ask for a
+            choice made by fitting (NMOE's ``residual = "auto"``), the option sets to fit,
+            of which the pipeline keeps the one with the lowest validation error
+            (:func:`graybox.sysid.pipeline.identify`); empty: the options as they are.
     """
 
     name: str
@@ -62,6 +66,7 @@ class ModelKind:
     default: bool = True
     color: str | None = None
     choices: Mapping[str, tuple[str, ...]] = field(default_factory=lambda: MappingProxyType({}))
+    variants: Callable[[Mapping[str, Any]], tuple[Mapping[str, Any], ...]] = lambda options: ()
 
 
 _KINDS: dict[str, ModelKind] = {}

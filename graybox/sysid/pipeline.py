@@ -20,6 +20,7 @@ from graybox import kinds as K
 from graybox._version import __version__
 from graybox.data import ops as D
 from graybox.data.dataset import Dataset
+from graybox.errors import GrayboxError
 from graybox.fit import FitConfig, FitResult, Metrics, default_fit_config, evaluate
 from graybox.fit.rollout_metrics import model_rollout_rmse
 from graybox.fit.split import TRAJECTORY_SHARE, linked_share
@@ -117,39 +118,30 @@ def _identify(
     config = config or default_fit_config(len(train), seed)
     train_t, test_t = D.tensors(train), D.tensors(test)
     normalizer = Normalizer.fit(*train_t[:3])
-    report = SysidReport(
-        spec.name,
-        __version__,
-        len(train),
-        len(test),
-        seed,
-        assembly.backend,
-        spec.mode_names,
-        whitebox=spec.whitebox.summary(),
-        normalized_quaternions=fixed_train + fixed_test,
-        input_delay_steps=train.meta.get("input_delay_steps"),
-        threads={"torch": torch.get_num_threads(), "graybox": get_threads()},
-    )
+    report = _new_report(assembly, train, len(test), fixed_train + fixed_test)
     result = SysidResult(report, assembly=assembly, test=test_t[:3])
     seconds: dict[str, float] = {}
     for kind in K.fit_order(kinds):
-        model = assembly.build(kind, normalizer)
         ckpt = out / "checkpoints" / kind if out is not None else None
-        t0 = time.perf_counter()
         try:
-            epochs = {k: len(f.history) for k, f in result.fits.items()}
-            ws = assembly.warm_start(
-                kind, model, normalizer, train_t, config, result.models, seconds, progress, epochs
+            fit = _fit_kind(
+                assembly,
+                kind,
+                normalizer,
+                train_t,
+                config,
+                result,
+                seconds,
+                log,
+                progress,
+                ckpt,
+                resume,
             )
         except K.FitInterrupted:
             result.interrupted, report.interrupted = True, kind
             break
-        warm = time.perf_counter() - t0
-        fitted = assembly.train(
-            kind, model, ws, checkpoint_dir=ckpt, resume=resume and ckpt is not None
-        )
-        # the warm start's own fits, this kind's fit (all calls of a resumed one), reused fits
-        seconds[kind] = warm + fitted.seconds + ws.seconds
+        model, fitted = fit.model, fit.fitted
+        seconds[kind] = fit.seconds
         metrics = evaluate(
             model,
             *test_t[:3],
@@ -157,7 +149,16 @@ def _identify(
             true_params=_truth(assembly, model, true_values),
         )
         entry = model_report(
-            kind, model, fitted, metrics, spec, assembly, seconds[kind], train=train_t
+            kind,
+            model,
+            fitted,
+            metrics,
+            spec,
+            assembly,
+            seconds[kind],
+            train=train_t,
+            overrides=fit.overrides,
+            candidates=fit.candidates,
         )
         if linked_share(test_t[0], test_t[2]) >= TRAJECTORY_SHARE:  # trajectories: roll out
             rollout = model_rollout_rmse(model, *test_t[:3])
@@ -173,6 +174,74 @@ def _identify(
             break
     report.models = {k: report.models[k] for k in kinds if k in report.models}
     return result
+
+
+def _new_report(assembly: K.Assembly, train: Dataset, n_test: int, fixed: int) -> SysidReport:
+    """The run's report before any fit: the system, data sizes, seed, white box, threads."""
+    spec = assembly.spec
+    return SysidReport(
+        spec.name,
+        __version__,
+        len(train),
+        n_test,
+        assembly.seed,
+        assembly.backend,
+        spec.mode_names,
+        whitebox=spec.whitebox.summary(),
+        normalized_quaternions=fixed,
+        input_delay_steps=train.meta.get("input_delay_steps"),
+        threads={"torch": torch.get_num_threads(), "graybox": get_threads()},
+    )
+
+
+@dataclass(frozen=True)
+class KindFit:
+    """One kind's fit: the model kept, its record, its fit time [s] (the warm start's reused
+    fits once, every variant's own), and, for a kind with variants, the options kept and
+    each variant's validation error (mean squared next-state error) by its option values."""
+
+    model: Expert
+    fitted: FitResult
+    seconds: float
+    overrides: dict | None = None
+    candidates: dict[str, float | None] | None = None
+
+
+def _fit_kind(
+    assembly, kind, normalizer, train_t, config, result, seconds, log, progress, ckpt, resume
+) -> KindFit:
+    """Fit ``kind``; with variants (:attr:`graybox.kinds.registry.ModelKind.variants`), fit
+    each from the same warm start on the same split and keep the lowest validation error
+    (ties: the first). Raises FitInterrupted from a warm start's own fit."""
+    variants = K.get(kind).variants(kind_options(assembly.spec, kind)) or (None,)
+    if len(variants) > 1 and config.val_fraction <= 0:
+        raise GrayboxError(
+            f"{kind}: choosing among {len(variants)} variants needs a validation split "
+            "(val_fraction > 0)"
+        )
+    best, own, candidates = None, 0.0, {}
+    epochs = {k: len(f.history) for k, f in result.fits.items()}
+    for overrides in variants:
+        label = "-".join(str(v) for v in overrides.values()) if overrides else None
+        model = assembly.build(kind, normalizer, overrides)
+        t0 = time.perf_counter()
+        ws = assembly.warm_start(
+            kind, model, normalizer, train_t, config, result.models, seconds, progress, epochs
+        )
+        warm = time.perf_counter() - t0
+        where = ckpt / label if ckpt is not None and label else ckpt
+        fitted = assembly.train(
+            kind, model, ws, checkpoint_dir=where, resume=resume and where is not None
+        )
+        own += warm + fitted.seconds
+        fit = KindFit(model, fitted, own + ws.seconds, overrides)
+        if label is None or fitted.stopped_reason == StopReason.INTERRUPTED:
+            return fit
+        candidates[label] = fitted.val_error
+        log(f"{kind} ({label}): validation error {fitted.val_error:.4g}, network {fitted.residual}")
+        if best is None or fitted.val_error < best.fitted.val_error:
+            best = fit
+    return dataclasses.replace(best, seconds=own + ws.seconds, candidates=candidates)
 
 
 def _polished(fitted) -> str:
@@ -210,10 +279,14 @@ def model_report(
     assembly: K.Assembly,
     seconds: float,
     train: tuple[torch.Tensor, ...] | None = None,
+    overrides: dict | None = None,
+    candidates: dict[str, float | None] | None = None,
 ) -> ModelReport:
     """Return the report entry of one fitted model; given the training tensors (x, u,
     x_next, ...), a white-box kind's also holds its parameters' uncertainty and
-    identifiability (graybox.fit.uncertainty, on at most MAX_ROWS of them)."""
+    identifiability (graybox.fit.uncertainty, on at most MAX_ROWS of them). ``overrides``:
+    the options the model was built with in place of the spec's; ``candidates``: the
+    validation error of each variant fitted (:class:`KindFit`)."""
     names = spec.mode_names
     gate = metrics.gate
     shares = gate.white_box_share if gate is not None and gate.white_box_share else None
@@ -241,11 +314,7 @@ def model_report(
         white_box_share={names[i]: v for i, v in shares.items()} if shares else None,
         parameters=params,
         warm_start=", ".join(K.get(kind).reuses) if K.get(kind).warm_start else None,
-        residual=(
-            {"structure": kind_options(spec, kind).get("residual"), "network": fitted.residual}
-            if fitted.residual is not None
-            else None
-        ),
+        residual=_residual_entry(kind_options(spec, kind, overrides), fitted, candidates),
         identifiability=spread.identifiability.to_dict() if spread is not None else None,
         uncertainty=spread.scope if spread is not None else None,
         uncertainty_seconds=spread.seconds if spread is not None else None,
@@ -253,6 +322,17 @@ def model_report(
         base_parameters=fitted.details.get("base_parameters"),
         polish=fitted.details.get("polish"),
     )
+
+
+def _residual_entry(options, fitted: FitResult, candidates) -> dict | None:
+    """The report's residual entry: the structure, what the fall-back chose, and (``residual
+    = "auto"``) each structure's validation error."""
+    if fitted.residual is None:
+        return None
+    entry = {"structure": options.get("residual"), "network": fitted.residual}
+    if candidates:
+        entry["candidates"] = dict(candidates)
+    return entry
 
 
 def parameter_table(white_box, estimate, spread=None) -> dict[str, ParameterRow]:

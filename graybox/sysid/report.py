@@ -29,7 +29,9 @@ base_parameters {rank, n_columns, parameters [{combination, value}]} (LS:
 graybox.kinds.ls_base), warm_start, residual {structure: "state" | "force" | "actuator",
 network: "kept" | "off" | "reverted"} (a model with a network beside its white box: "off"
 when validation said the network does not help and the white box alone was kept,
-"reverted" when its warm start, network off, scored best; see graybox.fit.fallback), and
+"reverted" when its warm start, network off, scored best; see graybox.fit.fallback;
+candidates {structure: validation error} when ``residual = "auto"`` fitted each structure
+and kept the lowest mean squared next-state error on the validation split), and
 test_rmse_<name> for each further test set (e.g. test_rmse_onpolicy), and, when the test
 set holds trajectories, rollout_rmse {"1", "10", "50": the open-loop RMSE after that many
 steps from logged states, graybox.fit.rollout_metrics}.
@@ -104,7 +106,7 @@ class ModelReport:
     parameters: dict[str, ParameterRow] | None = None
     warm_start: str | None = None
     other_tests: dict[str, float] = field(default_factory=dict)
-    residual: dict[str, str | None] | None = None
+    residual: dict | None = None
     rollout_rmse: dict[str, float] | None = None
     identifiability: dict | None = None
     uncertainty: str | None = None
@@ -206,8 +208,13 @@ MAX_LOADINGS = 5  # parameters printed per combination
 
 
 def _residual_line(kind: str, residual: dict) -> str:
-    """Say where the model's network entered and whether validation kept it."""
+    """Say where the model's network entered and whether validation kept it (and, for a
+    structure chosen by fitting, each candidate's validation error)."""
     where = residual.get("structure")
+    candidates = residual.get("candidates")
+    if candidates:
+        scores = ", ".join(f"{k} {v:.3g}" for k, v in candidates.items())
+        where = f"{where} (chosen by the validation error: {scores})"
     if residual.get("network") == "reverted":
         return (
             f"{kind}: its {where} network did not lower the validation RMSE: reverted to its "

@@ -1,0 +1,87 @@
+"""``residual = "auto"``: NMOE fitted with each physics-consistent residual, the lower
+validation error kept, reported and reloadable."""
+
+from __future__ import annotations
+
+import pytest
+import torch
+
+from graybox.errors import SpecError
+from graybox.fit import FitConfig
+from graybox.kinds import assemble
+from graybox.kinds.nmoe import variants
+from graybox.nn import Normalizer
+from graybox.spec import load_spec, spec_path, with_residual
+from graybox.vocabulary import AUTO_RESIDUALS
+
+
+def test_auto_names_the_physics_consistent_residuals():
+    assert variants({"residual": "auto"}) == tuple({"residual": r.value} for r in AUTO_RESIDUALS)
+    assert {r.value for r in AUTO_RESIDUALS} == {"actuator", "force"}
+    for named in ("state", "force", "actuator"):
+        assert variants({"residual": named}) == ()
+
+
+def test_auto_is_no_model_of_its_own():
+    spec = with_residual(load_spec(spec_path("reacher")), "auto")
+    with pytest.raises(SpecError, match="chosen by fitting"):
+        assemble(spec, "c", 0).build("nmoe", Normalizer(4, 2))
+
+
+@pytest.fixture(scope="module")
+def auto_run(tmp_path_factory):
+    """A reacher run with residual auto (tiny: 64 samples, a few epochs), written out."""
+    from graybox.data import collect
+    from graybox.sysid.outputs import write_outputs
+    from graybox.sysid.pipeline import identify
+
+    spec = with_residual(load_spec(spec_path("reacher")), "auto")
+    train, test = collect(spec, 64, seed=0), collect(spec, 32, seed=1)
+    config = FitConfig(epochs=20, patience=None, lr=1e-2, seed=0, polish_iterations=0)
+    lines: list[str] = []
+    result = identify(
+        spec, train, test, ["mwb", "nmoe"], config=config, progress=False, log=lines.append
+    )
+    out = tmp_path_factory.mktemp("auto_run")
+    write_outputs(spec, result, out, plots=False)
+    return spec, result, out, lines, test
+
+
+def test_auto_keeps_the_lower_validation_error(auto_run):
+    _, result, _, lines, _ = auto_run
+    entry = result.report.models["nmoe"].residual
+    scores = entry["candidates"]
+    assert set(scores) == {"actuator", "force"}
+    assert all(v is not None and v >= 0 for v in scores.values())
+    assert entry["structure"] == min(scores, key=scores.get)
+    assert result.fits["nmoe"].val_error == pytest.approx(scores[entry["structure"]])
+    assert sum("nmoe (" in line and "validation error" in line for line in lines) == 2
+    # NMOE's time holds its MWB warm start once and both candidates' own fits
+    mwb = result.report.models["mwb"].fit_seconds
+    assert result.report.models["nmoe"].fit_seconds > mwb + result.fits["nmoe"].seconds * 0.99
+
+
+def test_the_chosen_structure_is_what_the_run_folder_rebuilds(auto_run):
+    from graybox.sysid.load import load
+
+    spec, result, out, _, test = auto_run
+    chosen = result.report.models["nmoe"].residual["structure"]
+    loaded = load(out, "nmoe")
+    assert loaded.spec.networks.kinds["nmoe"]["residual"] == chosen
+    x, u = torch.as_tensor(test.x), torch.as_tensor(test.u)
+    with torch.no_grad():
+        expected = result.models["nmoe"](x, u)
+    assert torch.allclose(loaded(x, u), expected, rtol=0, atol=1e-12)
+    assert load(out, "mwb").spec.hash == spec.hash  # the other kinds keep the run's recipe
+
+
+def test_auto_needs_a_validation_split():
+    from graybox.data import collect
+    from graybox.errors import GrayboxError
+    from graybox.sysid.pipeline import identify
+
+    spec = with_residual(load_spec(spec_path("reacher")), "auto")
+    train, test = collect(spec, 16, seed=0), collect(spec, 8, seed=1)
+    config = FitConfig(epochs=2, val_fraction=0.0, seed=0, polish_iterations=0)
+    with pytest.raises(GrayboxError, match="validation split"):
+        identify(spec, train, test, ["nmoe"], config=config, progress=False)
