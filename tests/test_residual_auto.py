@@ -85,3 +85,36 @@ def test_auto_needs_a_validation_split():
     config = FitConfig(epochs=2, val_fraction=0.0, seed=0, polish_iterations=0)
     with pytest.raises(GrayboxError, match="validation split"):
         identify(spec, train, test, ["nmoe"], config=config, progress=False)
+
+
+def test_without_the_runs_mwb_auto_fits_its_warm_start_once(monkeypatch):
+    """NMOE alone (no MWB in the run): the first candidate's warm start fits MWB, the second
+    reuses it, and NMOE's time counts that fit once."""
+    from graybox.data import collect
+    from graybox.kinds.context import WarmStart
+    from graybox.sysid.pipeline import identify
+
+    fits = []
+    real = WarmStart.fit
+    monkeypatch.setattr(
+        WarmStart, "fit", lambda ws, m, desc="fit": fits.append(desc) or real(ws, m, desc)
+    )
+    spec = with_residual(load_spec(spec_path("reacher")), "auto")
+    train, test = collect(spec, 48, seed=0), collect(spec, 16, seed=1)
+    config = FitConfig(epochs=6, patience=None, lr=1e-2, seed=0, polish_iterations=0)
+    result = identify(spec, train, test, ["nmoe"], config=config, progress=False)
+    assert fits == ["fit mwb (nmoe's warm start)"]
+    assert set(result.report.models["nmoe"].residual["candidates"]) == {"actuator", "force"}
+
+
+def test_a_diverged_candidate_is_never_kept():
+    import math
+
+    from graybox.fit import FitResult
+    from graybox.sysid.pipeline import _score
+
+    def result(v):
+        return FitResult([], 0, 0.0, 0.0, "nan", 0.0, {}, val_error=v)
+
+    assert _score(result(math.nan)) == math.inf == _score(result(None))
+    assert _score(result(math.inf)) == math.inf and _score(result(2.0)) == 2.0

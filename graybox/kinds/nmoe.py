@@ -142,13 +142,16 @@ def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
     expert's MLP can absorb another mode's physics, so nothing makes h split the modes. MWB's
     experts cannot, and its h does find the contact modes (measured: cart, 98 %). NMOE then
     trains everything, h included, from there. The MWB of the same run is reused when there
-    is one (its fit time is returned, to be counted into NMOE's); otherwise one is fitted.
+    is one (its fit time is returned, to be counted into NMOE's); otherwise one is fitted
+    (its time is then the warm start's own) and left in ``ws.fitted`` for the next variant.
     """
     mwb, seconds = ws.fitted.get("mwb"), ws.fit_seconds.get("mwb", 0.0)
     epochs = ws.fit_epochs.get("mwb")
     if mwb is None:
         mwb, seconds = ws.build("mwb"), 0.0
-        epochs = len(ws.fit(mwb, desc="fit mwb (nmoe's warm start)").history)
+        own = ws.fit(mwb, desc="fit mwb (nmoe's warm start)")
+        epochs = len(own.history)
+        ws.fitted["mwb"], ws.fit_seconds["mwb"], ws.fit_epochs["mwb"] = mwb, own.seconds, epochs
     model.gate.load_state_dict(mwb.gate.state_dict())
     theta = next(iter(mwb.white_boxes().values())).theta
     with torch.no_grad():

@@ -219,29 +219,41 @@ def _fit_kind(
             f"{kind}: choosing among {len(variants)} variants needs a validation split "
             "(val_fraction > 0)"
         )
-    best, own, candidates = None, 0.0, {}
-    epochs = {k: len(f.history) for k, f in result.fits.items()}
+    best, own, candidates, reused = None, 0.0, {}, None
+    shared = (
+        dict(result.models),
+        dict(seconds),
+        {k: len(f.history) for k, f in result.fits.items()},
+    )
     for overrides in variants:
         label = "-".join(str(v) for v in overrides.values()) if overrides else None
         model = assembly.build(kind, normalizer, overrides)
         t0 = time.perf_counter()
         ws = assembly.warm_start(
-            kind, model, normalizer, train_t, config, result.models, seconds, progress, epochs
+            kind, model, normalizer, train_t, config, *shared[:2], progress, shared[2]
         )
-        warm = time.perf_counter() - t0
+        own += time.perf_counter() - t0
+        shared = (ws.fitted, ws.fit_seconds, ws.fit_epochs)  # a warm start's own fit, once
+        reused = ws.seconds if reused is None else reused  # the run's fits it reused, once
         where = ckpt / label if ckpt is not None and label else ckpt
         fitted = assembly.train(
             kind, model, ws, checkpoint_dir=where, resume=resume and where is not None
         )
-        own += warm + fitted.seconds
-        fit = KindFit(model, fitted, own + ws.seconds, overrides)
+        own += fitted.seconds
+        fit = KindFit(model, fitted, own + reused, overrides)
         if label is None or fitted.stopped_reason == StopReason.INTERRUPTED:
             return fit
         candidates[label] = fitted.val_error
         log(f"{kind} ({label}): validation error {fitted.val_error:.4g}, network {fitted.residual}")
-        if best is None or fitted.val_error < best.fitted.val_error:
+        if best is None or _score(fitted) < _score(best.fitted):
             best = fit
-    return dataclasses.replace(best, seconds=own + ws.seconds, candidates=candidates)
+    return dataclasses.replace(best, seconds=own + reused, candidates=candidates)
+
+
+def _score(fitted: FitResult) -> float:
+    """A variant's validation error, +inf where it is not finite (a fit that diverged)."""
+    v = fitted.val_error
+    return v if v is not None and math.isfinite(v) else math.inf
 
 
 def _polished(fitted) -> str:
