@@ -52,13 +52,46 @@ def test_auto_keeps_the_lower_validation_error(auto_run):
     entry = result.report.models["nmoe"].residual
     scores = entry["candidates"]
     assert set(scores) == {"actuator", "force"}
-    assert all(v is not None and v >= 0 for v in scores.values())
-    assert entry["structure"] == min(scores, key=scores.get)
-    assert result.fits["nmoe"].val_error == pytest.approx(scores[entry["structure"]])
+    assert all(c["start"] is not None and c["start"] >= 0 for c in scores.values())
+    fitted = {k: c["fitted"] for k, c in scores.items() if c["fitted"] is not None}
+    assert entry["structure"] == min(fitted, key=fitted.get)
+    assert result.fits["nmoe"].val_error == pytest.approx(fitted[entry["structure"]])
     assert sum("nmoe (" in line and "validation error" in line for line in lines) == 2
-    # NMOE's time holds its MWB warm start once and both candidates' own fits
+    # NMOE's time holds its MWB warm start once and its candidates' own warm starts and fits
     mwb = result.report.models["mwb"].fit_seconds
     assert result.report.models["nmoe"].fit_seconds > mwb + result.fits["nmoe"].seconds * 0.99
+
+
+def test_a_candidate_far_behind_after_its_warm_start_is_not_fitted(monkeypatch):
+    """The screen: a variant whose warm-started validation error is above SCREEN x the
+    lowest is reported with its start and never trained."""
+    from graybox.data import collect
+    from graybox.kinds.assemble import Assembly
+    from graybox.sysid import pipeline
+
+    starts = iter([1.0, pipeline.SCREEN * 1.5])  # actuator, then force: force screened out
+    monkeypatch.setattr(pipeline, "validation_error", lambda model, train, config: next(starts))
+    trained = []
+    real = Assembly.train
+    monkeypatch.setattr(
+        Assembly,
+        "train",
+        lambda self, kind, model, ws, **kw: (
+            trained.append(kind) or real(self, kind, model, ws, **kw)
+        ),
+    )
+    spec = with_residual(load_spec(spec_path("reacher")), "auto")
+    train, test = collect(spec, 48, seed=0), collect(spec, 16, seed=1)
+    config = FitConfig(epochs=4, patience=None, lr=1e-2, seed=0, polish_iterations=0)
+    lines: list[str] = []
+    result = pipeline.identify(
+        spec, train, test, ["mwb", "nmoe"], config=config, progress=False, log=lines.append
+    )
+    entry = result.report.models["nmoe"].residual
+    assert trained == ["mwb", "nmoe"]  # one NMOE fit: the actuator one
+    assert entry["structure"] == "actuator"
+    assert entry["candidates"]["force"] == {"start": pipeline.SCREEN * 1.5, "fitted": None}
+    assert any("(force)" in line and "not fitted" in line for line in lines)
 
 
 def test_the_chosen_structure_is_what_the_run_folder_rebuilds(auto_run):
@@ -110,11 +143,7 @@ def test_without_the_runs_mwb_auto_fits_its_warm_start_once(monkeypatch):
 def test_a_diverged_candidate_is_never_kept():
     import math
 
-    from graybox.fit import FitResult
-    from graybox.sysid.pipeline import _score
+    from graybox.sysid.pipeline import _finite
 
-    def result(v):
-        return FitResult([], 0, 0.0, 0.0, "nan", 0.0, {}, val_error=v)
-
-    assert _score(result(math.nan)) == math.inf == _score(result(None))
-    assert _score(result(math.inf)) == math.inf and _score(result(2.0)) == 2.0
+    assert _finite(math.nan) == math.inf == _finite(None) == _finite(math.inf)
+    assert _finite(2.0) == 2.0

@@ -15,7 +15,7 @@ from graybox.fit.evaluate import (
     model_dtype,
     predict,
 )
-from graybox.fit.loop import FitWarning, dataset_tensors, fit
+from graybox.fit.loop import FitWarning, dataset_tensors, fit, validation_error
 from graybox.fit.trainer import Trainer, TrainState
 
 __all__ = [
@@ -36,6 +36,7 @@ __all__ = [
     "model_dtype",
     "model_device",
     "dataset_tensors",
+    "validation_error",
     "save_atomic",
     "load_checkpoint",
 ]

@@ -141,6 +141,13 @@ def fit(
     )
 
 
+def validation_error(model: Expert, train, config: FitConfig) -> float:
+    """Return ``model``'s mean squared next-state error, as it is, on the validation split
+    that a fit with ``config`` holds out of ``train`` (``FitResult.val_error``'s measure)."""
+    trainer = Trainer(model, dataset_tensors(train), config)
+    return float(trainer.monitor_errors().double().mean())
+
+
 def _val_error(trainer: Trainer, config: FitConfig, reason: str) -> float | None:
     """The returned model's mean squared next-state error on the validation split
     (``FitResult.val_error``); None without one."""

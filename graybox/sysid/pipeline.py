@@ -21,7 +21,14 @@ from graybox._version import __version__
 from graybox.data import ops as D
 from graybox.data.dataset import Dataset
 from graybox.errors import GrayboxError
-from graybox.fit import FitConfig, FitResult, Metrics, default_fit_config, evaluate
+from graybox.fit import (
+    FitConfig,
+    FitResult,
+    Metrics,
+    default_fit_config,
+    evaluate,
+    validation_error,
+)
 from graybox.fit.rollout_metrics import model_rollout_rmse
 from graybox.fit.split import TRAJECTORY_SHARE, linked_share
 from graybox.fit.uncertainty import parameter_uncertainty
@@ -194,47 +201,67 @@ def _new_report(assembly: K.Assembly, train: Dataset, n_test: int, fixed: int) -
     )
 
 
+SCREEN = (
+    2.0  # a variant whose warm-started validation error is above SCREEN x the best's is not fitted
+)
+
+
 @dataclass(frozen=True)
 class KindFit:
     """One kind's fit: the model kept, its record, its fit time [s] (the warm start's reused
-    fits once, every variant's own), and, for a kind with variants, the options kept and
-    each variant's validation error (mean squared next-state error) by its option values."""
+    fits once, every variant's warm start and fit), and, for a kind with variants, the
+    options kept and each variant's validation errors (mean squared next-state error) by
+    its option values: ``{"start": after its warm start, "fitted": after its fit, None where
+    the screen left it unfitted}``."""
 
     model: Expert
     fitted: FitResult
     seconds: float
     overrides: dict | None = None
-    candidates: dict[str, float | None] | None = None
+    candidates: dict[str, dict] | None = None
 
 
 def _fit_kind(
     assembly, kind, normalizer, train_t, config, result, seconds, log, progress, ckpt, resume
 ) -> KindFit:
-    """Fit ``kind``; with variants (:attr:`graybox.kinds.registry.ModelKind.variants`), fit
-    each from the same warm start on the same split and keep the lowest validation error
-    (ties: the first). Raises FitInterrupted from a warm start's own fit."""
+    """Fit ``kind``. With variants (:attr:`graybox.kinds.registry.ModelKind.variants`): warm-
+    start each on the same split; fit those whose validation error is then within
+    :data:`SCREEN` x the lowest; keep the lowest after the fit (ties: the first). Raises
+    FitInterrupted from a warm start's own fit."""
     variants = K.get(kind).variants(kind_options(assembly.spec, kind)) or (None,)
     if len(variants) > 1 and config.val_fraction <= 0:
         raise GrayboxError(
             f"{kind}: choosing among {len(variants)} variants needs a validation split "
             "(val_fraction > 0)"
         )
-    best, own, candidates, reused = None, 0.0, {}, None
+    started, own, reused = [], 0.0, None
     shared = (
         dict(result.models),
         dict(seconds),
         {k: len(f.history) for k, f in result.fits.items()},
     )
     for overrides in variants:
-        label = "-".join(str(v) for v in overrides.values()) if overrides else None
         model = assembly.build(kind, normalizer, overrides)
         t0 = time.perf_counter()
         ws = assembly.warm_start(
             kind, model, normalizer, train_t, config, *shared[:2], progress, shared[2]
         )
+        start = validation_error(model, train_t, ws.config) if overrides else None
         own += time.perf_counter() - t0
         shared = (ws.fitted, ws.fit_seconds, ws.fit_epochs)  # a warm start's own fit, once
         reused = ws.seconds if reused is None else reused  # the run's fits it reused, once
+        started.append((overrides, model, ws, start))
+    lowest = min((_finite(s) for *_, s in started), default=None)
+    best, candidates = None, {}
+    for overrides, model, ws, start in started:
+        label = "-".join(str(v) for v in overrides.values()) if overrides else None
+        if label is not None and _finite(start) > SCREEN * lowest:
+            candidates[label] = {"start": start, "fitted": None}
+            log(
+                f"{kind} ({label}): validation error {start:.4g} after its warm start, above "
+                f"{SCREEN:g} x the lowest: not fitted"
+            )
+            continue
         where = ckpt / label if ckpt is not None and label else ckpt
         fitted = assembly.train(
             kind, model, ws, checkpoint_dir=where, resume=resume and where is not None
@@ -243,16 +270,18 @@ def _fit_kind(
         fit = KindFit(model, fitted, own + reused, overrides)
         if label is None or fitted.stopped_reason == StopReason.INTERRUPTED:
             return fit
-        candidates[label] = fitted.val_error
-        log(f"{kind} ({label}): validation error {fitted.val_error:.4g}, network {fitted.residual}")
-        if best is None or _score(fitted) < _score(best.fitted):
+        candidates[label] = {"start": start, "fitted": fitted.val_error}
+        log(
+            f"{kind} ({label}): validation error {start:.4g} after its warm start, "
+            f"{fitted.val_error:.4g} fitted, network {fitted.residual}"
+        )
+        if best is None or _finite(fitted.val_error) < _finite(best.fitted.val_error):
             best = fit
     return dataclasses.replace(best, seconds=own + reused, candidates=candidates)
 
 
-def _score(fitted: FitResult) -> float:
-    """A variant's validation error, +inf where it is not finite (a fit that diverged)."""
-    v = fitted.val_error
+def _finite(v: float | None) -> float:
+    """A validation error, +inf where it is not finite (a fit that diverged)."""
     return v if v is not None and math.isfinite(v) else math.inf
 
 
