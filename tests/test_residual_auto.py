@@ -90,8 +90,83 @@ def test_a_candidate_far_behind_after_its_warm_start_is_not_fitted(monkeypatch):
     entry = result.report.models["nmoe"].residual
     assert trained == ["mwb", "nmoe"]  # one NMOE fit: the actuator one
     assert entry["structure"] == "actuator"
-    assert entry["candidates"]["force"] == {"start": pipeline.SCREEN * 1.5, "fitted": None}
+    assert entry["candidates"]["force"] == {
+        "start": pipeline.SCREEN * 1.5,
+        "fitted": None,
+        "screened": True,
+    }
     assert any("(force)" in line and "not fitted" in line for line in lines)
+
+
+def _patched_train(monkeypatch, change):
+    """Make Assembly.train return ``change(kind, n, result)`` for its n-th call of a kind."""
+    import dataclasses
+
+    from graybox.kinds.assemble import Assembly
+
+    real, calls = Assembly.train, {}
+
+    def train(self, kind, model, ws, **kw):
+        calls[kind] = calls.get(kind, 0) + 1
+        return change(kind, calls[kind], real(self, kind, model, ws, **kw), dataclasses.replace)
+
+    monkeypatch.setattr(Assembly, "train", train)
+    return calls
+
+
+def _fit_auto(kinds, epochs=4):
+    from graybox.data import collect
+    from graybox.sysid.pipeline import identify
+
+    spec = with_residual(load_spec(spec_path("reacher")), "auto")
+    train, test = collect(spec, 48, seed=0), collect(spec, 16, seed=1)
+    config = FitConfig(epochs=epochs, patience=None, lr=1e-2, seed=0, polish_iterations=0)
+    lines: list[str] = []
+    result = identify(spec, train, test, kinds, config=config, progress=False, log=lines.append)
+    return spec, result, lines
+
+
+def test_the_runs_mwb_time_is_counted_once(monkeypatch):
+    """MWB's fit time enters NMOE's once, however many candidates reuse it."""
+    monkeypatch.setattr("graybox.sysid.pipeline.SCREEN", float("inf"))  # fit both
+    _patched_train(monkeypatch, lambda k, n, r, rep: rep(r, seconds=1000.0) if k == "mwb" else r)
+    _, result, _ = _fit_auto(["mwb", "nmoe"])
+    nmoe = result.report.models["nmoe"]
+    assert all(not c["screened"] for c in nmoe.residual["candidates"].values())
+    assert 1000.0 < nmoe.fit_seconds < 1900.0
+
+
+def test_a_diverged_candidate_loses_to_a_finite_one(monkeypatch):
+    monkeypatch.setattr("graybox.sysid.pipeline.SCREEN", float("inf"))
+    nan = float("nan")
+    _patched_train(
+        monkeypatch, lambda k, n, r, rep: rep(r, val_error=nan) if (k, n) == ("nmoe", 1) else r
+    )
+    _, result, lines = _fit_auto(["mwb", "nmoe"])
+    entry = result.report.models["nmoe"].residual
+    assert entry["structure"] == "force"  # the actuator candidate "diverged"
+    assert entry["candidates"]["actuator"]["screened"] is False
+
+
+def test_ctrl_c_in_the_second_candidate_keeps_the_first(monkeypatch, tmp_path):
+    """Ctrl-C during the force fit: the finished actuator fit is the model, the run is
+    marked interrupted, and its folder loads (structure written, recipe rebuilt)."""
+    from graybox.sysid.load import load
+    from graybox.sysid.outputs import write_outputs
+    from graybox.vocabulary import StopReason
+
+    monkeypatch.setattr("graybox.sysid.pipeline.SCREEN", float("inf"))
+    stop = StopReason.INTERRUPTED
+    _patched_train(
+        monkeypatch,
+        lambda k, n, r, rep: rep(r, stopped_reason=stop) if (k, n) == ("nmoe", 2) else r,
+    )
+    spec, result, _ = _fit_auto(["mwb", "nmoe"])
+    assert result.interrupted and result.report.interrupted == "nmoe"
+    entry = result.report.models["nmoe"].residual
+    assert entry["structure"] == "actuator" and set(entry["candidates"]) == {"actuator"}
+    write_outputs(spec, result, tmp_path, plots=False)
+    assert load(tmp_path, "nmoe").spec.networks.kinds["nmoe"]["residual"] == "actuator"
 
 
 def test_the_chosen_structure_is_what_the_run_folder_rebuilds(auto_run):
@@ -106,6 +181,12 @@ def test_the_chosen_structure_is_what_the_run_folder_rebuilds(auto_run):
         expected = result.models["nmoe"](x, u)
     assert torch.allclose(loaded(x, u), expected, rtol=0, atol=1e-12)
     assert load(out, "mwb").spec.hash == spec.hash  # the other kinds keep the run's recipe
+    # a model file outside its run folder is rebuilt from the original spec, hash-checked
+    import shutil
+
+    alone = out.parent / "alone.pt"
+    shutil.copy(out / "models" / "nmoe.pt", alone)
+    assert torch.allclose(load(alone).module(x, u).detach(), expected, rtol=0, atol=1e-12)
 
 
 def test_auto_needs_a_validation_split():
@@ -122,22 +203,25 @@ def test_auto_needs_a_validation_split():
 
 def test_without_the_runs_mwb_auto_fits_its_warm_start_once(monkeypatch):
     """NMOE alone (no MWB in the run): the first candidate's warm start fits MWB, the second
-    reuses it, and NMOE's time counts that fit once."""
-    from graybox.data import collect
+    reuses it, and NMOE's time counts that fit once (by the clock: the fit's own record, made
+    1000 s here, is not added on top)."""
+    import dataclasses
+
     from graybox.kinds.context import WarmStart
-    from graybox.sysid.pipeline import identify
 
     fits = []
     real = WarmStart.fit
-    monkeypatch.setattr(
-        WarmStart, "fit", lambda ws, m, desc="fit": fits.append(desc) or real(ws, m, desc)
-    )
-    spec = with_residual(load_spec(spec_path("reacher")), "auto")
-    train, test = collect(spec, 48, seed=0), collect(spec, 16, seed=1)
-    config = FitConfig(epochs=6, patience=None, lr=1e-2, seed=0, polish_iterations=0)
-    result = identify(spec, train, test, ["nmoe"], config=config, progress=False)
+
+    def fit(ws, model, desc="fit"):
+        fits.append(desc)
+        return dataclasses.replace(real(ws, model, desc), seconds=1000.0)
+
+    monkeypatch.setattr(WarmStart, "fit", fit)
+    monkeypatch.setattr("graybox.sysid.pipeline.SCREEN", float("inf"))  # fit both
+    _, result, _ = _fit_auto(["nmoe"], epochs=6)
     assert fits == ["fit mwb (nmoe's warm start)"]
     assert set(result.report.models["nmoe"].residual["candidates"]) == {"actuator", "force"}
+    assert result.report.models["nmoe"].fit_seconds < 1000.0
 
 
 def test_a_diverged_candidate_is_never_kept():

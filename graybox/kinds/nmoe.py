@@ -27,7 +27,7 @@ def build(ctx: BuildContext) -> Expert:
     "auto" is no model of its own: the pipeline fits each of :func:`variants`."""
     if ctx.options["residual"] == Residual.AUTO:
         raise SpecError(
-            ctx.spec.path,
+            ctx.spec.path or ctx.spec.name,
             "networks.nmoe.residual",
             "'auto' is chosen by fitting (graybox sysid, graybox bench data-efficiency); "
             f"build one of {', '.join(AUTO_RESIDUALS)} here",

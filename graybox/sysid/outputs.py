@@ -23,15 +23,15 @@ def white_box_kind(result) -> str | None:
     )
 
 
-def kind_recipe(spec: SystemSpec, recipe: dict, report, kind: str) -> dict:
-    """Return the recipe that rebuilds ``kind``'s model: the run's, with the residual the
-    fit kept where it chose one (``residual = "auto"``), and the hash of the spec that
-    recipe rebuilds (:func:`graybox.sysid.load.spec_of`, as loading checks it)."""
+def kind_recipe(spec: SystemSpec, recipe: dict, overrides: dict | None) -> dict:
+    """Return the recipe that rebuilds a kind's model: the run's, with the residual it was
+    built with where the fit chose one (``residual = "auto"``: ``overrides``), and the hash
+    of the spec that recipe rebuilds (:func:`graybox.sysid.load.spec_of`, as loading checks
+    it)."""
     from graybox.spec.variants import residual_of
     from graybox.sysid.load import spec_of
 
-    entry = report.models.get(kind)
-    chosen = (entry.residual or {}).get("structure") if entry is not None else None
+    chosen = (overrides or {}).get("residual")
     if chosen is None or chosen == residual_of(spec):
         return recipe
     chosen_recipe = {**recipe, "residual": chosen}
@@ -64,7 +64,10 @@ def write_outputs(
     recipe = run_recipe(spec, out) if result.models else None  # copies the spec to out/spec
     for kind, model in result.models.items():
         save_model(
-            out / "models" / f"{kind}.pt", kind, model, kind_recipe(spec, recipe, report, kind)
+            out / "models" / f"{kind}.pt",
+            kind,
+            model,
+            kind_recipe(spec, recipe, result.overrides.get(kind)),
         )
     written = ["report.json", f"models/ ({', '.join(result.models) or 'none'})"]
     wb_kind = white_box_kind(result)

@@ -52,6 +52,7 @@ class SysidResult:
     assembly: K.Assembly | None = None
     interrupted: bool = False
     test: tuple[torch.Tensor, ...] | None = None
+    overrides: dict[str, dict] = field(default_factory=dict)
 
 
 def identify(
@@ -149,6 +150,8 @@ def _identify(
             break
         model, fitted = fit.model, fit.fitted
         seconds[kind] = fit.seconds
+        if fit.overrides:
+            result.overrides[kind] = dict(fit.overrides)
         metrics = evaluate(
             model,
             *test_t[:3],
@@ -176,7 +179,7 @@ def _identify(
             f"{kind}: test RMSE {entry.test_rmse:.4g} in {seconds[kind]:.1f} s "
             f"({fitted.stopped_reason}, best epoch {fitted.best_epoch}{_polished(fitted)})"
         )
-        if fitted.stopped_reason == StopReason.INTERRUPTED:
+        if fit.interrupted:
             result.interrupted, report.interrupted = True, kind
             break
     report.models = {k: report.models[k] for k in kinds if k in report.models}
@@ -209,16 +212,17 @@ SCREEN = (
 @dataclass(frozen=True)
 class KindFit:
     """One kind's fit: the model kept, its record, its fit time [s] (the warm start's reused
-    fits once, every variant's warm start and fit), and, for a kind with variants, the
-    options kept and each variant's validation errors (mean squared next-state error) by
-    its option values: ``{"start": after its warm start, "fitted": after its fit, None where
-    the screen left it unfitted}``."""
+    fits once, every variant's warm start and fit), whether Ctrl-C stopped it, and, for a
+    kind with variants, the options kept and each variant's validation errors (mean squared
+    next-state error) by its option values: ``{"start": after its warm start, "fitted": after
+    its fit (None: not fitted), "screened": whether the screen left it unfitted}``."""
 
     model: Expert
     fitted: FitResult
     seconds: float
     overrides: dict | None = None
     candidates: dict[str, dict] | None = None
+    interrupted: bool = False
 
 
 def _fit_kind(
@@ -226,37 +230,24 @@ def _fit_kind(
 ) -> KindFit:
     """Fit ``kind``. With variants (:attr:`graybox.kinds.registry.ModelKind.variants`): warm-
     start each on the same split; fit those whose validation error is then within
-    :data:`SCREEN` x the lowest; keep the lowest after the fit (ties: the first). Raises
-    FitInterrupted from a warm start's own fit."""
+    :data:`SCREEN` x the lowest; keep the lowest after the fit (ties: the first; after Ctrl-C
+    the best finished one, else the one stopped). Raises FitInterrupted on Ctrl-C during
+    the warm starts."""
     variants = K.get(kind).variants(kind_options(assembly.spec, kind)) or (None,)
     if len(variants) > 1 and config.val_fraction <= 0:
         raise GrayboxError(
             f"{kind}: choosing among {len(variants)} variants needs a validation split "
             "(val_fraction > 0)"
         )
-    started, own, reused = [], 0.0, None
-    shared = (
-        dict(result.models),
-        dict(seconds),
-        {k: len(f.history) for k, f in result.fits.items()},
+    started, own, reused = _warm_starts(
+        assembly, kind, variants, normalizer, train_t, config, result, seconds, progress
     )
-    for overrides in variants:
-        model = assembly.build(kind, normalizer, overrides)
-        t0 = time.perf_counter()
-        ws = assembly.warm_start(
-            kind, model, normalizer, train_t, config, *shared[:2], progress, shared[2]
-        )
-        start = validation_error(model, train_t, ws.config) if overrides else None
-        own += time.perf_counter() - t0
-        shared = (ws.fitted, ws.fit_seconds, ws.fit_epochs)  # a warm start's own fit, once
-        reused = ws.seconds if reused is None else reused  # the run's fits it reused, once
-        started.append((overrides, model, ws, start))
-    lowest = min((_finite(s) for *_, s in started), default=None)
-    best, candidates = None, {}
+    lowest = min(_finite(s) for *_, s in started)
+    best, candidates, stopped = None, {}, None
     for overrides, model, ws, start in started:
         label = "-".join(str(v) for v in overrides.values()) if overrides else None
         if label is not None and _finite(start) > SCREEN * lowest:
-            candidates[label] = {"start": start, "fitted": None}
+            candidates[label] = {"start": start, "fitted": None, "screened": True}
             log(
                 f"{kind} ({label}): validation error {start:.4g} after its warm start, above "
                 f"{SCREEN:g} x the lowest: not fitted"
@@ -268,16 +259,52 @@ def _fit_kind(
         )
         own += fitted.seconds
         fit = KindFit(model, fitted, own + reused, overrides)
-        if label is None or fitted.stopped_reason == StopReason.INTERRUPTED:
+        if fitted.stopped_reason == StopReason.INTERRUPTED:
+            stopped = fit
+            break
+        if label is None:
             return fit
-        candidates[label] = {"start": start, "fitted": fitted.val_error}
+        candidates[label] = {"start": start, "fitted": fitted.val_error, "screened": False}
         log(
             f"{kind} ({label}): validation error {start:.4g} after its warm start, "
             f"{fitted.val_error:.4g} fitted, network {fitted.residual}"
         )
         if best is None or _finite(fitted.val_error) < _finite(best.fitted.val_error):
             best = fit
-    return dataclasses.replace(best, seconds=own + reused, candidates=candidates)
+    kept = best if best is not None else stopped
+    return dataclasses.replace(
+        kept,
+        seconds=own + reused,
+        candidates=candidates or None,
+        interrupted=stopped is not None,
+    )
+
+
+def _warm_starts(assembly, kind, variants, normalizer, train_t, config, result, seconds, progress):
+    """Return ([(overrides, model, warm start, validation error after it)], their time [s],
+    the run's reused fits' time [s], once). A warm start's own fit (MWB, when the run has
+    none) is made once and handed to the next variant. Ctrl-C raises FitInterrupted."""
+    started, own, reused = [], 0.0, None
+    shared = (
+        dict(result.models),
+        dict(seconds),
+        {k: len(f.history) for k, f in result.fits.items()},
+    )
+    try:
+        for overrides in variants:
+            model = assembly.build(kind, normalizer, overrides)
+            t0 = time.perf_counter()
+            ws = assembly.warm_start(
+                kind, model, normalizer, train_t, config, *shared[:2], progress, shared[2]
+            )
+            start = validation_error(model, train_t, ws.config) if overrides else None
+            own += time.perf_counter() - t0
+            shared = (ws.fitted, ws.fit_seconds, ws.fit_epochs)
+            reused = ws.seconds if reused is None else reused
+            started.append((overrides, model, ws, start))
+    except KeyboardInterrupt:
+        raise K.FitInterrupted from None
+    return started, own, reused
 
 
 def _finite(v: float | None) -> float:
@@ -321,7 +348,7 @@ def model_report(
     seconds: float,
     train: tuple[torch.Tensor, ...] | None = None,
     overrides: dict | None = None,
-    candidates: dict[str, float | None] | None = None,
+    candidates: dict[str, dict] | None = None,
 ) -> ModelReport:
     """Return the report entry of one fitted model; given the training tensors (x, u,
     x_next, ...), a white-box kind's also holds its parameters' uncertainty and
@@ -366,9 +393,9 @@ def model_report(
 
 
 def _residual_entry(options, fitted: FitResult, candidates) -> dict | None:
-    """The report's residual entry: the structure, what the fall-back chose, and (``residual
-    = "auto"``) each structure's validation error."""
-    if fitted.residual is None:
+    """The report's residual entry: the structure, what the fall-back chose (None: it did not
+    run), and (``residual = "auto"``) each structure's validation errors."""
+    if fitted.residual is None and not candidates:
         return None
     entry = {"structure": options.get("residual"), "network": fitted.residual}
     if candidates:

@@ -30,9 +30,10 @@ graybox.kinds.ls_base), warm_start, residual {structure: "state" | "force" | "ac
 network: "kept" | "off" | "reverted"} (a model with a network beside its white box: "off"
 when validation said the network does not help and the white box alone was kept,
 "reverted" when its warm start, network off, scored best; see graybox.fit.fallback;
-candidates {structure: {start, fitted}} when ``residual = "auto"`` chose the structure: the
-mean squared next-state error on the validation split after each one's warm start and after
-its fit (null: not fitted, its start above 2 x the best start; graybox.sysid.pipeline)), and
+candidates {structure: {start, fitted, screened}} when ``residual = "auto"`` chose the
+structure: the mean squared next-state error on the validation split after each one's warm
+start and after its fit (screened: not fitted, its start above 2 x the best start; fitted
+null without screened: it diverged; graybox.sysid.pipeline)), and
 test_rmse_<name> for each further test set (e.g. test_rmse_onpolicy), and, when the test
 set holds trajectories, rollout_rmse {"1", "10", "50": the open-loop RMSE after that many
 steps from logged states, graybox.fit.rollout_metrics}.
@@ -214,7 +215,7 @@ def _residual_line(kind: str, residual: dict) -> str:
     where = residual.get("structure")
     candidates = residual.get("candidates")
     if candidates:
-        where = f"{where} (chosen by the validation error: {_candidate_scores(candidates)})"
+        where = f"{where} (chosen by the validation error: {candidate_scores(candidates)})"
     if residual.get("network") == "reverted":
         return (
             f"{kind}: its {where} network did not lower the validation RMSE: reverted to its "
@@ -225,17 +226,20 @@ def _residual_line(kind: str, residual: dict) -> str:
             f"{kind}: its {where} network did not lower the validation RMSE: switched off, "
             "the white box alone is the model"
         )
+    if residual.get("network") is None:
+        return f"{kind}: {where} residual (its fit stopped before validation could judge it)"
     return f"{kind}: {where} residual, kept (it lowered the validation RMSE)"
 
 
-def _candidate_scores(candidates: dict) -> str:
+def candidate_scores(candidates: dict) -> str:
     """Each candidate's validation error, fitted or (screened out) after its warm start."""
-    return ", ".join(
-        f"{k} {c['fitted']:.3g}"
-        if c.get("fitted") is not None
-        else f"{k} {c['start']:.3g} unfitted"
-        for k, c in candidates.items()
-    )
+
+    def one(name: str, c: dict) -> str:
+        if c.get("screened"):
+            return f"{name} {c['start']:.3g} unfitted"
+        return f"{name} {c['fitted']:.3g}" if c.get("fitted") is not None else f"{name} nan"
+
+    return ", ".join(one(k, c) for k, c in candidates.items())
 
 
 def format_table(report: SysidReport) -> str:

@@ -17,6 +17,7 @@ from html import escape
 from pathlib import Path
 
 from graybox.errors import DataError
+from graybox.sysid.report import candidate_scores
 
 FIGURES = ("learning_curves.png", "parameters.png", "gating_phase.png", "heldout_trajectory.png")
 ROLLOUT_STEPS = ("1", "10", "50")
@@ -140,6 +141,8 @@ def _metrics_table(modes: list[str], models: dict) -> str:
         row += [(e.get("rollout_rmse") or {}).get(n) for n in ROLLOUT_STEPS] if rollout else []
         residual = e.get("residual")
         network = f"{residual.get('structure')}: {residual.get('network')}" if residual else None
+        if residual and residual.get("candidates"):
+            network += f" (auto: {candidate_scores(residual['candidates'])})"
         row += [e.get("n_params"), e.get("fit_seconds"), e.get("epochs"), e.get("best_epoch")]
         row += [e.get("stopped_reason"), network, e.get("gate_accuracy")]
         rows.append(row)
