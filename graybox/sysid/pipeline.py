@@ -242,14 +242,15 @@ def _fit_kind(
     started, own, reused = _warm_starts(
         assembly, kind, variants, normalizer, train_t, config, result, seconds, progress
     )
-    lowest = min(_finite(s) for *_, s in started)
+    lowest = min(_finite(s[3]) for s in started)
     best, candidates, stopped = None, {}, None
-    for overrides, model, ws, start in started:
+    for overrides, model, ws, start, took in started:
         label = "-".join(str(v) for v in overrides.values()) if overrides else None
         if label is not None and _finite(start) > SCREEN * lowest:
             candidates[label] = {"start": start, "fitted": None, "screened": True}
             log(
-                f"{kind} ({label}): validation error {start:.4g} after its warm start, above "
+                f"{kind} ({label}): validation error {start:.4g} after its warm start "
+                f"({took:.1f} s), above "
                 f"{SCREEN:g} x the lowest: not fitted"
             )
             continue
@@ -266,7 +267,8 @@ def _fit_kind(
             return fit
         candidates[label] = {"start": start, "fitted": fitted.val_error, "screened": False}
         log(
-            f"{kind} ({label}): validation error {start:.4g} after its warm start, "
+            f"{kind} ({label}): validation error {start:.4g} after its warm start "
+            f"({took:.1f} s), "
             f"{fitted.val_error:.4g} fitted, network {fitted.residual}"
         )
         if best is None or _finite(fitted.val_error) < _finite(best.fitted.val_error):
@@ -281,9 +283,10 @@ def _fit_kind(
 
 
 def _warm_starts(assembly, kind, variants, normalizer, train_t, config, result, seconds, progress):
-    """Return ([(overrides, model, warm start, validation error after it)], their time [s],
-    the run's reused fits' time [s], once). A warm start's own fit (MWB, when the run has
-    none) is made once and handed to the next variant. Ctrl-C raises FitInterrupted."""
+    """Return ([(overrides, model, warm start, validation error after it, its time [s])],
+    their time [s], the run's reused fits' time [s], once). A warm start's own fit (MWB,
+    when the run has none) is made once and handed to the next variant. Ctrl-C raises
+    FitInterrupted."""
     started, own, reused = [], 0.0, None
     shared = (
         dict(result.models),
@@ -298,10 +301,11 @@ def _warm_starts(assembly, kind, variants, normalizer, train_t, config, result, 
                 kind, model, normalizer, train_t, config, *shared[:2], progress, shared[2]
             )
             start = validation_error(model, train_t, ws.config) if overrides else None
-            own += time.perf_counter() - t0
+            took = time.perf_counter() - t0
+            own += took
             shared = (ws.fitted, ws.fit_seconds, ws.fit_epochs)
             reused = ws.seconds if reused is None else reused
-            started.append((overrides, model, ws, start))
+            started.append((overrides, model, ws, start, took))
     except KeyboardInterrupt:
         raise K.FitInterrupted from None
     return started, own, reused
