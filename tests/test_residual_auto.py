@@ -231,3 +231,18 @@ def test_a_diverged_candidate_is_never_kept():
 
     assert _finite(math.nan) == math.inf == _finite(None) == _finite(math.inf)
     assert _finite(2.0) == 2.0
+
+
+def test_a_state_network_that_fell_back_points_to_auto():
+    from graybox.sysid.report import _residual_line
+
+    for network in ("off", "reverted"):
+        assert "--residual auto" in _residual_line(
+            "nmoe", {"structure": "state", "network": network}
+        )
+        assert "--residual auto" not in _residual_line(
+            "nmoe", {"structure": "actuator", "network": network}
+        )
+    assert "--residual auto" not in _residual_line(
+        "nmoe", {"structure": "state", "network": "kept"}
+    )

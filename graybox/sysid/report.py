@@ -216,15 +216,17 @@ def _residual_line(kind: str, residual: dict) -> str:
     candidates = residual.get("candidates")
     if candidates:
         where = f"{where} (chosen by the validation error: {candidate_scores(candidates)})"
+    # the paper's residual fell back: the physics-consistent ones may still find something
+    hint = "; --residual auto tries the actuator and force networks" if where == "state" else ""
     if residual.get("network") == "reverted":
         return (
             f"{kind}: its {where} network did not lower the validation RMSE: reverted to its "
-            "warm start (the white box alone, as MWB fitted it)"
+            f"warm start (the white box alone, as MWB fitted it){hint}"
         )
     if residual.get("network") == "off":
         return (
             f"{kind}: its {where} network did not lower the validation RMSE: switched off, "
-            "the white box alone is the model"
+            f"the white box alone is the model{hint}"
         )
     if residual.get("network") is None:
         return f"{kind}: {where} residual (its fit stopped before validation could judge it)"
