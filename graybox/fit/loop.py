@@ -144,15 +144,18 @@ def fit(
 def validation_error(model: Expert, train, config: FitConfig) -> float:
     """Return ``model``'s mean squared next-state error, as it is, on the validation split
     that a fit with ``config`` holds out of ``train`` (``FitResult.val_error``'s measure)."""
-    trainer = Trainer(model, dataset_tensors(train), config)
-    return float(trainer.monitor_errors().double().mean())
+    return _mean_error(Trainer(model, dataset_tensors(train), config))
 
 
 def _val_error(trainer: Trainer, config: FitConfig, reason: str) -> float | None:
-    """The returned model's mean squared next-state error on the validation split
-    (``FitResult.val_error``); None without one."""
+    """The returned model's :func:`validation_error` (``FitResult.val_error``); None without
+    a validation split or after Ctrl-C."""
     if config.val_fraction <= 0 or reason == StopReason.INTERRUPTED:
         return None
+    return _mean_error(trainer)
+
+
+def _mean_error(trainer: Trainer) -> float:
     return float(trainer.monitor_errors().double().mean())
 
 

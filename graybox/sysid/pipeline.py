@@ -204,9 +204,8 @@ def _new_report(assembly: K.Assembly, train: Dataset, n_test: int, fixed: int) -
     )
 
 
-SCREEN = (
-    2.0  # a variant whose warm-started validation error is above SCREEN x the best's is not fitted
-)
+# a variant whose validation error after its warm start is above SCREEN x the lowest is not fitted
+SCREEN = 2.0
 
 
 @dataclass(frozen=True)
@@ -239,9 +238,10 @@ def _fit_kind(
             f"{kind}: choosing among {len(variants)} variants needs a validation split "
             "(val_fraction > 0)"
         )
-    started, own, reused = _warm_starts(
+    started, reused = _warm_starts(
         assembly, kind, variants, normalizer, train_t, config, result, seconds, progress
     )
+    own = sum(s[4] for s in started)  # the warm starts' time; each fit's is added below
     lowest = min(_finite(s[3]) for s in started)
     best, candidates, stopped = None, {}, None
     for overrides, model, ws, start, took in started:
@@ -250,8 +250,7 @@ def _fit_kind(
             candidates[label] = {"start": start, "fitted": None, "screened": True}
             log(
                 f"{kind} ({label}): validation error {start:.4g} after its warm start "
-                f"({took:.1f} s), above "
-                f"{SCREEN:g} x the lowest: not fitted"
+                f"({took:.1f} s), above {SCREEN:g} x the lowest: not fitted"
             )
             continue
         where = ckpt / label if ckpt is not None and label else ckpt
@@ -268,8 +267,7 @@ def _fit_kind(
         candidates[label] = {"start": start, "fitted": fitted.val_error, "screened": False}
         log(
             f"{kind} ({label}): validation error {start:.4g} after its warm start "
-            f"({took:.1f} s), "
-            f"{fitted.val_error:.4g} fitted, network {fitted.residual}"
+            f"({took:.1f} s), {fitted.val_error:.4g} fitted, network {fitted.residual}"
         )
         if best is None or _finite(fitted.val_error) < _finite(best.fitted.val_error):
             best = fit
@@ -284,10 +282,9 @@ def _fit_kind(
 
 def _warm_starts(assembly, kind, variants, normalizer, train_t, config, result, seconds, progress):
     """Return ([(overrides, model, warm start, validation error after it, its time [s])],
-    their time [s], the run's reused fits' time [s], once). A warm start's own fit (MWB,
-    when the run has none) is made once and handed to the next variant. Ctrl-C raises
-    FitInterrupted."""
-    started, own, reused = [], 0.0, None
+    the run's reused fits' time [s], once). A warm start's own fit (MWB, when the run has
+    none) is made once and handed to the next variant. Ctrl-C raises FitInterrupted."""
+    started, reused = [], None
     shared = (
         dict(result.models),
         dict(seconds),
@@ -302,13 +299,12 @@ def _warm_starts(assembly, kind, variants, normalizer, train_t, config, result, 
             )
             start = validation_error(model, train_t, ws.config) if overrides else None
             took = time.perf_counter() - t0
-            own += took
             shared = (ws.fitted, ws.fit_seconds, ws.fit_epochs)
             reused = ws.seconds if reused is None else reused
             started.append((overrides, model, ws, start, took))
     except KeyboardInterrupt:
         raise K.FitInterrupted from None
-    return started, own, reused
+    return started, reused
 
 
 def _finite(v: float | None) -> float:
