@@ -4,7 +4,7 @@ system has a task).
 
 Run: .venv/bin/python benchmarks/residual_targets.py [--systems hopper_actuators,...]
      [--in-class hopper,...] [--sizes 256,2048] [--seeds 0,1,2]
-     [--residuals state,force,actuator] [--n-test 4096] [--out results/residual_targets]
+     [--residuals state,force,actuator,auto] [--n-test 4096] [--out results/residual_targets]
 
 Every (system, size, seed) is one graybox ``identify`` on uniform samples with the kinds
 ``mwb``, ``nmoe_<residual>`` for each residual (NMOE with that residual, registered by this
@@ -40,11 +40,14 @@ OUT_OF_CLASS_AT = {2048: 0.5, 256: 0.8}  # NMOE <= ratio x MWB on an out-of-clas
 
 def residual_kind(residual: str) -> ModelKind:
     """Return NMOE with ``residual`` as a kind of its own, ``nmoe_<residual>`` (a plug-in of
-    this script only), so one run fits every residual on one MWB warm start."""
+    this script only), so one run fits every residual on one MWB warm start. ``auto`` keeps
+    NMOE's variants: the pipeline builds it once per structure (``ctx.options``' residual)
+    and keeps the lower validation error, as ``graybox sysid --residual auto`` does."""
     base = get("nmoe")
 
     def build(ctx):
-        options = {**kind_options(ctx.spec, "nmoe"), "residual": residual}
+        chosen = ctx.options["residual"]  # a variant's structure when ``residual`` is auto
+        options = {**kind_options(ctx.spec, "nmoe"), "residual": chosen}
         return base.build(dataclasses.replace(ctx, options=MappingProxyType(options)))
 
     return ModelKind(
@@ -55,6 +58,8 @@ def residual_kind(residual: str) -> ModelKind:
         options={**base.options, "residual": residual},
         warm_start=base.warm_start,
         reuses=base.reuses,
+        choices=base.choices,
+        variants=base.variants,
     )
 
 
