@@ -11,6 +11,8 @@ the best per row in bold, then the in-class target of the residual issue (NMOE <
 system, with the number of seeds where it holds. With ``--out-of-class`` (systems whose truth
 holds effects outside the white box's class) it prints that issue's out-of-class targets
 instead: NMOE <= 0.8 x MWB at 256 samples (0.5 x from 2048), NMOE <= 0.5 x min(BB, MBB).
+Both end with the fit-time target: NMOE's median fit time (warm start included) <= 1.5 x MWB's,
+with the per-seed ratios.
 """
 
 from __future__ import annotations
@@ -27,13 +29,36 @@ from graybox.bench.results import ResultsStore
 MODELS = ("nmoe", "bb", "mbb", "mwb")
 
 
-def medians(path: Path, n: int) -> dict[str, dict[str, dict[int, float]]]:
-    """Return {system: {model: {seed: test RMSE}}} at ``n`` samples."""
+def medians(
+    path: Path, n: int, column: str = "test_rmse"
+) -> dict[str, dict[str, dict[int, float]]]:
+    """Return {system: {model: {seed: column's value}}} at ``n`` samples."""
     out: dict[str, dict[str, dict[int, float]]] = defaultdict(lambda: defaultdict(dict))
     for row in current_rows(ResultsStore(path).rows):  # each system's current spec
         if int(row["n_train"]) == n and float(row["effects_scale"]) == 1.0:
-            out[row["system"]][row["model"]][int(row["seed"])] = float(row["test_rmse"])
+            out[row["system"]][row["model"]][int(row["seed"])] = float(row[column])
     return out
+
+
+FIT_RATIO = 1.5  # the residual issue: NMOE's fit (its MWB warm start included) <= 1.5 x MWB's
+
+
+def fit_time_targets(times: dict) -> list[str]:
+    """Return one line per system: the ratio of NMOE's and MWB's median fit times, and the
+    range of the per-seed ratios."""
+    lines = []
+    for system, runs in times.items():
+        if "nmoe" not in runs or "mwb" not in runs:
+            continue
+        nmoe, mwb = runs["nmoe"], runs["mwb"]
+        ratio = float(np.median(list(nmoe.values())) / np.median(list(mwb.values())))
+        per = [nmoe[k] / mwb[k] for k in sorted(set(nmoe) & set(mwb))]
+        verdict = "holds" if ratio <= FIT_RATIO else "FAILS"
+        lines.append(
+            f"{system}: fit NMOE / MWB {ratio:.2f} <= {FIT_RATIO}: {verdict}; per seed "
+            f"{min(per):.2f}-{max(per):.2f}, {sum(r <= FIT_RATIO for r in per)}/{len(per)}"
+        )
+    return lines
 
 
 def table(ours: dict, paper: dict) -> list[str]:
@@ -119,6 +144,7 @@ def main(argv=None) -> None:
     print("\n".join(table(ours, paper)))
     print()
     targets = out_of_class_targets(ours, args.n) if args.out_of_class else in_class_targets(ours)
+    targets += fit_time_targets(medians(Path(args.results) / "results.csv", args.n, "fit_seconds"))
     print("\n".join(targets))
 
 
