@@ -1,4 +1,5 @@
-"""``benchmarks/sweep_figure.py``: the rows of several sweep folders, each run once."""
+"""The sweep scripts: `benchmarks/sweep_figure.py` joins folders (each run once), `sweep_table.py`
+prints the fit-time target."""
 
 from __future__ import annotations
 
@@ -33,3 +34,17 @@ def test_rows_of_every_folder_each_run_once(tmp_path):
 def test_a_folder_without_results_is_named(tmp_path):
     with pytest.raises(SystemExit, match="results.csv does not exist"):
         joined([tmp_path])
+
+
+def test_sweep_table_prints_the_fit_time_target(tmp_path, capsys):
+    from sweep_table import main
+
+    runs = []
+    for seed, (nmoe, mwb) in enumerate([(12.0, 10.0), (30.0, 10.0), (14.0, 10.0)]):
+        for model, seconds in (("nmoe", nmoe), ("mwb", mwb)):
+            runs.append({**row(256, seed, 0.1), "model": model, "fit_seconds": seconds})
+    ResultsStore(tmp_path / "results.csv").append(runs)
+    main(["--results", str(tmp_path), "--paper", str(tmp_path / "none")])
+    out = capsys.readouterr().out
+    # medians 14 / 10 = 1.40 (holds), per seed 1.2, 3.0, 1.4: two of three within 1.5
+    assert "cart: fit NMOE / MWB 1.40 <= 1.5: holds; per seed 1.20-3.00, 2/3" in out
