@@ -6,17 +6,16 @@ Run: .venv/bin/python benchmarks/sweep_figure.py --results results/data_efficien
 ``graybox bench data-efficiency`` writes a figure of its own folder; sweeps run one size at a
 time (as the out-of-class ones were) each have a folder. This joins their ``results.csv``
 rows (a run found in two folders: the first folder's row) and draws the same figure
-(:func:`graybox.bench.figures.data_efficiency`: median and interquartile range over seeds,
-each system's current spec).
+(:func:`graybox.bench.figures.data_efficiency_rows`: median and interquartile range over
+seeds, each system's current spec).
 """
 
 from __future__ import annotations
 
 import argparse
-import tempfile
 from pathlib import Path
 
-from graybox.bench.figures import data_efficiency
+from graybox.bench.figures import data_efficiency_rows
 from graybox.bench.results import ResultsStore, run_key
 
 
@@ -40,10 +39,7 @@ def main() -> None:
     p.add_argument("--out", required=True, type=Path, help="the PNG to write")
     args = p.parse_args()
     rows = joined([Path(f) for f in args.results.split(",") if f])
-    with tempfile.TemporaryDirectory() as tmp:
-        store = ResultsStore(Path(tmp) / "results.csv")
-        store.append(rows)
-        png = data_efficiency(store.path, args.out)
+    png = data_efficiency_rows(rows, args.out)
     print(f"wrote {png} ({len(rows)} runs)" if png else "sweep_figure: no finite rows")
 
 

@@ -81,14 +81,20 @@ def data_efficiency(
     """Plot median and interquartile range over seeds of test RMSE against training size.
 
     One log-log panel per system, one line per model (the paper's validation-error figure),
-    from each system's current rows (:func:`current_rows`).
+    from each system's current rows (:func:`current_rows`); None without the CSV.
     """
     results_csv = Path(results_csv)
     if not results_csv.is_file():
         return None
-    rows = [
-        r for r in current_rows(ResultsStore(results_csv).rows, hashes) if _finite(r["test_rmse"])
-    ]
+    return data_efficiency_rows(ResultsStore(results_csv).rows, png, hashes)
+
+
+def data_efficiency_rows(
+    rows: list[dict], png: Path, hashes: dict[str, str] | None = None
+) -> Path | None:
+    """:func:`data_efficiency` of result rows already read (e.g. several sweeps' joined);
+    None without a finite row."""
+    rows = [r for r in current_rows(rows, hashes) if _finite(r["test_rmse"])]
     if not rows:
         return None
     systems = system_order({r["system"] for r in rows})
