@@ -270,6 +270,32 @@ def test_force_is_computed_once_per_forward():
     assert torch.equal(model.force.extended(x, u)[:, 2:], torch.zeros(6, 2, dtype=torch.float64))
 
 
+def test_force_pretraining_recovers_a_known_force():
+    """Pretraining the force network on data whose truth adds a known generalized force
+    F(x) to the white box leaves under a tenth of the white box's held-out error, and the
+    regression's float32 copy's weights end up in the model's own network."""
+    from graybox.nn.force import ForceResidual
+    from graybox.nn.pretrain import held_rows
+
+    white = _force_model()
+    model = ForceResidual(white, white.force)
+    g = torch.Generator().manual_seed(5)
+    x = torch.randn(400, 4, generator=g, dtype=torch.float64)
+    u = torch.randn(400, 2, generator=g, dtype=torch.float64)
+    force = 0.5 * torch.tanh(x[:, :2])
+    with torch.no_grad():
+        x_next = white.white(x, torch.cat([u, force], dim=1))
+        alone = white.white(x, torch.cat([u, torch.zeros_like(force)], dim=1))
+    dx_std = torch.ones(4, dtype=torch.float64)
+    held = held_rows(400)
+    before = float((x_next - alone)[held].pow(2).mean())
+    after = model.pretrain(x, u, x_next, dx_std)
+    with torch.no_grad():
+        assert after == pytest.approx(float((x_next - model(x, u))[held].pow(2).mean()))
+    assert after < 0.1 * before  # measured: 0.049
+    assert next(white.force.mlp.parameters()).dtype == torch.float64
+
+
 def test_force_residual_gradcheck():
     """The force residual's model passes gradcheck in float64."""
     model = _force_model()
@@ -352,6 +378,29 @@ def test_stacked_regression_equals_one_regression_per_target():
         for p, v in zip(alone.parameters(), values, strict=True):
             torch.testing.assert_close(v, p.detach(), rtol=1e-9, atol=1e-10)
     assert not torch.allclose(stacked[0][0], stacked[1][0])
+
+
+@pytest.mark.parametrize("k", [1, 3])
+def test_stacked_regression_of_one_output_vector_per_sample(k):
+    """With features (B, n_in) (the force network's: one output vector of k entries per
+    sample, k = 1 included) each copy equals regress fitting the perceptron alone."""
+    from graybox.nn.mlp import perceptron
+    from graybox.nn.pretrain import regress, stacked_regress
+
+    g = torch.Generator().manual_seed(4)
+    features = torch.randn(30, 4, generator=g, dtype=torch.float64)
+    targets = [torch.randn(30, k, generator=g, dtype=torch.float64) for _ in range(2)]
+    scale = torch.linspace(1.0, 2.0, k, dtype=torch.float64)
+    out_scale = torch.linspace(0.5, 3.0, k, dtype=torch.float64)
+    torch.manual_seed(1)
+    mlp = perceptron(4, k, (8,), nn.Tanh).double()
+    stacked = stacked_regress(mlp, features, out_scale, targets, scale, steps=40)
+    for target, values in zip(targets, stacked, strict=True):
+        alone = copy.deepcopy(mlp)
+        predict = lambda m=alone: m(features) * out_scale  # noqa: E731
+        regress(predict, target, scale, list(alone.parameters()), steps=40)
+        for p, v in zip(alone.parameters(), values, strict=True):
+            torch.testing.assert_close(v, p.detach(), rtol=1e-9, atol=1e-10)
 
 
 def test_pretraining_never_worsens_the_held_out_rows():

@@ -157,15 +157,17 @@ def stacked_regress(
 ) -> list[list[torch.Tensor]]:
     """Fit one copy of the perceptron ``mlp`` (Linear layers and elementwise activations)
     per target at once, each from ``mlp``'s weights, as :func:`regress` would fit them one by
-    one: copy r predicts ``copy_r(features).squeeze(-1) * out_scale`` (features (B, ..., n_in),
-    fixed), trained on all but every HOLDOUT-th row of ``targets[r]`` in units of ``scale``.
-    The copies' weights are stacked and their layers run as one batched matmul, so R ridges
-    cost about one regression's kernel launches (Adam is elementwise: each copy takes the
-    steps it would take alone). With more than ``batch`` training samples each step takes
-    ``batch`` of them at random (a seeded generator: the result is reproducible), so the cost
-    stops growing with the data (measured, hopper_actuators at 2048 samples: the
-    regression took 14 of the refinement's 46 s full-batch). Return each copy's values in
-    ``mlp.parameters()`` order; ``mlp`` itself is left unchanged."""
+    one: copy r predicts ``copy_r(features) * out_scale``, everything after the sample axis
+    flattened to the k outputs (features (B, n_in) for one output vector per sample, or
+    (B, k, n_in) for one network shared over k joints; fixed), trained on all but every
+    HOLDOUT-th row of ``targets[r]`` in units of ``scale``. The copies' weights are stacked
+    and their layers run as one batched matmul, so R ridges cost about one regression's
+    kernel launches (Adam is elementwise: each copy takes the steps it would take alone).
+    With more than ``batch`` training samples each step takes ``batch`` of them at random (a
+    seeded generator: the result is reproducible), so the cost stops growing with the data
+    (measured, hopper_actuators at 2048 samples: the regression took 14 of the refinement's
+    46 s full-batch). Return each copy's values in ``mlp.parameters()`` order; ``mlp``
+    itself is left unchanged."""
     r = len(targets)
     linears = [m for m in mlp if isinstance(m, nn.Linear)]
     dtype = features.dtype
@@ -185,7 +187,7 @@ def stacked_regress(
                 k += 1
             else:
                 h = m(h)
-        return h.reshape(r, *picked.shape[:-1], -1).squeeze(-1) * out_scale
+        return h.reshape(r, picked.shape[0], -1) * out_scale  # (R, b, k)
 
     n = inputs.shape[0]
     draw = torch.Generator().manual_seed(0)
