@@ -25,7 +25,6 @@ The net's last layer starts at zero, so an untrained model *is* its white box, a
 
 from __future__ import annotations
 
-import copy
 from collections.abc import Sequence
 
 import torch
@@ -35,7 +34,7 @@ from graybox.errors import ShapeError
 from graybox.nn.expert import Expert
 from graybox.nn.mlp import perceptron
 from graybox.nn.normalizer import Normalizer
-from graybox.nn.pretrain import fit_inputs, stacked_regress
+from graybox.nn.pretrain import pretrain_perceptron
 from graybox.nn.wrapper import InnerMixture
 
 HARMONICS = 4  # the default H: sin(k q_j), cos(k q_j) for k = 1..H
@@ -144,34 +143,19 @@ class ActuatorResidual(InnerMixture):
 
     def pretrain(self, x, u, x_next, dx_std: torch.Tensor) -> float:
         """Fit the network to the torques that would have closed the white box's error
-        (:func:`graybox.nn.pretrain.fit_inputs`); return the held-out state error."""
+        (:func:`graybox.nn.pretrain.pretrain_perceptron`); return the held-out state error."""
         u = u.to(x.dtype)
-        scale = self.net.normalizer.u_std.to(x.dtype)
-        # The inputs are fixed: their features are computed once. The regressions run on
-        # float32 copies of the perceptron (1.6x faster per Adam step at this size), all
-        # ridges at once (stacked_regress), and the chosen weights go back into the model.
-        features = self.net.features(x, u).detach().float()
-        mlp, u_std = copy.deepcopy(self.net.mlp).float(), self.net.normalizer.u_std.float()
-
-        def predict() -> torch.Tensor:
-            return (mlp(features).squeeze(-1) * u_std).to(x.dtype)  # = self.net(x, u)
-
-        def regress_all(targets):  # every ridge's copy in one batched regression
-            return stacked_regress(mlp, features, u_std, targets, scale)
-
-        score = fit_inputs(
+        net = self.net
+        scale = net.normalizer.u_std.to(x.dtype)
+        return pretrain_perceptron(
+            net.mlp,
+            net.features(x, u),
+            net.normalizer.u_std,
             lambda e: self.inner(x, u + e),
-            predict,
-            list(mlp.parameters()),
             x_next,
             dx_std,
             scale,
-            regress_all=regress_all,
         )
-        with torch.no_grad():
-            for mine, fitted in zip(self.net.mlp.parameters(), mlp.parameters(), strict=True):
-                mine.copy_(fitted)
-        return score
 
     def set_residual(self, on: bool) -> None:
         """Switch the actuator network on (gain 1) or off (gain 0: the white box alone)."""

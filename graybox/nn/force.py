@@ -24,7 +24,6 @@ tensor and their shared StepBank evaluates once.
 from __future__ import annotations
 
 import contextlib
-import copy
 from collections.abc import Iterator, Sequence
 
 import torch
@@ -34,7 +33,7 @@ from graybox.errors import ShapeError
 from graybox.nn.expert import Expert
 from graybox.nn.mlp import perceptron
 from graybox.nn.normalizer import Normalizer
-from graybox.nn.pretrain import fit_inputs, stacked_regress
+from graybox.nn.pretrain import pretrain_perceptron
 from graybox.nn.wrapper import InnerMixture
 
 
@@ -157,18 +156,10 @@ class ForceResidual(InnerMixture):
 
     def pretrain(self, x, u, x_next, dx_std: torch.Tensor) -> float:
         """Fit the force to the generalized forces that would have closed the white box's
-        error (:func:`graybox.nn.pretrain.fit_inputs`); return the held-out state error.
-        As the actuator network's: the inputs are fixed, so their features are computed
-        once; the regressions run on a float32 copy of the perceptron, every ridge at once
-        (:func:`graybox.nn.pretrain.stacked_regress`), and the chosen weights go back into
-        the model (measured, 1600 rows, 64x64: 3 sequential float64 full-batch regressions
-        took 8 x as long)."""
+        error (:func:`graybox.nn.pretrain.pretrain_perceptron`, as the actuator network's:
+        measured, 1600 rows, 64x64, 3 sequential float64 full-batch regressions took 8 x as
+        long); return the held-out state error."""
         force, u = self.force, u.to(x.dtype)
-        features = force.normalizer.inputs(x, u).detach().float()
-        mlp, out_scale = copy.deepcopy(force.mlp).float(), force.force_scale.float()
-
-        def predict() -> torch.Tensor:
-            return (mlp(features) * out_scale).to(x.dtype)  # = force(x, u)
 
         def step(e):
             force._held = (x, u, torch.cat([u, e], dim=-1))
@@ -177,14 +168,8 @@ class ForceResidual(InnerMixture):
             finally:
                 force._held = None
 
-        def regress_all(targets):  # every ridge's copy in one batched regression
-            return stacked_regress(mlp, features, out_scale, targets, scale)
-
+        features = force.normalizer.inputs(x, u)
         scale = force.force_scale.to(x.dtype)
-        score = fit_inputs(
-            step, predict, list(mlp.parameters()), x_next, dx_std, scale, regress_all=regress_all
+        return pretrain_perceptron(
+            force.mlp, features, force.force_scale, step, x_next, dx_std, scale
         )
-        with torch.no_grad():
-            for mine, fitted in zip(force.mlp.parameters(), mlp.parameters(), strict=True):
-                mine.copy_(fitted)
-        return score

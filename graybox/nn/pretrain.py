@@ -23,6 +23,7 @@ whose white-box prediction is best on every HOLDOUT-th training row, which no re
 
 from __future__ import annotations
 
+import copy
 from collections.abc import Callable, Sequence
 
 import torch
@@ -121,6 +122,39 @@ def fit_inputs(
             best_score, best = score, values
     load(best)
     return best_score
+
+
+def pretrain_perceptron(
+    mlp: nn.Sequential,
+    features: torch.Tensor,
+    out_scale: torch.Tensor,
+    step: Step,
+    x_next: torch.Tensor,
+    dx_std: torch.Tensor,
+    e_scale: torch.Tensor,
+) -> float:
+    """:func:`fit_inputs` for a network e = ``mlp(features) * out_scale`` on fixed inputs
+    (features (B, n_in), or (B, k, n_in) for one network shared over k inputs; everything
+    after the sample axis flattened to e's k entries): the regressions run on a float32
+    copy of the perceptron (1.6x faster per Adam step at these sizes), every ridge at once
+    (:func:`stacked_regress`), and the chosen weights go back into ``mlp``. Return the
+    held-out state error."""
+    features = features.detach().float()
+    mlp32, out32 = copy.deepcopy(mlp).float(), out_scale.float()
+    dtype = x_next.dtype
+
+    def predict() -> torch.Tensor:
+        return (mlp32(features).reshape(features.shape[0], -1) * out32).to(dtype)
+
+    def regress_all(targets):  # every ridge's copy in one batched regression
+        return stacked_regress(mlp32, features, out32, targets, e_scale)
+
+    params = list(mlp32.parameters())
+    score = fit_inputs(step, predict, params, x_next, dx_std, e_scale, regress_all=regress_all)
+    with torch.no_grad():
+        for mine, fitted in zip(mlp.parameters(), params, strict=True):
+            mine.copy_(fitted)
+    return score
 
 
 def regress(
