@@ -144,9 +144,7 @@ class ActuatorResidual(InnerMixture):
     def pretrain(self, x, u, x_next, dx_std: torch.Tensor) -> float:
         """Fit the network to the torques that would have closed the white box's error
         (:func:`graybox.nn.pretrain.pretrain_perceptron`); return the held-out state error."""
-        u = u.to(x.dtype)
-        net = self.net
-        scale = net.normalizer.u_std.to(x.dtype)
+        u, net = u.to(x.dtype), self.net
         return pretrain_perceptron(
             net.mlp,
             net.features(x, u),
@@ -154,7 +152,6 @@ class ActuatorResidual(InnerMixture):
             lambda e: self.inner(x, u + e),
             x_next,
             dx_std,
-            scale,
         )
 
     def set_residual(self, on: bool) -> None:

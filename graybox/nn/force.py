@@ -169,7 +169,4 @@ class ForceResidual(InnerMixture):
                 force._held = None
 
         features = force.normalizer.inputs(x, u)
-        scale = force.force_scale.to(x.dtype)
-        return pretrain_perceptron(
-            force.mlp, features, force.force_scale, step, x_next, dx_std, scale
-        )
+        return pretrain_perceptron(force.mlp, features, force.force_scale, step, x_next, dx_std)

@@ -131,17 +131,17 @@ def pretrain_perceptron(
     step: Step,
     x_next: torch.Tensor,
     dx_std: torch.Tensor,
-    e_scale: torch.Tensor,
 ) -> float:
     """:func:`fit_inputs` for a network e = ``mlp(features) * out_scale`` on fixed inputs
     (features (B, n_in), or (B, k, n_in) for one network shared over k inputs; everything
-    after the sample axis flattened to e's k entries): the regressions run on a float32
-    copy of the perceptron (1.6x faster per Adam step at these sizes), every ridge at once
-    (:func:`stacked_regress`), and the chosen weights go back into ``mlp``. Return the
-    held-out state error."""
+    after the sample axis flattened to e's k entries; ``out_scale`` is also e's scale in the
+    ridge problem): the regressions run on a float32 copy of the perceptron (1.6x faster per
+    Adam step at these sizes), every ridge at once (:func:`stacked_regress`), and the chosen
+    weights go back into ``mlp``. Return the held-out state error."""
     features = features.detach().float()
     mlp32, out32 = copy.deepcopy(mlp).float(), out_scale.float()
     dtype = x_next.dtype
+    e_scale = out_scale.to(dtype)
 
     def predict() -> torch.Tensor:
         return (mlp32(features).reshape(features.shape[0], -1) * out32).to(dtype)
