@@ -380,6 +380,34 @@ def test_stacked_regression_equals_one_regression_per_target():
     assert not torch.allclose(stacked[0][0], stacked[1][0])
 
 
+def test_stacked_regression_bounds_network_rows_not_samples():
+    """A network shared over k joints runs k rows per sample: the regression stays full
+    batch (equal to regress) while samples x k fit in ``max_rows``, and draws fewer
+    samples once they do not, although the samples alone would fit in ``batch``."""
+    from graybox.nn.mlp import perceptron
+    from graybox.nn.pretrain import HOLDOUT, regress, stacked_regress
+
+    g = torch.Generator().manual_seed(5)
+    features = torch.randn(40, 2, 5, generator=g, dtype=torch.float64)  # k = 2 joints
+    target = torch.randn(40, 2, generator=g, dtype=torch.float64)
+    scale = out_scale = torch.ones(2, dtype=torch.float64)
+    torch.manual_seed(0)
+    mlp = perceptron(5, 1, (8,), nn.Tanh).double()
+    alone = copy.deepcopy(mlp)
+    predict = lambda m=alone: m(features).squeeze(-1)  # noqa: E731
+    regress(predict, target, scale, list(alone.parameters()), steps=30)
+    rows = 2 * (40 - 40 // HOLDOUT)  # the training samples' network rows: 64
+    for max_rows, full in ((rows, True), (rows - 1, False)):
+        (values,) = stacked_regress(
+            mlp, features, out_scale, [target], scale, 30, batch=512, max_rows=max_rows
+        )
+        same = all(
+            torch.allclose(v, p.detach(), rtol=1e-9, atol=1e-10)
+            for p, v in zip(alone.parameters(), values, strict=True)
+        )
+        assert same == full, max_rows
+
+
 @pytest.mark.parametrize("k", [1, 3])
 def test_stacked_regression_of_one_output_vector_per_sample(k):
     """With features (B, n_in) (the force network's: one output vector of k entries per

@@ -67,10 +67,10 @@ def test_a_candidate_far_behind_after_its_warm_start_is_not_fitted(monkeypatch):
     lowest is reported with its start and never trained."""
     from graybox.data import collect
     from graybox.kinds.assemble import Assembly
-    from graybox.sysid import pipeline
+    from graybox.sysid import pipeline, variants
 
-    starts = iter([1.0, pipeline.SCREEN * 1.5])  # actuator, then force: force screened out
-    monkeypatch.setattr(pipeline, "validation_error", lambda model, train, config: next(starts))
+    starts = iter([1.0, variants.SCREEN * 1.5])  # actuator, then force: force screened out
+    monkeypatch.setattr(variants, "validation_error", lambda model, train, config: next(starts))
     trained = []
     real = Assembly.train
     monkeypatch.setattr(
@@ -91,11 +91,65 @@ def test_a_candidate_far_behind_after_its_warm_start_is_not_fitted(monkeypatch):
     assert trained == ["mwb", "nmoe"]  # one NMOE fit: the actuator one
     assert entry["structure"] == "actuator"
     assert entry["candidates"]["force"] == {
-        "start": pipeline.SCREEN * 1.5,
+        "start": variants.SCREEN * 1.5,
+        "race": None,
         "fitted": None,
         "screened": True,
     }
     assert any("(force)" in line and "not fitted" in line for line in lines)
+
+
+def test_a_candidate_far_behind_after_the_race_stops_there(monkeypatch):
+    """The race: both variants pass the warm-start screen; the one whose validation error
+    after the first 1/RACE of its epochs is above SCREEN x the lowest is not trained
+    further, and its race time counts into NMOE's."""
+    from graybox.sysid import variants
+
+    monkeypatch.setattr(variants, "validation_error", lambda model, train, config: 1.0)
+    calls = _patched_train(
+        monkeypatch,
+        lambda k, n, r, rep: rep(r, val_error=1e9, seconds=500.0) if (k, n) == ("nmoe", 2) else r,
+    )
+    _, result, lines = _fit_auto(["mwb", "nmoe"], epochs=8)
+    entry = result.report.models["nmoe"].residual
+    assert calls["nmoe"] == 3  # two races, one fit
+    assert entry["structure"] == "actuator"
+    assert entry["candidates"]["force"] == {
+        "start": 1.0,
+        "race": 1e9,
+        "fitted": None,
+        "screened": True,
+    }
+    assert entry["candidates"]["actuator"]["race"] is not None
+    assert any("(force)" in line and "stopped there" in line for line in lines)
+    assert result.report.models["nmoe"].fit_seconds > 500.0
+    assert variants.race_epochs(8) == 2 and variants.race_epochs(1) == 1
+
+
+def test_the_race_winner_is_fitted_as_if_never_paused(monkeypatch):
+    """A variant fitted through the race (its first epochs, a checkpoint, the rest resumed)
+    ends bit-identical to the same structure named and fitted in one go."""
+    from graybox.sysid import variants
+
+    monkeypatch.setattr(variants, "SCREEN", float("inf"))  # both race and both finish
+    spec, raced, _ = _fit_auto(["mwb", "nmoe"], epochs=8)
+    chosen = raced.report.models["nmoe"].residual["structure"]
+    assert all(
+        c["race"] is not None for c in raced.report.models["nmoe"].residual["candidates"].values()
+    )
+    from graybox.data import collect
+    from graybox.sysid.pipeline import identify
+
+    named = with_residual(load_spec(spec_path("reacher")), chosen)
+    train, test = collect(named, 48, seed=0), collect(named, 16, seed=1)
+    config = FitConfig(epochs=8, patience=None, lr=1e-2, seed=0, polish_iterations=0)
+    alone = identify(named, train, test, ["mwb", "nmoe"], config=config, progress=False)
+    x, u = torch.as_tensor(test.x), torch.as_tensor(test.u)
+    with torch.no_grad():
+        assert torch.equal(raced.models["nmoe"](x, u), alone.models["nmoe"](x, u))
+    a, b = raced.fits["nmoe"].history, alone.fits["nmoe"].history
+    assert [r.val_rmse for r in a] == [r.val_rmse for r in b]
+    assert len(a) > variants.race_epochs(len(a))  # the fit went on past its race
 
 
 def _patched_train(monkeypatch, change):
@@ -128,7 +182,7 @@ def _fit_auto(kinds, epochs=4):
 
 def test_the_runs_mwb_time_is_counted_once(monkeypatch):
     """MWB's fit time enters NMOE's once, however many candidates reuse it."""
-    monkeypatch.setattr("graybox.sysid.pipeline.SCREEN", float("inf"))  # fit both
+    monkeypatch.setattr("graybox.sysid.variants.SCREEN", float("inf"))  # fit both
     _patched_train(monkeypatch, lambda k, n, r, rep: rep(r, seconds=1000.0) if k == "mwb" else r)
     _, result, _ = _fit_auto(["mwb", "nmoe"])
     nmoe = result.report.models["nmoe"]
@@ -137,10 +191,11 @@ def test_the_runs_mwb_time_is_counted_once(monkeypatch):
 
 
 def test_a_diverged_candidate_loses_to_a_finite_one(monkeypatch):
-    monkeypatch.setattr("graybox.sysid.pipeline.SCREEN", float("inf"))
+    monkeypatch.setattr("graybox.sysid.variants.SCREEN", float("inf"))
     nan = float("nan")
+    # NMOE's trainings: the actuator's race, the force's race, then their fits
     _patched_train(
-        monkeypatch, lambda k, n, r, rep: rep(r, val_error=nan) if (k, n) == ("nmoe", 1) else r
+        monkeypatch, lambda k, n, r, rep: rep(r, val_error=nan) if (k, n) == ("nmoe", 3) else r
     )
     _, result, lines = _fit_auto(["mwb", "nmoe"])
     entry = result.report.models["nmoe"].residual
@@ -148,18 +203,20 @@ def test_a_diverged_candidate_loses_to_a_finite_one(monkeypatch):
     assert entry["candidates"]["actuator"]["screened"] is False
 
 
-def test_ctrl_c_in_the_second_candidate_keeps_the_first(monkeypatch, tmp_path):
-    """Ctrl-C during the force fit: the finished actuator fit is the model, the run is
-    marked interrupted, and its folder loads (structure written, recipe rebuilt)."""
+@pytest.mark.parametrize("call", [2, 4])  # the force network's race, its fit
+def test_ctrl_c_in_the_second_candidate_keeps_the_first(monkeypatch, tmp_path, call):
+    """Ctrl-C during the force network's race or fit: the actuator one, whose race or fit
+    finished, is the model, the run is marked interrupted, and its folder loads (structure
+    written, recipe rebuilt)."""
     from graybox.sysid.load import load
     from graybox.sysid.outputs import write_outputs
     from graybox.vocabulary import StopReason
 
-    monkeypatch.setattr("graybox.sysid.pipeline.SCREEN", float("inf"))
+    monkeypatch.setattr("graybox.sysid.variants.SCREEN", float("inf"))
     stop = StopReason.INTERRUPTED
     _patched_train(
         monkeypatch,
-        lambda k, n, r, rep: rep(r, stopped_reason=stop) if (k, n) == ("nmoe", 2) else r,
+        lambda k, n, r, rep: rep(r, stopped_reason=stop) if (k, n) == ("nmoe", call) else r,
     )
     spec, result, _ = _fit_auto(["mwb", "nmoe"])
     assert result.interrupted and result.report.interrupted == "nmoe"
@@ -217,7 +274,7 @@ def test_without_the_runs_mwb_auto_fits_its_warm_start_once(monkeypatch):
         return dataclasses.replace(real(ws, model, desc), seconds=1000.0)
 
     monkeypatch.setattr(WarmStart, "fit", fit)
-    monkeypatch.setattr("graybox.sysid.pipeline.SCREEN", float("inf"))  # fit both
+    monkeypatch.setattr("graybox.sysid.variants.SCREEN", float("inf"))  # fit both
     _, result, _ = _fit_auto(["nmoe"], epochs=6)
     assert fits == ["fit mwb (nmoe's warm start)"]
     assert set(result.report.models["nmoe"].residual["candidates"]) == {"actuator", "force"}
@@ -227,7 +284,7 @@ def test_without_the_runs_mwb_auto_fits_its_warm_start_once(monkeypatch):
 def test_a_diverged_candidate_is_never_kept():
     import math
 
-    from graybox.sysid.pipeline import _finite
+    from graybox.sysid.variants import _finite
 
     assert _finite(math.nan) == math.inf == _finite(None) == _finite(math.inf)
     assert _finite(2.0) == 2.0

@@ -30,8 +30,9 @@ import torch
 from torch import nn
 
 RIDGES = (1e-2, 1e-1, 1.0)  # relative to the e-scale prior; the best on held-out rows is kept
-STEPS = 2000  # regression steps (Adam; full batch up to BATCH samples)
+STEPS = 2000  # regression steps (Adam; full batch up to BATCH samples and ROWS rows)
 BATCH = 512  # samples per regression step of stacked_regress: more are drawn at random
+ROWS = 2048  # and network rows (samples x the joints one network is shared over)
 LR = 3e-3
 HOLDOUT = 5  # every 5th training row is held out: it chooses the ridge
 
@@ -188,6 +189,7 @@ def stacked_regress(
     scale: torch.Tensor,
     steps: int = STEPS,
     batch: int = BATCH,
+    max_rows: int = ROWS,
 ) -> list[list[torch.Tensor]]:
     """Fit one copy of the perceptron ``mlp`` (Linear layers and elementwise activations)
     per target at once, each from ``mlp``'s weights, as :func:`regress` would fit them one by
@@ -197,11 +199,14 @@ def stacked_regress(
     HOLDOUT-th row of ``targets[r]`` in units of ``scale``. The copies' weights are stacked
     and their layers run as one batched matmul, so R ridges cost about one regression's
     kernel launches (Adam is elementwise: each copy takes the steps it would take alone).
-    With more than ``batch`` training samples each step takes ``batch`` of them at random (a
+    Each step takes at most ``batch`` training samples and ``max_rows`` network rows (a sample
+    of a network shared over k joints is k rows), drawn at random when there are more (a
     seeded generator: the result is reproducible), so the cost stops growing with the data
     (measured, hopper_actuators at 2048 samples: the regression took 14 of the refinement's
-    46 s full-batch). Return each copy's values in ``mlp.parameters()`` order; ``mlp``
-    itself is left unchanged."""
+    46 s full-batch). The rows bound the step's cost: at 512 samples x 7 joints a step took
+    2.9 x as long as at 292 x 7 (float32 tanh and its backward are half of it, and 3584
+    rows of 32 hidden units leave the cache). Return each copy's values in
+    ``mlp.parameters()`` order; ``mlp`` itself is left unchanged."""
     r = len(targets)
     linears = [m for m in mlp if isinstance(m, nn.Linear)]
     dtype = features.dtype
@@ -223,7 +228,8 @@ def stacked_regress(
                 h = m(h)
         return h.reshape(r, picked.shape[0], -1) * out_scale  # (R, b, k)
 
-    n = inputs.shape[0]
+    n, per_sample = inputs.shape[0], inputs[0].numel() // inputs.shape[-1]
+    batch = max(1, min(batch, max_rows // per_sample))  # samples per step
     draw = torch.Generator().manual_seed(0)
     whole = target.transpose(0, 1)  # (R, B_train, k): the full batch, taken as it is
     opt = torch.optim.Adam([*weights, *biases], lr=LR)

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -20,14 +19,12 @@ from graybox import kinds as K
 from graybox._version import __version__
 from graybox.data import ops as D
 from graybox.data.dataset import Dataset
-from graybox.errors import GrayboxError
 from graybox.fit import (
     FitConfig,
     FitResult,
     Metrics,
     default_fit_config,
     evaluate,
-    validation_error,
 )
 from graybox.fit.rollout_metrics import model_rollout_rmse
 from graybox.fit.split import TRAJECTORY_SHARE, linked_share
@@ -37,8 +34,8 @@ from graybox.kinds.physics import true_values as simulator_truth
 from graybox.nn import Expert, Normalizer
 from graybox.spec.schema import SystemSpec
 from graybox.sysid.report import ModelReport, ParameterRow, SysidReport
+from graybox.sysid.variants import fit_kind
 from graybox.torchop.threads import get_threads
-from graybox.vocabulary import StopReason
 
 
 @dataclass
@@ -132,7 +129,7 @@ def _identify(
     for kind in K.fit_order(kinds):
         ckpt = out / "checkpoints" / kind if out is not None else None
         try:
-            fit = _fit_kind(
+            fit = fit_kind(
                 assembly,
                 kind,
                 normalizer,
@@ -204,114 +201,6 @@ def _new_report(assembly: K.Assembly, train: Dataset, n_test: int, fixed: int) -
     )
 
 
-# a variant whose validation error after its warm start is above SCREEN x the lowest is not fitted
-SCREEN = 2.0
-
-
-@dataclass(frozen=True)
-class KindFit:
-    """One kind's fit: the model kept, its record, its fit time [s] (the warm start's reused
-    fits once, every variant's warm start and fit), whether Ctrl-C stopped it, and, for a
-    kind with variants, the options kept and each variant's validation errors (mean squared
-    next-state error) by its option values: ``{"start": after its warm start, "fitted": after
-    its fit (None: not fitted), "screened": whether the screen left it unfitted}``."""
-
-    model: Expert
-    fitted: FitResult
-    seconds: float
-    overrides: dict | None = None
-    candidates: dict[str, dict] | None = None
-    interrupted: bool = False
-
-
-def _fit_kind(
-    assembly, kind, normalizer, train_t, config, result, seconds, log, progress, ckpt, resume
-) -> KindFit:
-    """Fit ``kind``. With variants (:attr:`graybox.kinds.registry.ModelKind.variants`): warm-
-    start each on the same split; fit those whose validation error is then within
-    :data:`SCREEN` x the lowest; keep the lowest after the fit (ties: the first; after Ctrl-C
-    the best finished one, else the one stopped). Raises FitInterrupted on Ctrl-C during
-    the warm starts."""
-    variants = K.get(kind).variants(kind_options(assembly.spec, kind)) or (None,)
-    if len(variants) > 1 and config.val_fraction <= 0:
-        raise GrayboxError(
-            f"{kind}: choosing among {len(variants)} variants needs a validation split "
-            "(val_fraction > 0)"
-        )
-    started, reused = _warm_starts(
-        assembly, kind, variants, normalizer, train_t, config, result, seconds, progress
-    )
-    own = sum(s[4] for s in started)  # the warm starts' time; each fit's is added below
-    lowest = min(_finite(s[3]) for s in started)
-    best, candidates, stopped = None, {}, None
-    for overrides, model, ws, start, took in started:
-        label = "-".join(str(v) for v in overrides.values()) if overrides else None
-        if label is not None and _finite(start) > SCREEN * lowest:
-            candidates[label] = {"start": start, "fitted": None, "screened": True}
-            log(
-                f"{kind} ({label}): validation error {start:.4g} after its warm start "
-                f"({took:.1f} s), above {SCREEN:g} x the lowest: not fitted"
-            )
-            continue
-        where = ckpt / label if ckpt is not None and label else ckpt
-        fitted = assembly.train(
-            kind, model, ws, checkpoint_dir=where, resume=resume and where is not None
-        )
-        own += fitted.seconds
-        fit = KindFit(model, fitted, own + reused, overrides)
-        if fitted.stopped_reason == StopReason.INTERRUPTED:
-            stopped = fit
-            break
-        if label is None:
-            return fit
-        candidates[label] = {"start": start, "fitted": fitted.val_error, "screened": False}
-        log(
-            f"{kind} ({label}): validation error {start:.4g} after its warm start "
-            f"({took:.1f} s), {fitted.val_error:.4g} fitted, network {fitted.residual}"
-        )
-        if best is None or _finite(fitted.val_error) < _finite(best.fitted.val_error):
-            best = fit
-    kept = best if best is not None else stopped
-    return dataclasses.replace(
-        kept,
-        seconds=own + reused,
-        candidates=candidates or None,
-        interrupted=stopped is not None,
-    )
-
-
-def _warm_starts(assembly, kind, variants, normalizer, train_t, config, result, seconds, progress):
-    """Return ([(overrides, model, warm start, validation error after it, its time [s])],
-    the run's reused fits' time [s], once). A warm start's own fit (MWB, when the run has
-    none) is made once and handed to the next variant. Ctrl-C raises FitInterrupted."""
-    started, reused = [], None
-    shared = (
-        dict(result.models),
-        dict(seconds),
-        {k: len(f.history) for k, f in result.fits.items()},
-    )
-    try:
-        for overrides in variants:
-            model = assembly.build(kind, normalizer, overrides)
-            t0 = time.perf_counter()
-            ws = assembly.warm_start(
-                kind, model, normalizer, train_t, config, *shared[:2], progress, shared[2]
-            )
-            start = validation_error(model, train_t, ws.config) if overrides else None
-            took = time.perf_counter() - t0
-            shared = (ws.fitted, ws.fit_seconds, ws.fit_epochs)
-            reused = ws.seconds if reused is None else reused
-            started.append((overrides, model, ws, start, took))
-    except KeyboardInterrupt:
-        raise K.FitInterrupted from None
-    return started, reused
-
-
-def _finite(v: float | None) -> float:
-    """A validation error, +inf where it is not finite (a fit that diverged)."""
-    return v if v is not None and math.isfinite(v) else math.inf
-
-
 def _polished(fitted) -> str:
     """The fit line's note on the Levenberg–Marquardt polish of theta, if one ran."""
     p = fitted.details.get("polish")
@@ -354,7 +243,7 @@ def model_report(
     x_next, ...), a white-box kind's also holds its parameters' uncertainty and
     identifiability (graybox.fit.uncertainty, on at most MAX_ROWS of them). ``overrides``:
     the options the model was built with in place of the spec's; ``candidates``: the
-    validation error of each variant fitted (:class:`KindFit`)."""
+    validation errors of each variant (:class:`graybox.sysid.variants.KindFit`)."""
     names = spec.mode_names
     gate = metrics.gate
     shares = gate.white_box_share if gate is not None and gate.white_box_share else None

@@ -30,10 +30,11 @@ graybox.kinds.ls_base), warm_start, residual {structure: "state" | "force" | "ac
 network: "kept" | "off" | "reverted"} (a model with a network beside its white box: "off"
 when validation said the network does not help and the white box alone was kept,
 "reverted" when its warm start, network off, scored best; see graybox.fit.fallback;
-candidates {structure: {start, fitted, screened}} when ``residual = "auto"`` chose the
-structure: the mean squared next-state error on the validation split after each one's warm
-start and after its fit (screened: not fitted, its start above 2 x the best start; fitted
-null without screened: it diverged; graybox.sysid.pipeline)), and
+candidates {structure: {start, race, fitted, screened}} when ``residual = "auto"`` chose
+the structure: the mean squared next-state error on the validation split after each one's
+warm start, after the race (the first quarter of its fit; null: no race ran) and after its
+fit (screened: not fitted to the end, its start or its race above 2 x the lowest; fitted
+null without screened: it diverged; graybox.sysid.variants)), and
 test_rmse_<name> for each further test set (e.g. test_rmse_onpolicy), and, when the test
 set holds trajectories, rollout_rmse {"1", "10", "50": the open-loop RMSE after that many
 steps from logged states, graybox.fit.rollout_metrics}.
@@ -234,12 +235,17 @@ def _residual_line(kind: str, residual: dict) -> str:
 
 
 def candidate_scores(candidates: dict) -> str:
-    """Each candidate's validation error, fitted or (screened out) after its warm start."""
+    """Each candidate's validation error: fitted, or where a screen stopped it (after its
+    race, or unfitted after its warm start)."""
 
     def one(name: str, c: dict) -> str:
+        if c.get("fitted") is not None:
+            return f"{name} {c['fitted']:.3g}"
+        if c.get("race") is not None:
+            return f"{name} {c['race']:.3g} part-fitted"
         if c.get("screened"):
             return f"{name} {c['start']:.3g} unfitted"
-        return f"{name} {c['fitted']:.3g}" if c.get("fitted") is not None else f"{name} nan"
+        return f"{name} nan"
 
     return ", ".join(one(k, c) for k, c in candidates.items())
 
