@@ -82,6 +82,18 @@ def test_nan_stops_and_restores_best_weights():
     assert all(torch.equal(v, best[k]) for k, v in poisoned.state_dict().items())
 
 
+def test_a_non_finite_epoch_is_not_checkpointed(tmp_path):
+    """With the checkpoint throttle skipping epochs, a fit stopped by a non-finite loss
+    leaves last.pt at a completed epoch, not the failed one's partial updates."""
+    data = linear_data()
+    poisoned = Poisoned(model(data), after=4 * 5 + 2)  # NaN in epoch 5
+    throttled = dataclasses.replace(CONFIG, checkpoint_seconds=1e9)  # only epoch 1 written
+    with pytest.warns(FitWarning, match="non-finite"):
+        result = fit(poisoned, data, throttled, progress=False, checkpoint_dir=tmp_path)
+    assert result.stopped_reason == "nan"
+    assert load_checkpoint(tmp_path / "last.pt")["epoch"] == 1
+
+
 def test_resume_continues_an_interrupted_run_exactly(tmp_path):
     """Ctrl-C stops with "interrupted" and a checkpoint; resuming replays the uninterrupted run."""
     data = linear_data()

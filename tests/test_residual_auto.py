@@ -3,6 +3,8 @@ validation error kept, reported and reloadable."""
 
 from __future__ import annotations
 
+import math
+
 import pytest
 import torch
 
@@ -152,6 +154,52 @@ def test_the_race_winner_is_fitted_as_if_never_paused(monkeypatch):
     assert len(a) > variants.race_epochs(len(a))  # the fit went on past its race
 
 
+def test_a_diverged_race_stops_there(monkeypatch):
+    """A variant whose race ends on a non-finite loss is stopped there (its error NaN), not
+    resumed into a fit."""
+    from graybox.sysid import variants
+    from graybox.vocabulary import StopReason
+
+    monkeypatch.setattr(variants, "validation_error", lambda model, train, config: 1.0)
+    nan = StopReason.NAN
+    calls = _patched_train(
+        monkeypatch,
+        lambda k, n, r, rep: rep(r, stopped_reason=nan) if (k, n) == ("nmoe", 1) else r,
+    )
+    _, result, _ = _fit_auto(["mwb", "nmoe"], epochs=8)
+    entry = result.report.models["nmoe"].residual
+    assert calls["nmoe"] == 3 and entry["structure"] == "force"
+    actuator = entry["candidates"]["actuator"]
+    assert actuator["screened"] and actuator["fitted"] is None and math.isnan(actuator["race"])
+
+
+def test_a_resumed_run_takes_its_race_as_decided(monkeypatch, tmp_path):
+    """Resumed in the same folder, a run does not race again (its fits have moved past the
+    race): it reads the recorded outcome and ends where the first run ended."""
+    from graybox.data import collect
+    from graybox.sysid import variants
+    from graybox.sysid.pipeline import identify
+
+    monkeypatch.setattr(variants, "validation_error", lambda model, train, config: 1.0)
+    spec = with_residual(load_spec(spec_path("reacher")), "auto")
+    train, test = collect(spec, 48, seed=0), collect(spec, 16, seed=1)
+    config = FitConfig(epochs=8, patience=None, lr=1e-2, seed=0, polish_iterations=0)
+    first = identify(
+        spec, train, test, ["mwb", "nmoe"], config=config, progress=False, out=tmp_path
+    )
+    assert (tmp_path / "checkpoints" / "nmoe" / variants.RECORD).is_file()
+    calls = _patched_train(monkeypatch, lambda k, n, r, rep: r)
+    again = identify(
+        spec, train, test, ["mwb", "nmoe"], config=config, progress=False, out=tmp_path, resume=True
+    )
+    assert calls["nmoe"] == 2  # the two fits (resumed, already finished); no race
+    a, b = (r.report.models["nmoe"].residual for r in (first, again))
+    assert a == b
+    x, u = torch.as_tensor(test.x), torch.as_tensor(test.u)
+    with torch.no_grad():
+        assert torch.equal(first.models["nmoe"](x, u), again.models["nmoe"](x, u))
+
+
 def _patched_train(monkeypatch, change):
     """Make Assembly.train return ``change(kind, n, result)`` for its n-th call of a kind."""
     import dataclasses
@@ -221,7 +269,12 @@ def test_ctrl_c_in_the_second_candidate_keeps_the_first(monkeypatch, tmp_path, c
     spec, result, _ = _fit_auto(["mwb", "nmoe"])
     assert result.interrupted and result.report.interrupted == "nmoe"
     entry = result.report.models["nmoe"].residual
-    assert entry["structure"] == "actuator" and set(entry["candidates"]) == {"actuator"}
+    assert entry["structure"] == "actuator"
+    if call == 2:  # the force network's race never ended: it is no candidate
+        assert set(entry["candidates"]) == {"actuator"}
+    else:  # its race ended, its fit did not
+        force = entry["candidates"]["force"]
+        assert force["race"] is not None and force["fitted"] is None and not force["screened"]
     write_outputs(spec, result, tmp_path, plots=False)
     assert load(tmp_path, "nmoe").spec.networks.kinds["nmoe"]["residual"] == "actuator"
 

@@ -102,14 +102,16 @@ def fit(
         return before + time.perf_counter() - start
 
     reason, saved = _train(trainer, state, config, last, elapsed, progress, callback, desc)
-    # last.pt holds a completed epoch (an interrupted epoch's partial updates are discarded);
-    # a fit that ended normally writes its final state if the throttle skipped it.
-    if last is not None and reason != StopReason.INTERRUPTED and state.epoch != saved[0]:
+    # last.pt holds a completed epoch (an interrupted or non-finite epoch's partial updates
+    # are discarded: a resume replays that epoch); a fit that ended normally writes its
+    # final state if the throttle skipped it.
+    ended = reason not in (StopReason.INTERRUPTED, StopReason.NAN)
+    if last is not None and ended and state.epoch != saved[0]:
         saved = (state.epoch, elapsed())
         trainer.save(state, last, saved[1])
     # a checkpointed fit's time is the one its last.pt holds: resuming a finished fit (which
     # trains nothing) reports the same time, and counts neither the restore nor the writes
-    seconds = saved[1] if last is not None and reason != StopReason.INTERRUPTED else elapsed()
+    seconds = saved[1] if last is not None and ended else elapsed()
     model.load_state_dict(state.best_weights)
     residual = None
     if config.white_box_fallback and config.val_fraction > 0 and reason != StopReason.INTERRUPTED:

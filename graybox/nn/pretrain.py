@@ -24,6 +24,7 @@ whose white-box prediction is best on every HOLDOUT-th training row, which no re
 from __future__ import annotations
 
 import copy
+import math
 from collections.abc import Callable, Sequence
 
 import torch
@@ -228,7 +229,7 @@ def stacked_regress(
                 h = m(h)
         return h.reshape(r, picked.shape[0], -1) * out_scale  # (R, b, k)
 
-    n, per_sample = inputs.shape[0], inputs[0].numel() // inputs.shape[-1]
+    n, per_sample = inputs.shape[0], math.prod(inputs.shape[1:-1])  # rows per sample
     batch = max(1, min(batch, max_rows // per_sample))  # samples per step
     draw = torch.Generator().manual_seed(0)
     whole = target.transpose(0, 1)  # (R, B_train, k): the full batch, taken as it is

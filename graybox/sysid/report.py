@@ -33,8 +33,9 @@ when validation said the network does not help and the white box alone was kept,
 candidates {structure: {start, race, fitted, screened}} when ``residual = "auto"`` chose
 the structure: the mean squared next-state error on the validation split after each one's
 warm start, after the race (the first quarter of its fit; null: no race ran) and after its
-fit (screened: not fitted to the end, its start or its race above 2 x the lowest; fitted
-null without screened: it diverged; graybox.sysid.variants)), and
+fit (screened: not fitted to the end, its start or its race above 2 x the lowest; NaN:
+it diverged; fitted null without screened: Ctrl-C stopped the run first;
+graybox.sysid.variants)), and
 test_rmse_<name> for each further test set (e.g. test_rmse_onpolicy), and, when the test
 set holds trajectories, rollout_rmse {"1", "10", "50": the open-loop RMSE after that many
 steps from logged states, graybox.fit.rollout_metrics}.

@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import json
 import math
 import tempfile
 import time
@@ -30,8 +31,10 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from graybox import kinds as K
+from graybox.atomic import atomic_write
 from graybox.errors import GrayboxError
 from graybox.fit import FitResult, validation_error
+from graybox.fit.checkpoint import LAST
 from graybox.kinds.options import kind_options
 from graybox.nn import Expert
 from graybox.vocabulary import StopReason
@@ -59,10 +62,24 @@ class KindFit:
     interrupted: bool = False
 
 
+RECORD = "race.json"  # in the kind's checkpoint folder: the race's outcome, for a resume
+
+
+@dataclass(frozen=True)
+class RaceResult:
+    """A variant's race: its validation error after it (mean squared next-state error of its
+    best weights; NaN if it diverged), the epochs it ran and its time [s]."""
+
+    val_error: float
+    epochs: int
+    seconds: float
+
+
 @dataclass(eq=False)
 class _Entrant:
     """A warm-started variant: its label (None for a kind without variants), options,
-    model, warm start, validation error after it and its time [s]."""
+    model, warm start, validation error after it and its time [s]; after the race, its
+    result (and the race's fit record when it ran in this process)."""
 
     label: str | None
     overrides: dict | None
@@ -70,7 +87,8 @@ class _Entrant:
     ws: K.WarmStart
     start: float | None
     took: float
-    race: FitResult | None = None
+    race: RaceResult | None = None
+    race_fit: FitResult | None = None
 
 
 def fit_kind(
@@ -78,7 +96,9 @@ def fit_kind(
 ) -> KindFit:
     """Fit ``kind`` (with variants: the rounds of the module docstring). ``ckpt``: the
     kind's checkpoint folder (None: none is kept; a race then checkpoints to a temporary
-    folder). Raises FitInterrupted on Ctrl-C during the warm starts."""
+    folder); ``resume``: continue from its checkpoints (a race already decided is not run
+    again: its outcome is read back from RECORD). Raises FitInterrupted on Ctrl-C during
+    the warm starts."""
     variants = K.get(kind).variants(kind_options(assembly.spec, kind)) or (None,)
     if len(variants) > 1 and config.val_fraction <= 0:
         raise GrayboxError(
@@ -105,13 +125,13 @@ def fit_kind(
         if raced:
             entrants, spent, stopped = _race(assembly, kind, entrants, ckpt, resume, log)
             if stopped is not None:
-                return _after_ctrl_c(stopped, entrants, candidates, own + reused)
+                return _after_ctrl_c(stopped, entrants, started, candidates, own + reused)
             own += spent
             for e in started:
                 if e.race is not None and all(e is not k for k in entrants):
                     candidates[e.label] = _candidate(e, screened=True)
         best, stopped = None, None
-        for e in entrants:
+        for i, e in enumerate(entrants):
             where = ckpt / e.label if ckpt is not None and e.label else ckpt
             fitted = assembly.train(
                 kind,
@@ -124,6 +144,9 @@ def fit_kind(
             fit = KindFit(e.model, fitted, own + reused, e.overrides)
             if fitted.stopped_reason == StopReason.INTERRUPTED:
                 stopped = fit
+                for r in entrants[i:] if raced else ():  # their races ran (the stopped
+                    candidates[r.label] = _candidate(r)  # one's is in its time)
+                    own += r.race.seconds if r is not e else 0.0
                 break
             if e.label is None:
                 return fit
@@ -136,47 +159,77 @@ def fit_kind(
             if best is None or _finite(fitted.val_error) < _finite(best.fitted.val_error):
                 best = fit
     kept = best if best is not None else stopped
-    in_order = {e.label: candidates[e.label] for e in started if e.label in candidates}
     return dataclasses.replace(
         kept,
         seconds=own + reused,
-        candidates=in_order or None,
+        candidates=_in_order(started, candidates),
         interrupted=stopped is not None,
     )
 
 
 def _race(assembly, kind, entrants, root: Path, resume: bool, log):
     """Train each entrant for the first 1/RACE of its epochs, checkpointed to root/label
-    (no fall-back, no polish: those belong to the fit's end); return (the entrants within
-    SCREEN x the lowest validation error then, the race time of the others [s], the entrant
-    stopped by Ctrl-C or None)."""
-    for e in entrants:
-        epochs = race_epochs(e.ws.config.epochs)
-        short = dataclasses.replace(
-            e.ws.config, epochs=epochs, white_box_fallback=False, polish_iterations=0
-        )
-        e.race = assembly.train(
-            kind,
-            e.model,
-            dataclasses.replace(e.ws, config=short),
-            checkpoint_dir=root / e.label,
-            resume=resume,
-        )
-        if e.race.stopped_reason == StopReason.INTERRUPTED:
-            return [r for r in entrants if r.race is not None and r is not e], 0.0, e
+    (no fall-back, no polish: those belong to the fit's end), and record the outcome in
+    root/RECORD; return (the entrants within SCREEN x the lowest validation error then, the
+    race time of the others [s], the entrant stopped by Ctrl-C or None). Resumed: an
+    outcome recorded for these very entrants is taken as it is (their checkpoints have
+    moved on since), else the race goes on from its checkpoints."""
+    record = root / RECORD
+    if not resume:  # an earlier run's checkpoints must not be resumed by this one's fits
+        record.unlink(missing_ok=True)
+        for e in entrants:
+            (root / e.label / LAST).unlink(missing_ok=True)
+    recorded = _read_record(record) if resume else {}
+    if set(recorded) == {e.label for e in entrants}:
+        for e in entrants:
+            e.race = recorded[e.label]
+    else:
+        for e in entrants:
+            short = dataclasses.replace(
+                e.ws.config,
+                epochs=race_epochs(e.ws.config.epochs),
+                white_box_fallback=False,
+                polish_iterations=0,
+            )
+            fitted = assembly.train(
+                kind,
+                e.model,
+                dataclasses.replace(e.ws, config=short),
+                checkpoint_dir=root / e.label,
+                resume=resume,
+            )
+            e.race_fit = fitted
+            if fitted.stopped_reason == StopReason.INTERRUPTED:
+                return [r for r in entrants if r.race is not None], 0.0, e
+            diverged = fitted.stopped_reason == StopReason.NAN or fitted.val_error is None
+            error = math.nan if diverged else fitted.val_error
+            e.race = RaceResult(error, len(fitted.history), fitted.seconds)
+        _write_record(record, entrants)
     lowest = min(_finite(e.race.val_error) for e in entrants)
     kept, spent = [], 0.0
     for e in entrants:
         if _finite(e.race.val_error) > SCREEN * lowest:
             spent += e.race.seconds
             log(
-                f"{_said(kind, e)}, {e.race.val_error:.4g} after {len(e.race.history)} of "
-                f"its {e.ws.config.epochs} epochs ({e.race.seconds:.1f} s), above {SCREEN:g} "
-                "x the lowest: stopped there"
+                f"{_said(kind, e)}, {e.race.val_error:.4g} after {e.race.epochs} of its "
+                f"{e.ws.config.epochs} epochs ({e.race.seconds:.1f} s), above {SCREEN:g} x "
+                "the lowest: stopped there"
             )
         else:
             kept.append(e)
     return kept, spent, None
+
+
+def _read_record(path: Path) -> dict[str, RaceResult]:
+    """The race outcome recorded at ``path`` by label ({} if there is none)."""
+    if not path.is_file():
+        return {}
+    return {k: RaceResult(**v) for k, v in json.loads(path.read_text()).items()}
+
+
+def _write_record(path: Path, entrants: list[_Entrant]) -> None:
+    text = json.dumps({e.label: dataclasses.asdict(e.race) for e in entrants}, indent=1)
+    atomic_write(path, lambda f: f.write(text), text=True)
 
 
 def race_epochs(epochs: int) -> int:
@@ -184,7 +237,7 @@ def race_epochs(epochs: int) -> int:
     return max(1, math.ceil(epochs / RACE))
 
 
-def _after_ctrl_c(stopped: _Entrant, raced: list[_Entrant], candidates, seconds) -> KindFit:
+def _after_ctrl_c(stopped: _Entrant, raced, started, candidates, seconds) -> KindFit:
     """Ctrl-C in the race: keep the entrant with the lowest validation error among those
     whose race finished, else the one stopped; the run is marked interrupted. ``seconds``:
     the time before the race [s]; every race run so far is added."""
@@ -192,8 +245,18 @@ def _after_ctrl_c(stopped: _Entrant, raced: list[_Entrant], candidates, seconds)
     e = done[0] if done else stopped
     for r in done:
         candidates[r.label] = _candidate(r)
-    seconds += sum(r.race.seconds for r in [*raced, stopped])
-    return KindFit(e.model, e.race, seconds, e.overrides, candidates or None, interrupted=True)
+    seconds += sum(r.race_fit.seconds for r in [*raced, stopped])
+    fitted = dataclasses.replace(
+        e.race_fit, stopped_reason=StopReason.INTERRUPTED, message=stopped.race_fit.message
+    )
+    return KindFit(
+        e.model, fitted, seconds, e.overrides, _in_order(started, candidates), interrupted=True
+    )
+
+
+def _in_order(started: list[_Entrant], candidates: dict) -> dict | None:
+    """The candidates in the variants' order (None if there are none)."""
+    return {e.label: candidates[e.label] for e in started if e.label in candidates} or None
 
 
 def _candidate(e: _Entrant, fitted: float | None = None, screened: bool = False) -> dict:
