@@ -200,6 +200,25 @@ def test_a_resumed_run_takes_its_race_as_decided(monkeypatch, tmp_path):
         assert torch.equal(first.models["nmoe"](x, u), again.models["nmoe"](x, u))
 
 
+def test_ctrl_c_outside_an_epoch_loop_ends_the_run_as_interrupted(monkeypatch):
+    """A KeyboardInterrupt between epochs' loops (here: as a fit starts) stops the run as
+    interrupted instead of escaping as a traceback."""
+    from graybox.kinds.assemble import Assembly
+
+    real = Assembly.train
+
+    def train(self, kind, model, ws, **kw):
+        if kind == "nmoe" and ws.config.epochs > 1 and kw.get("resume"):  # a fit after the race
+            raise KeyboardInterrupt
+        return real(self, kind, model, ws, **kw)
+
+    monkeypatch.setattr(Assembly, "train", train)
+    monkeypatch.setattr("graybox.sysid.variants.validation_error", lambda m, t, c: 1.0)
+    _, result, _ = _fit_auto(["mwb", "nmoe"], epochs=8)
+    assert result.interrupted and result.report.interrupted == "nmoe"
+    assert "mwb" in result.models and "nmoe" not in result.models
+
+
 def _patched_train(monkeypatch, change):
     """Make Assembly.train return ``change(kind, n, result)`` for its n-th call of a kind."""
     import dataclasses

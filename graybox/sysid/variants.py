@@ -97,8 +97,9 @@ def fit_kind(
     """Fit ``kind`` (with variants: the rounds of the module docstring). ``ckpt``: the
     kind's checkpoint folder (None: none is kept; a race then checkpoints to a temporary
     folder); ``resume``: continue from its checkpoints (a race already decided is not run
-    again: its outcome is read back from RECORD). Raises FitInterrupted on Ctrl-C during
-    the warm starts."""
+    again: its outcome is read back from RECORD). Ctrl-C inside a fit's epochs ends it as
+    interrupted (the best finished variant kept); anywhere else (a warm start, a restore, a
+    checkpoint write) it raises FitInterrupted."""
     variants = K.get(kind).variants(kind_options(assembly.spec, kind)) or (None,)
     if len(variants) > 1 and config.val_fraction <= 0:
         raise GrayboxError(
@@ -118,46 +119,51 @@ def fit_kind(
             log(f"{_said(kind, e)}, above {SCREEN:g} x the lowest: not fitted")
         else:
             entrants.append(e)
-    with contextlib.ExitStack() as stack:
-        raced = len(entrants) > 1
-        if raced and ckpt is None:
-            ckpt = Path(stack.enter_context(tempfile.TemporaryDirectory(prefix="graybox-race-")))
-        if raced:
-            entrants, spent, stopped = _race(assembly, kind, entrants, ckpt, resume, log)
-            if stopped is not None:
-                return _after_ctrl_c(stopped, entrants, started, candidates, own + reused)
-            own += spent
-            for e in started:
-                if e.race is not None and all(e is not k for k in entrants):
-                    candidates[e.label] = _candidate(e, screened=True)
-        best, stopped = None, None
-        for i, e in enumerate(entrants):
-            where = ckpt / e.label if ckpt is not None and e.label else ckpt
-            fitted = assembly.train(
-                kind,
-                e.model,
-                e.ws,
-                checkpoint_dir=where,
-                resume=raced or (resume and where is not None),
-            )
-            own += fitted.seconds  # with a race: the race's time included
-            fit = KindFit(e.model, fitted, own + reused, e.overrides)
-            if fitted.stopped_reason == StopReason.INTERRUPTED:
-                stopped = fit
-                for r in entrants[i:] if raced else ():  # their races ran (the stopped
-                    candidates[r.label] = _candidate(r)  # one's is in its time)
-                    own += r.race.seconds if r is not e else 0.0
-                break
-            if e.label is None:
-                return fit
-            candidates[e.label] = _candidate(e, fitted=fitted.val_error)
-            raced_to = f", {e.race.val_error:.4g} after its race" if e.race is not None else ""
-            log(
-                f"{_said(kind, e)}{raced_to}, {fitted.val_error:.4g} fitted, "
-                f"network {fitted.residual}"
-            )
-            if best is None or _finite(fitted.val_error) < _finite(best.fitted.val_error):
-                best = fit
+    try:
+        with contextlib.ExitStack() as stack:
+            raced = len(entrants) > 1
+            if raced and ckpt is None:
+                ckpt = Path(
+                    stack.enter_context(tempfile.TemporaryDirectory(prefix="graybox-race-"))
+                )
+            if raced:
+                entrants, spent, stopped = _race(assembly, kind, entrants, ckpt, resume, log)
+                if stopped is not None:
+                    return _after_ctrl_c(stopped, entrants, started, candidates, own + reused)
+                own += spent
+                for e in started:
+                    if e.race is not None and all(e is not k for k in entrants):
+                        candidates[e.label] = _candidate(e, screened=True)
+            best, stopped = None, None
+            for i, e in enumerate(entrants):
+                where = ckpt / e.label if ckpt is not None and e.label else ckpt
+                fitted = assembly.train(
+                    kind,
+                    e.model,
+                    e.ws,
+                    checkpoint_dir=where,
+                    resume=raced or (resume and where is not None),
+                )
+                own += fitted.seconds  # with a race: the race's time included
+                fit = KindFit(e.model, fitted, own + reused, e.overrides)
+                if fitted.stopped_reason == StopReason.INTERRUPTED:
+                    stopped = fit
+                    for r in entrants[i:] if raced else ():  # their races ran (the stopped
+                        candidates[r.label] = _candidate(r)  # one's is in its time)
+                        own += r.race.seconds if r is not e else 0.0
+                    break
+                if e.label is None:
+                    return fit
+                candidates[e.label] = _candidate(e, fitted=fitted.val_error)
+                raced_to = f", {e.race.val_error:.4g} after its race" if e.race is not None else ""
+                log(
+                    f"{_said(kind, e)}{raced_to}, {fitted.val_error:.4g} fitted, "
+                    f"network {fitted.residual}"
+                )
+                if best is None or _finite(fitted.val_error) < _finite(best.fitted.val_error):
+                    best = fit
+    except KeyboardInterrupt:  # outside an epoch loop: a restore, a checkpoint write
+        raise K.FitInterrupted from None
     kept = best if best is not None else stopped
     return dataclasses.replace(
         kept,
