@@ -16,7 +16,8 @@ that each cost more than the last and see more data:
 
 The kind's fit time counts every variant's warm start, the race of those stopped there and
 the whole fit of the others. (Measured, an xArm 7 with a cable: both structures passed the
-warm-start screen, and fitting both to the end took NMOE's fit to 1.84 x MWB's.)
+warm-start screen; fitting both to the end took NMOE's fit to 1.66-1.84 x MWB's, with the
+race, which stopped the actuator network after 14 of its 53 epochs, 1.54-1.56 x.)
 """
 
 from __future__ import annotations
@@ -43,6 +44,7 @@ from graybox.vocabulary import StopReason
 # after the race) is not fitted further
 SCREEN = 2.0
 RACE = 4  # the race is the first 1/RACE of each variant's epochs
+RECORD = "race.json"  # in the kind's checkpoint folder: the race's outcome, for a resume
 
 
 @dataclass(frozen=True)
@@ -60,9 +62,6 @@ class KindFit:
     overrides: dict | None = None
     candidates: dict[str, dict] | None = None
     interrupted: bool = False
-
-
-RECORD = "race.json"  # in the kind's checkpoint folder: the race's outcome, for a resume
 
 
 @dataclass(frozen=True)
