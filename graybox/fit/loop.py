@@ -102,9 +102,7 @@ def fit(
         return before + time.perf_counter() - start
 
     reason, saved = _train(trainer, state, config, last, elapsed, progress, callback, desc)
-    # last.pt holds a completed epoch (an interrupted or non-finite epoch's partial updates
-    # are discarded: a resume replays that epoch); a fit that ended normally writes its
-    # final state if the throttle skipped it.
+    # a normal end saves what the throttle skipped (never an interrupted or non-finite epoch)
     ended = reason not in (StopReason.INTERRUPTED, StopReason.NAN)
     if last is not None and ended and state.epoch != saved[0]:
         saved = (state.epoch, elapsed())
