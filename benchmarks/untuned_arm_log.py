@@ -10,7 +10,8 @@ side), and its meshes are dropped (MuJoCo's inertias come from the URDF's ``<ine
 The truth differs from the URDF as a real arm would: link masses scaled by factors in
 [0.8, 1.2] (inertias kept: outside graybox's mass parameter, which scales both), armature
 0.05 kg m^2, damping 0.8 N m s/rad and friction loss 0.3 N m on each arm joint, torque noise
-N(0, 0.5 N m) on the applied effort (logged as applied). MuJoCo clips each joint's
+N(0, 0.5 N m) on the applied effort (logged as applied); the SO-101 (``--robot so101``, its
+gripper fixed) gets drives of its own scale (``DRIVES``). MuJoCo clips each joint's
 actuator force at the URDF's effort limit (``actuatorfrcrange``), as a drive saturates.
 
 ``--cable K`` adds an effect that is not any joint's own: a cable (a hose, a dress pack)
@@ -32,6 +33,7 @@ from __future__ import annotations
 import argparse
 import csv
 import glob
+import json
 import re
 import sys
 
@@ -41,7 +43,13 @@ import numpy as np
 ROBOTS = {  # file, joints fixed
     "z1": ("z1_description/urdf/z1.urdf", ("jointGripper",)),
     "xarm7": ("xarm_description/urdf/xarm7.urdf", ()),
+    "so101": ("so_arm_description/urdf/so101.urdf", ("gripper",)),
 }
+# each arm joint's true drive: armature [kg m^2], damping [N m s/rad], friction loss [N m], and
+# the torque noise's standard deviation [N m]; the SO-101's hobby servos (0.1 kg links) at a
+# tenth of the industrial arms' friction and a 25th of their noise
+DRIVES = {"so101": (0.01, 0.1, 0.05, 0.02)}
+DRIVE = (0.05, 0.8, 0.3, 0.5)
 
 
 def urdf_of(robot: str) -> str:
@@ -61,7 +69,8 @@ def truth(robot: str, joints: list[str], seed: int) -> mujoco.MjModel:
     rng = np.random.default_rng(seed)
     for joint in spec.joints:
         if joint.name in joints:
-            joint.armature, joint.damping, joint.frictionloss = 0.05, [0.8, 0.0, 0.0], 0.3
+            armature, damping, friction, _ = DRIVES.get(robot, DRIVE)
+            joint.armature, joint.damping, joint.frictionloss = armature, [damping, 0, 0], friction
     for joint in joints:
         act = spec.add_actuator(name=joint, target=joint, trntype=mujoco.mjtTrn.mjTRN_JOINT)
         act.set_to_motor()
@@ -95,6 +104,7 @@ def main() -> None:
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--cable", type=float, default=0.0, help="cable stiffness [N/m] (0: none)")
     p.add_argument("--anchor", default="0.3,0.0,0.0", help="the cable's anchor x,y,z [m]")
+    p.add_argument("--truth-out", help="JSON to write the true parameters to, by graybox's names")
     p.add_argument("--where", action="store_true", help="print the robot's URDF and exit")
     args = p.parse_args()
     if args.where:
@@ -117,11 +127,24 @@ def main() -> None:
         w.writerow(["t", *(f"{c}:{j}" for c in "qvu" for j in joints)])
         for i in range(len(rows) - 1):
             u = u_ref[i] + args.kp * (q_ref[i] - d.qpos[qa]) + args.kd * (v_ref[i] - d.qvel[va])
-            u = u + rng.normal(0.0, 0.5, len(joints))
+            u = u + rng.normal(0.0, DRIVES.get(args.robot, DRIVE)[3], len(joints))
             w.writerow([f"{d.time:.6f}", *d.qpos[qa], *d.qvel[va], *u])
             d.ctrl[:] = u
             step(m, d, args.substeps, args.cable, anchor)
     print(f"wrote {args.out}: {len(rows) - 1} rows; true masses {np.round(m.body_mass[1:], 4)}")
+    if args.truth_out:
+        with open(args.truth_out, "w") as fh:
+            json.dump(true_values(m, args.robot, joints), fh, indent=1)
+
+
+def true_values(m: mujoco.MjModel, robot: str, joints: list[str]) -> dict[str, float]:
+    """The truth's link masses and drives under graybox's parameter names (a body MuJoCo
+    fused with its fixed children holds their masses too)."""
+    armature, damping, friction, _ = DRIVES.get(robot, DRIVE)
+    out = {f"mass:{m.body(i).name}": float(m.body_mass[i]) for i in range(1, m.nbody)}
+    for j in joints:
+        out |= {f"armature:{j}": armature, f"damping:{j}": damping, f"friction:{j}": friction}
+    return out
 
 
 if __name__ == "__main__":

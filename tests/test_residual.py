@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import copy
 
+import numpy as np
 import pytest
 import torch
 from torch import nn
 
 from graybox.errors import ShapeError
 from graybox.fit.fallback import choose_residual, residual_modules
-from graybox.fit.split import validation_split, window_ids
+from graybox.fit.split import TEST_WINDOW, holdout_split, validation_split, window_ids
 from graybox.nn import CooperativeMixture, Gate, MLPExpert, Normalizer
 from graybox.nn.actuator import ActuatorNetwork, ActuatorResidual
 from graybox.nn.expert import Expert
@@ -208,6 +209,34 @@ def test_trajectories_hold_out_whole_windows():
     for w in set(ids[val].tolist()):
         assert set(torch.nonzero(ids == w).flatten().tolist()) <= held
     assert 100 <= len(val) <= 160
+
+
+def test_a_held_out_test_set_of_independent_samples_is_random_rows():
+    """holdout_split of unlinked transitions: the one permutation graybox has always drawn."""
+    rng = np.random.default_rng(0)
+    x, x_next = rng.normal(size=(50, 3)), rng.normal(size=(50, 3))
+    train, test, windows = holdout_split(x, x_next, 0.2, seed=4)
+    perm = np.random.default_rng(4).permutation(50)
+    assert windows == 0
+    assert np.array_equal(test, np.sort(perm[:10])) and np.array_equal(train, np.sort(perm[10:]))
+
+
+def test_a_held_out_test_set_of_trajectories_is_whole_windows():
+    """holdout_split of linked transitions holds out windows of TEST_WINDOW: every test row
+    but a window's first follows a test row, so the training rows touch the test rows only
+    at window ends; it covers every row once, about the fraction asked, by the seed."""
+    x, x_next = (t.numpy() for t in _trajectories(4, 300))
+    train, test, windows = holdout_split(x, x_next, 0.2, seed=1)
+    assert sorted(np.r_[train, test].tolist()) == list(range(1200))
+    assert abs(len(test) - 240) <= TEST_WINDOW / 2
+    held = np.zeros(1200, bool)
+    held[test] = True
+    chain = np.r_[False, np.all(x_next[:-1] == x[1:], axis=1)]  # row i follows row i-1
+    starts = held & ~(chain & np.r_[False, held[:-1]])  # test rows not after a test row
+    assert starts.sum() == windows and windows >= len(test) // TEST_WINDOW
+    again = holdout_split(x, x_next, 0.2, seed=1)
+    assert np.array_equal(again[1], test)
+    assert not np.array_equal(holdout_split(x, x_next, 0.2, seed=2)[1], test)
 
 
 def test_windows_break_at_trajectory_ends():

@@ -142,7 +142,7 @@ def test_delta_method_matches_finite_differences(pendulum):
     )
     np.testing.assert_allclose(np.diag(physical_gradient(ps, theta)), g_fd, rtol=1e-7, atol=1e-12)
     pred, jac = output_jacobian(wb, "white_box", x, u)
-    cov_theta, _, _, _ = gauss_newton(jac.numpy(), (x_next - pred).numpy(), ps.names)
+    cov_theta, _, _, _, _ = gauss_newton(jac.numpy(), (x_next - pred).numpy(), ps.names)
     np.testing.assert_allclose(result.covariance, g_fd @ cov_theta @ g_fd.T, rtol=1e-6)
     # the masses are determined to a small fraction of themselves by 256 noisy steps
     assert result.identifiable.all() and np.all(result.std < 1e-2 * result.identified)

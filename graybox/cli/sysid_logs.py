@@ -30,7 +30,8 @@ def add_data_arguments(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument(
         "--test",
-        help="test data, as --data (default: simulated, or 20%% of --data without a simulator)",
+        help="test data, as --data (default: simulated, or 20%% of --data without a simulator, "
+        "in whole windows of 64 consecutive transitions where --data are trajectories)",
     )
     p.add_argument(
         "--input-delay",

@@ -172,13 +172,6 @@ def take(
     return subset(data, idx)
 
 
-def split(data: Dataset, test_fraction: float, seed: int) -> tuple[Dataset, Dataset]:
-    """Return (train, test) with ``test_fraction`` of the rows held out, drawn with ``seed``."""
-    perm = np.random.default_rng(seed).permutation(len(data))
-    n_test = max(1, int(round(test_fraction * len(data))))
-    return subset(data, np.sort(perm[n_test:])), subset(data, np.sort(perm[:n_test]))
-
-
 def tensors(data: Dataset) -> tuple[torch.Tensor, ...]:
     """Return (x, u, x_next[, mode]) as float64 / int64 tensors."""
     out = [torch.tensor(data.x), torch.tensor(data.u), torch.tensor(data.x_next)]

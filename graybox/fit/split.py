@@ -11,15 +11,22 @@ windows of consecutive transitions instead.
 Windows are :data:`WINDOW` transitions long (shorter only at a trajectory's end), and a
 random selection of them, drawn with the fit's generator, makes up ``fraction`` of the data.
 Independently drawn transitions keep the random-row split, bit for bit as before.
+
+The same holds for the test set that ``graybox sysid`` holds out of a log given without
+``--test`` (:func:`holdout_split`): random rows of a trajectory would each have a neighbour 1
+period away in the training data, so the test RMSE would be the training one. It holds out
+windows of :data:`TEST_WINDOW` transitions, long enough for the report's 50-step rollouts.
 """
 
 from __future__ import annotations
 
+import numpy as np
 import torch
 
 from graybox.errors import DataError
 
 WINDOW = 32  # transitions per held-out window of a trajectory
+TEST_WINDOW = 64  # transitions per held-out test window (a 50-step rollout fits in one)
 TRAJECTORY_SHARE = 0.5  # data count as trajectories when this share of rows is linked
 
 
@@ -68,13 +75,48 @@ def validation_split(
     order = torch.randperm(
         int(ids.max()) + 1, generator=torch.Generator().manual_seed(int(perm[0]))
     )
-    sizes = torch.bincount(ids)
-    taken = order[: int(torch.searchsorted(sizes[order].cumsum(0), n_val)) + 1]
+    held = _held_windows(ids, order, n_val)
+    rows = torch.arange(n)
+    return rows[~held], rows[held]
+
+
+def _held_windows(
+    ids: torch.Tensor, order: torch.Tensor, n_held: int, nearest: bool = False
+) -> torch.Tensor:
+    """Return which rows (N,) lie in the first windows of ``order`` that hold ``n_held`` rows:
+    the last of them completes the count, or (``nearest``) the count of windows whose rows
+    come nearest to it, at least one. The last row stays out if all would be held."""
+    held_by = torch.bincount(ids)[order].cumsum(0)
+    k = int(torch.searchsorted(held_by, n_held)) + 1
+    if nearest:
+        k = int(torch.argmin((held_by - n_held).abs())) + 1
+    taken = order[:k]
     held = torch.isin(ids, taken)
     if bool(held.all()):  # one window holds everything: keep the last row for training
         held[-1] = False
-    rows = torch.arange(n)
-    return rows[~held], rows[held]
+    return held
+
+
+def holdout_split(
+    x: np.ndarray, x_next: np.ndarray, fraction: float, seed: int
+) -> tuple[np.ndarray, np.ndarray, int]:
+    """Return (train rows, test rows, test windows) with about ``fraction`` of the rows held
+    out, drawn with ``seed``: random rows of independent transitions (one permutation, the
+    draw graybox made for every kind of data before; windows 0), or, for trajectories, the
+    count of whole windows of :data:`TEST_WINDOW` consecutive transitions nearest to it (see
+    the module docstring). Rows are sorted."""
+    n = x.shape[0]
+    n_test = max(1, int(round(fraction * n)))
+    rng = np.random.default_rng(seed)
+    xt, xnt = torch.as_tensor(x), torch.as_tensor(x_next)
+    if linked_share(xt, xnt) < TRAJECTORY_SHARE:
+        perm = rng.permutation(n)
+        return np.sort(perm[n_test:]), np.sort(perm[:n_test]), 0
+    ids = window_ids(xt, xnt, TEST_WINDOW)
+    order = torch.as_tensor(rng.permutation(int(ids.max()) + 1))
+    held = _held_windows(ids, order, n_test, nearest=True).numpy()
+    rows = np.arange(n)
+    return rows[~held], rows[held], len(np.unique(ids.numpy()[held]))
 
 
 def fit_split(

@@ -25,7 +25,13 @@ For a model with networks (NMOE), J runs through the whole model's output with t
 held fixed: the white box's parameters given the networks (:attr:`scope` says so).
 
 The residuals are those of a simulation or a log, not i.i.d. noise: q's error follows v's over
-a step, and model mismatch is not noise, so these are local, optimistic error bars.
+a step, and model mismatch is not noise, so these are local error bars. Along a trajectory
+(rows linked by x_next[i] == x[i+1], as a log's are) a mismatch repeats for many periods, and
+(J_w^T J_w)^+ would count each row as new information: there the covariance is the
+Newey–West sandwich over the rows' trajectory pieces instead (:mod:`graybox.fit.correlated`;
+on a simulated SO-101 log 11 of 18 true values within 2 std against Gauss–Newton's 4).
+A model mismatch also biases theta, which no covariance holds: on a log of a truth outside
+the white box's class the intervals stay narrower than the errors.
 """
 
 from __future__ import annotations
@@ -37,8 +43,10 @@ import numpy as np
 import torch
 from torch.func import functional_call
 
+from graybox.fit.correlated import sandwich
 from graybox.fit.evaluate import model_device, model_dtype
 from graybox.fit.identifiability import RCOND, Identifiability, identifiability, scaled_svd
+from graybox.fit.split import TRAJECTORY_SHARE, linked
 from graybox.nn.contact_gate import ContactGate
 from graybox.nn.expert import Expert
 from graybox.nn.gate import Gate
@@ -68,6 +76,8 @@ class ParameterUncertainty:
         step_in_std: per parameter, |the Gauss–Newton step from the fit| / std (NaN where
             not identifiable), shape (p,): about 0 at the optimum the covariance assumes; a
             fit stopped short of it shows steps of several std.
+        lags: None for independent rows (Gauss–Newton's covariance); for trajectories, the
+            Newey–West sandwich's lag L (:mod:`graybox.fit.correlated`).
     """
 
     names: tuple[str, ...]
@@ -81,6 +91,14 @@ class ParameterUncertainty:
     seconds: float
     scope: str
     step_in_std: np.ndarray
+    lags: float | None = None
+
+    @property
+    def estimator(self) -> str:
+        """How the covariance was estimated, as the report prints it."""
+        if self.lags is None:
+            return "Gauss–Newton, independent rows"
+        return f"Newey–West over {self.lags:.3g} lags, rows correlated along trajectories"
 
     @property
     def identifiable(self) -> np.ndarray:
@@ -99,6 +117,18 @@ def spaced_rows(n: int, cap: int = MAX_ROWS) -> np.ndarray:
     if n <= cap:
         return np.arange(n)
     return np.unique(np.linspace(0, n - 1, cap).round().astype(int))
+
+
+def trajectory_pieces(x: torch.Tensor, x_next: torch.Tensor, rows: np.ndarray):
+    """Return the trajectory piece of each chosen row (len(rows),), or None where the data
+    are not trajectories (fewer than TRAJECTORY_SHARE of them linked): rows share a piece
+    when no break of the chain lies between them."""
+    if x.shape[0] < 2:
+        return None
+    chain = linked(x, x_next).cpu().numpy()
+    if chain.mean() < TRAJECTORY_SHARE:
+        return None
+    return np.r_[0, np.cumsum(~chain)][rows]
 
 
 def white_box_at(model: Expert, path: str) -> Expert:
@@ -146,11 +176,13 @@ def noise_scale(resid: np.ndarray, n_params: int) -> np.ndarray:
 
 
 def gauss_newton(
-    jac: np.ndarray, resid: np.ndarray, names, rcond: float = RCOND
-) -> tuple[np.ndarray, Identifiability, np.ndarray, np.ndarray]:
-    """Return (cov(theta) (p, p), identifiability, sigma (nx,), the Gauss–Newton step (p,))
-    from the Jacobian of the model's output (B, nx, p) and the residuals (B, nx): the step
-    cov(theta) J_w^T w is 0 at the optimum (over the kept directions)."""
+    jac: np.ndarray, resid: np.ndarray, names, rcond: float = RCOND, piece=None
+) -> tuple[np.ndarray, Identifiability, np.ndarray, np.ndarray, float | None]:
+    """Return (cov(theta) (p, p), identifiability, sigma (nx,), the Gauss–Newton step (p,),
+    the Newey–West lag or None) from the Jacobian of the model's output (B, nx, p) and the
+    residuals (B, nx): the step cov(theta) J_w^T w is 0 at the optimum (over the kept
+    directions). Given each row's trajectory piece (B,; rows in time order), cov is the
+    Newey–West sandwich of :mod:`graybox.fit.correlated` instead of (J_w^T J_w)^+."""
     b, nx, p = jac.shape
     sigma = noise_scale(resid, p)
     white = (jac / sigma[None, :, None]).reshape(b * nx, p)
@@ -158,9 +190,14 @@ def gauss_newton(
     keep = svd.kept & (svd.s > 0)
     v = svd.v[:, keep]
     cov_scaled = (v / svd.s[keep] ** 2) @ v.T
+    gn = cov_scaled / np.outer(svd.scale, svd.scale)
+    step = gn @ (white.T @ (resid / sigma).ravel())
+    lags = None
+    if piece is not None:
+        rows = white.reshape(b, nx, p) / svd.scale
+        cov_scaled, lags = sandwich(rows, resid / sigma, cov_scaled, np.asarray(piece), v)
     cov = cov_scaled / np.outer(svd.scale, svd.scale)
-    step = cov @ (white.T @ (resid / sigma).ravel())
-    return cov, identifiability(white, names, rcond, svd), sigma, step
+    return cov, identifiability(white, names, rcond, svd), sigma, step, lags
 
 
 def physical_gradient(params: ParameterSet | None, theta: np.ndarray) -> np.ndarray:
@@ -191,17 +228,21 @@ def parameter_uncertainty(
     x_next: torch.Tensor,
     max_rows: int = MAX_ROWS,
     rcond: float = RCOND,
+    correlated: bool = True,
 ) -> ParameterUncertainty:
-    """Return the uncertainty of the white box at ``path`` from training rows (x, u, x_next)."""
+    """Return the uncertainty of the white box at ``path`` from training rows (x, u, x_next):
+    on trajectories (and ``correlated``) the Newey–West sandwich, otherwise Gauss–Newton's."""
     t0 = time.perf_counter()
     white = white_box_at(model, path)
     rows = torch.as_tensor(spaced_rows(x.shape[0], max_rows))
+    piece = trajectory_pieces(x, x_next, rows.numpy()) if correlated else None
     x, u, x_next = x[rows], u[rows], x_next[rows]
     dtype, device = model_dtype(model), model_device(model)
     pred, jac = output_jacobian(model, path, x.to(device, dtype), u.to(device, dtype))
     resid = (x_next.double().cpu() - pred.double().cpu()).numpy()
     names = tuple(getattr(white, "param_names", ()))
-    cov_t, ident, sigma, step = gauss_newton(jac.double().cpu().numpy(), resid, names, rcond)
+    jac = jac.double().cpu().numpy()
+    cov_t, ident, sigma, step, lags = gauss_newton(jac, resid, names, rcond, piece)
     theta = white.theta.detach().double().cpu().numpy()
     params = getattr(white, "params", None)
     grad = physical_gradient(params, theta)
@@ -227,4 +268,5 @@ def parameter_uncertainty(
         seconds=time.perf_counter() - t0,
         scope=scope_of(model),
         step_in_std=steps,
+        lags=lags,
     )

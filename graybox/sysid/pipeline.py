@@ -274,6 +274,7 @@ def model_report(
         residual=_residual_entry(kind_options(spec, kind, overrides), fitted, candidates),
         identifiability=spread.identifiability.to_dict() if spread is not None else None,
         uncertainty=spread.scope if spread is not None else None,
+        uncertainty_estimator=spread.estimator if spread is not None else None,
         uncertainty_seconds=spread.seconds if spread is not None else None,
         distance_to_optimum=spread.distance_to_optimum if spread is not None else None,
         base_parameters=fitted.details.get("base_parameters"),

@@ -20,7 +20,9 @@ std, interval95 [lo, hi], identifiable}} (std and interval95 null where the data
 determine the parameter; graybox.fit.uncertainty), identifiability {rank, condition_number,
 unidentifiable [names], combinations [{singular_value, loadings {name: weight}}]}
 (graybox.fit.identifiability), uncertainty (what the covariance varies: "white box
-parameters" or "white box parameters, networks held fixed"), uncertainty_seconds,
+parameters" or "white box parameters, networks held fixed"), uncertainty_estimator
+("Gauss–Newton, independent rows", or for trajectories the Newey–West sandwich and its lag:
+graybox.fit.correlated), uncertainty_seconds,
 distance_to_optimum (the largest Gauss–Newton step from the fit, in std: about 0 where the
 fit reached the optimum its covariance assumes), polish {steps, train_before, train_after,
 val_before, val_after, kept, seconds} (MWB: the Levenberg–Marquardt steps on theta after
@@ -114,6 +116,7 @@ class ModelReport:
     rollout_rmse: dict[str, float] | None = None
     identifiability: dict | None = None
     uncertainty: str | None = None
+    uncertainty_estimator: str | None = None
     uncertainty_seconds: float | None = None
     base_parameters: dict | None = None
     distance_to_optimum: float | None = None
@@ -150,6 +153,7 @@ class ModelReport:
         for key in (
             "identifiability",
             "uncertainty",
+            "uncertainty_estimator",
             "uncertainty_seconds",
             "distance_to_optimum",
             "base_parameters",
@@ -319,6 +323,8 @@ def _identifiability_lines(kind: str, e: ModelReport) -> list[str]:
         f"{ident['condition_number']:.3g} ({e.uncertainty}; "
         f"{e.uncertainty_seconds:.2g} s)"
     ]
+    if e.uncertainty_estimator is not None:
+        lines.append(f"  {kind}: std and intervals by {e.uncertainty_estimator}")
     if e.distance_to_optimum is not None and e.distance_to_optimum > 1:
         lines.append(
             f"  {kind}: a Gauss–Newton step from the fit moves a parameter by "

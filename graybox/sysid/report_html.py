@@ -156,7 +156,9 @@ def _model_sections(kind: str, entry: dict) -> list[str]:
     if params:
         parts.append(f"<h2>{escape(kind)}: identified parameters</h2>")
         if entry.get("uncertainty"):
-            parts.append(f"<p>std and 95 % interval: {escape(entry['uncertainty'])}.</p>")
+            keys = ("uncertainty", "uncertainty_estimator")
+            how = "; ".join(entry[k] for k in keys if entry.get(k))
+            parts.append(f"<p>std and 95 % interval: {escape(how)}.</p>")
         parts.append(_parameter_table(params))
     ident = entry.get("identifiability")
     if ident:

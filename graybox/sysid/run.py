@@ -63,7 +63,6 @@ def simulate_missing(
     is VAL_SHARE of the training data. Simulated sets are saved under ``out/data/``, a given or
     split test set as HELDOUT_SET (which ``graybox export`` checks against)."""
     from graybox.data import collect, holdout_seed
-    from graybox.data import ops as D
     from graybox.data.dataset import save_npz
 
     if train is None:
@@ -81,10 +80,25 @@ def simulate_missing(
             save_npz(out / TEST_SET, test)
         return train, test
     if test is None:
-        train, test = D.split(train, VAL_SHARE, seed)
+        train, test = _held_out(train, seed, log)
     if out is not None and not (out / TEST_SET).is_file():  # given, or split from the data
         save_npz(out / HELDOUT_SET, test)
     return train, test
+
+
+def _held_out(data: Dataset, seed: int, log: Callable[[str], None]) -> tuple[Dataset, Dataset]:
+    """Return (train, test): VAL_SHARE of ``data`` held out with ``seed``, as whole windows
+    where the data are trajectories (:func:`graybox.fit.split.holdout_split`)."""
+    from graybox.data import ops as D
+    from graybox.fit.split import TEST_WINDOW, holdout_split
+
+    train_rows, test_rows, windows = holdout_split(data.x, data.x_next, VAL_SHARE, seed)
+    if windows:
+        log(
+            f"no test set given: {len(test_rows)} transitions held out as {windows} windows of "
+            f"up to {TEST_WINDOW} consecutive ones"
+        )
+    return D.subset(data, train_rows), D.subset(data, test_rows)
 
 
 def run(
