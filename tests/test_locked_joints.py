@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -135,9 +137,13 @@ def test_sysid_with_lock_reads_a_log_without_the_locked_joint(tmp_path):
         assert main([*argv, "--lock", "jointGripper", "--out", str(tmp_path / "b")]) == 0
     model = load(tmp_path / "b", "ls")
     assert model.spec.urdf.startswith(str(tmp_path / "b"))
+    report = json.loads((tmp_path / "b" / "report.json").read_text())  # a log's error bars
+    assert report["models"]["ls"]["uncertainty_estimator"].startswith("Newey–West")
     # the run keeps the test transitions it split from --data: export checks against them
     out = io.StringIO()
     casadi_file = str(tmp_path / "ls.casadi")
     with contextlib.redirect_stderr(io.StringIO()), contextlib.redirect_stdout(out):
         assert main(["export", str(tmp_path / "b"), "--kind", "ls", "--casadi", casadi_file]) == 0
-    assert "on the run's 8 test samples" in out.getvalue()
+    held = np.load(tmp_path / "b" / "data" / "heldout.npz")["x"].shape[0]
+    assert 6 <= held <= 10  # about 20 % of the 39 transitions, in whole windows
+    assert f"on the run's {held} test samples" in out.getvalue()

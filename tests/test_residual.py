@@ -239,6 +239,14 @@ def test_a_held_out_test_set_of_trajectories_is_whole_windows():
     assert not np.array_equal(holdout_split(x, x_next, 0.2, seed=2)[1], test)
 
 
+def test_a_short_log_is_held_out_in_shorter_windows():
+    """A log too short for TEST_WINDOWS windows of TEST_WINDOW gets shorter ones, so its
+    training rows remain (40 rows: 8 held out in windows of 2)."""
+    x, x_next = (t.numpy() for t in _trajectories(1, 40))
+    train, test, windows = holdout_split(x, x_next, 0.2, seed=0)
+    assert len(test) == 8 and windows == 4 and len(train) == 32
+
+
 def test_windows_break_at_trajectory_ends():
     """A window never spans two trajectories."""
     x, x_next = _trajectories(3, 10)

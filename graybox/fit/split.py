@@ -27,6 +27,7 @@ from graybox.errors import DataError
 
 WINDOW = 32  # transitions per held-out window of a trajectory
 TEST_WINDOW = 64  # transitions per held-out test window (a 50-step rollout fits in one)
+TEST_WINDOWS = 3  # at least this many test windows: a short log's are shorter
 TRAJECTORY_SHARE = 0.5  # data count as trajectories when this share of rows is linked
 
 
@@ -104,7 +105,8 @@ def holdout_split(
     out, drawn with ``seed``: random rows of independent transitions (one permutation, the
     draw graybox made for every kind of data before; windows 0), or, for trajectories, the
     count of whole windows of :data:`TEST_WINDOW` consecutive transitions nearest to it (see
-    the module docstring). Rows are sorted."""
+    the module docstring; shorter windows where the test set would hold fewer than
+    :data:`TEST_WINDOWS`). Rows are sorted."""
     n = x.shape[0]
     n_test = max(1, int(round(fraction * n)))
     rng = np.random.default_rng(seed)
@@ -112,7 +114,7 @@ def holdout_split(
     if linked_share(xt, xnt) < TRAJECTORY_SHARE:
         perm = rng.permutation(n)
         return np.sort(perm[n_test:]), np.sort(perm[:n_test]), 0
-    ids = window_ids(xt, xnt, TEST_WINDOW)
+    ids = window_ids(xt, xnt, min(TEST_WINDOW, max(1, n_test // TEST_WINDOWS)))
     order = torch.as_tensor(rng.permutation(int(ids.max()) + 1))
     held = _held_windows(ids, order, n_test, nearest=True).numpy()
     rows = np.arange(n)
