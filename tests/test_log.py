@@ -625,3 +625,28 @@ def test_a_logged_continuous_joint_is_unwrapped_and_given_as_cos_sin(tmp_path):
     argv += ["--data", str(tmp_path / "kTrue.csv"), "--out", str(tmp_path / "o")]
     code, _, err = run_cli([*argv, "--no-progress", "--no-plots"])
     assert code == 0, err
+
+
+def test_n_train_of_a_log_takes_whole_windows():
+    """--n-train on trajectories takes whole windows of consecutive transitions (the last cut
+    to make n), so the chosen rows stay trajectories; on independent samples it takes the
+    random rows it always has."""
+    import torch
+
+    from graybox.data import ops as D
+    from graybox.data.chain import WINDOW, linked_share
+    from graybox.data.dataset import Dataset
+
+    rng = np.random.default_rng(0)
+    states = rng.normal(size=(1001, 2)).cumsum(0)
+    log = Dataset(states[:-1], rng.normal(size=(1000, 1)), states[1:])
+    lines = []
+    taken = D.take(log, 100, seed=3, log=lines.append)
+    assert len(taken) == 100 and "windows of up to 32 consecutive transitions" in lines[0]
+    assert linked_share(torch.as_tensor(taken.x), torch.as_tensor(taken.x_next)) >= 0.96
+    rows = np.flatnonzero(np.isin(log.x[:, 0], taken.x[:, 0]))
+    assert len(rows) == 100 and np.sum(np.diff(rows) > 1) <= 100 // WINDOW + 1
+    assert np.array_equal(D.take(log, 100, seed=3).x, taken.x)
+    samples = Dataset(rng.normal(size=(50, 2)), rng.normal(size=(50, 1)), rng.normal(size=(50, 2)))
+    idx = np.sort(np.random.default_rng(5).choice(50, size=10, replace=False))
+    assert np.array_equal(D.take(samples, 10, seed=5).x, samples.x[idx])

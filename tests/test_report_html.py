@@ -55,6 +55,7 @@ def hostile_report() -> dict:
         "parameters": rows,
         "identifiability": ident,
         "uncertainty": "white box parameters",
+        "uncertainty_estimator": "Newey–West over 12 lags, rows correlated along trajectories",
         "uncertainty_seconds": 0.01,
         "distance_to_optimum": 0.37,
         "polish": {"steps": 7, "kept": True, "val_before": 0.125, "val_after": 0.0625},
@@ -108,6 +109,7 @@ def test_render_escapes_names_and_holds_every_table():
     for cell in ("interval95", "0.88, 0.92", "test_rmse_onpolicy", "rollout 50", "1.25", "0.37"):
         assert cell in page
     assert "state: reverted" in page and "drives.armature" in page and "+0.71 armature" in page
+    assert "white box parameters; Newey–West over 12 lags" in page
     assert "theta polished (LM steps)" in page and "0.125, 0.0625" in page
     assert page.count("src='data:image/png;base64,") == 2
     check_self_contained(page)

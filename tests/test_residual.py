@@ -9,9 +9,10 @@ import pytest
 import torch
 from torch import nn
 
+from graybox.data.chain import window_ids
 from graybox.errors import ShapeError
 from graybox.fit.fallback import choose_residual, residual_modules
-from graybox.fit.split import TEST_WINDOW, holdout_split, validation_split, window_ids
+from graybox.fit.split import TEST_WINDOW, holdout_split, validation_split
 from graybox.nn import CooperativeMixture, Gate, MLPExpert, Normalizer
 from graybox.nn.actuator import ActuatorNetwork, ActuatorResidual
 from graybox.nn.expert import Expert

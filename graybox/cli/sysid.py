@@ -32,7 +32,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--n-train",
         type=int,
         default=None,
-        help="training samples (default 256 when simulating; all of --data)",
+        help="training samples (default 256 simulated; of --data: all, or of logs 32-step windows)",
     )
     p.add_argument("--n-test", type=int, default=4096, help="simulated test samples (4096)")
     p.add_argument(

@@ -8,6 +8,7 @@ from collections.abc import Callable, Sequence
 import numpy as np
 import torch
 
+from graybox.data.chain import TRAJECTORY_SHARE, WINDOW, linked_share, window_ids
 from graybox.data.dataset import Dataset
 from graybox.errors import DataError
 from graybox.spec.schema import SystemSpec
@@ -161,15 +162,30 @@ def take(
     data: Dataset, n: int | None, seed: int, log: Callable[[str], None] = lambda s: None
 ) -> Dataset:
     """Return ``n`` rows drawn without replacement with ``seed`` (all rows if n is None);
-    ``log`` is told when the data hold fewer than ``n`` rows (all are then used)."""
+    ``log`` is told when the data hold fewer than ``n`` rows (all are then used).
+
+    Independent samples give random rows. Trajectories (:mod:`graybox.data.chain`) give whole
+    windows of WINDOW consecutive transitions in a random order, the last one cut to make
+    ``n``: random rows of a log would each be a near copy of a neighbour left out, and the
+    validation and test splits, which hold out windows of trajectories, would find none."""
     if n is not None and n < 1:
         raise DataError(f"--n-train must be positive, got {n}")
     if n is not None and n > len(data):
         log(f"--n-train {n}: the data hold only {len(data)} transitions; using all of them")
     if n is None or n >= len(data):
         return data
-    idx = np.sort(np.random.default_rng(seed).choice(len(data), size=n, replace=False))
-    return subset(data, idx)
+    rng = np.random.default_rng(seed)
+    x, x_next = torch.as_tensor(data.x), torch.as_tensor(data.x_next)
+    if linked_share(x, x_next) < TRAJECTORY_SHARE:
+        return subset(data, np.sort(rng.choice(len(data), size=n, replace=False)))
+    ids = window_ids(x, x_next).numpy()
+    rank = np.argsort(rng.permutation(ids.max() + 1))[ids]  # each row's window's turn
+    chosen = np.sort(np.lexsort((np.arange(len(ids)), rank))[:n])
+    log(
+        f"--n-train {n}: {len(np.unique(ids[chosen]))} windows of up to {WINDOW} consecutive "
+        f"transitions of the data's {len(data)}"
+    )
+    return subset(data, chosen)
 
 
 def tensors(data: Dataset) -> tuple[torch.Tensor, ...]:

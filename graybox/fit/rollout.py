@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import torch
 
-from graybox.fit.split import linked
+from graybox.data.chain import linked
 from graybox.nn.expert import Expert
 from graybox.nn.losses import target_scale
 

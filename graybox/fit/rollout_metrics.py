@@ -21,9 +21,9 @@ from collections.abc import Callable, Sequence
 import numpy as np
 import torch
 
+from graybox.data.chain import linked
 from graybox.fit.evaluate import predict
 from graybox.fit.rollout import window_starts
-from graybox.fit.split import linked
 from graybox.nn.expert import Expert
 from graybox.nn.manifold import state_rmse
 

@@ -8,8 +8,9 @@ overfitting. Where the data are trajectories (consecutive transitions linked by
 ``x_next[i] == x[i+1]``, as a log or an MBRL buffer is), the split therefore holds out whole
 windows of consecutive transitions instead.
 
-Windows are :data:`WINDOW` transitions long (shorter only at a trajectory's end), and a
-random selection of them, drawn with the fit's generator, makes up ``fraction`` of the data.
+Windows are :data:`graybox.data.chain.WINDOW` transitions long (shorter only at a
+trajectory's end), and a random selection of them, drawn with the fit's generator, makes up
+``fraction`` of the data.
 Independently drawn transitions keep the random-row split, bit for bit as before.
 
 The same holds for the test set that ``graybox sysid`` holds out of a log given without
@@ -23,40 +24,11 @@ from __future__ import annotations
 import numpy as np
 import torch
 
+from graybox.data.chain import TRAJECTORY_SHARE, linked_share, window_ids
 from graybox.errors import DataError
 
-WINDOW = 32  # transitions per held-out window of a trajectory
 TEST_WINDOW = 64  # transitions per held-out test window (a 50-step rollout fits in one)
 TEST_WINDOWS = 3  # at least this many test windows: a short log's are shorter
-TRAJECTORY_SHARE = 0.5  # data count as trajectories when this share of rows is linked
-
-
-def linked(x: torch.Tensor, x_next: torch.Tensor) -> torch.Tensor:
-    """Return whether transition i+1 starts where transition i ends, boolean (N-1,): the
-    chain of a trajectory, broken between episodes (every test of "trajectory" uses it)."""
-    return torch.all(x_next[:-1] == x[1:], dim=-1)
-
-
-def linked_share(x: torch.Tensor, x_next: torch.Tensor) -> float:
-    """Return the share of transitions i whose successor i+1 starts where i ends."""
-    if x.shape[0] < 2:
-        return 0.0
-    return float(linked(x, x_next).double().mean())
-
-
-def window_ids(x: torch.Tensor, x_next: torch.Tensor, window: int = WINDOW) -> torch.Tensor:
-    """Return each transition's window number (N,): windows of ``window`` consecutive linked
-    transitions, a new one at every break of the chain."""
-    n = x.shape[0]
-    chain = linked(x, x_next).cpu()
-    ids = torch.zeros(n, dtype=torch.long)
-    current, length = 0, 1
-    for i in range(1, n):
-        if not bool(chain[i - 1]) or length >= window:
-            current, length = current + 1, 0
-        ids[i] = current
-        length += 1
-    return ids
 
 
 def validation_split(

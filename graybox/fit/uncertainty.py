@@ -43,10 +43,10 @@ import numpy as np
 import torch
 from torch.func import functional_call
 
+from graybox.data.chain import TRAJECTORY_SHARE, linked
 from graybox.fit.correlated import sandwich
 from graybox.fit.evaluate import model_device, model_dtype
 from graybox.fit.identifiability import RCOND, Identifiability, identifiability, scaled_svd
-from graybox.fit.split import TRAJECTORY_SHARE, linked
 from graybox.nn.contact_gate import ContactGate
 from graybox.nn.expert import Expert
 from graybox.nn.gate import Gate

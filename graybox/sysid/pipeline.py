@@ -18,6 +18,7 @@ import torch
 from graybox import kinds as K
 from graybox._version import __version__
 from graybox.data import ops as D
+from graybox.data.chain import TRAJECTORY_SHARE, linked_share
 from graybox.data.dataset import Dataset
 from graybox.fit import (
     FitConfig,
@@ -27,7 +28,6 @@ from graybox.fit import (
     evaluate,
 )
 from graybox.fit.rollout_metrics import model_rollout_rmse
-from graybox.fit.split import TRAJECTORY_SHARE, linked_share
 from graybox.fit.uncertainty import parameter_uncertainty
 from graybox.kinds.options import kind_options
 from graybox.kinds.physics import true_values as simulator_truth

@@ -167,8 +167,8 @@ def heldout_trajectory(
         path: the PNG file.
         title: the figure's title prefix (e.g. the system's name).
     """
+    from graybox.data.chain import TRAJECTORY_SHARE, linked_share
     from graybox.fit.rollout_metrics import model_episode_rollout
-    from graybox.fit.split import TRAJECTORY_SHARE, linked_share
 
     # as report.json's rollout_rmse: a random share of a log (few links) is no trajectory
     if test is None or not models or linked_share(test[0], test[2]) < TRAJECTORY_SHARE:
