@@ -6,7 +6,7 @@ import numpy as np
 import torch
 from test_uncertainty import LinearWhiteBox
 
-from graybox.fit.correlated import andrews_lags, bartlett_weights, sandwich
+from graybox.fit.correlated import andrews_bandwidth, bartlett_weights, sandwich
 from graybox.fit.uncertainty import gauss_newton, parameter_uncertainty, trajectory_pieces
 
 
@@ -55,15 +55,17 @@ def test_the_sandwich_of_independent_rows_is_gauss_newtons():
     assert np.all(np.abs(gn / truth - 1) < 0.1)
     assert np.all(np.abs(nw / gn - 1) < 0.1)
     rng = np.random.default_rng(1)
-    assert andrews_lags(rng.normal(size=(400, 3)), np.zeros(400, dtype=int)) < 3
+    assert andrews_bandwidth(rng.normal(size=(400, 3)), np.zeros(400, dtype=int)) < 3
 
 
 def test_weights_are_bartlett_within_a_piece_and_zero_across():
-    """k(|b - b'| / (L + 1)) = 1 - |b - b'| / (L + 1) inside a piece, 0 between pieces; the
-    matrix is positive semi-definite, so the sandwich's middle is too."""
+    """k(|b - b'| / L) = 1 - |b - b'| / L inside a piece (Andrews' bandwidth L), 0 between
+    pieces; L <= 1 is the identity; the matrix is positive semi-definite, so the sandwich's
+    middle is too."""
     piece = np.array([0, 0, 0, 0, 1, 1, 1])
-    w = bartlett_weights(piece, 2.0)
+    w = bartlett_weights(piece, 3.0)
     np.testing.assert_allclose(w[0, :4], [1, 2 / 3, 1 / 3, 0])
+    np.testing.assert_array_equal(bartlett_weights(piece, 0.4), np.eye(7))
     assert np.all(w[:4, 4:] == 0) and np.all(w[4:, :4] == 0)
     assert np.linalg.eigvalsh(w).min() > -1e-12
 
@@ -98,11 +100,25 @@ def test_a_trajectory_gets_the_sandwich():
     features = np.hstack([x[:-1, None], u, np.ones((n, 1))])
     theta, *_ = np.linalg.lstsq(features, x[1:], rcond=None)
     result = parameter_uncertainty(LinearWhiteBox(theta), "white_box", xs, ut, xn)
-    assert result.lags is not None and result.lags > 3 and "Newey–West" in result.estimator
+    assert (
+        result.bandwidth is not None and result.bandwidth > 3 and "Newey–West" in result.estimator
+    )
     r = x[1:] - features @ theta
     h_inv = np.linalg.inv(features.T @ features)
-    w = bartlett_weights(np.zeros(n, dtype=int), result.lags)
+    w = bartlett_weights(np.zeros(n, dtype=int), result.bandwidth)
     textbook = h_inv @ features.T @ (w * np.outer(r, r)) @ features @ h_inv
     np.testing.assert_allclose(result.covariance, textbook, rtol=1e-8)
     cov_gn = gauss_newton(features[:, None, :], r[:, None], ("a", "b", "c"))[0]
     assert result.std[2] > 2 * np.sqrt(cov_gn[2, 2])
+
+
+def test_independent_rows_keep_gauss_newtons_covariance_bit_for_bit():
+    """Rows that are no trajectory get exactly what correlated=False (Gauss–Newton) gives."""
+    rng = np.random.default_rng(2)
+    x, u = rng.normal(size=(120, 1)), rng.normal(size=(120, 1))
+    y = 0.7 * x - 1.3 * u + 0.2 + 0.05 * rng.normal(size=(120, 1))
+    model = LinearWhiteBox(np.array([0.69, -1.31, 0.21]))
+    args = (model, "white_box", *(torch.as_tensor(a) for a in (x, u, y)))
+    auto, plain = parameter_uncertainty(*args), parameter_uncertainty(*args, correlated=False)
+    assert auto.bandwidth is None and auto.estimator.startswith("Gauss–Newton")
+    assert np.array_equal(auto.covariance, plain.covariance)

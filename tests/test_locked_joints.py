@@ -144,6 +144,12 @@ def test_sysid_with_lock_reads_a_log_without_the_locked_joint(tmp_path):
     casadi_file = str(tmp_path / "ls.casadi")
     with contextlib.redirect_stderr(io.StringIO()), contextlib.redirect_stdout(out):
         assert main(["export", str(tmp_path / "b"), "--kind", "ls", "--casadi", casadi_file]) == 0
-    held = np.load(tmp_path / "b" / "data" / "heldout.npz")["x"].shape[0]
+    with contextlib.redirect_stderr(io.StringIO()), contextlib.redirect_stdout(io.StringIO()):
+        fewer = [*argv, "--lock", "jointGripper", "--n-train", "20", "--out", str(tmp_path / "c")]
+        assert main(fewer) == 0
+    held_x = np.load(tmp_path / "b" / "data" / "heldout.npz")["x"]
+    # --n-train draws from what the whole log's test set leaves: the same test set
+    np.testing.assert_array_equal(np.load(tmp_path / "c" / "data" / "heldout.npz")["x"], held_x)
+    held = held_x.shape[0]
     assert 6 <= held <= 10  # about 20 % of the 39 transitions, in whole windows
     assert f"on the run's {held} test samples" in out.getvalue()

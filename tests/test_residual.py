@@ -223,18 +223,17 @@ def test_a_held_out_test_set_of_independent_samples_is_random_rows():
 
 
 def test_a_held_out_test_set_of_trajectories_is_whole_windows():
-    """holdout_split of linked transitions holds out windows of TEST_WINDOW: every test row
-    but a window's first follows a test row, so the training rows touch the test rows only
-    at window ends; it covers every row once, about the fraction asked, by the seed."""
+    """holdout_split of linked transitions holds out whole windows of TEST_WINDOW, so the
+    training rows touch the test rows only at window ends; it covers every row once, about
+    the fraction asked, by the seed."""
     x, x_next = (t.numpy() for t in _trajectories(4, 300))
     train, test, windows = holdout_split(x, x_next, 0.2, seed=1)
     assert sorted(np.r_[train, test].tolist()) == list(range(1200))
     assert abs(len(test) - 240) <= TEST_WINDOW / 2
-    held = np.zeros(1200, bool)
-    held[test] = True
-    chain = np.r_[False, np.all(x_next[:-1] == x[1:], axis=1)]  # row i follows row i-1
-    starts = held & ~(chain & np.r_[False, held[:-1]])  # test rows not after a test row
-    assert starts.sum() == windows and windows >= len(test) // TEST_WINDOW
+    ids = window_ids(torch.as_tensor(x), torch.as_tensor(x_next), TEST_WINDOW).numpy()
+    held_ids = set(ids[test].tolist())
+    assert len(held_ids) == windows and windows >= len(test) // TEST_WINDOW
+    assert np.array_equal(np.flatnonzero(np.isin(ids, list(held_ids))), test)  # whole windows
     again = holdout_split(x, x_next, 0.2, seed=1)
     assert np.array_equal(again[1], test)
     assert not np.array_equal(holdout_split(x, x_next, 0.2, seed=2)[1], test)

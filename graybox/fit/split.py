@@ -70,6 +70,12 @@ def _held_windows(
     return held
 
 
+def holdout_window(n_test: int) -> int:
+    """Return the length of the test windows for ``n_test`` held-out transitions:
+    :data:`TEST_WINDOW`, shorter where fewer than :data:`TEST_WINDOWS` would fit."""
+    return min(TEST_WINDOW, max(1, n_test // TEST_WINDOWS))
+
+
 def holdout_split(
     x: np.ndarray, x_next: np.ndarray, fraction: float, seed: int
 ) -> tuple[np.ndarray, np.ndarray, int]:
@@ -86,7 +92,7 @@ def holdout_split(
     if linked_share(xt, xnt) < TRAJECTORY_SHARE:
         perm = rng.permutation(n)
         return np.sort(perm[n_test:]), np.sort(perm[:n_test]), 0
-    ids = window_ids(xt, xnt, min(TEST_WINDOW, max(1, n_test // TEST_WINDOWS)))
+    ids = window_ids(xt, xnt, holdout_window(n_test))
     order = torch.as_tensor(rng.permutation(int(ids.max()) + 1))
     held = _held_windows(ids, order, n_test, nearest=True).numpy()
     rows = np.arange(n)

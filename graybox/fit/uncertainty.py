@@ -29,7 +29,7 @@ a step, and model mismatch is not noise, so these are local error bars. Along a 
 (rows linked by x_next[i] == x[i+1], as a log's are) a mismatch repeats for many periods, and
 (J_w^T J_w)^+ would count each row as new information: there the covariance is the
 Newey–West sandwich over the rows' trajectory pieces instead (:mod:`graybox.fit.correlated`;
-on a simulated SO-101 log 11 of 18 true values within 2 std against Gauss–Newton's 4).
+results/so101 and docs/identifiability.md measure it against Gauss–Newton's on two logs).
 A model mismatch also biases theta, which no covariance holds: on a log of a truth outside
 the white box's class the intervals stay narrower than the errors.
 """
@@ -76,8 +76,8 @@ class ParameterUncertainty:
         step_in_std: per parameter, |the Gauss–Newton step from the fit| / std (NaN where
             not identifiable), shape (p,): about 0 at the optimum the covariance assumes; a
             fit stopped short of it shows steps of several std.
-        lags: None for independent rows (Gauss–Newton's covariance); for trajectories, the
-            Newey–West sandwich's lag L (:mod:`graybox.fit.correlated`).
+        bandwidth: None for independent rows (Gauss–Newton's covariance); for trajectories, the
+            Newey–West sandwich's bandwidth L (:mod:`graybox.fit.correlated`).
     """
 
     names: tuple[str, ...]
@@ -91,14 +91,14 @@ class ParameterUncertainty:
     seconds: float
     scope: str
     step_in_std: np.ndarray
-    lags: float | None = None
+    bandwidth: float | None = None
 
     @property
     def estimator(self) -> str:
         """How the covariance was estimated, as the report prints it."""
-        if self.lags is None:
+        if self.bandwidth is None:
             return "Gauss–Newton, independent rows"
-        return f"Newey–West over {self.lags:.3g} lags, rows correlated along trajectories"
+        return f"Newey–West, bandwidth {self.bandwidth:.3g} rows (rows correlated in time)"
 
     @property
     def identifiable(self) -> np.ndarray:
@@ -179,7 +179,7 @@ def gauss_newton(
     jac: np.ndarray, resid: np.ndarray, names, rcond: float = RCOND, piece=None
 ) -> tuple[np.ndarray, Identifiability, np.ndarray, np.ndarray, float | None]:
     """Return (cov(theta) (p, p), identifiability, sigma (nx,), the Gauss–Newton step (p,),
-    the Newey–West lag or None) from the Jacobian of the model's output (B, nx, p) and the
+    the Newey–West bandwidth or None) from the Jacobian of the model's output (B, nx, p) and the
     residuals (B, nx): the step cov(theta) J_w^T w is 0 at the optimum (over the kept
     directions). Given each row's trajectory piece (B,; rows in time order), cov is the
     Newey–West sandwich of :mod:`graybox.fit.correlated` instead of (J_w^T J_w)^+."""
@@ -192,12 +192,12 @@ def gauss_newton(
     cov_scaled = (v / svd.s[keep] ** 2) @ v.T
     gn = cov_scaled / np.outer(svd.scale, svd.scale)
     step = gn @ (white.T @ (resid / sigma).ravel())
-    lags = None
+    bandwidth = None
     if piece is not None:
         rows = white.reshape(b, nx, p) / svd.scale
-        cov_scaled, lags = sandwich(rows, resid / sigma, cov_scaled, np.asarray(piece), v)
+        cov_scaled, bandwidth = sandwich(rows, resid / sigma, cov_scaled, np.asarray(piece), v)
     cov = cov_scaled / np.outer(svd.scale, svd.scale)
-    return cov, identifiability(white, names, rcond, svd), sigma, step, lags
+    return cov, identifiability(white, names, rcond, svd), sigma, step, bandwidth
 
 
 def physical_gradient(params: ParameterSet | None, theta: np.ndarray) -> np.ndarray:
@@ -242,7 +242,7 @@ def parameter_uncertainty(
     resid = (x_next.double().cpu() - pred.double().cpu()).numpy()
     names = tuple(getattr(white, "param_names", ()))
     jac = jac.double().cpu().numpy()
-    cov_t, ident, sigma, step, lags = gauss_newton(jac, resid, names, rcond, piece)
+    cov_t, ident, sigma, step, bandwidth = gauss_newton(jac, resid, names, rcond, piece)
     theta = white.theta.detach().double().cpu().numpy()
     params = getattr(white, "params", None)
     grad = physical_gradient(params, theta)
@@ -268,5 +268,5 @@ def parameter_uncertainty(
         seconds=time.perf_counter() - t0,
         scope=scope_of(model),
         step_in_std=steps,
-        lags=lags,
+        bandwidth=bandwidth,
     )

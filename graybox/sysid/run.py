@@ -80,23 +80,23 @@ def simulate_missing(
             save_npz(out / TEST_SET, test)
         return train, test
     if test is None:
-        train, test = _held_out(train, seed, log)
+        train, test = hold_out(train, seed, log)
     if out is not None and not (out / TEST_SET).is_file():  # given, or split from the data
         save_npz(out / HELDOUT_SET, test)
     return train, test
 
 
-def _held_out(data: Dataset, seed: int, log: Callable[[str], None]) -> tuple[Dataset, Dataset]:
+def hold_out(data: Dataset, seed: int, log: Callable[[str], None]) -> tuple[Dataset, Dataset]:
     """Return (train, test): VAL_SHARE of ``data`` held out with ``seed``, as whole windows
     where the data are trajectories (:func:`graybox.fit.split.holdout_split`)."""
     from graybox.data import ops as D
-    from graybox.fit.split import TEST_WINDOW, holdout_split
+    from graybox.fit.split import holdout_split, holdout_window
 
     train_rows, test_rows, windows = holdout_split(data.x, data.x_next, VAL_SHARE, seed)
     if windows:
         log(
             f"no test set given: {len(test_rows)} transitions held out as {windows} windows of "
-            f"up to {TEST_WINDOW} consecutive ones"
+            f"up to {holdout_window(max(1, round(VAL_SHARE * len(data))))} consecutive ones"
         )
     return D.subset(data, train_rows), D.subset(data, test_rows)
 
