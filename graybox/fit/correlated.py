@@ -2,8 +2,8 @@
 
 Gauss–Newton's covariance (J^T J)^-1 treats every row's residual as independent. Along a
 trajectory they are not: a model mismatch makes the same error for many periods in a row
-(on a simulated SO-101 log the residuals' scores kept an autocorrelation of 0.95 at 1 period
-and 0.7 at 20), so N rows carry the information of far fewer, and Gauss–Newton's error bars
+(on a simulated SO-101 log MWB's strongest score direction kept an autocorrelation of 0.8 at
+1 period and 0.4 at 20), so N rows carry the information of far fewer, and Gauss–Newton's bars
 come out several times too narrow. The Newey–West (1987) sandwich counts that:
 
     cov = H^-1 S H^-1,   H = sum_b J_b^T J_b,
