@@ -247,6 +247,32 @@ def test_a_short_log_is_held_out_in_shorter_windows():
     assert len(test) == 8 and windows == 4 and len(train) == 32
 
 
+def test_window_ids_count_windows_from_each_piece_start():
+    """window_ids against the sequential count it replaced: a new window at every break of
+    the chain and after ``window`` rows of one piece, on random chains with breaks."""
+
+    def sequential(x, x_next, window):
+        chain, ids = np.all(x_next[:-1] == x[1:], axis=1), [0]
+        length = 1
+        for i in range(1, len(x)):
+            if not chain[i - 1] or length >= window:
+                ids.append(ids[-1] + 1)
+                length = 0
+            else:
+                ids.append(ids[-1])
+            length += 1
+        return ids[: len(x)]
+
+    rng = np.random.default_rng(0)
+    for n in (0, 1, 2, 57, 300):
+        states = rng.normal(size=(n + 1, 2)).cumsum(0)
+        x, x_next = states[:-1].copy(), states[1:].copy()
+        x_next[rng.random(n) < 0.05] += 1.0  # breaks
+        for window in (1, 3, 32):
+            got = window_ids(torch.as_tensor(x), torch.as_tensor(x_next), window).tolist()
+            assert got == sequential(x, x_next, window), (n, window)
+
+
 def test_windows_break_at_trajectory_ends():
     """A window never spans two trajectories."""
     x, x_next = _trajectories(3, 10)

@@ -28,16 +28,22 @@ def linked_share(x: torch.Tensor, x_next: torch.Tensor) -> float:
     return float(linked(x, x_next).double().mean())
 
 
+def piece_ids(x: torch.Tensor, x_next: torch.Tensor) -> torch.Tensor:
+    """Return each transition's unbroken piece of trajectory (N,): 0 for the first, one more
+    after every break of the chain."""
+    breaks = (~linked(x, x_next)).long().cpu()
+    return torch.cat([torch.zeros(min(x.shape[0], 1), dtype=torch.long), breaks.cumsum(0)])
+
+
 def window_ids(x: torch.Tensor, x_next: torch.Tensor, window: int = WINDOW) -> torch.Tensor:
     """Return each transition's window number (N,): windows of ``window`` consecutive linked
-    transitions, a new one at every break of the chain."""
-    n = x.shape[0]
-    chain = linked(x, x_next).cpu()
-    ids = torch.zeros(n, dtype=torch.long)
-    current, length = 0, 1
-    for i in range(1, n):
-        if not bool(chain[i - 1]) or length >= window:
-            current, length = current + 1, 0
-        ids[i] = current
-        length += 1
-    return ids
+    transitions, counted from each piece's start, a new one at every break of the chain."""
+    piece = piece_ids(x, x_next)
+    if piece.numel() == 0:
+        return piece
+    new_piece = torch.cat([torch.ones(1, dtype=torch.bool), piece[1:] != piece[:-1]])
+    idx = torch.arange(piece.numel())
+    local = (idx - idx[new_piece][piece]) // window  # the window within its piece
+    new_window = new_piece.clone()
+    new_window[1:] |= local[1:] != local[:-1]
+    return new_window.long().cumsum(0) - 1

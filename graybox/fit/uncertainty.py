@@ -43,7 +43,7 @@ import numpy as np
 import torch
 from torch.func import functional_call
 
-from graybox.data.chain import TRAJECTORY_SHARE, linked
+from graybox.data.chain import TRAJECTORY_SHARE, linked_share, piece_ids
 from graybox.fit.correlated import sandwich
 from graybox.fit.evaluate import model_device, model_dtype
 from graybox.fit.identifiability import RCOND, Identifiability, identifiability, scaled_svd
@@ -123,12 +123,9 @@ def trajectory_pieces(x: torch.Tensor, x_next: torch.Tensor, rows: np.ndarray):
     """Return the trajectory piece of each chosen row (len(rows),), or None where the data
     are not trajectories (fewer than TRAJECTORY_SHARE of them linked): rows share a piece
     when no break of the chain lies between them."""
-    if x.shape[0] < 2:
+    if linked_share(x, x_next) < TRAJECTORY_SHARE:
         return None
-    chain = linked(x, x_next).cpu().numpy()
-    if chain.mean() < TRAJECTORY_SHARE:
-        return None
-    return np.r_[0, np.cumsum(~chain)][rows]
+    return piece_ids(x, x_next).numpy()[rows]
 
 
 def white_box_at(model: Expert, path: str) -> Expert:
