@@ -100,24 +100,20 @@ def _prepare_out(args, out: Path) -> None:
         raise GrayboxError(f"cannot create --out {out}: {exc.strerror}") from None
 
 
-def _load_files(args, spec, out: Path, simulated: bool):
+def _load_files(args, spec, out: Path):
     """Return (train, test, dropped) from --data/--test or a resumed run's data (None where
-    it will be simulated), checked against the spec. Without a simulator or --test, a
-    --n-train draw leaves the test set out first: it is the one of the whole data, the same
-    for every --n-train."""
+    it will be simulated), checked against the spec; --n-train draws from them in
+    :func:`graybox.sysid.run.simulate_missing`."""
     from graybox.cli.sysid_logs import load_data
     from graybox.data import ops as D
     from graybox.data.dataset import load_npz
-    from graybox.sysid.run import TEST_SET, TRAIN_SET, hold_out
+    from graybox.sysid.run import TEST_SET, TRAIN_SET
 
     train = test = None
     dropped = 0
     if args.data:
         train, dropped = load_data(args, spec, args.data)
         train = D.align_modes(train, spec, args.data)
-        if args.n_train is not None and not (simulated or args.test):
-            train, test = hold_out(train, args.seed, _say)
-        train = D.take(train, args.n_train, args.seed, log=_say)
     elif args.resume and (out / TRAIN_SET).is_file():
         train = load_npz(out / TRAIN_SET)
         _say(f"resuming with the run's {len(train)} training transitions")
@@ -196,7 +192,7 @@ def _execute(args, out, held: contextlib.ExitStack) -> int:
     settings = _settings(args, spec, kinds)
     if args.resume:
         check_resume(out_dir / "run.json", settings)
-    train, test, dropped = _load_files(args, spec, out_dir, simulated)
+    train, test, dropped = _load_files(args, spec, out_dir)
     _check_data(args, spec, robot.nq + robot.nv, train, test)
     held.enter_context(folder_lock(out_dir))
     _prepare_out(args, out_dir)

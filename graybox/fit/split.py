@@ -70,10 +70,15 @@ def _held_windows(
     return held
 
 
-def holdout_window(n_test: int) -> int:
-    """Return the length of the test windows for ``n_test`` held-out transitions:
+def holdout_window(n: int, fraction: float) -> int:
+    """Return the length of the test windows that hold out ``fraction`` of ``n`` transitions:
     :data:`TEST_WINDOW`, shorter where fewer than :data:`TEST_WINDOWS` would fit."""
-    return min(TEST_WINDOW, max(1, n_test // TEST_WINDOWS))
+    return min(TEST_WINDOW, max(1, _n_held(n, fraction) // TEST_WINDOWS))
+
+
+def _n_held(n: int, fraction: float) -> int:
+    """The test rows that ``fraction`` of ``n`` asks for (at least one)."""
+    return max(1, int(round(fraction * n)))
 
 
 def holdout_split(
@@ -86,13 +91,13 @@ def holdout_split(
     the module docstring; shorter windows where the test set would hold fewer than
     :data:`TEST_WINDOWS`). Rows are sorted."""
     n = x.shape[0]
-    n_test = max(1, int(round(fraction * n)))
+    n_test = _n_held(n, fraction)
     rng = np.random.default_rng(seed)
     xt, xnt = torch.as_tensor(x), torch.as_tensor(x_next)
     if linked_share(xt, xnt) < TRAJECTORY_SHARE:
         perm = rng.permutation(n)
         return np.sort(perm[n_test:]), np.sort(perm[:n_test]), 0
-    ids = window_ids(xt, xnt, holdout_window(n_test))
+    ids = window_ids(xt, xnt, holdout_window(n, fraction))
     order = torch.as_tensor(rng.permutation(int(ids.max()) + 1))
     held = _held_windows(ids, order, n_test, nearest=True).numpy()
     rows = np.arange(n)

@@ -60,11 +60,16 @@ def simulate_missing(
     """Return (train, test): missing training data are simulated with ``sampler`` and seed
     ``seed``, a missing test set uniformly with ``holdout_seed(seed)`` (the same test set for
     every run of that seed); without a simulator (``simulated`` False), a missing test set
-    is VAL_SHARE of the training data. Simulated sets are saved under ``out/data/``, a given or
-    split test set as HELDOUT_SET (which ``graybox export`` checks against)."""
+    is VAL_SHARE of the training data. Given training data are then drawn down to ``n_train``
+    (:func:`graybox.data.ops.take`), after the test set is held out of them, so every
+    ``n_train`` is tested on the same transitions. Simulated sets are saved under
+    ``out/data/``, a given or split test set as HELDOUT_SET (which ``graybox export`` checks
+    against)."""
     from graybox.data import collect, holdout_seed
+    from graybox.data import ops as D
     from graybox.data.dataset import save_npz
 
+    given = train is not None
     if train is None:
         n = n_train if n_train is not None else N_TRAIN
         log(f"simulating {n} training transitions of {spec.name} ({sampler} sampler)")
@@ -78,12 +83,12 @@ def simulate_missing(
         )
         if out is not None:
             save_npz(out / TEST_SET, test)
-        return train, test
-    if test is None:
-        train, test = hold_out(train, seed, log)
-    if out is not None and not (out / TEST_SET).is_file():  # given, or split from the data
-        save_npz(out / HELDOUT_SET, test)
-    return train, test
+    else:
+        if test is None:
+            train, test = hold_out(train, seed, log)
+        if out is not None and not (out / TEST_SET).is_file():  # given, or split from the data
+            save_npz(out / HELDOUT_SET, test)
+    return (D.take(train, n_train, seed, log=log) if given else train), test
 
 
 def hold_out(data: Dataset, seed: int, log: Callable[[str], None]) -> tuple[Dataset, Dataset]:
@@ -96,7 +101,7 @@ def hold_out(data: Dataset, seed: int, log: Callable[[str], None]) -> tuple[Data
     if windows:
         log(
             f"no test set given: {len(test_rows)} transitions held out as {windows} windows of "
-            f"up to {holdout_window(max(1, round(VAL_SHARE * len(data))))} consecutive ones"
+            f"up to {holdout_window(len(data), VAL_SHARE)} consecutive ones"
         )
     return D.subset(data, train_rows), D.subset(data, test_rows)
 
@@ -135,7 +140,8 @@ def run(
             the true parameters and the white box starts from a perturbed guess); False
             for a real robot's data.
         seed: the training data's, the initial guess's, the weights' and the fit's seed.
-        n_train, n_test, sampler: sizes and sampler of simulated data.
+        n_train, n_test, sampler: sizes and sampler of simulated data (n_train also draws
+            given training data down, :func:`simulate_missing`).
         epochs: override the default fit's epochs.
         rollout_horizon: the multi-step loss's window on trajectory data (1: off;
             ``FitConfig.rollout_horizon``).
