@@ -21,7 +21,7 @@ determine the parameter; graybox.fit.uncertainty), identifiability {rank, condit
 unidentifiable [names], combinations [{singular_value, loadings {name: weight}}]}
 (graybox.fit.identifiability), uncertainty (what the covariance varies: "white box
 parameters" or "white box parameters, networks held fixed"), uncertainty_estimator
-("Gauss–Newton, independent rows", or for trajectories the Newey–West sandwich and its lag:
+("Gauss–Newton, independent rows", or for trajectories the Newey–West sandwich and its bandwidth:
 graybox.fit.correlated), uncertainty_seconds,
 distance_to_optimum (the largest Gauss–Newton step from the fit, in std: about 0 where the
 fit reached the optimum its covariance assumes), polish {steps, train_before, train_after,
