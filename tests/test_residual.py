@@ -590,3 +590,23 @@ def test_nmoe_is_refined_for_a_quarter_of_its_runs_mwb(monkeypatch):
     assert result.report.models["nmoe"].epochs == 10  # max(10, ran / 4)
     identify(spec, train, test, ["nmoe"], config=config, progress=False)
     assert seen[1] == ran
+
+
+def test_the_papers_configuration_trains_nmoe_with_the_whole_budget(monkeypatch):
+    """With the paper's white box NMOE is not refined: after its MWB warm start it keeps the
+    fit's budget and patience (the paper's protocol), and its report shows the epochs ran."""
+    import graybox.kinds.nmoe as nmoe_kind
+    from graybox.data import collect
+    from graybox.fit import FitConfig
+    from graybox.spec import load_spec, spec_path
+    from graybox.spec.variants import with_whitebox
+    from graybox.sysid.pipeline import identify
+
+    seen = []
+    monkeypatch.setattr(nmoe_kind, "refinement", lambda c, e=None: seen.append(e) or c)
+    spec = with_whitebox(load_spec(spec_path("reacher")), "paper")
+    train, test = collect(spec, 48, seed=0), collect(spec, 16, seed=1)
+    config = FitConfig(epochs=30, patience=None, lr=0.3, seed=0, polish_iterations=0)
+    result = identify(spec, train, test, ["mwb", "nmoe"], config=config, progress=False)
+    assert seen == []
+    assert result.report.models["nmoe"].epochs == 30  # the whole budget, no early stop

@@ -158,7 +158,8 @@ def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
         for wb in model.white_boxes().values():
             wb.theta.copy_(theta)
     _pretrain(model, ws)
-    ws.config = refinement(ws.config, epochs)
+    if not ws.spec.whitebox.is_paper:  # the paper's configuration: the paper's whole budget
+        ws.config = refinement(ws.config, epochs)
     return seconds
 
 
@@ -181,7 +182,11 @@ MIN_REFINE_EPOCHS = 10  # however few epochs MWB ran
 
 
 def refinement(config: FitConfig, mwb_epochs: int | None = None) -> FitConfig:
-    """Return the fit settings of NMOE after its warm start: it starts at MWB's optimum, so
+    """Return the fit settings of NMOE after its warm start in graybox's configuration (the
+    paper's, ``--whitebox paper``, trains NMOE with the whole budget, as the paper does: on its
+    Reacher at 512 samples the state network needs about 2000 epochs to pass MWB, and
+    refined this way it was reverted, 0.0556 against 0.023; fit 25 s against 60 s, MWB's 8-19
+    s; docs/residual.md). It starts at MWB's optimum, so
     what is left to learn is the network's share, with a quarter of the patience (and of the
     plateau's patience) and a quarter of the epochs MWB ran (``mwb_epochs``; of MWB's budget
     when unknown), at least MIN_REFINE_EPOCHS. The cap is on the epochs MWB *ran*, not on
