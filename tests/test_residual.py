@@ -593,8 +593,8 @@ def test_nmoe_is_refined_for_a_quarter_of_its_runs_mwb(monkeypatch):
 
 
 def test_the_papers_configuration_trains_nmoe_with_the_whole_budget(monkeypatch):
-    """With the paper's white box NMOE is not refined: after its MWB warm start it keeps the
-    fit's budget and patience (the paper's protocol), and its report shows the epochs ran."""
+    """With the paper's white box NMOE trains as the paper's: after its MWB warm start it keeps
+    the fit's budget and patience and has no fall-back (the report has no residual verdict)."""
     import graybox.kinds.nmoe as nmoe_kind
     from graybox.data import collect
     from graybox.fit import FitConfig
@@ -610,3 +610,5 @@ def test_the_papers_configuration_trains_nmoe_with_the_whole_budget(monkeypatch)
     result = identify(spec, train, test, ["mwb", "nmoe"], config=config, progress=False)
     assert seen == []
     assert result.report.models["nmoe"].epochs == 30  # the whole budget, no early stop
+    assert result.fits["nmoe"].residual is None  # the fall-back did not run
+    assert result.fits["mwb"].residual is None  # (MWB has no residual to judge)

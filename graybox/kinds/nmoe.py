@@ -158,9 +158,21 @@ def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
         for wb in model.white_boxes().values():
             wb.theta.copy_(theta)
     _pretrain(model, ws)
-    if not ws.spec.whitebox.is_paper:  # the paper's configuration: the paper's whole budget
+    if ws.spec.whitebox.is_paper:  # the paper's configuration trains as the paper does
+        ws.config = papers_training(ws.config)
+    else:
         ws.config = refinement(ws.config, epochs)
     return seconds
+
+
+def papers_training(config: FitConfig) -> FitConfig:
+    """Return the fit settings of NMOE after its warm start in the paper's configuration
+    (``--whitebox paper``): the paper's training, that is the fit's whole budget and patience
+    and no fall-back to the white box (graybox's additions; see :func:`refinement` and
+    :mod:`graybox.fit.fallback`). The fall-back needs a gain of two standard errors on the
+    validation split; at 256 samples (51 rows) it reverted networks that the test set finds
+    better (the paper's Cart, seed 0: 0.00416 reverted, 0.00241 kept; docs/residual.md)."""
+    return dataclasses.replace(config, white_box_fallback=False)
 
 
 def _pretrain(model: Expert, ws: WarmStart) -> None:
@@ -183,10 +195,9 @@ MIN_REFINE_EPOCHS = 10  # however few epochs MWB ran
 
 def refinement(config: FitConfig, mwb_epochs: int | None = None) -> FitConfig:
     """Return the fit settings of NMOE after its warm start in graybox's configuration (the
-    paper's, ``--whitebox paper``, trains NMOE with the whole budget, as the paper does: on its
-    Reacher at 512 samples the state network needs about 2000 epochs to pass MWB, and
-    refined this way it was reverted, 0.0556 against 0.023; fit 25 s against 60 s, MWB's 8-19
-    s; docs/residual.md). It starts at MWB's optimum, so
+    paper's trains as the paper does, :func:`papers_training`: refined this way, the state
+    network of the paper's Reacher at 512 samples was reverted before it passed MWB, 0.0556
+    against 0.023 trained fully; docs/residual.md). It starts at MWB's optimum, so
     what is left to learn is the network's share, with a quarter of the patience (and of the
     plateau's patience) and a quarter of the epochs MWB ran (``mwb_epochs``; of MWB's budget
     when unknown), at least MIN_REFINE_EPOCHS. The cap is on the epochs MWB *ran*, not on
