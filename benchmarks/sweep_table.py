@@ -1,7 +1,7 @@
 """The README's data-efficiency table: median test RMSE over seeds, per system and model.
 
 Run: .venv/bin/python benchmarks/sweep_table.py [--results results/data_efficiency_256]
-     [--paper results/data_efficiency_paper_256] [--n 256] [--out-of-class]
+     [--paper results/data_efficiency_paper_5seeds] [--n 256] [--out-of-class]
 
 Reads the ``results.csv`` of ``graybox bench data-efficiency`` runs (graybox's white box and,
 beside it, the paper's configuration ``--whitebox paper``), keeps the rows at ``--n``
@@ -134,7 +134,7 @@ def out_of_class_targets(ours: dict, n: int) -> list[str]:
 def main(argv=None) -> None:
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("--results", default="results/data_efficiency_256")
-    p.add_argument("--paper", default="results/data_efficiency_paper_256")
+    p.add_argument("--paper", default="results/data_efficiency_paper_5seeds")
     p.add_argument("--n", type=int, default=256)
     p.add_argument("--out-of-class", action="store_true", help="the out-of-class targets")
     args = p.parse_args(argv)
