@@ -119,7 +119,7 @@ def planning_step(step: cs.Function, reward: Reward, v_max, fall) -> cs.Function
     c = cs.if_else(alive, cost_expression(reward, v_max, fall, x_next), NONFINITE_COST)
     # One evaluation of each repeated subexpression (the white box's terms at the reference
     # configuration, traced again in every substep): the same values, about 5 % fewer
-    # instructions (the Hopper's NMOE: 72,014 -> 68,635).
+    # instructions (the Hopper's NMOE: 72,091 -> 68,712).
     s_next, c = cs.vertsplit(cs.cse(cs.vertcat(x_next, alive, c)), [0, nx + 1, nx + 2])
     names = (["s", "u"], ["s_next", "c"])
     return cs.Function("gb_plan", [s, u], [s_next, c], *names)
