@@ -165,3 +165,7 @@ DRIVE_TERMS = choices(DriveTerm)  # as strings: Robot.parameters' drive terms, [
 # A drive term's value where nothing is said (the others: 0); terms that may be negative.
 DRIVE_NEUTRAL = MappingProxyType({DriveTerm.GAIN.value: 1.0, DriveTerm.OFFSET.value: 0.0})
 SIGNED_DRIVE_TERMS = (DriveTerm.REST.value, DriveTerm.OFFSET.value)
+
+# The uncertainty estimator of independent rows, as report.json's ``uncertainty_estimator``
+# names it (graybox.fit.uncertainty; trajectories name the Newey–West sandwich instead).
+GAUSS_NEWTON_ROWS = "Gauss–Newton, independent rows"

@@ -51,6 +51,7 @@ from graybox.nn.contact_gate import ContactGate
 from graybox.nn.expert import Expert
 from graybox.nn.gate import Gate
 from graybox.robot.parameters import LOG_KINDS, ParameterSet
+from graybox.vocabulary import GAUSS_NEWTON_ROWS
 
 MAX_ROWS = 1024  # training rows the Jacobian uses (evenly spaced): keeps it a few % of a fit
 Z95 = 1.959963984540054  # the standard normal's 97.5 % quantile
@@ -97,7 +98,7 @@ class ParameterUncertainty:
     def estimator(self) -> str:
         """How the covariance was estimated, as the report prints it."""
         if self.bandwidth is None:
-            return "Gauss–Newton, independent rows"
+            return GAUSS_NEWTON_ROWS
         return f"Newey–West, bandwidth {self.bandwidth:.3g} rows (rows correlated in time)"
 
     @property

@@ -47,6 +47,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from graybox.vocabulary import GAUSS_NEWTON_ROWS
+
 
 @dataclass(frozen=True)
 class ParameterRow:
@@ -323,7 +325,7 @@ def _identifiability_lines(kind: str, e: ModelReport) -> list[str]:
         f"{ident['condition_number']:.3g} ({e.uncertainty}; "
         f"{e.uncertainty_seconds:.2g} s)"
     ]
-    if e.uncertainty_estimator is not None and e.uncertainty_estimator.startswith("Newey"):
+    if e.uncertainty_estimator not in (None, GAUSS_NEWTON_ROWS):  # only the sandwich is said
         lines.append(f"  {kind}: std and intervals by {e.uncertainty_estimator}")
     if e.distance_to_optimum is not None and e.distance_to_optimum > 1:
         lines.append(
