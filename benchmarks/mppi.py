@@ -11,9 +11,11 @@ graybox's threads at 1, :mod:`graybox.torchop.threads`; only ``nmoe-threads`` us
 after one warm-up step. The candidates:
 
 - ``nmoe``, ``bb``: what ``make_controller`` plans with: the compiled rollout (lane C code,
-  :mod:`graybox.control.compiled`), or the torch loop for a step above
-  ``graybox.control.compiled.rollout.MAX_INSTRUCTIONS`` (BB's 256 x 256 layers); the line
-  says which; its build (export, code generation, compiling or the cache) is timed on its own;
+  :mod:`graybox.control.compiled`), or, for a step above
+  ``graybox.control.compiled.rollout.MAX_INSTRUCTIONS`` without a white box (BB's 256 x 256
+  layers), torch's loop over ``torch.compile``'d steps (:mod:`graybox.control.compiled.inductor`);
+  the line says which; its build (export, code generation, compiling or the cache) is timed on
+  its own, and the first command (torch.compile's compiling) too;
 - ``nmoe-torch``, ``bb-torch``: pytorch_mppi's Python loop over T on the model's
   ``planner()`` (the fused NMOE), the path before the compiled rollout;
 - ``mwb``: the white boxes alone (MWB, compiled): the floor under NMOE's compiled step;
@@ -42,6 +44,7 @@ import torch
 
 from graybox.control import TruthDynamics, make_controller
 from graybox.control.compiled import casadi_loop
+from graybox.control.compiled.inductor import InductorRollout
 from graybox.control.compiled.library import RolloutLibrary
 from graybox.data import collect
 from graybox.data import ops as D
@@ -95,7 +98,9 @@ def time_system(
         t0 = time.perf_counter()
         controller = controller_of(candidate, spec, env, normalizer, threads)
         build = time.perf_counter() - t0
-        first[candidate] = controller.act(x)  # warm-up
+        t0 = time.perf_counter()
+        first[candidate] = controller.act(x)  # warm-up (torch.compile's compiling, if any)
+        warm = time.perf_counter() - t0
         n = truth_steps if candidate == "truth" else steps
         wall, cpu = [], []
         for _ in range(n):
@@ -113,12 +118,15 @@ def time_system(
         same = (
             "" if ref is None else f"; first u - {other} {np.abs(first[candidate] - ref).max():.0e}"
         )
-        path = "compiled" if getattr(controller.mppi, "rollout", None) else "torch loop"
+        rollout = getattr(controller.mppi, "rollout", None)
+        path = "torch loop" if rollout is None else "compiled"
+        path = "inductor" if isinstance(rollout, InductorRollout) else path
         path = f"{threads} thr." if candidate == "nmoe-threads" else path
         path = "mujoco" if candidate == "truth" else path
         print(
             f"  {candidate:12s} {path:10s} {results[candidate]:7.1f} ms per control step, CPU "
-            f"{cpu_ms[candidate]:7.1f} ms (median of {n}; build {build:5.1f} s; "
+            f"{cpu_ms[candidate]:7.1f} ms (median of {n}; build {build:5.1f} s, first step "
+            f"{warm:5.1f} s; "
             f"input finite: {bool(np.all(np.isfinite(u)))}{same})",
             flush=True,
         )

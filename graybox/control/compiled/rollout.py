@@ -18,7 +18,9 @@ from pytorch_mppi import MPPI
 
 from graybox.control.compiled import lanes
 from graybox.control.compiled.cost import planning_step
+from graybox.control.compiled.inductor import InductorRollout, network_only
 from graybox.control.compiled.library import RolloutLibrary
+from graybox.control.running_cost import running_cost
 from graybox.envs.rewards import Reward
 from graybox.errors import CompilerError
 from graybox.export import NoCasadiForm, to_casadi
@@ -101,11 +103,13 @@ class RolloutMPPI(MPPI):
 
 def rollout_of(
     dynamics, reward: Reward, v_max: np.ndarray, fall, threads: int | None = None
-) -> CompiledRollout | None:
+) -> CompiledRollout | InductorRollout | None:
     """Return the compiled rollout of a graybox model (an Expert or a FittedModel), or None.
 
-    None for dynamics that are no graybox model (the MuJoCo truth, a user's callable), for a
-    model whose step exceeds :data:`MAX_INSTRUCTIONS` (an info line), and, after a one-line
+    A model whose step exceeds :data:`MAX_INSTRUCTIONS` gets an
+    :class:`~graybox.control.compiled.inductor.InductorRollout` if it holds no white box (BB,
+    MBB), and None otherwise (an info line either way). None for dynamics that are no graybox
+    model (the MuJoCo truth, a user's callable), and, after a one-line
     notice (a warning) on the ``graybox.control`` logger, for a model without a compiled form
     (a part without a CasADi form, no C compiler): MPPI then plans with its torch loop.
     ``threads``: :class:`CompiledRollout`'s.
@@ -118,13 +122,17 @@ def rollout_of(
     try:
         step = to_casadi(module, "sx")
         if step.n_instructions() > MAX_INSTRUCTIONS:
+            fused = network_only(module)
             log.info(
-                "MPPI plans %s with the torch loop: its step has %d instructions (compiled "
+                "MPPI plans %s with the torch loop%s: its step has %d instructions (compiled "
                 "up to %d)",
                 type(module).__name__,
+                ", each step one torch.compile graph" if fused else "",
                 step.n_instructions(),
                 MAX_INSTRUCTIONS,
             )
+            if fused:
+                return InductorRollout(module.planner(), running_cost(reward, v_max, fall))
             return None
         return CompiledRollout(module, reward, v_max, fall, step, threads)
     except (NoCasadiForm, lanes.NoLaneForm, CompilerError) as err:
