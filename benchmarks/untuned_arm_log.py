@@ -44,6 +44,7 @@ ROBOTS = {  # file, joints fixed
     "z1": ("z1_description/urdf/z1.urdf", ("jointGripper",)),
     "xarm7": ("xarm_description/urdf/xarm7.urdf", ()),
     "so101": ("so_arm_description/urdf/so101.urdf", ("gripper",)),
+    "kinova": ("kinova_description/robots/kinova.urdf", ()),  # 3 continuous joints
 }
 # each arm joint's true drive: armature [kg m^2], damping [N m s/rad], friction loss [N m], and
 # the torque noise's standard deviation [N m]; the SO-101's hobby servos (0.1 kg links) at a

@@ -7,6 +7,7 @@ import pinocchio as pin
 import pytest
 
 from graybox.cli import main
+from graybox.errors import GrayboxError
 from graybox.excite import (
     Criterion,
     DesignOptions,
@@ -155,6 +156,55 @@ def test_limits_without_override_are_refused(pendulum):
     layout, _ = pendulum
     with pytest.raises(LimitError, match="joint1"):
         limits_of(layout)
+
+
+def test_a_continuous_joints_angle_enters_pinocchio_as_cos_sin():
+    """A continuous joint's position is its angle: Y theta equals pin.rnea at Pinocchio's
+    (cos, sin) configuration, plus the drives."""
+    model = Robot.from_urdf("double_pendulum_continuous").model
+    layout = Layout.of(model, PENDULUM)
+    assert layout.circular == (True, True)
+    rng = np.random.default_rng(2)
+    angle, v, a = rng.normal(size=(3, 4, 2)) * 2.0
+    damping, friction = rng.uniform(0.1, 0.5, (2, 2))
+    theta = layout.parameters(model, None, damping, friction)
+    data = model.createData()
+    rnea = []
+    for i in range(4):
+        q = np.array(
+            [np.cos(angle[i, 0]), np.sin(angle[i, 0]), np.cos(angle[i, 1]), np.sin(angle[i, 1])]
+        )
+        rnea.append(pin.rnea(model, data, q, v[i], a[i]))
+    expected = np.array(rnea) + damping * v + friction * np.tanh(v / FRICTION_SMOOTHING)
+    np.testing.assert_allclose(regressor(layout, angle, v, a) @ theta, expected, atol=1e-9)
+
+
+def test_a_continuous_joint_keeps_one_turn_unless_overridden():
+    layout = Layout.of(Robot.from_urdf("double_pendulum_continuous").model, PENDULUM)
+    kept = dict(velocities=dict.fromkeys(PENDULUM, 6.0), efforts=dict.fromkeys(PENDULUM, 1.0))
+    limits = limits_of(layout, **kept)
+    np.testing.assert_array_equal(limits.lower, [-np.pi, -np.pi])
+    np.testing.assert_array_equal(limits.upper, [np.pi, np.pi])
+    narrowed = limits_of(layout, positions={"joint2": (-1.0, 0.5)}, **kept)
+    np.testing.assert_array_equal(narrowed.lower, [-np.pi, -1.0])
+    np.testing.assert_array_equal(narrowed.upper, [np.pi, 0.5])
+
+
+def test_a_design_of_continuous_joints_keeps_its_limits_and_beats_random():
+    layout = Layout.of(Robot.from_urdf("double_pendulum_continuous").model, PENDULUM)
+    limits = limits_of(
+        layout, velocities=dict.fromkeys(PENDULUM, 6.0), efforts=dict.fromkeys(PENDULUM, 1.0)
+    )
+    design = design_excitation(layout, limits, SMALL)
+    assert design.condition_number < design.random_median
+    assert max(design.usage.values()) <= 1.0 + 1e-9
+    np.testing.assert_allclose(design.trajectory.v[[0, -1]], 0.0, atol=1e-10)
+
+
+def test_a_floating_base_cannot_be_excited():
+    model = Robot.from_urdf("solo12").model
+    with pytest.raises(GrayboxError, match="revolute, prismatic, continuous"):
+        Layout.of(model, (model.names[1],))
 
 
 def _excite(tmp_path, *extra):

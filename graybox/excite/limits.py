@@ -3,6 +3,8 @@
 They come from the URDF (Pinocchio's ``lowerPositionLimit``, ``upperPositionLimit``,
 ``velocityLimit``, ``effortLimit``), each overridable per joint. A limit the URDF leaves out
 (no ``<limit>``, ``lower = upper``, a zero velocity or effort) must be given by an override.
+A continuous joint has no position limits: its angle is kept within one turn,
+:data:`CONTINUOUS_RANGE`, which covers every configuration, unless ``--q-limits`` says otherwise.
 """
 
 from __future__ import annotations
@@ -18,6 +20,7 @@ from graybox.errors import GrayboxError
 from graybox.excite.regressor import Layout
 
 UNBOUNDED = 1e10  # a URDF limit at or beyond this is no limit (Pinocchio's default is huge)
+CONTINUOUS_RANGE = (-np.pi, np.pi)  # a continuous joint's angle range without --q-limits
 
 
 class LimitError(GrayboxError):
@@ -96,8 +99,10 @@ def limits_of(
     if not effort_scale > 0:
         raise LimitError(f"--effort-scale must be positive, got {effort_scale}")
     lower, upper, speed, effort = [], [], [], []
-    for name, iq, iv in zip(layout.joints, layout.idx_q, layout.idx_v):
-        lo, hi = positions.get(name, (model.lowerPositionLimit[iq], model.upperPositionLimit[iq]))
+    circular = layout.circular or (False,) * len(layout.joints)
+    for name, iq, iv, round_ in zip(layout.joints, layout.idx_q, layout.idx_v, circular):
+        urdf = (model.lowerPositionLimit[iq], model.upperPositionLimit[iq])
+        lo, hi = positions.get(name, CONTINUOUS_RANGE if round_ else urdf)
         if not (np.isfinite(lo) and np.isfinite(hi) and -UNBOUNDED < lo < hi < UNBOUNDED):
             what = "is empty" if name in positions else "has no position limits in the URDF"
             raise LimitError(f"joint {name!r} {what} ({lo:g}:{hi:g}); give --q-limits {name}=LO:HI")

@@ -40,6 +40,9 @@ class Layout:
         joints: the actuated joints' names, in the experiment's order.
         idx_q, idx_v: their position and velocity indices (one-dof joints only).
         q_rest: the full configuration the other joints keep, shape (nq,).
+        circular: per joint, whether it is a continuous joint (no position limits; Pinocchio
+            holds its angle as ``(cos, sin)`` at ``idx_q``); the experiment's positions are
+            angles either way.
     """
 
     model: pin.Model
@@ -47,17 +50,19 @@ class Layout:
     idx_q: tuple[int, ...]
     idx_v: tuple[int, ...]
     q_rest: np.ndarray
+    circular: tuple[bool, ...] = ()
 
     @classmethod
     def of(cls, model: pin.Model, joints: tuple[str, ...]) -> Layout:
         """Return the layout of ``joints`` in ``model``.
 
         Raises:
-            GrayboxError: a joint the model lacks, a repeated one, or one that is not a
-                one-dof joint with a scalar position (a free flyer, a continuous joint).
+            GrayboxError: a joint the model lacks, a repeated one, or one that is neither a
+                one-dof joint with a scalar position nor a continuous joint (a free flyer, a
+                spherical or planar joint).
         """
         names = list(model.names)[1:]
-        idx_q, idx_v = [], []
+        idx_q, idx_v, circular = [], [], []
         if len(set(joints)) != len(joints) or not joints:
             raise GrayboxError(f"--actuated must name distinct joints, got {','.join(joints)}")
         for name in joints:
@@ -66,14 +71,23 @@ class Layout:
                     f"--actuated: unknown joint {name!r}; the robot has: {', '.join(names)}"
                 )
             joint = model.joints[model.getJointId(name)]
-            if joint.nq != 1 or joint.nv != 1:
+            continuous = joint.shortname().startswith("JointModelRUB")
+            if joint.nv != 1 or (joint.nq != 1 and not continuous):
                 raise GrayboxError(
                     f"--actuated: joint {name!r} has nq={joint.nq}, nv={joint.nv}; excitation "
-                    "designs one-dof joints with a scalar position (revolute, prismatic)"
+                    "designs one-dof joints (revolute, prismatic, continuous)"
                 )
             idx_q.append(joint.idx_q)
             idx_v.append(joint.idx_v)
-        return cls(model.copy(), tuple(joints), tuple(idx_q), tuple(idx_v), pin.neutral(model))
+            circular.append(continuous)
+        return cls(
+            model.copy(),
+            tuple(joints),
+            tuple(idx_q),
+            tuple(idx_v),
+            pin.neutral(model),
+            tuple(circular),
+        )
 
     @property
     def n_bodies(self) -> int:
@@ -109,9 +123,16 @@ class Layout:
         return np.concatenate([*pi, np.stack(terms, axis=1).ravel()])
 
     def configuration(self, q: np.ndarray) -> np.ndarray:
-        """Return full configurations (N, nq) from the actuated joints' positions (N, n)."""
+        """Return full configurations (N, nq) from the actuated joints' positions (N, n): a
+        continuous joint's angle becomes Pinocchio's ``(cos, sin)``."""
+        q = np.asarray(q, float)
         full = np.tile(self.q_rest, (len(q), 1))
-        full[:, list(self.idx_q)] = q
+        circular = self.circular or (False,) * len(self.joints)
+        for j, (iq, round_) in enumerate(zip(self.idx_q, circular, strict=True)):
+            if round_:
+                full[:, iq], full[:, iq + 1] = np.cos(q[:, j]), np.sin(q[:, j])
+            else:
+                full[:, iq] = q[:, j]
         return full
 
     def velocity(self, v: np.ndarray) -> np.ndarray:
