@@ -125,6 +125,7 @@ def test_hopper_run_with_model_subset(hopper_run):
     assert set(polish) == {"steps", "train_before", "train_after", "val_before", "val_after"} | {
         "kept",
         "seconds",
+        "restored",
     }
     assert polish["val_after"] <= polish["val_before"] or not polish["kept"]
 

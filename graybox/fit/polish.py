@@ -18,6 +18,10 @@ after ``iterations`` steps, when a step lowers the loss by less than :data:`TOLE
 (relative), or after :data:`TRIES` refusals in a row. It is kept only if the validation loss
 is not higher than before it (a polish can overfit a small training split as any fit can);
 otherwise theta goes back to where Adam left it. :class:`PolishRecord` says what happened.
+
+Then, with the last Jacobian at hand (taken at the theta kept, or one step before it),
+:func:`graybox.fit.undetermined.restore_undetermined` puts the combinations the data do not
+act on back at the initial values (the record's ``restored``).
 """
 
 from __future__ import annotations
@@ -30,6 +34,7 @@ import numpy as np
 import torch
 
 from graybox.fit.uncertainty import output_jacobian, spaced_rows, white_box_at
+from graybox.fit.undetermined import restore_undetermined
 from graybox.nn.expert import Expert
 from graybox.nn.losses import target_scale
 
@@ -51,6 +56,7 @@ class PolishRecord:
     val_after: float
     kept: bool
     seconds: float
+    restored: dict | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -88,10 +94,12 @@ def polish(
     scale = torch.ones(x.shape[1], dtype=x.dtype) if scale is None else scale.to(x.dtype)
     train_before, val_before = train_loss(), val_loss()
     current, lam, steps = train_before, LAMBDA0, 0
+    first = last = None  # the scaled Jacobians at the start and at the latest theta
     for _ in range(iterations):
         pred, jac = output_jacobian(model, path, x, u)
         r = ((x_next - pred) / scale).reshape(-1).double().cpu().numpy()
         j = (jac / scale[None, :, None]).reshape(r.size, -1).double().cpu().numpy()
+        first, last = (j if first is None else first), j
         found, lam = _marquardt(theta, j.T @ j, j.T @ r, lam, current, train_loss)
         if found is None:
             break
@@ -104,6 +112,7 @@ def polish(
     if not kept:
         with torch.no_grad():
             theta.copy_(start)
+    restored = restore_undetermined(model, path, last if kept else first, train_loss, val_loss)
     return PolishRecord(
         steps=steps,
         train_before=train_before,
@@ -112,6 +121,7 @@ def polish(
         val_after=val_after,
         kept=kept,
         seconds=time.perf_counter() - t0,
+        restored=None if restored is None else restored.to_dict(),
     )
 
 

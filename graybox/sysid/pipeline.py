@@ -207,9 +207,26 @@ def _polished(fitted) -> str:
     if not p:
         return ""
     change = f"validation loss {p['val_before']:.3g} -> {p['val_after']:.3g}"
-    if not p["kept"]:
-        return f"; polish of theta refused: {change}"
-    return f"; theta polished in {p['steps']} LM steps: {change}"
+    said = (
+        f"; polish of theta refused: {change}"
+        if not p["kept"]
+        else f"; theta polished in {p['steps']} LM steps: {change}"
+    )
+    return said + _restored(p.get("restored"))
+
+
+def _restored(r: dict | None) -> str:
+    """The fit line's note on the undetermined combinations put back at the initial values
+    (graybox.fit.undetermined), if any moved."""
+    if not r:
+        return ""
+    moved = ", ".join(f"{n} {a:.4g} -> {b:.4g}" for n, (a, b) in list(r["moved"].items())[:4])
+    more = f" and {len(r['moved']) - 4} more" if len(r["moved"]) > 4 else ""
+    if not r["kept"]:
+        return (
+            f"; undetermined parameters left as fitted (moving them changed the fit: {moved}{more})"
+        )
+    return f"; undetermined parameters back at their initial values: {moved}{more}"
 
 
 def _truth(assembly: K.Assembly, model: Expert, true_values: bool) -> dict[str, float] | None:
