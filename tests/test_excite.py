@@ -179,6 +179,21 @@ def test_a_continuous_joints_angle_enters_pinocchio_as_cos_sin():
     np.testing.assert_allclose(regressor(layout, angle, v, a) @ theta, expected, atol=1e-9)
 
 
+def test_a_continuous_joint_about_a_negative_axis_is_excited_too(tmp_path):
+    """Pinocchio makes a continuous joint about -x an unaligned unbounded joint (nq = 2)."""
+    source = Robot.from_urdf("double_pendulum_continuous").urdf_path.read_text()
+    flipped = source.replace('xyz="1 0 0"', 'xyz="-1 0 0"')
+    assert flipped != source
+    (tmp_path / "flipped.urdf").write_text(flipped)
+    model = Robot.from_urdf(tmp_path / "flipped.urdf").model
+    assert model.joints[1].nq == 2 and not model.joints[1].shortname().startswith("JointModelRUB")
+    layout = Layout.of(model, PENDULUM)
+    assert layout.circular == (True, True)
+    angle = np.array([[0.4, -1.1]])
+    q = np.array([np.cos(0.4), np.sin(0.4), np.cos(-1.1), np.sin(-1.1)])
+    np.testing.assert_allclose(layout.configuration(angle)[0], q)
+
+
 def test_a_continuous_joint_keeps_one_turn_unless_overridden():
     layout = Layout.of(Robot.from_urdf("double_pendulum_continuous").model, PENDULUM)
     kept = dict(velocities=dict.fromkeys(PENDULUM, 6.0), efforts=dict.fromkeys(PENDULUM, 1.0))

@@ -146,3 +146,28 @@ def test_the_polish_restores_the_tie_and_records_it(kinova):
     assert record.restored is not None and record.restored["kept"]
     p, p0 = params.physical(white.theta.detach().numpy()), params.physical(white.theta_init)
     np.testing.assert_allclose(p[[MASS, ARMATURE]], p0[[MASS, ARMATURE]], rtol=1e-6)
+
+
+class Toy(torch.nn.Module):
+    """A white box of three parameters whose data see only a + b; c has no effect at all."""
+
+    param_names = ("a", "b", "c")
+    params = None
+
+    def __init__(self, theta, theta_init):
+        super().__init__()
+        self.theta = torch.nn.Parameter(torch.tensor(theta, dtype=torch.float64))
+        self.register_buffer("theta_init", torch.tensor(theta_init, dtype=torch.float64))
+
+    def loss(self) -> float:
+        t = self.theta.detach()
+        return float((t[0] + t[1] - 2.0) ** 2)
+
+
+def test_a_parameter_initially_at_zero_does_not_block_the_others():
+    """A zero column whose initial value is 0 (a gravity tilt's) next to a tie: both move."""
+    toy = Toy([2.0, 0.0, 0.3], [1.0, 1.0, 0.0])
+    jac = np.array([[1.0, 1.0, 0.0]])
+    record = restore_undetermined(toy, "white_box", jac, toy.loss, toy.loss)
+    assert record.kept and set(record.moved) == {"a", "b", "c"}
+    np.testing.assert_allclose(toy.theta.detach().numpy(), [1.0, 1.0, 0.0], atol=1e-12)

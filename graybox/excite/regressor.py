@@ -71,7 +71,7 @@ class Layout:
                     f"--actuated: unknown joint {name!r}; the robot has: {', '.join(names)}"
                 )
             joint = model.joints[model.getJointId(name)]
-            continuous = joint.shortname().startswith("JointModelRUB")
+            continuous = joint.nq == 2 and joint.nv == 1  # RUB{X,Y,Z}, or unaligned axes
             if joint.nv != 1 or (joint.nq != 1 and not continuous):
                 raise GrayboxError(
                     f"--actuated: joint {name!r} has nq={joint.nq}, nv={joint.nv}; excitation "

@@ -94,12 +94,13 @@ def polish(
     scale = torch.ones(x.shape[1], dtype=x.dtype) if scale is None else scale.to(x.dtype)
     train_before, val_before = train_loss(), val_loss()
     current, lam, steps = train_before, LAMBDA0, 0
-    first = last = None  # the scaled Jacobians at the start and at the latest theta
+    first = last = None  # the scaled Jacobians at the start and at the latest theta (and it)
     for _ in range(iterations):
         pred, jac = output_jacobian(model, path, x, u)
         r = ((x_next - pred) / scale).reshape(-1).double().cpu().numpy()
         j = (jac / scale[None, :, None]).reshape(r.size, -1).double().cpu().numpy()
-        first, last = (j if first is None else first), j
+        last = (j, theta.detach().double().cpu().numpy().copy())
+        first = last if first is None else first
         found, lam = _marquardt(theta, j.T @ j, j.T @ r, lam, current, train_loss)
         if found is None:
             break
@@ -112,7 +113,8 @@ def polish(
     if not kept:
         with torch.no_grad():
             theta.copy_(start)
-    restored = restore_undetermined(model, path, last if kept else first, train_loss, val_loss)
+    jac, at = last if kept else first
+    restored = restore_undetermined(model, path, jac, train_loss, val_loss, at)
     return PolishRecord(
         steps=steps,
         train_before=train_before,

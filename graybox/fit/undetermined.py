@@ -71,14 +71,16 @@ def restore_undetermined(
     jac: np.ndarray,
     train_loss: Callable[[], float],
     val_loss: Callable[[], float],
+    jac_theta: np.ndarray | None = None,
 ) -> RestoreRecord | None:
     """Move the white box at ``path`` of ``model`` (in place) along its undetermined
     directions to the initial values (module docstring); None when there are none to move.
 
     Args:
-        jac: the Jacobian of the scaled one-step residuals w.r.t. theta at the current
-            theta, shape (rows, p).
+        jac: the Jacobian of the scaled one-step residuals w.r.t. theta, shape (rows, p).
         train_loss, val_loss: the model's losses as it stands (eval mode).
+        jac_theta: the theta ``jac`` was taken at (default: the current one); it converts
+            the Jacobian to physical units at the same point.
     """
     white = white_box_at(model, path)
     if getattr(white, "theta_init", None) is None:  # no record of where the fit began
@@ -90,7 +92,8 @@ def restore_undetermined(
     t0 = white.theta_init.double().cpu().numpy()
     p0 = params.physical(t0) if params is not None else t0
     jac = np.asarray(jac, float)
-    grad = physical_gradient(params, t_hat)  # dp/dtheta
+    at = t_hat if jac_theta is None else np.asarray(jac_theta, float)
+    grad = physical_gradient(params, at)  # dp/dtheta where jac was taken
     # a log-parameterized value that underflowed to 0 has no physical Jacobian: it stays
     free = np.isfinite(grad) & (grad > 1e-300) & np.all(np.isfinite(jac), axis=0)
     if not free.any():
@@ -103,16 +106,19 @@ def restore_undetermined(
     kinds = params.kinds if params is not None else ("",) * len(p0)
     weight = np.array([1.0 if k in GEOMETRIC_KINDS else PLACEHOLDER_WEIGHT for k in kinds])
     w2 = (weight / np.maximum(np.abs(p0), 1e-9)) ** 2
-    gram = null.T @ (w2[:, None] * null)
-    step = null @ np.linalg.lstsq(gram, null.T @ (w2 * (p0 - p_hat)), rcond=None)[0]
-    step = step * _feasible(params, p_hat, p0, step)
-    moved = np.abs(step) > 1e-9 * np.maximum(np.abs(p_hat), 1e-12)
+    w = np.sqrt(w2)  # the weighted least squares itself, not its normal equations
+    step = null @ np.linalg.lstsq(w[:, None] * null, w * (p0 - p_hat), rcond=None)[0]
+    moved = np.abs(step) > 1e-9 * np.maximum(np.abs(p_hat), np.abs(p0)) + 1e-12
     if not moved.any():
         return None
+    step = np.where(moved, step, 0.0)  # rounding-level entries neither move nor block
+    step = step * _feasible(params, p_hat, p0, step)
     log = np.array([k in LOG_KINDS for k in kinds], dtype=bool) & moved
-    p_new = p_hat + np.where(moved, step, 0.0)
-    # the floor again after the sum: a step from a huge value can cancel it to 0 in rounding
-    p_new[log] = np.maximum(p_new[log], FLOOR * np.abs(p0[log]))
+    p_new = p_hat + step
+    # the floor again after the sum (a step from a huge value can cancel it to 0 in
+    # rounding), never above where a value already below its floor was
+    lower = np.minimum(FLOOR * np.abs(p0), p_hat)
+    p_new[log] = np.maximum(p_new[log], lower[log])
     t_new = t_hat.copy()  # only the moved entries: an untouched one may have underflowed to 0
     t_new[log], t_new[moved & ~log] = np.log(p_new[log]), p_new[moved & ~log]
     train_before, val_before = train_loss(), val_loss()

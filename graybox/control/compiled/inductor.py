@@ -8,9 +8,9 @@ the running cost together, is one ``torch.compile`` graph: inductor fuses the el
 operations per step by one call. The costs are the torch loop's to rounding (the same matrix
 products, summed over T in the same order); docs/realtime.md has the timings.
 
-Only models without a white box take this path (a white box's step is a C call, which
-``torch.compile`` cannot enter). Where inductor cannot compile (no C++ compiler), the first
-call logs one warning line and the rollout runs the same step eagerly.
+Only models without a white box or compiled gate features take this path (their steps are
+C calls, which ``torch.compile`` cannot enter). Where inductor cannot compile (no C++
+compiler), the first call logs one warning line and the rollout runs the same step eagerly.
 """
 
 from __future__ import annotations
@@ -21,6 +21,7 @@ from collections.abc import Callable
 import torch
 
 from graybox.nn.expert import Expert
+from graybox.nn.features import ContactForceFeatures, GeometricFeatures
 from graybox.nn.white_box import WhiteBoxExpert
 
 log = logging.getLogger("graybox.control")
@@ -29,8 +30,10 @@ Step = Callable[[torch.Tensor, torch.Tensor], torch.Tensor]
 
 
 def network_only(module: Expert) -> bool:
-    """Whether ``module`` holds no white box (BB, MBB): every part of its step is torch."""
-    return not any(isinstance(m, WhiteBoxExpert) for m in module.modules())
+    """Whether every part of ``module``'s step is torch (BB, MBB): no white box, and no gate
+    features computed by a compiled geometry op."""
+    compiled = (WhiteBoxExpert, GeometricFeatures, ContactForceFeatures)
+    return not any(isinstance(m, compiled) for m in module.modules())
 
 
 class InductorRollout:
