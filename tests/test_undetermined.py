@@ -10,7 +10,12 @@ import torch
 
 from graybox.fit.polish import polish
 from graybox.fit.uncertainty import output_jacobian
-from graybox.fit.undetermined import FLOOR, _feasible, restore_undetermined
+from graybox.fit.undetermined import (
+    FLOOR,
+    _feasible,
+    move_to_initial,
+    restore_undetermined,
+)
 from graybox.kinds import assemble
 from graybox.nn import Normalizer
 from graybox.robot.sources import example_robot_data_dir
@@ -103,6 +108,22 @@ def test_a_drifted_mass_goes_back_to_the_urdf_and_the_armature_takes_the_sum(kin
     np.testing.assert_allclose(restored[ARMATURE], 0.03 + 19.0 * about_axis, rtol=1e-4)
     with torch.no_grad():
         np.testing.assert_allclose(model(x, u).numpy(), drifted.numpy(), rtol=0, atol=1e-9)
+
+
+def test_directions_found_once_serve_a_model_warm_started_from_it(kinova):
+    """restore_undetermined leaves its directions on the white box; move_to_initial along
+    them (what an NMOE warm-started from this MWB does after its fit) restores the tie with no
+    Jacobian of its own."""
+    model, path, white, params, x, u, nominal, target, about_axis = kinova
+    loss = losses(model, x, u, target)
+    restore_undetermined(model, path, jacobian(model, path, x, u), loss, loss)
+    null = white.undetermined
+    assert null is not None and null.shape[0] == len(params.names)
+    set_theta(white, tied(params, white, 0.2, about_axis))
+    record = move_to_initial(model, path, null, loss, loss)
+    assert record.kept
+    p, p0 = params.physical(white.theta.detach().numpy()), params.physical(white.theta_init)
+    np.testing.assert_allclose(p, p0, rtol=1e-9)
 
 
 def test_a_move_that_changes_the_fit_is_refused(kinova):

@@ -23,9 +23,10 @@ from graybox.errors import DataError
 from graybox.fit.checkpoint import BEST, LAST, save_atomic
 from graybox.fit.config import EpochRecord, FitConfig, FitResult
 from graybox.fit.fallback import choose_residual
-from graybox.fit.polish import PolishRecord, polish
+from graybox.fit.polish import PolishRecord, polish, theta_path
 from graybox.fit.trainer import Trainer, TrainState
-from graybox.fit.uncertainty import WHITE_BOX_ONLY, scope_of
+from graybox.fit.uncertainty import WHITE_BOX_ONLY, scope_of, white_box_at
+from graybox.fit.undetermined import move_to_initial
 from graybox.nn.expert import Expert
 from graybox.vocabulary import StopReason
 
@@ -118,6 +119,8 @@ def fit(
     if (record := _polish(model, trainer, config, reason, residual)) is not None:
         details["polish"], seconds = record.to_dict(), seconds + record.seconds
         best_val = min(best_val, record.val_after) if record.kept else best_val
+    elif (moved := _restore(model, trainer, config, reason)) is not None:
+        details["restored"] = moved.to_dict()
     if checkpoint_dir is not None:
         save_atomic(copy.copy(model.state_dict()), Path(checkpoint_dir) / BEST)
     message = _message(reason, state)
@@ -180,6 +183,20 @@ def _polish(
         lambda: trainer.monitor()[0],
         config.polish_iterations,
     )
+
+
+def _restore(model: Expert, trainer: Trainer, config: FitConfig, reason: str):
+    """Move an unpolished model's white box (NMOE with its network kept) along the directions
+    its warm start's data did not determine back to the initial values
+    (:func:`graybox.fit.undetermined.move_to_initial`); None if it has none."""
+    finished = reason in (StopReason.CONVERGED, StopReason.MAX_EPOCHS)
+    path = theta_path(model)
+    if not finished or config.polish_iterations < 1 or path is None:
+        return None
+    null = getattr(white_box_at(model, path), "undetermined", None)
+    if null is None:
+        return None
+    return move_to_initial(model, path, null, trainer.train_loss, lambda: trainer.monitor()[0])
 
 
 def _train(

@@ -82,7 +82,7 @@ def polish(
             it stands (eval mode).
         iterations: the most steps to take.
     """
-    path = _theta_path(model)
+    path = theta_path(model)
     if path is None or iterations < 1:
         return None
     t0 = time.perf_counter()
@@ -150,7 +150,7 @@ def _marquardt(theta, jtj, jtr, lam, current, train_loss) -> tuple[float | None,
     return None, lam
 
 
-def _theta_path(model: Expert) -> str | None:
+def theta_path(model: Expert) -> str | None:
     """Return the module path of the model's one white-box theta ("white_box": the model
     itself), None without one or with several independent ones."""
     boxes = model.white_boxes()

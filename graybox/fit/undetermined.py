@@ -75,6 +75,8 @@ def restore_undetermined(
 ) -> RestoreRecord | None:
     """Move the white box at ``path`` of ``model`` (in place) along its undetermined
     directions to the initial values (module docstring); None when there are none to move.
+    The directions are left on the white box (``undetermined``) for a model warm-started
+    from this one (NMOE from MWB), which moves along them with :func:`move_to_initial`.
 
     Args:
         jac: the Jacobian of the scaled one-step residuals w.r.t. theta, shape (rows, p).
@@ -85,28 +87,47 @@ def restore_undetermined(
     white = white_box_at(model, path)
     if getattr(white, "theta_init", None) is None:  # no record of where the fit began
         return None
+    null = undetermined_directions(white, jac, jac_theta)
+    white.undetermined = null
+    if null is None:
+        return None
+    return move_to_initial(model, path, null, train_loss, val_loss)
+
+
+def undetermined_directions(white, jac: np.ndarray, jac_theta=None) -> np.ndarray | None:
+    """Return the directions (p, k) in physical units along which ``jac`` (rows, p; taken at
+    ``jac_theta``, default the white box's theta) does not act at all; None if there are none."""
+    params = getattr(white, "params", None)
+    at = white.theta.detach().double().cpu().numpy() if jac_theta is None else jac_theta
+    jac = np.asarray(jac, float)
+    grad = physical_gradient(params, np.asarray(at, float))  # dp/dtheta where jac was taken
+    # a log-parameterized value that underflowed to 0 has no physical Jacobian: it stays
+    free = np.isfinite(grad) & (grad > 1e-300) & np.all(np.isfinite(jac), axis=0)
+    if not free.any():
+        return None
+    svd = scaled_svd(jac[:, free] / grad[None, free], NULL_RCOND)
+    null = np.zeros((len(grad), int((~svd.kept).sum())))
+    null[free] = svd.v[:, ~svd.kept] / svd.scale[:, None]
+    return null if null.shape[1] else None
+
+
+def move_to_initial(
+    model, path: str, null: np.ndarray, train_loss, val_loss
+) -> RestoreRecord | None:
+    """Move the white box's theta (in place) within the span of ``null`` (p, k; physical
+    units) to the point nearest its initial values; keep it only if neither loss rises by
+    more than TOLERANCE (module docstring). None when nothing would move."""
+    white = white_box_at(model, path)
     params = getattr(white, "params", None)
     theta = white.theta
     t_hat = theta.detach().double().cpu().numpy().copy()  # not a view of theta
     p_hat = params.physical(t_hat) if params is not None else t_hat.copy()
     t0 = white.theta_init.double().cpu().numpy()
     p0 = params.physical(t0) if params is not None else t0
-    jac = np.asarray(jac, float)
-    at = t_hat if jac_theta is None else np.asarray(jac_theta, float)
-    grad = physical_gradient(params, at)  # dp/dtheta where jac was taken
-    # a log-parameterized value that underflowed to 0 has no physical Jacobian: it stays
-    free = np.isfinite(grad) & (grad > 1e-300) & np.all(np.isfinite(jac), axis=0)
-    if not free.any():
-        return None
-    svd = scaled_svd(jac[:, free] / grad[None, free], NULL_RCOND)
-    null = np.zeros((len(t_hat), int((~svd.kept).sum())))
-    null[free] = svd.v[:, ~svd.kept] / svd.scale[:, None]  # physical units
-    if null.shape[1] == 0:
-        return None
     kinds = params.kinds if params is not None else ("",) * len(p0)
     weight = np.array([1.0 if k in GEOMETRIC_KINDS else PLACEHOLDER_WEIGHT for k in kinds])
-    w2 = (weight / np.maximum(np.abs(p0), 1e-9)) ** 2
-    w = np.sqrt(w2)  # the weighted least squares itself, not its normal equations
+    w = weight / np.maximum(np.abs(p0), 1e-9)
+    # the weighted least squares itself (its normal equations would square W's spread)
     step = null @ np.linalg.lstsq(w[:, None] * null, w * (p0 - p_hat), rcond=None)[0]
     moved = np.abs(step) > 1e-9 * np.maximum(np.abs(p_hat), np.abs(p0)) + 1e-12
     if not moved.any():

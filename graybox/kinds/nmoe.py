@@ -153,10 +153,12 @@ def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
         epochs = len(own.history)
         ws.fitted["mwb"], ws.fit_seconds["mwb"], ws.fit_epochs["mwb"] = mwb, own.seconds, epochs
     model.gate.load_state_dict(mwb.gate.state_dict())
-    theta = next(iter(mwb.white_boxes().values())).theta
+    source = next(iter(mwb.white_boxes().values()))
     with torch.no_grad():
         for wb in model.white_boxes().values():
-            wb.theta.copy_(theta)
+            wb.theta.copy_(source.theta)
+            # the directions MWB's data did not determine (graybox.fit.undetermined)
+            wb.undetermined = getattr(source, "undetermined", None)
     _pretrain(model, ws)
     if ws.spec.whitebox.is_paper:  # the paper's configuration trains as the paper does
         ws.config = papers_training(ws.config)

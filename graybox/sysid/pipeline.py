@@ -204,8 +204,8 @@ def _new_report(assembly: K.Assembly, train: Dataset, n_test: int, fixed: int) -
 def _polished(fitted) -> str:
     """The fit line's note on the Levenberg–Marquardt polish of theta, if one ran."""
     p = fitted.details.get("polish")
-    if not p:
-        return ""
+    if not p:  # NMOE with its network kept: no polish, but its warm start's directions
+        return _restored(fitted.details.get("restored"))
     change = f"validation loss {p['val_before']:.3g} -> {p['val_after']:.3g}"
     said = (
         f"; polish of theta refused: {change}"
@@ -296,6 +296,7 @@ def model_report(
         distance_to_optimum=spread.distance_to_optimum if spread is not None else None,
         base_parameters=fitted.details.get("base_parameters"),
         polish=fitted.details.get("polish"),
+        restored=fitted.details.get("restored"),
     )
 
 

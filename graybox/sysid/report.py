@@ -25,8 +25,11 @@ parameters" or "white box parameters, networks held fixed"), uncertainty_estimat
 graybox.fit.correlated), uncertainty_seconds,
 distance_to_optimum (the largest Gauss–Newton step from the fit, in std: about 0 where the
 fit reached the optimum its covariance assumes), polish {steps, train_before, train_after,
-val_before, val_after, kept, seconds} (MWB: the Levenberg–Marquardt steps on theta after
-its gradient fit, graybox.fit.polish),
+val_before, val_after, kept, seconds, restored} (MWB: the Levenberg–Marquardt steps on theta
+after its gradient fit, graybox.fit.polish; restored {moved {name: [before, after]},
+directions, train_before, train_after, val_before, val_after, kept}: the undetermined
+combinations put back at the initial values, graybox.fit.undetermined), restored (the same
+for an NMOE whose network was kept, along its MWB warm start's directions),
 base_parameters {rank, n_columns, parameters [{combination, value}]} (LS:
 graybox.kinds.ls_base), warm_start, residual {structure: "state" | "force" | "actuator",
 network: "kept" | "off" | "reverted"} (a model with a network beside its white box: "off"
@@ -123,6 +126,7 @@ class ModelReport:
     base_parameters: dict | None = None
     distance_to_optimum: float | None = None
     polish: dict | None = None
+    restored: dict | None = None
 
     def to_dict(self) -> dict:
         out = {
@@ -160,6 +164,7 @@ class ModelReport:
             "distance_to_optimum",
             "base_parameters",
             "polish",
+            "restored",
         ):
             if getattr(self, key) is not None:
                 out[key] = getattr(self, key)
