@@ -115,12 +115,8 @@ def fit(
     residual = None
     if config.white_box_fallback and config.val_fraction > 0 and reason != StopReason.INTERRUPTED:
         residual = choose_residual(model, trainer.monitor_errors, state.start_weights)
-    best_val, details = state.best_val, {}
-    if (record := _polish(model, trainer, config, reason, residual)) is not None:
-        details["polish"], seconds = record.to_dict(), seconds + record.seconds
-        best_val = min(best_val, record.val_after) if record.kept else best_val
-    elif (moved := _restore(model, trainer, config, reason)) is not None:
-        details["restored"] = moved.to_dict()
+    details, extra, best_val = _after_fit(model, trainer, config, reason, residual, state)
+    seconds += extra
     if checkpoint_dir is not None:
         save_atomic(copy.copy(model.state_dict()), Path(checkpoint_dir) / BEST)
     message = _message(reason, state)
@@ -183,6 +179,20 @@ def _polish(
         lambda: trainer.monitor()[0],
         config.polish_iterations,
     )
+
+
+def _after_fit(model, trainer, config, reason, residual, state) -> tuple[dict, float, float]:
+    """Polish the finished fit's theta (restoring its undetermined combinations), or restore
+    an unpolished NMOE's along its warm start's directions; return (the fit's details, the
+    seconds the polish took, the best validation loss after it)."""
+    best_val, details = state.best_val, {}
+    if (record := _polish(model, trainer, config, reason, residual)) is not None:
+        details["polish"] = record.to_dict()
+        best_val = min(best_val, record.val_after) if record.kept else best_val
+        return details, record.seconds, best_val
+    if (moved := _restore(model, trainer, config, reason)) is not None:
+        details["restored"] = moved.to_dict()
+    return details, 0.0, best_val
 
 
 def _restore(model: Expert, trainer: Trainer, config: FitConfig, reason: str):
