@@ -184,15 +184,17 @@ def _polish(
 def _after_fit(model, trainer, config, reason, residual, state) -> tuple[dict, float, float]:
     """Polish the finished fit's theta (restoring its undetermined combinations), or restore
     an unpolished NMOE's along its warm start's directions; return (the fit's details, the
-    seconds the polish took, the best validation loss after it)."""
+    seconds the polish or the restore took, the best validation loss after it)."""
     best_val, details = state.best_val, {}
     if (record := _polish(model, trainer, config, reason, residual)) is not None:
         details["polish"] = record.to_dict()
         best_val = min(best_val, record.val_after) if record.kept else best_val
         return details, record.seconds, best_val
-    if (moved := _restore(model, trainer, config, reason)) is not None:
-        details["restored"] = moved.to_dict()
-    return details, 0.0, best_val
+    t0 = time.perf_counter()
+    if (moved := _restore(model, trainer, config, reason)) is None:
+        return details, 0.0, best_val  # nothing ran (a resumed finished fit adds no time)
+    details["restored"] = moved.to_dict()
+    return details, time.perf_counter() - t0, best_val
 
 
 def _restore(model: Expert, trainer: Trainer, config: FitConfig, reason: str):
