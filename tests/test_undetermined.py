@@ -151,12 +151,12 @@ def test_a_move_that_changes_the_fit_is_refused(kinova):
 def test_the_move_stops_before_a_log_parameterized_value_reaches_its_floor():
     """A step that would take a positive value below FLOOR x its initial value is shortened
     to end there; steps that keep every value above it are taken whole."""
-    params = type("Set", (), {"kinds": ("mass", "armature")})()
+    positive = np.array([True, True])  # a mass and an armature: both log-parameterized
     p_hat, p0 = np.array([1.0, 1e-3]), np.array([1.0, 1e-3])
     step = np.array([2.0, -2e-3])
-    fraction = _feasible(params, p_hat, p0, step)
+    fraction = _feasible(positive, p_hat, p0, step)
     np.testing.assert_allclose(p_hat[1] + fraction * step[1], FLOOR * p0[1], rtol=1e-12)
-    assert _feasible(params, p_hat, p0, step / 4) == 1.0
+    assert _feasible(positive, p_hat, p0, step / 4) == 1.0
 
 
 def test_the_polish_restores_the_tie_and_records_it(kinova):

@@ -99,8 +99,7 @@ def limits_of(
     if not effort_scale > 0:
         raise LimitError(f"--effort-scale must be positive, got {effort_scale}")
     lower, upper, speed, effort = [], [], [], []
-    circular = layout.circular or (False,) * len(layout.joints)
-    for name, iq, iv, round_ in zip(layout.joints, layout.idx_q, layout.idx_v, circular):
+    for name, iq, iv, round_ in zip(layout.joints, layout.idx_q, layout.idx_v, layout.circular):
         urdf = (model.lowerPositionLimit[iq], model.upperPositionLimit[iq])
         lo, hi = positions.get(name, CONTINUOUS_RANGE if round_ else urdf)
         if not (np.isfinite(lo) and np.isfinite(hi) and -UNBOUNDED < lo < hi < UNBOUNDED):

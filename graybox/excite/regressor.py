@@ -50,7 +50,7 @@ class Layout:
     idx_q: tuple[int, ...]
     idx_v: tuple[int, ...]
     q_rest: np.ndarray
-    circular: tuple[bool, ...] = ()
+    circular: tuple[bool, ...]
 
     @classmethod
     def of(cls, model: pin.Model, joints: tuple[str, ...]) -> Layout:
@@ -127,8 +127,7 @@ class Layout:
         continuous joint's angle becomes Pinocchio's ``(cos, sin)``."""
         q = np.asarray(q, float)
         full = np.tile(self.q_rest, (len(q), 1))
-        circular = self.circular or (False,) * len(self.joints)
-        for j, (iq, round_) in enumerate(zip(self.idx_q, circular, strict=True)):
+        for j, (iq, round_) in enumerate(zip(self.idx_q, self.circular, strict=True)):
             if round_:
                 full[:, iq], full[:, iq + 1] = np.cos(q[:, j]), np.sin(q[:, j])
             else:

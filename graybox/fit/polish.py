@@ -114,7 +114,8 @@ def polish(
         with torch.no_grad():
             theta.copy_(start)
     jac, at = last if kept else first
-    restored = restore_undetermined(model, path, jac, train_loss, val_loss, at)
+    losses = (current, val_after) if kept else (train_before, val_before)  # at the theta left
+    restored = restore_undetermined(model, path, jac, train_loss, val_loss, at, losses)
     return PolishRecord(
         steps=steps,
         train_before=train_before,

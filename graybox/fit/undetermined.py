@@ -72,6 +72,7 @@ def restore_undetermined(
     train_loss: Callable[[], float],
     val_loss: Callable[[], float],
     jac_theta: np.ndarray | None = None,
+    before: tuple[float, float] | None = None,
 ) -> RestoreRecord | None:
     """Move the white box at ``path`` of ``model`` (in place) along its undetermined
     directions to the initial values (module docstring); None when there are none to move.
@@ -83,6 +84,7 @@ def restore_undetermined(
         train_loss, val_loss: the model's losses as it stands (eval mode).
         jac_theta: the theta ``jac`` was taken at (default: the current one); it converts
             the Jacobian to physical units at the same point.
+        before: the two losses at the current theta, where the caller has them (the polish).
     """
     white = white_box_at(model, path)
     if getattr(white, "theta_init", None) is None:  # no record of where the fit began
@@ -91,7 +93,7 @@ def restore_undetermined(
     white.undetermined = null
     if null is None:
         return None
-    return move_to_initial(model, path, null, train_loss, val_loss)
+    return move_to_initial(model, path, null, train_loss, val_loss, before)
 
 
 def undetermined_directions(white, jac: np.ndarray, jac_theta=None) -> np.ndarray | None:
@@ -112,11 +114,12 @@ def undetermined_directions(white, jac: np.ndarray, jac_theta=None) -> np.ndarra
 
 
 def move_to_initial(
-    model, path: str, null: np.ndarray, train_loss, val_loss
+    model, path: str, null: np.ndarray, train_loss, val_loss, before=None
 ) -> RestoreRecord | None:
     """Move the white box's theta (in place) within the span of ``null`` (p, k; physical
     units) to the point nearest its initial values; keep it only if neither loss rises by
-    more than TOLERANCE (module docstring). None when nothing would move."""
+    more than TOLERANCE (module docstring). None when nothing would move. ``before``: the
+    (training, validation) losses at the current theta if known, else computed."""
     white = white_box_at(model, path)
     params = getattr(white, "params", None)
     theta = white.theta
@@ -125,6 +128,7 @@ def move_to_initial(
     t0 = white.theta_init.double().cpu().numpy()
     p0 = params.physical(t0) if params is not None else t0
     kinds = params.kinds if params is not None else ("",) * len(p0)
+    positive = np.array([k in LOG_KINDS for k in kinds], dtype=bool)
     weight = np.array([1.0 if k in GEOMETRIC_KINDS else PLACEHOLDER_WEIGHT for k in kinds])
     w = weight / np.maximum(np.abs(p0), 1e-9)
     # the weighted least squares itself (its normal equations would square W's spread)
@@ -133,8 +137,8 @@ def move_to_initial(
     if not moved.any():
         return None
     step = np.where(moved, step, 0.0)  # rounding-level entries neither move nor block
-    step = step * _feasible(params, p_hat, p0, step)
-    log = np.array([k in LOG_KINDS for k in kinds], dtype=bool) & moved
+    step = step * _feasible(positive, p_hat, p0, step)
+    log = positive & moved
     p_new = p_hat + step
     # the floor again after the sum (a step from a huge value can cancel it to 0 in
     # rounding), never above where a value already below its floor was
@@ -142,7 +146,7 @@ def move_to_initial(
     p_new[log] = np.maximum(p_new[log], lower[log])
     t_new = t_hat.copy()  # only the moved entries: an untouched one may have underflowed to 0
     t_new[log], t_new[moved & ~log] = np.log(p_new[log]), p_new[moved & ~log]
-    train_before, val_before = train_loss(), val_loss()
+    train_before, val_before = before if before is not None else (train_loss(), val_loss())
     with torch.no_grad():
         theta.copy_(torch.as_tensor(t_new, dtype=theta.dtype, device=theta.device))
     train_after, val_after = train_loss(), val_loss()
@@ -166,14 +170,11 @@ def move_to_initial(
     )
 
 
-def _feasible(params, p_hat: np.ndarray, p0: np.ndarray, step: np.ndarray) -> float:
-    """Return the largest fraction (<= 1) of ``step`` that keeps every log-parameterized value
-    at or above FLOOR x its initial value."""
-    if params is None:
-        return 1.0
-    log = np.array([k in LOG_KINDS for k in params.kinds], dtype=bool)
+def _feasible(positive: np.ndarray, p_hat: np.ndarray, p0: np.ndarray, step: np.ndarray) -> float:
+    """Return the largest fraction (<= 1) of ``step`` that keeps every ``positive``
+    (log-parameterized) value at or above FLOOR x its initial value."""
     floor = FLOOR * np.abs(p0)
-    shrinking = log & (step < 0) & (p_hat + step < floor)
+    shrinking = positive & (step < 0) & (p_hat + step < floor)
     if not shrinking.any():
         return 1.0
     room = np.maximum(p_hat[shrinking] - floor[shrinking], 0.0) / -step[shrinking]

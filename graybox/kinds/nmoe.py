@@ -158,7 +158,7 @@ def warm_start_from_mwb(model: Expert, ws: WarmStart) -> float:
         for wb in model.white_boxes().values():
             wb.theta.copy_(source.theta)
             # the directions MWB's data did not determine (graybox.fit.undetermined)
-            wb.undetermined = getattr(source, "undetermined", None)
+            wb.undetermined = source.undetermined
     _pretrain(model, ws)
     if ws.spec.whitebox.is_paper:  # the paper's configuration trains as the paper does
         ws.config = papers_training(ws.config)

@@ -64,6 +64,9 @@ class WhiteBoxExpert(Expert):
         self.param_names = tuple(param_names)
         self.theta = nn.Parameter(theta)
         self.register_buffer("theta_init", theta.clone(), persistent=False)  # where it began
+        # the directions (p, k) its fit's data left undetermined, for a model warm-started
+        # from it (graybox.fit.undetermined); None until a fit finds some
+        self.undetermined: np.ndarray | None = None
         self.bank, self.index = None, 0  # see share()
 
     def share(self, bank, index: int) -> None:
